@@ -1,0 +1,20 @@
+//! springgrid's shared geometry: the validated surface mesh and its boundary sides, the
+//! node matrix and the grid, polylines, closest-point queries and the tolerance constants.
+//!
+//! Every later stage of the pipeline (LSCM, initial grid, relaxation, connection, quality)
+//! speaks in these types.
+#![forbid(unsafe_code)]
+
+mod boundary;
+mod closest_point;
+mod grid;
+mod polyline;
+mod surface_mesh;
+pub mod tolerance;
+
+pub use boundary::{CornerSpec, PatchSides, SidesError};
+pub use closest_point::{SurfaceIndex, SurfacePoint, closest_on_triangle};
+pub use glam::{DVec2, DVec3};
+pub use grid::{Cell, Edge, Grid, NodeMatrix};
+pub use polyline::{Polyline, closest_on_segment, divide_segment_2d};
+pub use surface_mesh::{NO_NEIGHBOUR, SurfaceError, SurfaceMesh, triangle_area};

@@ -1,0 +1,170 @@
+//! Polylines in 3D and in the parameter plane: arc length, points at a length, closest points.
+//! Boundary sides, trim curves and the sampled lines of the initial grid are all polylines.
+
+use glam::{DVec2, DVec3};
+use serde::{Deserialize, Serialize};
+
+/// An open polyline of at least two points, with its cumulative arc length.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Polyline {
+    points: Vec<DVec3>,
+    /// `cumulative[i]` is the length from `points[0]` to `points[i]`.
+    cumulative: Vec<f64>,
+}
+
+impl Polyline {
+    /// A polyline through `points` (at least two).
+    ///
+    /// # Panics
+    /// With fewer than two points; callers build sides from validated meshes.
+    pub fn new(points: Vec<DVec3>) -> Self {
+        assert!(points.len() >= 2, "a polyline needs two points");
+        let mut cumulative = Vec::with_capacity(points.len());
+        let mut s = 0.0;
+        cumulative.push(0.0);
+        for w in points.windows(2) {
+            s += w[0].distance(w[1]);
+            cumulative.push(s);
+        }
+        Self { points, cumulative }
+    }
+
+    /// The points, in order.
+    pub fn points(&self) -> &[DVec3] {
+        &self.points
+    }
+
+    /// Total length.
+    pub fn length(&self) -> f64 {
+        *self.cumulative.last().unwrap_or(&0.0)
+    }
+
+    /// The point at arc length `s` (clamped to `[0, length]`).
+    pub fn point_at_length(&self, s: f64) -> DVec3 {
+        let (seg, t) = self.locate(s);
+        self.points[seg].lerp(self.points[seg + 1], t)
+    }
+
+    /// The point at the fraction `t` of the total length.
+    pub fn point_at_fraction(&self, t: f64) -> DVec3 {
+        self.point_at_length(t * self.length())
+    }
+
+    /// `count + 1` points splitting the polyline into `count` equal-length segments,
+    /// both end points included.
+    pub fn divide(&self, count: usize) -> Vec<DVec3> {
+        (0..=count).map(|i| self.point_at_fraction(i as f64 / count as f64)).collect()
+    }
+
+    /// Segment index and local parameter of arc length `s`.
+    fn locate(&self, s: f64) -> (usize, f64) {
+        let s = s.clamp(0.0, self.length());
+        let seg = match self.cumulative.binary_search_by(|c| c.total_cmp(&s)) {
+            Ok(i) => i.min(self.points.len() - 2),
+            Err(i) => (i.max(1) - 1).min(self.points.len() - 2),
+        };
+        let len = self.cumulative[seg + 1] - self.cumulative[seg];
+        let t = if len > 0.0 { (s - self.cumulative[seg]) / len } else { 0.0 };
+        (seg, t.clamp(0.0, 1.0))
+    }
+
+    /// The closest point on the polyline to `p`, and its arc length. `O(points)`; see
+    /// [`Polyline::closest_point_near`] for the warm-started walk used in relaxation.
+    pub fn closest_point(&self, p: DVec3) -> (DVec3, f64) {
+        let mut best = (self.points[0], 0.0, f64::INFINITY);
+        for seg in 0..self.points.len() - 1 {
+            let (q, t) = closest_on_segment(p, self.points[seg], self.points[seg + 1]);
+            let d = q.distance_squared(p);
+            if d < best.2 {
+                let s = self.cumulative[seg] + t * (self.cumulative[seg + 1] - self.cumulative[seg]);
+                best = (q, s, d);
+            }
+        }
+        (best.0, best.1)
+    }
+
+    /// The closest point to `p` found by walking segment by segment from the one at arc
+    /// length `hint`, while the distance decreases. Returns the point and its arc length.
+    /// Cost: the number of segments walked, typically one or two per relaxation step.
+    pub fn closest_point_near(&self, p: DVec3, hint: f64) -> (DVec3, f64) {
+        let (mut seg, _) = self.locate(hint);
+        let eval = |seg: usize| {
+            let (q, t) = closest_on_segment(p, self.points[seg], self.points[seg + 1]);
+            (q, t, q.distance_squared(p))
+        };
+        let mut cur = eval(seg);
+        loop {
+            let mut moved = false;
+            if cur.1 >= 1.0 && seg + 2 < self.points.len() {
+                let nxt = eval(seg + 1);
+                if nxt.2 < cur.2 {
+                    seg += 1;
+                    cur = nxt;
+                    moved = true;
+                }
+            } else if cur.1 <= 0.0 && seg > 0 {
+                let prv = eval(seg - 1);
+                if prv.2 < cur.2 {
+                    seg -= 1;
+                    cur = prv;
+                    moved = true;
+                }
+            }
+            if !moved {
+                break;
+            }
+        }
+        let s = self.cumulative[seg] + cur.1 * (self.cumulative[seg + 1] - self.cumulative[seg]);
+        (cur.0, s)
+    }
+}
+
+/// Closest point on segment `ab` to `p`, and its parameter in `[0, 1]`.
+pub fn closest_on_segment(p: DVec3, a: DVec3, b: DVec3) -> (DVec3, f64) {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    if len2 == 0.0 {
+        return (a, 0.0);
+    }
+    let t = ((p - a).dot(ab) / len2).clamp(0.0, 1.0);
+    (a + ab * t, t)
+}
+
+/// `count + 1` points evenly spaced on the straight segment `ab` in the parameter plane.
+pub fn divide_segment_2d(a: DVec2, b: DVec2, count: usize) -> Vec<DVec2> {
+    (0..=count).map(|i| a.lerp(b, i as f64 / count as f64)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lengths_and_division() {
+        let pl = Polyline::new(vec![DVec3::ZERO, DVec3::new(3.0, 0.0, 0.0), DVec3::new(3.0, 4.0, 0.0)]);
+        assert_eq!(pl.length(), 7.0);
+        assert_eq!(pl.point_at_length(5.0), DVec3::new(3.0, 2.0, 0.0));
+        let d = pl.divide(7);
+        assert_eq!(d.len(), 8);
+        assert!(d[4].distance(DVec3::new(3.0, 1.0, 0.0)) < 1e-12);
+        assert_eq!(pl.point_at_length(-1.0), DVec3::ZERO);
+        assert_eq!(pl.point_at_length(99.0), DVec3::new(3.0, 4.0, 0.0));
+    }
+
+    #[test]
+    fn closest_walk_agrees_with_scan() {
+        let pts: Vec<DVec3> = (0..50).map(|i| {
+            let a = i as f64 * 0.1;
+            DVec3::new(a.cos() * 5.0, a.sin() * 5.0, 0.0)
+        }).collect();
+        let pl = Polyline::new(pts);
+        for k in 0..40 {
+            let a = k as f64 * 0.11 + 0.05;
+            let p = DVec3::new(a.cos() * 5.5, a.sin() * 5.5, 0.3);
+            let (q0, s0) = pl.closest_point(p);
+            let (q1, s1) = pl.closest_point_near(p, (s0 - 0.8).max(0.0));
+            assert!(q0.distance(q1) < 1e-9, "{k}: {q0} vs {q1}");
+            assert!((s0 - s1).abs() < 1e-9);
+        }
+    }
+}
