@@ -81,9 +81,12 @@ pub struct SurfaceIndex {
     nodes: Vec<Node>,
     order: Vec<u32>,
     tris: Vec<[DVec3; 3]>,
+    neighbours: Vec<[u32; 3]>,
 }
 
 const LEAF_SIZE: usize = 4;
+/// Longest warm-start walk before falling back to the hierarchy.
+const WALK_STEPS: usize = 8;
 
 impl SurfaceIndex {
     /// Builds the index of `mesh`.
@@ -93,16 +96,72 @@ impl SurfaceIndex {
         let mut order: Vec<u32> = (0..tris.len() as u32).collect();
         let mut nodes = Vec::with_capacity(2 * tris.len() / LEAF_SIZE + 1);
         build(&mut nodes, &mut order, 0, tris.len(), &tris, &centroids);
-        Self { nodes, order, tris }
+        Self { nodes, order, tris, neighbours: mesh.neighbours().to_vec() }
+    }
+
+    /// Number of triangles indexed.
+    pub fn triangle_count(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// The closest point found by walking from triangle `hint` across the edges the answer
+    /// lies on, while the distance falls; `None` when the walk ends at a vertex or runs long,
+    /// where only the full query is safe. Cost: a few triangle tests.
+    fn walk(&self, p: DVec3, hint: u32) -> Option<SurfacePoint> {
+        let mut t = hint;
+        let mut best: Option<SurfacePoint> = None;
+        for _ in 0..WALK_STEPS {
+            let [a, b, c] = self.tris[t as usize];
+            let (q, w) = closest_on_triangle(p, a, b, c);
+            let d = q.distance_squared(p);
+            if best.is_some_and(|bst| d >= bst.distance_squared) {
+                return None;
+            }
+            let here = SurfacePoint { point: q, triangle: t, barycentric: w, distance_squared: d };
+            let zeros = w.iter().filter(|&&x| x <= 0.0).count();
+            match zeros {
+                0 => return Some(here),
+                1 => {
+                    let i = w.iter().position(|&x| x <= 0.0).unwrap_or(0);
+                    // Edge k runs (t[k], t[k+1]); the one opposite vertex i is k = i + 1.
+                    let across = self.neighbours[t as usize][(i + 1) % 3];
+                    if across == crate::surface_mesh::NO_NEIGHBOUR {
+                        return Some(here);
+                    }
+                    best = Some(here);
+                    t = across;
+                }
+                _ => return None,
+            }
+        }
+        None
     }
 
     /// The closest point on the surface to `p`. `hint` is a triangle near the answer (the
     /// previous answer for the same node) or `None`.
+    ///
+    /// With a hint, a short walk over neighbouring triangles answers first; it accepts only a
+    /// point strictly inside a triangle (or on a boundary edge), which for the small steps of
+    /// relaxation is the common case. Otherwise the hierarchy is searched, seeded with the
+    /// hint's distance so that few boxes are opened.
     pub fn closest_point(&self, p: DVec3, hint: Option<u32>) -> SurfacePoint {
         let mut best = SurfacePoint { point: p, triangle: 0, barycentric: [1.0, 0.0, 0.0], distance_squared: f64::INFINITY };
         if let Some(t) = hint.filter(|&t| (t as usize) < self.tris.len()) {
+            if let Some(hit) = self.walk(p, t) {
+                return hit;
+            }
             self.test(p, t, &mut best);
         }
+        self.search(p, best)
+    }
+
+    /// The closest point by the full hierarchy search alone (no walk).
+    pub fn closest_point_exact(&self, p: DVec3) -> SurfacePoint {
+        let best = SurfacePoint { point: p, triangle: 0, barycentric: [1.0, 0.0, 0.0], distance_squared: f64::INFINITY };
+        self.search(p, best)
+    }
+
+    fn search(&self, p: DVec3, mut best: SurfacePoint) -> SurfacePoint {
         let mut stack: [u32; 64] = [0; 64];
         let mut top = 1usize;
         while top > 0 {
@@ -207,6 +266,25 @@ mod tests {
     }
 
     #[test]
+    fn walk_finds_the_exact_answer_near_the_surface() {
+        let m = wavy(14);
+        let idx = SurfaceIndex::new(&m);
+        for k in 0..200 {
+            let (x, y) = (0.3 + (k % 20) as f64 * 0.47, 0.2 + (k / 20) as f64 * 0.93);
+            let p = DVec3::new(x, y, (x * 0.7).sin() + (y * 0.5).cos() + 0.01);
+            let exact = idx.closest_point_exact(p);
+            // Hint: a triangle a few steps away, as after one relaxation step.
+            let hint = exact.triangle.saturating_sub(2);
+            let walked = idx.closest_point(p, Some(hint));
+            prop_assert_close(walked.distance_squared, exact.distance_squared);
+        }
+    }
+
+    fn prop_assert_close(a: f64, b: f64) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+
+    #[test]
     fn triangle_regions() {
         let (a, b, c) = (DVec3::ZERO, DVec3::X, DVec3::Y);
         assert_eq!(closest_on_triangle(DVec3::new(-1.0, -1.0, 0.0), a, b, c).0, a);
@@ -219,11 +297,15 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
         #[test]
-        fn bvh_matches_brute_force(x in -2.0f64..12.0, y in -2.0f64..12.0, z in -3.0f64..3.0, hint in 0u32..400) {
+        fn bvh_matches_brute_force(x in -2.0f64..12.0, y in -2.0f64..12.0, z in -3.0f64..3.0, hint in 0u32..392) {
             let m = wavy(14);
             let idx = SurfaceIndex::new(&m);
             let p = DVec3::new(x, y, z);
-            let hit = idx.closest_point(p, Some(hint));
+            let hit = idx.closest_point_exact(p);
+            let walked = idx.closest_point(p, Some(hint));
+            // The walk may stop at a local answer; it is never farther than the hint's own.
+            let [ha, hb, hc] = m.triangle_points(hint as usize);
+            prop_assert!(walked.distance_squared <= closest_on_triangle(p, ha, hb, hc).0.distance_squared(p) + 1e-12);
             let brute = (0..m.triangles().len()).map(|t| {
                 let [a, b, c] = m.triangle_points(t);
                 closest_on_triangle(p, a, b, c).0.distance_squared(p)

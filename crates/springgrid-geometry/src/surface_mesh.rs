@@ -132,7 +132,7 @@ impl SurfaceMesh {
         let min_area = tolerance::DEGENERATE_AREA_RELATIVE * mean_edge * mean_edge;
         for (t, tri) in triangles.iter().enumerate() {
             let area = triangle_area(positions[tri[0] as usize], positions[tri[1] as usize], positions[tri[2] as usize]);
-            if !(area > min_area) {
+            if area.is_nan() || area <= min_area {
                 return Err(SurfaceError::DegenerateTriangle { triangle: t, area });
             }
         }

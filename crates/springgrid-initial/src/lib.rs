@@ -1,1 +1,9 @@
+//! The initial structured grid of the spring net-like method (paper section 5.1): from the
+//! surface mesh and its LSCM parameterization to an `(m + 2) x (n + 2)` node matrix.
 #![forbid(unsafe_code)]
+
+mod initial_grid;
+mod point_location;
+
+pub use initial_grid::{InitialGrid, InitialGridError, InitialGridOptions, LinePair, initial_grid};
+pub use point_location::{Location, PlanarLocator};

@@ -11,7 +11,11 @@ fn height_field(n: usize) -> SurfaceMesh {
         for i in 0..=n {
             let x = -5.0 + 10.0 * i as f64 / n as f64;
             let y = -5.0 + 10.0 * j as f64 / n as f64;
-            positions.push(DVec3::new(x, y, 0.05 * (x * x - y * y) + 0.3 * x.sin() * y.cos()));
+            positions.push(DVec3::new(
+                x,
+                y,
+                0.05 * (x * x - y * y) + 0.3 * x.sin() * y.cos(),
+            ));
         }
     }
     let w = (n + 1) as u32;

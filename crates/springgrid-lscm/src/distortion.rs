@@ -19,12 +19,20 @@ pub struct AngleDistortion {
 /// # Panics
 /// If `uv.len()` differs from the mesh's vertex count.
 pub fn angle_distortion(mesh: &SurfaceMesh, uv: &[DVec2]) -> AngleDistortion {
-    assert_eq!(uv.len(), mesh.positions().len(), "need one uv per mesh vertex");
+    assert_eq!(
+        uv.len(),
+        mesh.positions().len(),
+        "need one uv per mesh vertex"
+    );
     let positions = mesh.positions();
     let (mut max_abs, mut sum) = (0.0f64, 0.0);
     for tri in mesh.triangles() {
         for k in 0..3 {
-            let (i, j, l) = (tri[k] as usize, tri[(k + 1) % 3] as usize, tri[(k + 2) % 3] as usize);
+            let (i, j, l) = (
+                tri[k] as usize,
+                tri[(k + 1) % 3] as usize,
+                tri[(k + 2) % 3] as usize,
+            );
             let (a, b) = (positions[j] - positions[i], positions[l] - positions[i]);
             let angle_3d = a.cross(b).length().atan2(a.dot(b));
             let (a, b) = (uv[j] - uv[i], uv[l] - uv[i]);
@@ -34,7 +42,10 @@ pub fn angle_distortion(mesh: &SurfaceMesh, uv: &[DVec2]) -> AngleDistortion {
             sum += d;
         }
     }
-    AngleDistortion { max_abs, mean_abs: sum / (3 * mesh.triangles().len()) as f64 }
+    AngleDistortion {
+        max_abs,
+        mean_abs: sum / (3 * mesh.triangles().len()) as f64,
+    }
 }
 
 #[cfg(test)]
@@ -45,7 +56,8 @@ mod tests {
 
     #[test]
     fn shear_of_one_right_triangle() {
-        let mesh = SurfaceMesh::new(vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]]).unwrap();
+        let mesh =
+            SurfaceMesh::new(vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]]).unwrap();
         let same: Vec<DVec2> = mesh.positions().iter().map(|p| p.truncate()).collect();
         assert_eq!(angle_distortion(&mesh, &same).max_abs, 0.0);
         // Moving the apex to (1, 1): corner 0 goes 90° -> 45°, corner 1 goes 45° -> 90°,

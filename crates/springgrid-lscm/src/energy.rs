@@ -18,14 +18,21 @@ use crate::system::LscmSystem;
 /// # Panics
 /// If `uv.len()` differs from the mesh's vertex count.
 pub fn lscm_energy(mesh: &SurfaceMesh, uv: &[DVec2]) -> f64 {
-    assert_eq!(uv.len(), mesh.positions().len(), "need one uv per mesh vertex");
+    assert_eq!(
+        uv.len(),
+        mesh.positions().len(),
+        "need one uv per mesh vertex"
+    );
     let mut energy = 0.0;
     for (t, tri) in mesh.triangles().iter().enumerate() {
         let q = local_corners(mesh.triangle_points(t));
         // Jacobian J = U Q⁻¹ of the affine map, with Q and U the edge matrices
         // [q1 - q0, q2 - q0] and [uv1 - uv0, uv2 - uv0].
         let (q1, q2) = (q[1] - q[0], q[2] - q[0]);
-        let (w1, w2) = (uv[tri[1] as usize] - uv[tri[0] as usize], uv[tri[2] as usize] - uv[tri[0] as usize]);
+        let (w1, w2) = (
+            uv[tri[1] as usize] - uv[tri[0] as usize],
+            uv[tri[2] as usize] - uv[tri[0] as usize],
+        );
         let det = q1.perp_dot(q2);
         // Q⁻¹ = [[q2.y, -q2.x], [-q1.y, q1.x]] / det; J's columns are ∂uv/∂x and ∂uv/∂y.
         let d_dx = (w1 * q2.y - w2 * q1.y) / det;
@@ -49,8 +56,16 @@ pub fn lscm_energy(mesh: &SurfaceMesh, uv: &[DVec2]) -> f64 {
 ///
 /// # Panics
 /// If `uv.len()` differs from the mesh's vertex count.
-pub fn lscm_energy_sparse(mesh: &SurfaceMesh, uv: &[DVec2], pins: [u32; 2]) -> Result<f64, LscmError> {
-    assert_eq!(uv.len(), mesh.positions().len(), "need one uv per mesh vertex");
+pub fn lscm_energy_sparse(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    pins: [u32; 2],
+) -> Result<f64, LscmError> {
+    assert_eq!(
+        uv.len(),
+        mesh.positions().len(),
+        "need one uv per mesh vertex"
+    );
     validate_pins(mesh, pins)?;
     let system = LscmSystem::new(mesh, pins, [uv[pins[0] as usize], uv[pins[1] as usize]]);
     Ok(system.residual_squared(&system.gather(uv)))
@@ -69,19 +84,29 @@ mod tests {
         let mut e = 0.0;
         for tri in mesh.triangles() {
             for k in 0..3 {
-                let (i, j, l) = (tri[k] as usize, tri[(k + 1) % 3] as usize, tri[(k + 2) % 3] as usize);
+                let (i, j, l) = (
+                    tri[k] as usize,
+                    tri[(k + 1) % 3] as usize,
+                    tri[(k + 2) % 3] as usize,
+                );
                 let (a, b) = (p[j] - p[i], p[l] - p[i]);
                 let cot = a.dot(b) / a.cross(b).length();
                 e += 0.5 * cot * uv[j].distance_squared(uv[l]);
             }
-            let (a, b, c) = (uv[tri[0] as usize], uv[tri[1] as usize], uv[tri[2] as usize]);
+            let (a, b, c) = (
+                uv[tri[0] as usize],
+                uv[tri[1] as usize],
+                uv[tri[2] as usize],
+            );
             e -= (b - a).perp_dot(c - a);
         }
         e
     }
 
     fn random_uv(n: usize, rng: &mut Rng) -> Vec<DVec2> {
-        (0..n).map(|_| DVec2::new(rng.symmetric(), rng.symmetric()) * 3.0).collect()
+        (0..n)
+            .map(|_| DVec2::new(rng.symmetric(), rng.symmetric()) * 3.0)
+            .collect()
     }
 
     #[test]
@@ -91,7 +116,11 @@ mod tests {
         // A mirrored map is anti-conformal: its energy is 4 × the area (r1 = 2, r2 = 0).
         let mirrored: Vec<DVec2> = flat.iter().map(|q| DVec2::new(q.x, -q.y)).collect();
         let e = lscm_energy(&mesh, &mirrored);
-        assert!((e - 4.0 * mesh.area()).abs() < 1e-10 * e, "{e} vs {}", 4.0 * mesh.area());
+        assert!(
+            (e - 4.0 * mesh.area()).abs() < 1e-10 * e,
+            "{e} vs {}",
+            4.0 * mesh.area()
+        );
     }
 
     #[test]
@@ -138,7 +167,9 @@ mod tests {
         // A perturbation along one coordinate direction: the quadratic rises on both sides.
         for sign in [-1.0, 1.0] {
             let mut uv = param.uv.clone();
-            let v = (0..uv.len()).find(|v| !param.pins.contains(&(*v as u32))).unwrap();
+            let v = (0..uv.len())
+                .find(|v| !param.pins.contains(&(*v as u32)))
+                .unwrap();
             uv[v].x += sign * h;
             assert!(lscm_energy(&mesh, &uv) > e0);
         }
@@ -148,6 +179,9 @@ mod tests {
     fn sparse_energy_rejects_bad_pins() {
         let mesh = test_meshes::saddle();
         let uv = vec![DVec2::ZERO; mesh.positions().len()];
-        assert!(matches!(lscm_energy_sparse(&mesh, &uv, [3, 3]), Err(LscmError::PinsEqual { vertex: 3 })));
+        assert!(matches!(
+            lscm_energy_sparse(&mesh, &uv, [3, 3]),
+            Err(LscmError::PinsEqual { vertex: 3 })
+        ));
     }
 }

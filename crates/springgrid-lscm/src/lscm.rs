@@ -46,7 +46,9 @@ pub fn lscm(mesh: &SurfaceMesh, options: &LscmOptions) -> Result<Parameterizatio
     let x = system.solve()?;
     let mut uv = system.scatter(&x);
     if let Some(vertex) = uv.iter().position(|q| !q.is_finite()) {
-        return Err(LscmError::NonFiniteResult { vertex: vertex as u32 });
+        return Err(LscmError::NonFiniteResult {
+            vertex: vertex as u32,
+        });
     }
     // The conformal energy penalises mirroring, so a mirrored optimum should not happen;
     // reflecting v keeps both pins in place if it does.
@@ -57,7 +59,10 @@ pub fn lscm(mesh: &SurfaceMesh, options: &LscmOptions) -> Result<Parameterizatio
     }
     let flipped = flipped_triangles(mesh, &uv);
     if let Some(&first) = flipped.first() {
-        return Err(LscmError::FlippedTriangles { count: flipped.len(), first });
+        return Err(LscmError::FlippedTriangles {
+            count: flipped.len(),
+            first,
+        });
     }
     Ok(Parameterization { uv, pins })
 }
@@ -118,7 +123,10 @@ mod tests {
         assert!(angle_distortion(&mesh, &param.uv).max_abs < 1e-9);
         // A plane's pins are at their true distance, so the similarity has scale one.
         let (lo, hi) = edge_ratio_range(&mesh, &param.uv);
-        assert!((lo - 1.0).abs() < 1e-9 && (hi - 1.0).abs() < 1e-9, "[{lo}, {hi}]");
+        assert!(
+            (lo - 1.0).abs() < 1e-9 && (hi - 1.0).abs() < 1e-9,
+            "[{lo}, {hi}]"
+        );
         // Compared with the planar coordinates the mesh was built from: a rigid motion,
         // so all pairwise distances agree.
         for (a, b) in [(0, 100), (5, 220), (17, 150)] {
@@ -153,7 +161,7 @@ mod tests {
         check_invariants(&mesh, &param);
         let d = angle_distortion(&mesh, &param.uv);
         // Non-developable: some distortion, but LSCM keeps it small.
-        assert!(d.max_abs > 1e-6 && d.mean_abs < 0.05, "{d:?}");
+        assert!(d.max_abs > 1e-6 && d.mean_abs < 0.01, "{d:?}");
     }
 
     #[test]
@@ -163,13 +171,21 @@ mod tests {
             let param = lscm(&mesh, &LscmOptions::DEFAULT.with_pins(pins)).unwrap();
             assert_eq!(param.pins, pins);
             check_invariants(&mesh, &param);
-            assert!(signed_areas(&param.uv, mesh.triangles()).iter().all(|&a| a > 0.0));
+            assert!(
+                signed_areas(&param.uv, mesh.triangles())
+                    .iter()
+                    .all(|&a| a > 0.0)
+            );
         }
     }
 
     #[test]
     fn single_triangle_is_congruent() {
-        let p = vec![DVec3::new(1.0, 2.0, 3.0), DVec3::new(4.0, 2.0, 3.0), DVec3::new(2.0, 5.0, 7.0)];
+        let p = vec![
+            DVec3::new(1.0, 2.0, 3.0),
+            DVec3::new(4.0, 2.0, 3.0),
+            DVec3::new(2.0, 5.0, 7.0),
+        ];
         let mesh = SurfaceMesh::new(p.clone(), vec![[0, 1, 2]]).unwrap();
         let param = lscm(&mesh, &LscmOptions::DEFAULT.with_pins([0, 1])).unwrap();
         check_invariants(&mesh, &param);
@@ -182,12 +198,27 @@ mod tests {
         let mesh = test_meshes::saddle();
         let n = mesh.positions().len();
         let run = |pins| lscm(&mesh, &LscmOptions::DEFAULT.with_pins(pins));
-        assert_eq!(run([0, n as u32]), Err(LscmError::PinOutOfRange { pin: n as u32, vertex_count: n }));
-        assert_eq!(run([u32::MAX, 0]), Err(LscmError::PinOutOfRange { pin: u32::MAX, vertex_count: n }));
+        assert_eq!(
+            run([0, n as u32]),
+            Err(LscmError::PinOutOfRange {
+                pin: n as u32,
+                vertex_count: n
+            })
+        );
+        assert_eq!(
+            run([u32::MAX, 0]),
+            Err(LscmError::PinOutOfRange {
+                pin: u32::MAX,
+                vertex_count: n
+            })
+        );
         assert_eq!(run([7, 7]), Err(LscmError::PinsEqual { vertex: 7 }));
         let slit = test_meshes::slit_square();
         let err = lscm(&slit, &LscmOptions::DEFAULT.with_pins([6, 1])).unwrap_err();
-        assert!(matches!(err, LscmError::PinsCoincident { pins: [6, 1], .. }), "{err}");
+        assert!(
+            matches!(err, LscmError::PinsCoincident { pins: [6, 1], .. }),
+            "{err}"
+        );
         // Every message says how to fix it.
         for e in [run([7, 7]).unwrap_err(), err] {
             assert!(e.to_string().contains("pin"), "{e}");
@@ -198,8 +229,14 @@ mod tests {
     fn isolated_vertex_is_rejected() {
         let p = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::ONE];
         let mesh = SurfaceMesh::new(p, vec![[0, 1, 2]]).unwrap();
-        assert_eq!(lscm(&mesh, &LscmOptions::DEFAULT), Err(LscmError::IsolatedVertex { vertex: 3 }));
-        assert_eq!(LscmOptions::DEFAULT.validate(&mesh), Err(LscmError::IsolatedVertex { vertex: 3 }));
+        assert_eq!(
+            lscm(&mesh, &LscmOptions::DEFAULT),
+            Err(LscmError::IsolatedVertex { vertex: 3 })
+        );
+        assert_eq!(
+            LscmOptions::DEFAULT.validate(&mesh),
+            Err(LscmError::IsolatedVertex { vertex: 3 })
+        );
     }
 
     proptest! {

@@ -13,7 +13,7 @@ pub struct LscmOptions {
     /// LSCM needs exactly two pins to remove its similarity freedom (Lévy et al. 2002, §4.3).
     ///
     /// Default value: `None`, meaning [`default_pins`]: two far-apart vertices of the
-    /// longest boundary loop.
+    /// boundary loop with the greatest perimeter.
     pub pins: Option<[u32; 2]>,
 }
 

@@ -24,12 +24,21 @@ pub fn signed_areas(uv: &[DVec2], triangles: &[[u32; 3]]) -> Vec<f64> {
 /// # Panics
 /// If `uv.len()` differs from the mesh's vertex count.
 pub fn flipped_triangles(mesh: &SurfaceMesh, uv: &[DVec2]) -> Vec<usize> {
-    assert_eq!(uv.len(), mesh.positions().len(), "need one uv per mesh vertex");
+    assert_eq!(
+        uv.len(),
+        mesh.positions().len(),
+        "need one uv per mesh vertex"
+    );
     let areas = signed_areas(uv, mesh.triangles());
     let mean_abs = areas.iter().map(|a| a.abs()).sum::<f64>() / areas.len() as f64;
     let threshold = tolerance::FLIP_AREA_RELATIVE * mean_abs;
-    // `!(a > threshold)` also catches NaN areas.
-    areas.iter().enumerate().filter(|&(_, &a)| !(a > threshold)).map(|(t, _)| t).collect()
+    // NaN areas (from a non-finite uv) count as flipped too.
+    areas
+        .iter()
+        .enumerate()
+        .filter(|&(_, &a)| a.is_nan() || a <= threshold)
+        .map(|(t, _)| t)
+        .collect()
 }
 
 #[cfg(test)]
@@ -45,7 +54,9 @@ mod tests {
 
     #[test]
     fn finds_the_one_folded_vertex() {
-        let mesh = test_meshes::grid(4, 4, |i, j| springgrid_geometry::DVec3::new(i as f64, j as f64, 0.0));
+        let mesh = test_meshes::grid(4, 4, |i, j| {
+            springgrid_geometry::DVec3::new(i as f64, j as f64, 0.0)
+        });
         let mut uv: Vec<DVec2> = mesh.positions().iter().map(|p| p.truncate()).collect();
         assert!(flipped_triangles(&mesh, &uv).is_empty());
         // Drag interior vertex (1, 1) past its neighbour (2, 2): the triangles around it fold.

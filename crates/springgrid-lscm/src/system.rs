@@ -92,8 +92,20 @@ impl LscmSystem {
                 col_ptr.push(row_idx.len());
             }
         }
-        let symbolic = SymbolicSparseColMat::new_checked(2 * free as usize, 2 * tri_count, col_ptr, None, row_idx);
-        Self { at: SparseColMat::new(symbolic, val), b, free_index, pins, pin_uv }
+        let symbolic = SymbolicSparseColMat::new_checked(
+            2 * free as usize,
+            2 * tri_count,
+            col_ptr,
+            None,
+            row_idx,
+        );
+        Self {
+            at: SparseColMat::new(symbolic, val),
+            b,
+            free_index,
+            pins,
+            pin_uv,
+        }
     }
 
     /// Number of unknowns, `2 · (V - 2)`.
@@ -131,7 +143,11 @@ impl LscmSystem {
         let at = self.at.as_ref();
         (0..at.ncols())
             .map(|r| {
-                let ax: f64 = at.row_idx_of_col(r).zip(at.val_of_col(r)).map(|(i, &c)| c * x[i]).sum();
+                let ax: f64 = at
+                    .row_idx_of_col(r)
+                    .zip(at.val_of_col(r))
+                    .map(|(i, &c)| c * x[i])
+                    .sum();
                 (ax - self.b[r]).powi(2)
             })
             .sum()
@@ -146,13 +162,21 @@ impl LscmSystem {
     /// [`LscmError::IllConditioned`] when a pivot is not positive, [`LscmError::SolverFailed`]
     /// on index overflow or out of memory.
     pub(crate) fn solve(&self) -> Result<Vec<f64>, LscmError> {
-        let internal = |e: faer::sparse::FaerError| LscmError::SolverFailed { detail: format!("{e:?}") };
-        let a = self.at.as_ref().transpose().to_col_major().map_err(internal)?;
-        let normal = sparse_sparse_matmul(self.at.as_ref(), a.as_ref(), 1.0, Par::Seq).map_err(internal)?;
+        let internal = |e: faer::sparse::FaerError| LscmError::SolverFailed {
+            detail: format!("{e:?}"),
+        };
+        let a = self
+            .at
+            .as_ref()
+            .transpose()
+            .to_col_major()
+            .map_err(internal)?;
+        let normal =
+            sparse_sparse_matmul(self.at.as_ref(), a.as_ref(), 1.0, Par::Seq).map_err(internal)?;
         let llt = normal.sp_cholesky(Side::Lower).map_err(|e| match e {
-            LltError::Numeric(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) => {
-                LscmError::IllConditioned { pivot: index }
-            }
+            LltError::Numeric(
+                faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index },
+            ) => LscmError::IllConditioned { pivot: index },
             LltError::Generic(e) => internal(e),
         })?;
         let at = self.at.as_ref();

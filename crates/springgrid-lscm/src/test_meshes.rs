@@ -59,7 +59,11 @@ pub fn cylinder_patch() -> SurfaceMesh {
     let (nx, ny) = (30, 20);
     grid(nx, ny, |i, j| {
         let theta = (2.0 * PI / 3.0) * i as f64 / nx as f64;
-        DVec3::new(5.0 * theta.cos(), 5.0 * theta.sin(), 6.0 * j as f64 / ny as f64)
+        DVec3::new(
+            5.0 * theta.cos(),
+            5.0 * theta.sin(),
+            6.0 * j as f64 / ny as f64,
+        )
     })
 }
 
@@ -71,7 +75,11 @@ pub fn cone_patch() -> SurfaceMesh {
     grid(nx, ny, |i, j| {
         let theta = (150f64).to_radians() * i as f64 / nx as f64;
         let s = 2.0 + 5.0 * j as f64 / ny as f64;
-        s * DVec3::new(alpha.sin() * theta.cos(), alpha.sin() * theta.sin(), alpha.cos())
+        s * DVec3::new(
+            alpha.sin() * theta.cos(),
+            alpha.sin() * theta.sin(),
+            alpha.cos(),
+        )
     })
 }
 
@@ -92,7 +100,11 @@ pub fn jittered_plane() -> (SurfaceMesh, Vec<DVec2>) {
     for j in 0..=ny {
         for i in 0..=nx {
             let interior = i > 0 && i < nx && j > 0 && j < ny;
-            let jitter = if interior { DVec2::new(rng.symmetric(), rng.symmetric()) * 0.3 } else { DVec2::ZERO };
+            let jitter = if interior {
+                DVec2::new(rng.symmetric(), rng.symmetric()) * 0.3
+            } else {
+                DVec2::ZERO
+            };
             flat.push(DVec2::new(i as f64, j as f64) * 0.5 + jitter * 0.5);
         }
     }
@@ -150,7 +162,11 @@ pub fn slit_square() -> SurfaceMesh {
         DVec3::new(1.0, -1.0, 0.0),
         DVec3::new(1.0, 0.0, 0.0),
     ];
-    SurfaceMesh::new(p, vec![[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 6]]).unwrap()
+    SurfaceMesh::new(
+        p,
+        vec![[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 6]],
+    )
+    .unwrap()
 }
 
 /// A jittered `n x n` grid over `[-1, 1]²` lifted onto the height field `z = h(x, y)`.
@@ -161,7 +177,11 @@ pub fn height_field(n: usize, jitter: f64, seed: u64, h: impl Fn(f64, f64) -> f6
     for j in 0..=n {
         for i in 0..=n {
             let interior = i > 0 && i < n && j > 0 && j < n;
-            let d = if interior { DVec2::new(rng.symmetric(), rng.symmetric()) * jitter * step } else { DVec2::ZERO };
+            let d = if interior {
+                DVec2::new(rng.symmetric(), rng.symmetric()) * jitter * step
+            } else {
+                DVec2::ZERO
+            };
             xy.push(DVec2::new(-1.0 + step * i as f64, -1.0 + step * j as f64) + d);
         }
     }
@@ -181,5 +201,10 @@ pub fn check_invariants(mesh: &SurfaceMesh, param: &Parameterization) {
     assert_eq!(param.uv[a as usize], DVec2::ZERO);
     assert_eq!(param.uv[b as usize], DVec2::new(d, 0.0));
     let flipped = flipped_triangles(mesh, &param.uv);
-    assert!(flipped.is_empty(), "{} flipped triangles, first {:?}", flipped.len(), flipped.first());
+    assert!(
+        flipped.is_empty(),
+        "{} flipped triangles, first {:?}",
+        flipped.len(),
+        flipped.first()
+    );
 }

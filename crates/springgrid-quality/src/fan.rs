@@ -104,7 +104,11 @@ pub(crate) fn vertex_fans(grid: &Grid) -> VertexFans {
         shape.push(s);
     }
     ring_start.push(ring.len());
-    VertexFans { shape, ring_start, ring }
+    VertexFans {
+        shape,
+        ring_start,
+        ring,
+    }
 }
 
 /// Chains one fan's links. On [`FanShape::Closed`] the neighbours have been appended to `ring`
@@ -141,7 +145,11 @@ fn chain(fan: &[(u32, u32)], ends: &mut Vec<(u32, u32)>, ring: &mut Vec<u32>) ->
     // The other link at `node`, if any.
     let other = |node: u32, link: u32| -> Option<u32> {
         let at = ends.partition_point(|e| e.0 < node);
-        ends[at..].iter().take_while(|e| e.0 == node).map(|e| e.1).find(|&l| l != link)
+        ends[at..]
+            .iter()
+            .take_while(|e| e.0 == node)
+            .map(|e| e.1)
+            .find(|&l| l != link)
     };
     let far = |link: u32, node: u32| {
         let (p, q) = fan[link as usize];
@@ -185,7 +193,11 @@ fn chain(fan: &[(u32, u32)], ends: &mut Vec<(u32, u32)>, ring: &mut Vec<u32>) ->
                 node = far(link, node);
                 steps += 1;
             }
-            if steps == d { FanShape::Open } else { FanShape::Tangled }
+            if steps == d {
+                FanShape::Open
+            } else {
+                FanShape::Tangled
+            }
         }
         _ => FanShape::Tangled,
     }
@@ -198,13 +210,20 @@ mod tests {
     use springgrid_geometry::{Cell, DVec3};
 
     fn fan_grid(cells: Vec<Cell>, n: usize) -> Grid {
-        Grid { nodes: (0..n).map(|i| DVec3::new(i as f64, (i * i) as f64, 0.0)).collect(), cells }
+        Grid {
+            nodes: (0..n)
+                .map(|i| DVec3::new(i as f64, (i * i) as f64, 0.0))
+                .collect(),
+            cells,
+        }
     }
 
     #[test]
     fn hexagon_fan_closes_in_order() {
         // Centre 0, rim 1..=6 counter-clockwise.
-        let cells = (0..6).map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6])).collect();
+        let cells = (0..6)
+            .map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6]))
+            .collect();
         let fans = vertex_fans(&fan_grid(cells, 7));
         assert_eq!(fans.shape[0], FanShape::Closed);
         let ring = fans.ring(0);
@@ -222,7 +241,9 @@ mod tests {
 
     #[test]
     fn flipped_cell_still_closes() {
-        let mut cells: Vec<Cell> = (0..6).map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6])).collect();
+        let mut cells: Vec<Cell> = (0..6)
+            .map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6]))
+            .collect();
         cells[2] = Cell::Tri([0, 4, 3]);
         assert_eq!(vertex_fans(&fan_grid(cells, 7)).shape[0], FanShape::Closed);
     }
@@ -230,11 +251,20 @@ mod tests {
     #[test]
     fn non_manifold_fans_are_tangled() {
         // Two hexagon fans sharing the centre (a "bow tie" of cones).
-        let mut cells: Vec<Cell> = (0..6).map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6])).collect();
+        let mut cells: Vec<Cell> = (0..6)
+            .map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6]))
+            .collect();
         cells.extend((0..6).map(|k| Cell::Tri([0, 7 + k, 7 + (k + 1) % 6])));
-        assert_eq!(vertex_fans(&fan_grid(cells, 13)).shape[0], FanShape::Tangled);
+        assert_eq!(
+            vertex_fans(&fan_grid(cells, 13)).shape[0],
+            FanShape::Tangled
+        );
         // Three triangles on one edge 0-1.
-        let cells = vec![Cell::Tri([0, 1, 2]), Cell::Tri([1, 0, 3]), Cell::Tri([0, 1, 4])];
+        let cells = vec![
+            Cell::Tri([0, 1, 2]),
+            Cell::Tri([1, 0, 3]),
+            Cell::Tri([0, 1, 4]),
+        ];
         let fans = vertex_fans(&fan_grid(cells, 5));
         assert_eq!(fans.shape[0], FanShape::Tangled);
         assert_eq!(fans.shape[2], FanShape::Open);
@@ -242,14 +272,18 @@ mod tests {
         let cells = vec![Cell::Tri([0, 1, 2]), Cell::Tri([0, 3, 4])];
         assert_eq!(vertex_fans(&fan_grid(cells, 5)).shape[0], FanShape::Tangled);
         // A closed cycle plus a stray triangle at the same centre.
-        let mut cells: Vec<Cell> = (0..6).map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6])).collect();
+        let mut cells: Vec<Cell> = (0..6)
+            .map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6]))
+            .collect();
         cells.push(Cell::Tri([0, 7, 8]));
         assert_eq!(vertex_fans(&fan_grid(cells, 9)).shape[0], FanShape::Tangled);
     }
 
     #[test]
     fn broken_cells_taint_their_nodes() {
-        let mut cells: Vec<Cell> = (0..6).map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6])).collect();
+        let mut cells: Vec<Cell> = (0..6)
+            .map(|k| Cell::Tri([0, 1 + k, 1 + (k + 1) % 6]))
+            .collect();
         cells.push(Cell::Tri([1, 1, 2]));
         cells.push(Cell::Quad([3, 4, 99, 5]));
         let fans = vertex_fans(&fan_grid(cells, 8));
@@ -265,7 +299,11 @@ mod tests {
     fn square_lattice_valence_four() {
         let g = test_meshes::square_lattice(5, 5, 1.0);
         let fans = vertex_fans(&g);
-        let closed = fans.shape.iter().filter(|&&s| s == FanShape::Closed).count();
+        let closed = fans
+            .shape
+            .iter()
+            .filter(|&&s| s == FanShape::Closed)
+            .count();
         assert_eq!(closed, 9);
         for v in 0..g.nodes.len() {
             if fans.shape[v] == FanShape::Closed {

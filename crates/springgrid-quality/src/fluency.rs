@@ -55,7 +55,10 @@ pub enum VertexClass {
 impl VertexClass {
     /// Whether the vertex's fan closes (singular, degenerate or regular).
     pub fn is_interior(&self) -> bool {
-        matches!(self, Self::Singular { .. } | Self::Degenerate { .. } | Self::Regular)
+        matches!(
+            self,
+            Self::Singular { .. } | Self::Degenerate { .. } | Self::Regular
+        )
     }
 }
 
@@ -97,7 +100,12 @@ pub fn vertex_fluency(edges: &[DVec3]) -> Option<VertexFluency> {
     let tau = (tau2 / r as f64).sqrt();
     // Eq. (27)
     let delta = sigma.hypot(tau);
-    Some(VertexFluency { sigma, tau, delta, valence: d })
+    Some(VertexFluency {
+        sigma,
+        tau,
+        delta,
+        valence: d,
+    })
 }
 
 /// The 3D angle between two vectors, degrees, in `[0, 180]`.
@@ -194,7 +202,14 @@ mod tests {
 
     #[test]
     fn start_and_direction_do_not_matter() {
-        let e = [unit(3.0), unit(70.0), unit(115.0), unit(178.0), unit(250.0), unit(301.0)];
+        let e = [
+            unit(3.0),
+            unit(70.0),
+            unit(115.0),
+            unit(178.0),
+            unit(250.0),
+            unit(301.0),
+        ];
         let f = vertex_fluency(&e).unwrap();
         for s in 0..6 {
             let mut rot: Vec<DVec3> = (0..6).map(|k| e[(k + s) % 6]).collect();

@@ -59,14 +59,23 @@ pub fn q_tri(a: DVec3, b: DVec3, c: DVec3) -> f64 {
 /// assert!((q - 0.8).abs() < 1e-12);
 /// ```
 pub fn q_qua(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
-    let (ab, bc, cd, ad) =
-        (a.distance_squared(b), b.distance_squared(c), c.distance_squared(d), a.distance_squared(d));
+    let (ab, bc, cd, ad) = (
+        a.distance_squared(b),
+        b.distance_squared(c),
+        c.distance_squared(d),
+        a.distance_squared(d),
+    );
     // Eq. (22), one factor per corner: S_ABC at B, S_BCD at C, S_CDA at D, S_ABD at A.
     let r_b = 4.0 * area(a, b, c) / (ab + bc);
     let r_c = 4.0 * area(b, c, d) / (bc + cd);
     let r_d = 4.0 * area(c, d, a) / (cd + ad);
     let r_a = 4.0 * area(a, b, d) / (ab + ad);
-    let (r_a, r_b, r_c, r_d) = (clamp_unit(r_a), clamp_unit(r_b), clamp_unit(r_c), clamp_unit(r_d));
+    let (r_a, r_b, r_c, r_d) = (
+        clamp_unit(r_a),
+        clamp_unit(r_b),
+        clamp_unit(r_c),
+        clamp_unit(r_d),
+    );
     clamp_unit((r_a * r_b).sqrt().sqrt() * (r_c * r_d).sqrt().sqrt())
 }
 
@@ -146,7 +155,12 @@ pub(crate) enum Corners {
 
 /// A cell's corner positions, or `None` when it names a missing or non-finite node.
 pub(crate) fn corners(grid: &Grid, cell: &Cell) -> Option<Corners> {
-    let at = |i: u32| grid.nodes.get(i as usize).copied().filter(|p| p.is_finite());
+    let at = |i: u32| {
+        grid.nodes
+            .get(i as usize)
+            .copied()
+            .filter(|p| p.is_finite())
+    };
     Some(match *cell {
         Cell::Tri([a, b, c]) => Corners::Tri([at(a)?, at(b)?, at(c)?]),
         Cell::Quad([a, b, c, d]) => Corners::Quad([at(a)?, at(b)?, at(c)?, at(d)?]),
@@ -240,9 +254,15 @@ mod tests {
     #[test]
     fn degenerate_quads_are_zero() {
         // Repeated node: S_ABC = 0.
-        assert_eq!(q_qua(v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)), 0.0);
+        assert_eq!(
+            q_qua(v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)),
+            0.0
+        );
         // Three collinear corners.
-        assert_eq!(q_qua(v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0), v(0.0, 1.0)), 0.0);
+        assert_eq!(
+            q_qua(v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0), v(0.0, 1.0)),
+            0.0
+        );
         // All coincident.
         assert_eq!(q_qua(DVec3::ONE, DVec3::ONE, DVec3::ONE, DVec3::ONE), 0.0);
     }
@@ -273,7 +293,10 @@ mod tests {
     #[test]
     fn cell_q_never_panics() {
         let h = 3f64.sqrt() / 2.0;
-        let grid = Grid { nodes: vec![v(0.0, 0.0), v(1.0, 0.0), v(0.5, h), v(f64::NAN, 0.0)], cells: vec![] };
+        let grid = Grid {
+            nodes: vec![v(0.0, 0.0), v(1.0, 0.0), v(0.5, h), v(f64::NAN, 0.0)],
+            cells: vec![],
+        };
         assert!((cell_q(&grid, &Cell::Tri([0, 1, 2])) - 1.0).abs() < EPS);
         assert_eq!(cell_q(&grid, &Cell::Tri([0, 1, 9])), 0.0);
         assert_eq!(cell_q(&grid, &Cell::Tri([0, 1, 3])), 0.0);

@@ -90,8 +90,8 @@ pub struct QualityReport {
 /// - a vertex whose fan cannot be chained into one cycle is not evaluable, not an error.
 ///
 /// # Runtime
-/// `O(C log C + N)` for `C` cells and `N` nodes (sorting the edges dominates); about a tenth
-/// of a second for 100k cells in a release build.
+/// `O(C log C + N)` for `C` cells and `N` nodes (sorting the edges dominates); well under
+/// a tenth of a second for 100k cells in a release build.
 ///
 /// ```
 /// use springgrid_geometry::{Cell, DVec3, Grid};
@@ -109,10 +109,21 @@ pub struct QualityReport {
 /// ```
 pub fn evaluate(grid: &Grid) -> QualityReport {
     let cell_count = grid.cells.len();
-    let triangle_count = grid.cells.iter().filter(|c| matches!(c, Cell::Tri(_))).count();
-    let invalid_cells = grid.cells.iter().filter(|c| corners(grid, c).is_none()).count();
-    let folded_quads =
-        grid.cells.iter().filter(|c| matches!(c, Cell::Quad(_)) && cell_is_folded(grid, c)).count();
+    let triangle_count = grid
+        .cells
+        .iter()
+        .filter(|c| matches!(c, Cell::Tri(_)))
+        .count();
+    let invalid_cells = grid
+        .cells
+        .iter()
+        .filter(|c| corners(grid, c).is_none())
+        .count();
+    let folded_quads = grid
+        .cells
+        .iter()
+        .filter(|c| matches!(c, Cell::Quad(_)) && cell_is_folded(grid, c))
+        .count();
 
     // Eqs. (20-24)
     let q: Vec<f64> = grid.cells.iter().map(|c| cell_q(grid, c)).collect();
@@ -187,7 +198,10 @@ fn edge_lengths(grid: &Grid) -> Vec<f64> {
     }
     edges.sort_unstable();
     edges.dedup();
-    edges.iter().map(|&(a, b)| grid.nodes[a as usize].distance(grid.nodes[b as usize])).collect()
+    edges
+        .iter()
+        .map(|&(a, b)| grid.nodes[a as usize].distance(grid.nodes[b as usize]))
+        .collect()
 }
 
 fn min(x: &[f64]) -> Option<f64> {
@@ -207,7 +221,10 @@ impl fmt::Display for QualityReport {
         let rows = [
             (
                 "cells",
-                format!("{} ({} tri, {} quad)", self.cell_count, self.triangle_count, self.quad_count),
+                format!(
+                    "{} ({} tri, {} quad)",
+                    self.cell_count, self.triangle_count, self.quad_count
+                ),
             ),
             ("mean q (Eq. 23)", opt(self.q_mean, 4)),
             ("s of q (Eq. 24)", opt(self.q_std, 4)),
@@ -217,11 +234,19 @@ impl fmt::Display for QualityReport {
             ("mean edge length", opt(self.edge_length_mean, 4)),
             (
                 "singular vertices",
-                format!("{} of {} interior", self.singular_vertices, self.interior_vertices),
+                format!(
+                    "{} of {} interior",
+                    self.singular_vertices, self.interior_vertices
+                ),
             ),
         ];
+        let width = rows
+            .iter()
+            .map(|(_, v)| v.chars().count())
+            .max()
+            .unwrap_or(0);
         for (name, value) in rows {
-            writeln!(f, "{name:<18} {value:>16}")?;
+            writeln!(f, "{name:<18} {value:>width$}")?;
         }
         if self.non_evaluable_vertices > 0 || self.invalid_cells > 0 || self.folded_quads > 0 {
             writeln!(
@@ -233,3 +258,6 @@ impl fmt::Display for QualityReport {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

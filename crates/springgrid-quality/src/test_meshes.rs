@@ -45,7 +45,13 @@ pub fn square_lattice(rows: usize, cols: usize, s: f64) -> Grid {
             positions.push(DVec3::new(c as f64 * s, r as f64 * s, 0.0));
         }
     }
-    NodeMatrix { rows, cols, periodic: false, positions }.quad_grid()
+    NodeMatrix {
+        rows,
+        cols,
+        periodic: false,
+        positions,
+    }
+    .quad_grid()
 }
 
 /// A full ring of quads on the cylinder of radius `radius` about the z axis: `rows` rings of
@@ -59,7 +65,13 @@ pub fn cylinder_quads(rows: usize, ring: usize, radius: f64, h: f64) -> Grid {
             positions.push(DVec3::new(radius * t.cos(), radius * t.sin(), r as f64 * h));
         }
     }
-    NodeMatrix { rows, cols: ring, periodic: true, positions }.quad_grid()
+    NodeMatrix {
+        rows,
+        cols: ring,
+        periodic: true,
+        positions,
+    }
+    .quad_grid()
 }
 
 /// `fan_k`: a centre node 0 and `k` rim nodes `1..=k` on the unit circle, joined into `k`
@@ -71,6 +83,8 @@ pub fn fan(k: usize) -> Grid {
         nodes.push(DVec3::new(t.cos(), t.sin(), 0.0));
     }
     let k32 = k as u32;
-    let cells = (0..k32).map(|j| Cell::Tri([0, 1 + j, 1 + (j + 1) % k32])).collect();
+    let cells = (0..k32)
+        .map(|j| Cell::Tri([0, 1 + j, 1 + (j + 1) % k32]))
+        .collect();
     Grid { nodes, cells }
 }

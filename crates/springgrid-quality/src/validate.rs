@@ -31,13 +31,20 @@ pub enum QualityError {
 impl fmt::Display for QualityError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NodeOutOfRange { cell, node, node_count } => write!(
+            Self::NodeOutOfRange {
+                cell,
+                node,
+                node_count,
+            } => write!(
                 f,
                 "cell {cell} names node {node} but the grid has only {node_count} nodes; \
                  renumber the cells to match the node list (0-based)"
             ),
             Self::NonFiniteNode { node } => {
-                write!(f, "node {node} has a NaN or infinite coordinate; fix or remove it")
+                write!(
+                    f,
+                    "node {node} has a NaN or infinite coordinate; fix or remove it"
+                )
             }
         }
     }
@@ -59,7 +66,11 @@ pub fn validate(grid: &Grid) -> Result<(), QualityError> {
     let node_count = grid.nodes.len();
     for (cell, c) in grid.cells.iter().enumerate() {
         if let Some(&node) = c.nodes().iter().find(|&&v| v as usize >= node_count) {
-            return Err(QualityError::NodeOutOfRange { cell, node, node_count });
+            return Err(QualityError::NodeOutOfRange {
+                cell,
+                node,
+                node_count,
+            });
         }
     }
     Ok(())
@@ -72,16 +83,29 @@ mod tests {
 
     #[test]
     fn reports_the_first_problem() {
-        let mut g = Grid { nodes: vec![DVec3::ZERO, DVec3::X, DVec3::Y], cells: vec![Cell::Tri([0, 1, 2])] };
+        let mut g = Grid {
+            nodes: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+            cells: vec![Cell::Tri([0, 1, 2])],
+        };
         assert_eq!(validate(&g), Ok(()));
         g.cells.push(Cell::Quad([0, 1, 2, 3]));
         let e = validate(&g).unwrap_err();
-        assert_eq!(e, QualityError::NodeOutOfRange { cell: 1, node: 3, node_count: 3 });
+        assert_eq!(
+            e,
+            QualityError::NodeOutOfRange {
+                cell: 1,
+                node: 3,
+                node_count: 3
+            }
+        );
         assert!(e.to_string().contains("cell 1 names node 3"));
         g.nodes[1].y = f64::INFINITY;
         assert_eq!(validate(&g), Err(QualityError::NonFiniteNode { node: 1 }));
         // Repeated nodes are fine.
-        let g = Grid { nodes: vec![DVec3::ZERO, DVec3::X], cells: vec![Cell::Tri([0, 0, 1])] };
+        let g = Grid {
+            nodes: vec![DVec3::ZERO, DVec3::X],
+            cells: vec![Cell::Tri([0, 0, 1])],
+        };
         assert_eq!(validate(&g), Ok(()));
     }
 }

@@ -1,0 +1,271 @@
+//! Node connection (paper section 5.3): the relaxed node matrix tiled with one pattern's unit
+//! cell, producing a grid whose interior nodes all have one valence (4 or 6), plus the grid
+//! lines through each interior node for the fairness springs.
+
+use serde::{Deserialize, Serialize};
+use springgrid_geometry::{Cell, Grid, NodeMatrix};
+
+use crate::pattern::{DiagonalPhase, Pattern};
+
+/// Options of node connection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct ConnectOptions {
+    /// The pattern. Default: [`Pattern::M4`].
+    pub pattern: Pattern,
+    /// Diagonal phase of M3/M4. Default: [`DiagonalPhase::Rising`].
+    pub phase: DiagonalPhase,
+}
+
+impl ConnectOptions {
+    /// All defaults.
+    pub const DEFAULT: Self = Self { pattern: Pattern::M4, phase: DiagonalPhase::Rising };
+
+    /// Sets the pattern.
+    pub fn with_pattern(mut self, pattern: Pattern) -> Self {
+        self.pattern = pattern;
+        self
+    }
+
+    /// Sets the diagonal phase.
+    pub fn with_phase(mut self, phase: DiagonalPhase) -> Self {
+        self.phase = phase;
+        self
+    }
+}
+
+/// A connected grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ConnectedGrid {
+    /// Nodes and cells.
+    pub grid: Grid,
+    /// For each grid node, its `(row, column)` in the node matrix.
+    pub matrix_node: Vec<(u32, u32)>,
+    /// Grid lines through interior nodes: triples `[a, v, b]` of consecutive nodes.
+    pub lines: Vec<[u32; 3]>,
+}
+
+/// Why nodes cannot be connected.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ConnectError {
+    /// The matrix is smaller than 2 x 2.
+    TooSmall { rows: usize, cols: usize },
+    /// The diagrid of a ring needs an even number of columns.
+    OddRingForDiagrid { cols: usize },
+}
+
+impl std::fmt::Display for ConnectError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::TooSmall { rows, cols } => write!(f, "a {rows} x {cols} node matrix is too small to connect"),
+            Self::OddRingForDiagrid { cols } => {
+                write!(f, "the M2 diagrid of a ring needs an even count around, not {cols}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ConnectError {}
+
+/// Connects the node matrix into the chosen pattern.
+///
+/// Cost: `O(rows x cols)`.
+///
+/// # Errors
+/// [`ConnectError`] for a matrix too small to connect or an odd ring in M2.
+pub fn connect(matrix: &NodeMatrix, options: &ConnectOptions) -> Result<ConnectedGrid, ConnectError> {
+    let (rows, cols) = (matrix.rows, matrix.cols);
+    if rows < 2 || cols < 2 {
+        return Err(ConnectError::TooSmall { rows, cols });
+    }
+    if matrix.periodic && options.pattern == Pattern::M2 && cols % 2 == 1 {
+        return Err(ConnectError::OddRingForDiagrid { cols });
+    }
+    let builder = Builder { m: matrix, rising_first: options.phase == DiagonalPhase::Rising };
+    Ok(match options.pattern {
+        Pattern::M1 => builder.m1(),
+        Pattern::M2 => builder.m2(),
+        Pattern::M3 => builder.triangles(false),
+        Pattern::M4 => builder.triangles(true),
+    })
+}
+
+struct Builder<'a> {
+    m: &'a NodeMatrix,
+    rising_first: bool,
+}
+
+impl Builder<'_> {
+    fn idx(&self, r: usize, c: usize) -> u32 {
+        self.m.index(r, c)
+    }
+
+    /// Column `c + d` or `None` past an open side.
+    fn col(&self, c: usize, d: isize) -> Option<usize> {
+        let cols = self.m.cols as isize;
+        let k = c as isize + d;
+        if self.m.periodic {
+            Some(k.rem_euclid(cols) as usize)
+        } else if (0..cols).contains(&k) {
+            Some(k as usize)
+        } else {
+            None
+        }
+    }
+
+    fn row(&self, r: usize, d: isize) -> Option<usize> {
+        let k = r as isize + d;
+        (0..self.m.rows as isize).contains(&k).then_some(k as usize)
+    }
+
+    fn at(&self, r: usize, c: usize, dr: isize, dc: isize) -> Option<u32> {
+        Some(self.idx(self.row(r, dr)?, self.col(c, dc)?))
+    }
+
+    fn is_interior(&self, r: usize, c: usize) -> bool {
+        r > 0 && r + 1 < self.m.rows && (self.m.periodic || (c > 0 && c + 1 < self.m.cols))
+    }
+
+    fn all_nodes(&self, cells: Vec<Cell>, lines: Vec<[u32; 3]>) -> ConnectedGrid {
+        let matrix_node = (0..self.m.rows * self.m.cols)
+            .map(|k| ((k / self.m.cols) as u32, (k % self.m.cols) as u32))
+            .collect();
+        ConnectedGrid { grid: Grid { nodes: self.m.positions.clone(), cells }, matrix_node, lines }
+    }
+
+    fn m1(&self) -> ConnectedGrid {
+        let mut grid = self.m.quad_grid();
+        let cells = std::mem::take(&mut grid.cells);
+        let mut lines = Vec::new();
+        for r in 0..self.m.rows {
+            for c in 0..self.m.cols {
+                if !self.is_interior(r, c) {
+                    continue;
+                }
+                let v = self.idx(r, c);
+                lines.extend(self.line(r, c, (0, -1), (0, 1), v));
+                lines.extend(self.line(r, c, (-1, 0), (1, 0), v));
+            }
+        }
+        self.all_nodes(cells, lines)
+    }
+
+    fn line(&self, r: usize, c: usize, a: (isize, isize), b: (isize, isize), v: u32) -> Option<[u32; 3]> {
+        Some([self.at(r, c, a.0, a.1)?, v, self.at(r, c, b.0, b.1)?])
+    }
+
+    /// Whether cell row `r` has rising diagonals `(r,c)-(r+1,c+1)`.
+    fn rising(&self, r: usize, alternate: bool) -> bool {
+        if alternate { (r % 2 == 0) == self.rising_first } else { self.rising_first }
+    }
+
+    fn triangles(&self, alternate: bool) -> ConnectedGrid {
+        let mut cells = Vec::with_capacity(2 * (self.m.rows - 1) * self.m.cell_cols());
+        for r in 0..self.m.rows - 1 {
+            let rising = self.rising(r, alternate);
+            for c in 0..self.m.cell_cols() {
+                let c1 = self.m.next_col(c);
+                let (a, b, cc, d) = (self.idx(r, c), self.idx(r, c1), self.idx(r + 1, c1), self.idx(r + 1, c));
+                if rising {
+                    cells.push(Cell::Tri([a, b, cc]));
+                    cells.push(Cell::Tri([a, cc, d]));
+                } else {
+                    cells.push(Cell::Tri([a, b, d]));
+                    cells.push(Cell::Tri([b, cc, d]));
+                }
+            }
+        }
+        let mut lines = Vec::new();
+        for r in 0..self.m.rows {
+            for c in 0..self.m.cols {
+                if !self.is_interior(r, c) {
+                    continue;
+                }
+                let v = self.idx(r, c);
+                lines.extend(self.line(r, c, (0, -1), (0, 1), v));
+                // Upper neighbours come from cell row r, lower ones from cell row r - 1.
+                let (ul, ur) = if self.rising(r, alternate) { (0, 1) } else { (-1, 0) };
+                let (ll, lr) = if self.rising(r - 1, alternate) { (-1, 0) } else { (0, 1) };
+                lines.extend(self.line(r, c, (1, ul), (-1, lr), v));
+                lines.extend(self.line(r, c, (1, ur), (-1, ll), v));
+            }
+        }
+        self.all_nodes(cells, lines)
+    }
+
+    fn m2(&self) -> ConnectedGrid {
+        let (rows, cols) = (self.m.rows, self.m.cols);
+        let is_corner = |r: usize, c: usize| !self.m.periodic && (r == 0 || r + 1 == rows) && (c == 0 || c + 1 == cols);
+        let keep = |r: usize, c: usize| (r + c) % 2 == 0 || is_corner(r, c);
+        let mut new_index = vec![u32::MAX; rows * cols];
+        let mut nodes = Vec::new();
+        let mut matrix_node = Vec::new();
+        for r in 0..rows {
+            for c in 0..cols {
+                if keep(r, c) {
+                    new_index[r * cols + c] = nodes.len() as u32;
+                    nodes.push(self.m.at(r, c));
+                    matrix_node.push((r as u32, c as u32));
+                }
+            }
+        }
+        let id = |r: usize, c: usize| new_index[r * cols + c];
+        let mut cells = Vec::new();
+        // Diamonds centred on the odd nodes. On the outline an odd node's diamond is cut in
+        // half: its three neighbours make one triangle and the node is left out (the outline
+        // edge joins its two neighbours along the side); an odd corner is kept and closes its
+        // quarter diamond with its two neighbours.
+        for r in 0..rows {
+            for c in 0..cols {
+                if (r + c) % 2 == 0 {
+                    continue;
+                }
+                let ring = [
+                    self.row(r, -1).map(|rr| id(rr, c)),
+                    self.col(c, 1).map(|cc| id(r, cc)),
+                    self.row(r, 1).map(|rr| id(rr, c)),
+                    self.col(c, -1).map(|cc| id(r, cc)),
+                ];
+                let present: Vec<u32> = ring.iter().flatten().copied().collect();
+                match present.len() {
+                    4 => cells.push(Cell::Quad([present[0], present[1], present[2], present[3]])),
+                    3 => {
+                        // Counter-clockwise from the neighbour after the missing one.
+                        let gap = ring.iter().position(Option::is_none).unwrap_or(0);
+                        let tri: Vec<u32> = (1..4).filter_map(|k| ring[(gap + k) % 4]).collect();
+                        cells.push(Cell::Tri([tri[0], tri[1], tri[2]]));
+                    }
+                    2 => {
+                        let first = ring.iter().enumerate().find(|(k, x)| x.is_some() && ring[(k + 3) % 4].is_none());
+                        if let Some((k, _)) = first {
+                            if let (Some(a), Some(b)) = (ring[k], ring[(k + 1) % 4]) {
+                                cells.push(Cell::Tri([id(r, c), a, b]));
+                            }
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        // Even outline nodes next to an odd outline corner are already covered; the even
+        // corners need nothing. Lines run along the diagonals through interior kept nodes.
+        let mut lines = Vec::new();
+        for r in 1..rows.saturating_sub(1) {
+            for c in 0..cols {
+                if (r + c) % 2 != 0 || !self.is_interior(r, c) {
+                    continue;
+                }
+                let v = id(r, c);
+                for (a, b) in [((-1, -1), (1, 1)), ((-1, 1), (1, -1))] {
+                    let pa = self.row(r, a.0).zip(self.col(c, a.1)).map(|(rr, cc)| id(rr, cc));
+                    let pb = self.row(r, b.0).zip(self.col(c, b.1)).map(|(rr, cc)| id(rr, cc));
+                    if let (Some(pa), Some(pb)) = (pa, pb) {
+                        if pa != u32::MAX && pb != u32::MAX {
+                            lines.push([pa, v, pb]);
+                        }
+                    }
+                }
+            }
+        }
+        ConnectedGrid { grid: Grid { nodes, cells }, matrix_node, lines }
+    }
+}

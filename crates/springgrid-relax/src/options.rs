@@ -1,0 +1,205 @@
+//! Options of the spring-mass relaxation: the paper's spring coefficients (section 4.3) and
+//! the integration settings.
+
+use serde::{Deserialize, Serialize};
+
+/// Elastic coefficients of the springs (paper section 4.3), N/m, and the drag, kg/s.
+///
+/// The paper's ranges: `k_s`, `k_c` 2800-3200; `k_p` 8000-10000; `k_g`, `k_f`, `k_v` 260-300;
+/// drag `k_ve` 25-30. Constraint coefficients only act on constraints that are not strict
+/// (strict ones are met by projection, an infinite coefficient).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SpringCoefficients {
+    /// Grid-edge springs `k_g` (Eq. 3). Default value: [`SpringCoefficients::DEFAULT_K_G`].
+    pub k_g: f64,
+    /// Face-edge springs `k_f` (Eq. 5). Default value: [`SpringCoefficients::DEFAULT_K_F`].
+    pub k_f: f64,
+    /// Visual springs on quad diagonals `k_v` (Eq. 6). Default value: [`SpringCoefficients::DEFAULT_K_V`].
+    pub k_v: f64,
+    /// Surface constraint springs `k_s` (Eq. 9). Default value: [`SpringCoefficients::DEFAULT_K_S`].
+    pub k_s: f64,
+    /// Curve constraint springs `k_c` (Eq. 10). Default value: [`SpringCoefficients::DEFAULT_K_C`].
+    pub k_c: f64,
+    /// Point constraint springs `k_p` (Eq. 11). Default value: [`SpringCoefficients::DEFAULT_K_P`].
+    pub k_p: f64,
+    /// Drag (resistance) coefficient `k_ve` (Eq. 12). Default value: [`SpringCoefficients::DEFAULT_DRAG`].
+    pub drag: f64,
+    /// Slack factor `f_g` of the grid-edge springs, `e_g = f_g l̄` (Eq. 2), below 1.
+    /// Default value: [`SpringCoefficients::DEFAULT_F_G`].
+    pub f_g: f64,
+    /// Fairness springs (beyond the paper): through every interior node and each pair of
+    /// opposite grid edges, a spring pulling the node toward the midpoint of its two line
+    /// neighbours, which straightens the grid lines (fluency). 0 turns it off.
+    /// Default value: [`SpringCoefficients::DEFAULT_K_FAIR`].
+    pub k_fair: f64,
+}
+
+impl SpringCoefficients {
+    /// Default `k_g`: inside the paper's range 260-300.
+    pub const DEFAULT_K_G: f64 = 280.0;
+    /// Default `k_f`: inside the paper's range 260-300.
+    pub const DEFAULT_K_F: f64 = 280.0;
+    /// Default `k_v`: inside the paper's range 260-300.
+    pub const DEFAULT_K_V: f64 = 280.0;
+    /// Default `k_s`: inside the paper's range 2800-3200.
+    pub const DEFAULT_K_S: f64 = 3000.0;
+    /// Default `k_c`: inside the paper's range 2800-3200.
+    pub const DEFAULT_K_C: f64 = 3000.0;
+    /// Default `k_p`: inside the paper's range 8000-10000.
+    pub const DEFAULT_K_P: f64 = 9000.0;
+    /// Default drag: inside the paper's range 25-30.
+    pub const DEFAULT_DRAG: f64 = 27.0;
+    /// Default `f_g`: the paper's "good default".
+    pub const DEFAULT_F_G: f64 = 0.8;
+    /// Default fairness coefficient.
+    pub const DEFAULT_K_FAIR: f64 = 0.0;
+
+    /// All defaults.
+    pub const DEFAULT: Self = Self {
+        k_g: Self::DEFAULT_K_G,
+        k_f: Self::DEFAULT_K_F,
+        k_v: Self::DEFAULT_K_V,
+        k_s: Self::DEFAULT_K_S,
+        k_c: Self::DEFAULT_K_C,
+        k_p: Self::DEFAULT_K_P,
+        drag: Self::DEFAULT_DRAG,
+        f_g: Self::DEFAULT_F_G,
+        k_fair: Self::DEFAULT_K_FAIR,
+    };
+
+    /// Sets `k_g`.
+    pub fn with_k_g(mut self, v: f64) -> Self {
+        self.k_g = v;
+        self
+    }
+    /// Sets `k_f`.
+    pub fn with_k_f(mut self, v: f64) -> Self {
+        self.k_f = v;
+        self
+    }
+    /// Sets `k_v`.
+    pub fn with_k_v(mut self, v: f64) -> Self {
+        self.k_v = v;
+        self
+    }
+    /// Sets the fairness coefficient.
+    pub fn with_k_fair(mut self, v: f64) -> Self {
+        self.k_fair = v;
+        self
+    }
+    /// Sets `f_g`.
+    pub fn with_f_g(mut self, v: f64) -> Self {
+        self.f_g = v;
+        self
+    }
+    /// Sets the drag.
+    pub fn with_drag(mut self, v: f64) -> Self {
+        self.drag = v;
+        self
+    }
+}
+
+impl Default for SpringCoefficients {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// Which constraints are strict (met exactly by projection after each step, paper 4.3)
+/// rather than springs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Strictness {
+    /// Nodes projected onto the surface each step. Default: true.
+    pub surface: bool,
+    /// Boundary nodes projected onto their curves each step. Default: true.
+    pub curves: bool,
+    /// Point-constrained nodes placed on their points each step. Default: true.
+    pub points: bool,
+}
+
+impl Strictness {
+    /// Everything strict: nodes stay on the surface and the boundary exactly.
+    pub const ALL: Self = Self { surface: true, curves: true, points: true };
+    /// Nothing strict: the paper's constraint springs alone.
+    pub const NONE: Self = Self { surface: false, curves: false, points: false };
+}
+
+impl Default for Strictness {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+/// Options of one relaxation run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RelaxOptions {
+    /// Spring coefficients.
+    pub coefficients: SpringCoefficients,
+    /// Which constraints are strict.
+    pub strict: Strictness,
+    /// Maximum number of Verlet steps. Default value: [`RelaxOptions::DEFAULT_MAX_ITERATIONS`].
+    pub max_iterations: usize,
+    /// Stop when the largest node displacement of a step falls below this fraction of the
+    /// mean edge length. Default value: [`RelaxOptions::DEFAULT_TOLERANCE`].
+    pub tolerance: f64,
+    /// Lumped mass of every particle, kg. `None` (the default) chooses it so that the slowest
+    /// mode of the net is about critically damped by the drag, which converges in the fewest
+    /// steps (see the crate docs).
+    pub mass: Option<f64>,
+    /// Time step, s. `None` (the default) takes a safe fraction of the explicit stability
+    /// limit `2 / ω_max` of the stiffest particle.
+    pub time_step: Option<f64>,
+}
+
+impl RelaxOptions {
+    /// Default maximum number of steps.
+    pub const DEFAULT_MAX_ITERATIONS: usize = 2000;
+    /// Default displacement tolerance (relative to the mean edge length).
+    pub const DEFAULT_TOLERANCE: f64 = 1e-5;
+    /// All defaults.
+    pub const DEFAULT: Self = Self {
+        coefficients: SpringCoefficients::DEFAULT,
+        strict: Strictness::ALL,
+        max_iterations: Self::DEFAULT_MAX_ITERATIONS,
+        tolerance: Self::DEFAULT_TOLERANCE,
+        mass: None,
+        time_step: None,
+    };
+
+    /// Sets the coefficients.
+    pub fn with_coefficients(mut self, c: SpringCoefficients) -> Self {
+        self.coefficients = c;
+        self
+    }
+    /// Sets the maximum number of steps.
+    pub fn with_max_iterations(mut self, n: usize) -> Self {
+        self.max_iterations = n;
+        self
+    }
+    /// Sets the displacement tolerance.
+    pub fn with_tolerance(mut self, t: f64) -> Self {
+        self.tolerance = t;
+        self
+    }
+    /// Sets which constraints are strict.
+    pub fn with_strict(mut self, s: Strictness) -> Self {
+        self.strict = s;
+        self
+    }
+    /// Sets the particle mass.
+    pub fn with_mass(mut self, m: f64) -> Self {
+        self.mass = Some(m);
+        self
+    }
+    /// Sets the time step.
+    pub fn with_time_step(mut self, dt: f64) -> Self {
+        self.time_step = Some(dt);
+        self
+    }
+}
+
+impl Default for RelaxOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
