@@ -21,13 +21,13 @@ impl ConnectOptions {
     pub const DEFAULT: Self = Self { pattern: Pattern::M4, phase: DiagonalPhase::Rising };
 
     /// Sets the pattern.
-    pub fn with_pattern(mut self, pattern: Pattern) -> Self {
+    pub const fn with_pattern(mut self, pattern: Pattern) -> Self {
         self.pattern = pattern;
         self
     }
 
     /// Sets the diagonal phase.
-    pub fn with_phase(mut self, phase: DiagonalPhase) -> Self {
+    pub const fn with_phase(mut self, phase: DiagonalPhase) -> Self {
         self.phase = phase;
         self
     }

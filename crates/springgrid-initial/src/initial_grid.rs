@@ -49,20 +49,20 @@ impl InitialGridOptions {
         Self { n: Self::DEFAULT_N, m: Self::DEFAULT_M, rho: Self::DEFAULT_RHO, line_pair: LinePair::First };
 
     /// Sets `n` and `m`.
-    pub fn with_counts(mut self, n: usize, m: usize) -> Self {
+    pub const fn with_counts(mut self, n: usize, m: usize) -> Self {
         self.n = n;
         self.m = m;
         self
     }
 
     /// Sets `ρ`.
-    pub fn with_rho(mut self, rho: f64) -> Self {
+    pub const fn with_rho(mut self, rho: f64) -> Self {
         self.rho = rho;
         self
     }
 
     /// Sets the divided pair of sides.
-    pub fn with_line_pair(mut self, line_pair: LinePair) -> Self {
+    pub const fn with_line_pair(mut self, line_pair: LinePair) -> Self {
         self.line_pair = line_pair;
         self
     }

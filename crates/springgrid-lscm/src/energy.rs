@@ -46,9 +46,9 @@ pub fn lscm_energy(mesh: &SurfaceMesh, uv: &[DVec2]) -> f64 {
     energy
 }
 
-/// The same energy as [`lscm_energy`], computed independently as `|A x - b|²` from the sparse
-/// system [`crate::lscm`] solves: `x` the free vertices' uv and `b` built from the pinned
-/// vertices' uv (`uv[pins[0]]`, `uv[pins[1]]`). Agreeing with [`lscm_energy`] checks the
+/// The same energy as [`lscm_energy`], computed independently as `|M z - b|²` from the sparse
+/// system [`crate::lscm`] solves (Lévy's complex form): `z` the free vertices' `u + i v` and
+/// `b` built from the pinned vertices' uv (`uv[pins[0]]`, `uv[pins[1]]`). Agreeing with [`lscm_energy`] checks the
 /// assembly, including the elimination of the pins. Cost: `O(V + F)`.
 ///
 /// # Errors

@@ -35,16 +35,18 @@ pub struct Parameterization {
 /// ([`LscmError::SolverFailed`]). On error nothing is returned.
 ///
 /// # Runtime
-/// Assembly `O(V + F)`, then one sparse Cholesky factorisation of the `2(V-2)`-square normal
-/// matrix, which dominates: about 40 ms for 50 000 triangles on one core (release build).
+/// Assembly `O(V + F)`, then one sparse Cholesky factorisation of the `(V-2)`-square complex
+/// normal matrix, which dominates: about 40 ms for 50 000 triangles on one core (release
+/// build; `benches/lscm.rs`, results in `benches/README.md`). Memory: the Cholesky factor,
+/// a few tens of MB at that size.
 pub fn lscm(mesh: &SurfaceMesh, options: &LscmOptions) -> Result<Parameterization, LscmError> {
     let pins = options.resolve_pins(mesh);
     validate_pins(mesh, pins)?;
     let positions = mesh.positions();
     let d = positions[pins[0] as usize].distance(positions[pins[1] as usize]);
     let system = LscmSystem::new(mesh, pins, [DVec2::ZERO, DVec2::new(d, 0.0)]);
-    let x = system.solve()?;
-    let mut uv = system.scatter(&x);
+    let z = system.solve()?;
+    let mut uv = system.scatter(&z);
     if let Some(vertex) = uv.iter().position(|q| !q.is_finite()) {
         return Err(LscmError::NonFiniteResult {
             vertex: vertex as u32,

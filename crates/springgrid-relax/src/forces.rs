@@ -4,6 +4,9 @@
 
 use springgrid_geometry::{Cell, DVec3};
 
+use crate::options::SpringCoefficients;
+use crate::spring_net::SpringNet;
+
 /// Adds the force of a linear spring between nodes `i` and `j` (Eq. 1).
 #[inline]
 fn spring(x: &[DVec3], f: &mut [DVec3], i: u32, j: u32, k: f64, e: f64) {
@@ -18,57 +21,60 @@ fn spring(x: &[DVec3], f: &mut [DVec3], i: u32, j: u32, k: f64, e: f64) {
     f[j as usize] -= t;
 }
 
-/// Mean length of the unique edges.
-pub(crate) fn mean_edge_length(x: &[DVec3], edges: &[(u32, u32)]) -> f64 {
-    if edges.is_empty() {
-        return 0.0;
-    }
-    edges.iter().map(|&(a, b)| x[a as usize].distance(x[b as usize])).sum::<f64>() / edges.len() as f64
+/// Reused per-step buffers.
+#[derive(Debug, Default)]
+pub(crate) struct Scratch {
+    len: Vec<f64>,
+    tension: Vec<f64>,
 }
 
-/// Grid-edge springs (Eqs. 2-4): all with coefficient `k_g` and slack `e_g = f_g l̄`.
-pub(crate) fn grid_edge_springs(x: &[DVec3], f: &mut [DVec3], edges: &[(u32, u32)], k_g: f64, e_g: f64) {
-    for &(a, b) in edges {
-        spring(x, f, a, b, k_g, e_g);
-    }
-}
-
-/// Grid-edge springs with per-edge slack lengths and coefficients (Eq. 15).
-pub(crate) fn sized_edge_springs(x: &[DVec3], f: &mut [DVec3], edges: &[(u32, u32)], rest: &[f64], k: &[f64]) {
-    for (n, &(a, b)) in edges.iter().enumerate() {
-        spring(x, f, a, b, k[n], rest[n]);
-    }
-}
-
-/// Face-edge springs (Eqs. 5, 7, 8) with slack the mean edge of their own cell, and visual
-/// springs on the two diagonals of each quad (Eq. 6) with slack the mean diagonal.
-pub(crate) fn face_springs(x: &[DVec3], f: &mut [DVec3], cells: &[Cell], k_f: f64, k_v: f64) {
-    for cell in cells {
-        match *cell {
-            Cell::Tri([a, b, c]) => {
-                let e = (x[a as usize].distance(x[b as usize])
-                    + x[b as usize].distance(x[c as usize])
-                    + x[c as usize].distance(x[a as usize]))
-                    / 3.0;
-                spring(x, f, a, b, k_f, e);
-                spring(x, f, b, c, k_f, e);
-                spring(x, f, c, a, k_f, e);
-            }
-            Cell::Quad([a, b, c, d]) => {
-                let (pa, pb, pc, pd) = (x[a as usize], x[b as usize], x[c as usize], x[d as usize]);
-                let e = (pa.distance(pb) + pb.distance(pc) + pc.distance(pd) + pd.distance(pa)) / 4.0;
-                spring(x, f, a, b, k_f, e);
-                spring(x, f, b, c, k_f, e);
-                spring(x, f, c, d, k_f, e);
-                spring(x, f, d, a, k_f, e);
-                if k_v > 0.0 {
-                    let ev = (pa.distance(pc) + pb.distance(pd)) / 2.0;
-                    spring(x, f, a, c, k_v, ev);
-                    spring(x, f, b, d, k_v, ev);
-                }
-            }
+/// The grid-edge springs (Eqs. 2-4, or Eq. 15 with size control), the face-edge springs
+/// (Eqs. 5, 7, 8) and the visual springs (Eq. 6), accumulated into `f`. Returns the mean edge
+/// length `l̄`.
+///
+/// Each edge's length is computed once: its grid-edge spring and the face-edge springs of
+/// the one or two cells beside it act along the same line, so their tensions are summed per
+/// edge and applied in one pass.
+pub(crate) fn edge_springs(x: &[DVec3], f: &mut [DVec3], net: &SpringNet, c: &SpringCoefficients, s: &mut Scratch) -> f64 {
+    let edges = &net.edges;
+    s.len.clear();
+    s.len.extend(edges.iter().map(|&(a, b)| x[a as usize].distance(x[b as usize])));
+    let l_mean = if edges.is_empty() { 0.0 } else { s.len.iter().sum::<f64>() / edges.len() as f64 };
+    s.tension.clear();
+    match &net.edge_springs {
+        Some((rest, k)) => s.tension.extend(s.len.iter().zip(rest.iter().zip(k)).map(|(&l, (&e, &k))| k * (l - e))),
+        // Eq. (2): e_g = f_g l̄, refreshed every step.
+        None => {
+            let e_g = c.f_g * l_mean;
+            s.tension.extend(s.len.iter().map(|&l| c.k_g * (l - e_g)));
         }
     }
+    for (cell, ce) in net.cells.iter().zip(&net.cell_edges) {
+        let sides = cell.len();
+        // Eq. (5): slack = the mean current edge length of this cell.
+        let mut e_f = 0.0;
+        for &e in &ce[..sides] {
+            e_f += s.len[e as usize];
+        }
+        e_f /= sides as f64;
+        for &e in &ce[..sides] {
+            s.tension[e as usize] += c.k_f * (s.len[e as usize] - e_f);
+        }
+        if let (Cell::Quad([a, b, cc, d]), true) = (cell, c.k_v > 0.0) {
+            let ev = (x[*a as usize].distance(x[*cc as usize]) + x[*b as usize].distance(x[*d as usize])) / 2.0;
+            spring(x, f, *a, *cc, c.k_v, ev);
+            spring(x, f, *b, *d, c.k_v, ev);
+        }
+    }
+    for (n, &(a, b)) in edges.iter().enumerate() {
+        let len = s.len[n];
+        if len > 0.0 {
+            let t = (x[b as usize] - x[a as usize]) * (s.tension[n] / len);
+            f[a as usize] += t;
+            f[b as usize] -= t;
+        }
+    }
+    l_mean
 }
 
 /// Fairness springs (beyond the paper): for each line triple `a - v - b`, the energy

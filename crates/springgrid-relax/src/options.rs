@@ -68,32 +68,32 @@ impl SpringCoefficients {
     };
 
     /// Sets `k_g`.
-    pub fn with_k_g(mut self, v: f64) -> Self {
+    pub const fn with_k_g(mut self, v: f64) -> Self {
         self.k_g = v;
         self
     }
     /// Sets `k_f`.
-    pub fn with_k_f(mut self, v: f64) -> Self {
+    pub const fn with_k_f(mut self, v: f64) -> Self {
         self.k_f = v;
         self
     }
     /// Sets `k_v`.
-    pub fn with_k_v(mut self, v: f64) -> Self {
+    pub const fn with_k_v(mut self, v: f64) -> Self {
         self.k_v = v;
         self
     }
     /// Sets the fairness coefficient.
-    pub fn with_k_fair(mut self, v: f64) -> Self {
+    pub const fn with_k_fair(mut self, v: f64) -> Self {
         self.k_fair = v;
         self
     }
     /// Sets `f_g`.
-    pub fn with_f_g(mut self, v: f64) -> Self {
+    pub const fn with_f_g(mut self, v: f64) -> Self {
         self.f_g = v;
         self
     }
     /// Sets the drag.
-    pub fn with_drag(mut self, v: f64) -> Self {
+    pub const fn with_drag(mut self, v: f64) -> Self {
         self.drag = v;
         self
     }
@@ -153,9 +153,9 @@ pub struct RelaxOptions {
 
 impl RelaxOptions {
     /// Default maximum number of steps.
-    pub const DEFAULT_MAX_ITERATIONS: usize = 2000;
+    pub const DEFAULT_MAX_ITERATIONS: usize = 400;
     /// Default displacement tolerance (relative to the mean edge length).
-    pub const DEFAULT_TOLERANCE: f64 = 1e-5;
+    pub const DEFAULT_TOLERANCE: f64 = 1e-4;
     /// All defaults.
     pub const DEFAULT: Self = Self {
         coefficients: SpringCoefficients::DEFAULT,
@@ -167,32 +167,32 @@ impl RelaxOptions {
     };
 
     /// Sets the coefficients.
-    pub fn with_coefficients(mut self, c: SpringCoefficients) -> Self {
+    pub const fn with_coefficients(mut self, c: SpringCoefficients) -> Self {
         self.coefficients = c;
         self
     }
     /// Sets the maximum number of steps.
-    pub fn with_max_iterations(mut self, n: usize) -> Self {
+    pub const fn with_max_iterations(mut self, n: usize) -> Self {
         self.max_iterations = n;
         self
     }
     /// Sets the displacement tolerance.
-    pub fn with_tolerance(mut self, t: f64) -> Self {
+    pub const fn with_tolerance(mut self, t: f64) -> Self {
         self.tolerance = t;
         self
     }
     /// Sets which constraints are strict.
-    pub fn with_strict(mut self, s: Strictness) -> Self {
+    pub const fn with_strict(mut self, s: Strictness) -> Self {
         self.strict = s;
         self
     }
     /// Sets the particle mass.
-    pub fn with_mass(mut self, m: f64) -> Self {
+    pub const fn with_mass(mut self, m: f64) -> Self {
         self.mass = Some(m);
         self
     }
     /// Sets the time step.
-    pub fn with_time_step(mut self, dt: f64) -> Self {
+    pub const fn with_time_step(mut self, dt: f64) -> Self {
         self.time_step = Some(dt);
         self
     }

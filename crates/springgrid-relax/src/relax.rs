@@ -100,17 +100,12 @@ pub fn relax(
         is_pointed[p.node as usize] = true;
     }
     let dt2_m = dt * dt / mass;
+    let mut scratch = forces::Scratch::default();
     let mut report =
         RelaxReport { iterations: 0, residual: f64::INFINITY, converged: false, cancelled: false, mass, time_step: dt };
     for it in 1..=options.max_iterations {
-        let l_mean = forces::mean_edge_length(&x, &net.edges);
         f.iter_mut().for_each(|v| *v = DVec3::ZERO);
-        match &net.edge_springs {
-            Some((rest, k)) => forces::sized_edge_springs(&x, &mut f, &net.edges, rest, k),
-            // Eq. (2): e_g = f_g l̄, refreshed every step.
-            None => forces::grid_edge_springs(&x, &mut f, &net.edges, c.k_g, c.f_g * l_mean),
-        }
-        forces::face_springs(&x, &mut f, &net.cells, c.k_f, c.k_v);
+        let l_mean = forces::edge_springs(&x, &mut f, net, &c, &mut scratch);
         if c.k_fair > 0.0 {
             forces::fairness_springs(&x, &mut f, &net.lines, c.k_fair);
         }
@@ -233,19 +228,22 @@ fn node_stiffness(n: usize, net: &SpringNet, constraints: &Constraints, options:
 /// The net's slowest mode has a stiffness of about `K π² / N` for `N` nodes of stiffness `K`
 /// (a 2D Laplacian over a square-ish patch); the mass that critically damps it under the drag
 /// `c` is `c² / (4 K_low)`. The step is half the explicit stability limit `2 / ω_max`, with
-/// `ω_max² = 2 K_max / m` (Gershgorin).
+/// `ω_max² = 2 K_max / m` (Gershgorin), and never more than `m / c`, where explicit drag
+/// would overshoot.
 fn integration_constants(stiffness: &[f64], net: &SpringNet, options: &RelaxOptions) -> (f64, f64) {
     let n = stiffness.len().max(1) as f64;
     let k_max = stiffness.iter().copied().fold(0.0, f64::max).max(1e-12);
     let k_mean = stiffness.iter().sum::<f64>() / n;
     let drag = options.coefficients.drag;
     let mass = options.mass.unwrap_or_else(|| {
-        let k_low = (k_mean * std::f64::consts::PI.powi(2) / n).max(1e-12);
+        let k_low = (k_mean * std::f64::consts::PI.powi(2) / n).clamp(1e-12, k_mean.max(1e-12));
         if drag > 0.0 { drag * drag / (4.0 * k_low) } else { 1.0 }
     });
     let dt = options.time_step.unwrap_or_else(|| {
         let omega_max = (2.0 * k_max / mass).sqrt();
-        0.5 * 2.0 / omega_max
+        // Explicit drag is stable only while c dt / m stays below 2; keep it at 1 at most.
+        let drag_limit = if drag > 0.0 { mass / drag } else { f64::INFINITY };
+        (0.5 * 2.0 / omega_max).min(drag_limit)
     });
     let _ = net;
     (mass, dt)

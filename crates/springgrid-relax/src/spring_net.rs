@@ -12,12 +12,28 @@ pub struct SpringNet {
     /// Per-edge slack lengths and coefficients replacing Eq. (2)-(3) (grid size control,
     /// Eqs. 15-17); `None` for the uniform grid-edge springs.
     pub(crate) edge_springs: Option<(Vec<f64>, Vec<f64>)>,
+    /// Per cell, the indices into `edges` of its sides in order (`u32::MAX` pads triangles).
+    pub(crate) cell_edges: Vec<[u32; 4]>,
 }
 
 impl SpringNet {
     /// The springs of `grid`, without fairness lines.
     pub fn new(grid: &Grid) -> Self {
-        Self { edges: grid.edges(), cells: grid.cells.clone(), lines: Vec::new(), edge_springs: None }
+        let edges = grid.edges();
+        let find = |a: u32, b: u32| edges.binary_search(&(a.min(b), a.max(b))).map_or(u32::MAX, |i| i as u32);
+        let cell_edges = grid
+            .cells
+            .iter()
+            .map(|cell| {
+                let v = cell.nodes();
+                let mut e = [u32::MAX; 4];
+                for k in 0..v.len() {
+                    e[k] = find(v[k], v[(k + 1) % v.len()]);
+                }
+                e
+            })
+            .collect();
+        Self { edges, cells: grid.cells.clone(), lines: Vec::new(), edge_springs: None, cell_edges }
     }
 
     /// Adds fairness lines: triples `[a, v, b]` where `a - v - b` are consecutive nodes of one

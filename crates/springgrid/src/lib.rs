@@ -1,1 +1,29 @@
+//! springgrid: regular, fluent triangular and quadrilateral grids on free-form surfaces for
+//! single-layer grid shells, by the spring net-like method.
+//!
+//! The pipeline, one crate per stage, data flowing one way:
+//!
+//! ```text
+//! SurfaceMesh ─ lscm ─> uv ─ initial_grid ─> NodeMatrix ─ relax ─> connect ─> Grid ─ relax ─> evaluate
+//! (geometry)   (lscm)       (initial)                     (relax)  (connect)          (relax)  (quality)
+//! ```
+//!
+//! [`generate`] runs it end to end on a four-sided patch.
+#![forbid(unsafe_code)]
 
+mod error;
+mod examples;
+mod options;
+mod pipeline;
+
+pub use error::GridError;
+pub use examples::Example;
+pub use options::{GridOptions, GridSize};
+pub use pipeline::{GridResult, Resolved, Stage, generate};
+
+pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, Pattern};
+pub use springgrid_geometry::{self as geometry, Cell, CornerSpec, DVec2, DVec3, Grid, NodeMatrix, SurfaceMesh};
+pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair};
+pub use springgrid_lscm::{self as lscm, LscmOptions};
+pub use springgrid_quality::{self as quality, QualityReport};
+pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};

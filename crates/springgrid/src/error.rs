@@ -1,0 +1,60 @@
+//! The pipeline's error: which stage refused, and why.
+
+use std::fmt;
+
+use springgrid_connect::ConnectError;
+use springgrid_geometry::{SidesError, SurfaceError};
+use springgrid_initial::InitialGridError;
+use springgrid_lscm::LscmError;
+use springgrid_relax::RelaxError;
+
+/// Why [`crate::generate`] produced no grid. Nothing is returned on error: no partial output.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GridError {
+    /// The surface mesh is not valid.
+    Surface(SurfaceError),
+    /// The boundary cannot be cut into the requested sides.
+    Sides(SidesError),
+    /// The parameterization failed.
+    Lscm(LscmError),
+    /// The initial grid cannot be built.
+    InitialGrid(InitialGridError),
+    /// Relaxation failed.
+    Relax(RelaxError),
+    /// Node connection failed.
+    Connect(ConnectError),
+    /// An option is out of range.
+    InvalidOptions(String),
+    /// The progress callback asked to stop.
+    Cancelled,
+}
+
+impl fmt::Display for GridError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Surface(e) => write!(f, "invalid surface: {e}"),
+            Self::Sides(e) => write!(f, "invalid boundary sides: {e}"),
+            Self::Lscm(e) => write!(f, "parameterization failed: {e}"),
+            Self::InitialGrid(e) => write!(f, "initial grid failed: {e}"),
+            Self::Relax(e) => write!(f, "relaxation failed: {e}"),
+            Self::Connect(e) => write!(f, "node connection failed: {e}"),
+            Self::InvalidOptions(e) => write!(f, "invalid options: {e}"),
+            Self::Cancelled => write!(f, "cancelled"),
+        }
+    }
+}
+
+impl std::error::Error for GridError {}
+
+macro_rules! from_stage {
+    ($($t:ty => $v:ident),*) => {$(
+        impl From<$t> for GridError {
+            fn from(e: $t) -> Self {
+                GridError::$v(e)
+            }
+        }
+    )*};
+}
+
+from_stage!(SurfaceError => Surface, SidesError => Sides, LscmError => Lscm, InitialGridError => InitialGrid,
+    RelaxError => Relax, ConnectError => Connect);

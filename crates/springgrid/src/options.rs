@@ -1,0 +1,116 @@
+//! Options of the whole pipeline: one field per stage, each the stage's own options struct.
+
+use serde::{Deserialize, Serialize};
+use springgrid_connect::{DiagonalPhase, Pattern};
+use springgrid_geometry::CornerSpec;
+use springgrid_initial::{InitialGridOptions, LinePair};
+use springgrid_lscm::LscmOptions;
+use springgrid_relax::{RelaxOptions, SpringCoefficients};
+
+/// How large the cells are.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum GridSize {
+    /// `n` lines between the divided pair of sides and `m` polylines across them (the node
+    /// matrix is `(m + 2) x (n + 2)`).
+    Counts {
+        /// Interior lines.
+        n: usize,
+        /// Interior polylines.
+        m: usize,
+    },
+    /// A target mean edge length, m: the counts follow from the side lengths and the pattern
+    /// (row height `√3/2 L` for triangles, cell size `L/√2` for the M2 diagrid).
+    EdgeLength(f64),
+}
+
+/// Options of [`crate::generate`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GridOptions {
+    /// Cell size. Default: `Counts { n: 20, m: 20 }`.
+    pub size: GridSize,
+    /// The four patch corners. Default: detected.
+    pub corners: CornerSpec,
+    /// Which pair of sides is divided into `n + 1`. `None` (the default) takes the longer
+    /// pair, so the rows of a triangle grid run along the longer sides.
+    pub line_pair: Option<LinePair>,
+    /// Node-connection pattern. Default: [`Pattern::M4`].
+    pub pattern: Pattern,
+    /// Diagonal phase of M3/M4. `None` (the default) splits the more obtuse corner at each
+    /// end of the rows and, when the size is an edge length, picks the parity of `m` that
+    /// splits the more obtuse corner at the far end too.
+    pub phase: Option<DiagonalPhase>,
+    /// Sampling factor `ρ` of Eq. (14). Default: 0.1.
+    pub rho: f64,
+    /// LSCM options.
+    #[serde(skip)]
+    pub lscm: LscmOptions,
+    /// Node adjustment: relaxation of the initial quad grid (paper 5.2). Default: the
+    /// relaxation defaults with at most [`GridOptions::DEFAULT_ADJUSTMENT_ITERATIONS`] steps,
+    /// since the connected grid is relaxed again with its own cells.
+    pub node_adjustment: RelaxOptions,
+    /// Relaxation of the connected grid with its own cells (paper 5.3).
+    pub relaxation: RelaxOptions,
+}
+
+impl GridOptions {
+    /// The spring coefficients of the final relaxation, tuned so the better triangle pattern
+    /// meets the targets (see the README's "Defaults and why").
+    pub const DEFAULT_COEFFICIENTS: SpringCoefficients = SpringCoefficients::DEFAULT;
+
+    /// Step limit of node adjustment: by then the quad grid's nodes are spread evenly, and
+    /// the final relaxation, with the pattern's own cells, decides the cell shapes.
+    pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 150;
+
+    /// All defaults.
+    pub const DEFAULT: Self = Self {
+        size: GridSize::Counts { n: InitialGridOptions::DEFAULT_N, m: InitialGridOptions::DEFAULT_M },
+        corners: CornerSpec::Auto,
+        line_pair: None,
+        pattern: Pattern::M4,
+        phase: None,
+        rho: InitialGridOptions::DEFAULT_RHO,
+        lscm: LscmOptions::DEFAULT,
+        node_adjustment: RelaxOptions::DEFAULT.with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
+        relaxation: RelaxOptions::DEFAULT,
+    };
+
+    /// Sets the size.
+    pub const fn with_size(mut self, size: GridSize) -> Self {
+        self.size = size;
+        self
+    }
+    /// Sets the pattern.
+    pub const fn with_pattern(mut self, pattern: Pattern) -> Self {
+        self.pattern = pattern;
+        self
+    }
+    /// Sets the corners.
+    pub const fn with_corners(mut self, corners: CornerSpec) -> Self {
+        self.corners = corners;
+        self
+    }
+    /// Sets both relaxations' spring coefficients.
+    pub const fn with_coefficients(mut self, c: SpringCoefficients) -> Self {
+        self.node_adjustment.coefficients = c;
+        self.relaxation.coefficients = c;
+        self
+    }
+    /// Sets both relaxations' iteration limits.
+    pub const fn with_max_iterations(mut self, n: usize) -> Self {
+        self.node_adjustment.max_iterations = n;
+        self.relaxation.max_iterations = n;
+        self
+    }
+    /// Sets the fairness coefficient of both relaxations.
+    pub const fn with_fairness(mut self, k: f64) -> Self {
+        self.node_adjustment.coefficients.k_fair = k;
+        self.relaxation.coefficients.k_fair = k;
+        self
+    }
+}
+
+impl Default for GridOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
