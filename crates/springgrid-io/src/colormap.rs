@@ -21,7 +21,8 @@ impl Rgb {
 
     /// Relative luminance (Rec. 709 weights on the 8-bit channels), in `[0, 1]`.
     pub fn luminance(self) -> f64 {
-        (0.2126 * f64::from(self.r) + 0.7152 * f64::from(self.g) + 0.0722 * f64::from(self.b)) / 255.0
+        (0.2126 * f64::from(self.r) + 0.7152 * f64::from(self.g) + 0.0722 * f64::from(self.b))
+            / 255.0
     }
 }
 
@@ -47,7 +48,11 @@ const VIRIDIS: [Rgb; 11] = [
     Rgb::new(0xfd, 0xe7, 0x25),
 ];
 
-const RED_YELLOW_GREEN: [Rgb; 3] = [Rgb::new(0xd7, 0x30, 0x27), Rgb::new(0xfe, 0xe0, 0x8b), Rgb::new(0x1a, 0x98, 0x50)];
+const RED_YELLOW_GREEN: [Rgb; 3] = [
+    Rgb::new(0xd7, 0x30, 0x27),
+    Rgb::new(0xfe, 0xe0, 0x8b),
+    Rgb::new(0x1a, 0x98, 0x50),
+];
 
 /// Viridis at `t` in `[0, 1]` (clamped; NaN reads as 0), linear between 11 samples.
 ///
@@ -92,7 +97,11 @@ fn ramp(stops: &[Rgb], t: f64) -> Rgb {
     let k = (x.floor() as usize).min(stops.len() - 2);
     let f = x - k as f64;
     let (a, b) = (stops[k], stops[k + 1]);
-    let mix = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round().clamp(0.0, 255.0) as u8;
+    let mix = |a: u8, b: u8| {
+        (f64::from(a) + (f64::from(b) - f64::from(a)) * f)
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
     Rgb::new(mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b))
 }
 

@@ -64,7 +64,9 @@ impl IoError {
     pub fn path(&self) -> Option<&Path> {
         match self {
             Self::Io { path, .. } => Some(path),
-            Self::Parse { path, .. } | Self::Binary { path, .. } | Self::Empty { path, .. } => path.as_deref(),
+            Self::Parse { path, .. } | Self::Binary { path, .. } | Self::Empty { path, .. } => {
+                path.as_deref()
+            }
             Self::UnsupportedFormat { .. } | Self::Surface(_) => None,
         }
     }
@@ -83,12 +85,20 @@ impl IoError {
 
 /// A [`IoError::Parse`] without a path.
 pub(crate) fn parse_error(line: usize, message: impl Into<String>) -> IoError {
-    IoError::Parse { path: None, line, message: message.into() }
+    IoError::Parse {
+        path: None,
+        line,
+        message: message.into(),
+    }
 }
 
 /// A [`IoError::Binary`] without a path.
 pub(crate) fn binary_error(offset: u64, message: impl Into<String>) -> IoError {
-    IoError::Binary { path: None, offset, message: message.into() }
+    IoError::Binary {
+        path: None,
+        offset,
+        message: message.into(),
+    }
 }
 
 struct InFile<'a>(&'a Option<PathBuf>);
@@ -106,10 +116,22 @@ impl fmt::Display for IoError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Io { path, source } => {
-                write!(f, "{}: cannot read the file ({source}): check the path and its permissions", path.display())
+                write!(
+                    f,
+                    "{}: cannot read the file ({source}): check the path and its permissions",
+                    path.display()
+                )
             }
-            Self::Parse { path, line, message } => write!(f, "{}line {line}: {message}", InFile(path)),
-            Self::Binary { path, offset, message } => write!(f, "{}byte {offset}: {message}", InFile(path)),
+            Self::Parse {
+                path,
+                line,
+                message,
+            } => write!(f, "{}line {line}: {message}", InFile(path)),
+            Self::Binary {
+                path,
+                offset,
+                message,
+            } => write!(f, "{}byte {offset}: {message}", InFile(path)),
             Self::UnsupportedFormat { extension } if extension.is_empty() => write!(
                 f,
                 "the file has no extension, so its format is unknown: name it .obj, .ply or .stl"
@@ -121,7 +143,9 @@ impl fmt::Display for IoError {
             Self::Surface(e) => write!(f, "the mesh is not a usable surface: {e}"),
             Self::Empty { path, what } => {
                 let fix = match *what {
-                    "faces" => "export the surface as a triangle or polygon mesh, not as points or curves",
+                    "faces" => {
+                        "export the surface as a triangle or polygon mesh, not as points or curves"
+                    }
                     "cells" => "give a file with `f` lines of three or four vertices",
                     "polylines" => "give a file with `l` lines (OBJ polylines)",
                     _ => "give a file with `v` lines",
@@ -159,12 +183,17 @@ mod tests {
         assert_eq!(e.path(), Some(Path::new("roof.obj")));
         let e = binary_error(84, "truncated");
         assert_eq!(e.to_string(), "byte 84: truncated");
-        let e = IoError::UnsupportedFormat { extension: "dxf".into() };
+        let e = IoError::UnsupportedFormat {
+            extension: "dxf".into(),
+        };
         assert!(e.to_string().contains(".dxf") && e.to_string().contains("OBJ"));
         let e = IoError::Surface(SurfaceError::NoBoundary);
         assert!(e.to_string().contains("closed"));
         assert!(std::error::Error::source(&e).is_some());
-        let e = IoError::Empty { path: None, what: "faces" };
+        let e = IoError::Empty {
+            path: None,
+            what: "faces",
+        };
         assert!(e.to_string().starts_with("the file has no faces"));
     }
 }

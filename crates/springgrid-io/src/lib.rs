@@ -32,7 +32,8 @@ mod test_files;
 mod weld;
 
 pub use colormap::{
-    DELTA_BAD_DEGREES, Q_BAD, Q_GOOD, Rgb, fluency_position, red_yellow_green, regularity_position, viridis,
+    DELTA_BAD_DEGREES, Q_BAD, Q_GOOD, Rgb, fluency_position, red_yellow_green, regularity_position,
+    viridis,
 };
 pub use error::IoError;
 pub use obj::{

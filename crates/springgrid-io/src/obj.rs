@@ -18,9 +18,40 @@ use crate::surface::{build_surface, read_file};
 
 /// Statements of the OBJ specification that carry nothing springgrid needs.
 const IGNORED: &[&str] = &[
-    "vt", "vn", "vp", "g", "o", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "lod", "bevel",
-    "c_interp", "d_interp", "shadow_obj", "trace_obj", "ctech", "stech", "cstype", "deg", "bmat",
-    "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "call",
+    "vt",
+    "vn",
+    "vp",
+    "g",
+    "o",
+    "s",
+    "mg",
+    "usemtl",
+    "mtllib",
+    "usemap",
+    "maplib",
+    "lod",
+    "bevel",
+    "c_interp",
+    "d_interp",
+    "shadow_obj",
+    "trace_obj",
+    "ctech",
+    "stech",
+    "cstype",
+    "deg",
+    "bmat",
+    "step",
+    "curv",
+    "curv2",
+    "surf",
+    "parm",
+    "trim",
+    "hole",
+    "scrv",
+    "sp",
+    "end",
+    "con",
+    "call",
     "csh",
 ];
 
@@ -83,7 +114,13 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
             let mut count = 0;
             for token in tokens {
                 let x: f64 = token.parse().map_err(|_| {
-                    parse_error(line, format!("{} is not a number: write a vertex as `v x y z`", quote(token)))
+                    parse_error(
+                        line,
+                        format!(
+                            "{} is not a number: write a vertex as `v x y z`",
+                            quote(token)
+                        ),
+                    )
                 })?;
                 if count < 3 {
                     xyz[count] = x;
@@ -93,7 +130,9 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
             if !(3..=7).contains(&count) {
                 return Err(parse_error(
                     line,
-                    format!("a vertex needs three coordinates `v x y z`, but this one has {count} numbers"),
+                    format!(
+                        "a vertex needs three coordinates `v x y z`, but this one has {count} numbers"
+                    ),
                 ));
             }
             data.vertices.push(DVec3::from_array(xyz));
@@ -105,12 +144,23 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
                 indices.push(parse_index(line, token, data.vertices.len())?);
             }
             let (list, least, what) = match keyword {
-                "l" => (&mut data.lines, 2, "a polyline `l` needs at least two vertices"),
-                "p" => (&mut data.points, 1, "a point element `p` needs at least one vertex"),
+                "l" => (
+                    &mut data.lines,
+                    2,
+                    "a polyline `l` needs at least two vertices",
+                ),
+                "p" => (
+                    &mut data.points,
+                    1,
+                    "a point element `p` needs at least one vertex",
+                ),
                 _ => (&mut data.faces, 3, "a face needs at least three vertices"),
             };
             if indices.len() < least {
-                return Err(parse_error(line, format!("{what}, but this one has {}", indices.len())));
+                return Err(parse_error(
+                    line,
+                    format!("{what}, but this one has {}", indices.len()),
+                ));
             }
             list.push(Element { line, indices });
         }
@@ -137,7 +187,10 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
     let bad = || {
         parse_error(
             line,
-            format!("{} is not a vertex reference: write `i`, `i/j`, `i//k` or `i/j/k` with integer i", quote(token)),
+            format!(
+                "{} is not a vertex reference: write `i`, `i/j`, `i//k` or `i/j/k` with integer i",
+                quote(token)
+            ),
         )
     };
     let index: i64 = first.parse().map_err(|_| bad())?;
@@ -160,10 +213,19 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
         }
         r
     } else {
-        return Err(parse_error(line, "vertex index 0 does not exist: OBJ indices start at 1 (or count back from -1)"));
+        return Err(parse_error(
+            line,
+            "vertex index 0 does not exist: OBJ indices start at 1 (or count back from -1)",
+        ));
     };
     u32::try_from(resolved).map_err(|_| {
-        parse_error(line, format!("vertex index {index} is too large (at most {} vertices are supported)", u32::MAX))
+        parse_error(
+            line,
+            format!(
+                "vertex index {index} is too large (at most {} vertices are supported)",
+                u32::MAX
+            ),
+        )
     })
 }
 
@@ -190,7 +252,10 @@ fn check_distinct(e: &Element) -> Result<(), IoError> {
         if e.indices[..k].contains(&v) {
             return Err(parse_error(
                 e.line,
-                format!("this face names vertex {} twice: remove the face or weld the mesh again", v as u64 + 1),
+                format!(
+                    "this face names vertex {} twice: remove the face or weld the mesh again",
+                    v as u64 + 1
+                ),
             ));
         }
     }
@@ -277,12 +342,18 @@ pub fn read_grid_from_str(text: &str) -> Result<Grid, IoError> {
         cells.push(cell);
     }
     if cells.is_empty() {
-        return Err(IoError::Empty { path: None, what: "cells" });
+        return Err(IoError::Empty {
+            path: None,
+            what: "cells",
+        });
     }
     for v in 0..data.vertices.len() {
         finite_vertex(&data, v as u32)?;
     }
-    Ok(Grid { nodes: data.vertices, cells })
+    Ok(Grid {
+        nodes: data.vertices,
+        cells,
+    })
 }
 
 /// Reads the polylines (`l` elements) of an OBJ file, each as its points in order, model
@@ -312,7 +383,10 @@ pub fn read_polylines_obj_from_str(text: &str) -> Result<Vec<Vec<DVec3>>, IoErro
     let data = parse(text)?;
     check_range(&data.lines, data.vertices.len())?;
     if data.lines.is_empty() {
-        return Err(IoError::Empty { path: None, what: "polylines" });
+        return Err(IoError::Empty {
+            path: None,
+            what: "polylines",
+        });
     }
     data.lines
         .iter()
@@ -340,18 +414,30 @@ pub fn read_points_obj_from_str(text: &str) -> Result<Vec<DVec3>, IoError> {
     let data = parse(text)?;
     check_range(&data.points, data.vertices.len())?;
     let points: Vec<DVec3> = if data.points.is_empty() {
-        (0..data.vertices.len() as u32).map(|v| finite_vertex(&data, v)).collect::<Result<_, _>>()?
+        (0..data.vertices.len() as u32)
+            .map(|v| finite_vertex(&data, v))
+            .collect::<Result<_, _>>()?
     } else {
-        data.points.iter().flat_map(|p| &p.indices).map(|&v| finite_vertex(&data, v)).collect::<Result<_, _>>()?
+        data.points
+            .iter()
+            .flat_map(|p| &p.indices)
+            .map(|&v| finite_vertex(&data, v))
+            .collect::<Result<_, _>>()?
     };
     if points.is_empty() {
-        return Err(IoError::Empty { path: None, what: "points" });
+        return Err(IoError::Empty {
+            path: None,
+            what: "points",
+        });
     }
     Ok(points)
 }
 
 fn read_obj_file(path: &Path) -> Result<String, IoError> {
-    let extension = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().into_owned())
+        .unwrap_or_default();
     if !extension.eq_ignore_ascii_case("obj") {
         return Err(IoError::UnsupportedFormat { extension });
     }
@@ -369,13 +455,21 @@ fn read_obj_file(path: &Path) -> Result<String, IoError> {
 /// does not exist; otherwise any error of `w`.
 pub fn write_grid_obj(grid: &Grid, w: &mut impl Write) -> io::Result<()> {
     let node_count = grid.nodes.len();
-    if let Some(c) = grid.cells.iter().position(|c| c.nodes().iter().any(|&v| v as usize >= node_count)) {
+    if let Some(c) = grid
+        .cells
+        .iter()
+        .position(|c| c.nodes().iter().any(|&v| v as usize >= node_count))
+    {
         return Err(io::Error::new(
             io::ErrorKind::InvalidInput,
             format!("cell {c} names a node beyond the {node_count} nodes of the grid"),
         ));
     }
-    let triangles = grid.cells.iter().filter(|c| matches!(c, Cell::Tri(_))).count();
+    let triangles = grid
+        .cells
+        .iter()
+        .filter(|c| matches!(c, Cell::Tri(_)))
+        .count();
     let mut out = BufWriter::new(w);
     writeln!(
         out,
@@ -383,7 +477,10 @@ pub fn write_grid_obj(grid: &Grid, w: &mut impl Write) -> io::Result<()> {
         grid.cells.len(),
         grid.cells.len() - triangles
     )?;
-    writeln!(out, "# v: node positions in model units; f: cells, 1-based, counter-clockwise")?;
+    writeln!(
+        out,
+        "# v: node positions in model units; f: cells, 1-based, counter-clockwise"
+    )?;
     write_vertices(&mut out, &grid.nodes)?;
     for cell in &grid.cells {
         out.write_all(b"f")?;
@@ -404,18 +501,39 @@ pub fn write_grid_obj(grid: &Grid, w: &mut impl Write) -> io::Result<()> {
 /// # Errors
 /// `io::ErrorKind::InvalidInput`, before anything is written, if a triangle names a position
 /// that does not exist; otherwise any error of `w`.
-pub fn write_mesh_obj(positions: &[DVec3], triangles: &[[u32; 3]], w: &mut impl Write) -> io::Result<()> {
-    if let Some(t) = triangles.iter().position(|t| t.iter().any(|&v| v as usize >= positions.len())) {
+pub fn write_mesh_obj(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    w: &mut impl Write,
+) -> io::Result<()> {
+    if let Some(t) = triangles
+        .iter()
+        .position(|t| t.iter().any(|&v| v as usize >= positions.len()))
+    {
         return Err(io::Error::new(
             io::ErrorKind::InvalidInput,
-            format!("triangle {t} names a vertex beyond the {} positions", positions.len()),
+            format!(
+                "triangle {t} names a vertex beyond the {} positions",
+                positions.len()
+            ),
         ));
     }
     let mut out = BufWriter::new(w);
-    writeln!(out, "# springgrid mesh: {} vertices, {} triangles", positions.len(), triangles.len())?;
+    writeln!(
+        out,
+        "# springgrid mesh: {} vertices, {} triangles",
+        positions.len(),
+        triangles.len()
+    )?;
     write_vertices(&mut out, positions)?;
     for t in triangles {
-        writeln!(out, "f {} {} {}", t[0] as u64 + 1, t[1] as u64 + 1, t[2] as u64 + 1)?;
+        writeln!(
+            out,
+            "f {} {} {}",
+            t[0] as u64 + 1,
+            t[1] as u64 + 1,
+            t[2] as u64 + 1
+        )?;
     }
     out.flush()
 }

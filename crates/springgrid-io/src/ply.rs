@@ -59,8 +59,15 @@ impl Scalar {
 
 #[derive(Debug)]
 enum Property {
-    Scalar { name: String, ty: Scalar },
-    List { name: String, count: Scalar, item: Scalar },
+    Scalar {
+        name: String,
+        ty: Scalar,
+    },
+    List {
+        name: String,
+        count: Scalar,
+        item: Scalar,
+    },
 }
 
 #[derive(Debug)]
@@ -89,9 +96,15 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
     let mut elements: Vec<Element> = Vec::new();
     loop {
         if pos >= bytes.len() {
-            return Err(parse_error(line.max(1), "the PLY header has no `end_header` line: the file is truncated"));
+            return Err(parse_error(
+                line.max(1),
+                "the PLY header has no `end_header` line: the file is truncated",
+            ));
         }
-        let end = bytes[pos..].iter().position(|&b| b == b'\n').map_or(bytes.len(), |k| pos + k);
+        let end = bytes[pos..]
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(bytes.len(), |k| pos + k);
         let text = String::from_utf8_lossy(&bytes[pos..end]);
         pos = (end + 1).min(bytes.len());
         line += 1;
@@ -99,7 +112,10 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
         let keyword = tokens.next().unwrap_or("");
         if line == 1 {
             if keyword != "ply" {
-                return Err(parse_error(1, "a PLY file starts with the line `ply`: this is not a PLY file"));
+                return Err(parse_error(
+                    1,
+                    "a PLY file starts with the line `ply`: this is not a PLY file",
+                ));
             }
             continue;
         }
@@ -121,17 +137,32 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
                 });
             }
             "element" => {
-                let (Some(name), Some(count), None) = (words.first(), words.get(1), words.get(2)) else {
-                    return Err(parse_error(line, "write an element as `element <name> <count>`"));
+                let (Some(name), Some(count), None) = (words.first(), words.get(1), words.get(2))
+                else {
+                    return Err(parse_error(
+                        line,
+                        "write an element as `element <name> <count>`",
+                    ));
                 };
-                let count: u64 = count
-                    .parse()
-                    .map_err(|_| parse_error(line, format!("the element count `{count}` is not a whole number")))?;
-                elements.push(Element { name: (*name).to_owned(), count, properties: Vec::new(), line });
+                let count: u64 = count.parse().map_err(|_| {
+                    parse_error(
+                        line,
+                        format!("the element count `{count}` is not a whole number"),
+                    )
+                })?;
+                elements.push(Element {
+                    name: (*name).to_owned(),
+                    count,
+                    properties: Vec::new(),
+                    line,
+                });
             }
             "property" => {
                 let Some(element) = elements.last_mut() else {
-                    return Err(parse_error(line, "a `property` line must follow an `element` line"));
+                    return Err(parse_error(
+                        line,
+                        "a `property` line must follow an `element` line",
+                    ));
                 };
                 let scalar = |name: &str| {
                     Scalar::from_name(name).ok_or_else(|| {
@@ -145,11 +176,21 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
                     ["list", count, item, name] => {
                         let count = scalar(count)?;
                         if !count.is_integer() {
-                            return Err(parse_error(line, "a list's count type must be an integer type"));
+                            return Err(parse_error(
+                                line,
+                                "a list's count type must be an integer type",
+                            ));
                         }
-                        Property::List { name: (*name).to_owned(), count, item: scalar(item)? }
+                        Property::List {
+                            name: (*name).to_owned(),
+                            count,
+                            item: scalar(item)?,
+                        }
                     }
-                    [ty, name] if *ty != "list" => Property::Scalar { name: (*name).to_owned(), ty: scalar(ty)? },
+                    [ty, name] if *ty != "list" => Property::Scalar {
+                        name: (*name).to_owned(),
+                        ty: scalar(ty)?,
+                    },
                     _ => {
                         return Err(parse_error(
                             line,
@@ -163,7 +204,10 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
             other => {
                 return Err(parse_error(
                     line,
-                    format!("unknown PLY header line `{}`", other.chars().take(24).collect::<String>().escape_debug()),
+                    format!(
+                        "unknown PLY header line `{}`",
+                        other.chars().take(24).collect::<String>().escape_debug()
+                    ),
                 ));
             }
         }
@@ -171,7 +215,12 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
     let Some(encoding) = encoding else {
         return Err(parse_error(2, "the PLY header has no `format` line"));
     };
-    Ok(Header { encoding, elements, data_start: pos, lines: line })
+    Ok(Header {
+        encoding,
+        elements,
+        data_start: pos,
+        lines: line,
+    })
 }
 
 /// Where in the file a value was read: a line (ASCII) or a byte offset (binary).
@@ -200,10 +249,26 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    fn location(&self) -> Location {
+    /// Where the next value starts.
+    fn location(&mut self) -> Location {
         match self.encoding {
-            Encoding::Ascii => Location::Line(self.line),
+            Encoding::Ascii => {
+                self.skip_whitespace();
+                Location::Line(self.line)
+            }
             _ => Location::Offset(self.pos as u64),
+        }
+    }
+
+    fn skip_whitespace(&mut self) {
+        while let Some(&c) = self.bytes.get(self.pos) {
+            if !c.is_ascii_whitespace() {
+                break;
+            }
+            if c == b'\n' {
+                self.line += 1;
+            }
+            self.pos += 1;
         }
     }
 
@@ -237,29 +302,39 @@ impl Reader<'_> {
     }
 
     fn read_ascii(&mut self, ty: Scalar, what: &str) -> Result<f64, IoError> {
-        while let Some(&c) = self.bytes.get(self.pos) {
-            if !c.is_ascii_whitespace() {
-                break;
-            }
-            if c == b'\n' {
-                self.line += 1;
-            }
-            self.pos += 1;
-        }
+        self.skip_whitespace();
         let start = self.pos;
-        while self.bytes.get(self.pos).is_some_and(|c| !c.is_ascii_whitespace()) {
+        while self
+            .bytes
+            .get(self.pos)
+            .is_some_and(|c| !c.is_ascii_whitespace())
+        {
             self.pos += 1;
         }
         if start == self.pos {
-            return Err(parse_error(self.line, format!("the file ends while reading {what}: the PLY is truncated")));
+            return Err(parse_error(
+                self.line,
+                format!("the file ends while reading {what}: the PLY is truncated"),
+            ));
         }
         let token = String::from_utf8_lossy(&self.bytes[start..self.pos]);
-        let value = if ty.is_integer() { token.parse::<i64>().ok().map(|v| v as f64) } else { token.parse::<f64>().ok() };
+        let value = if ty.is_integer() {
+            token.parse::<i64>().ok().map(|v| v as f64)
+        } else {
+            token.parse::<f64>().ok()
+        };
         value.ok_or_else(|| {
-            let kind = if ty.is_integer() { "an integer" } else { "a number" };
+            let kind = if ty.is_integer() {
+                "an integer"
+            } else {
+                "a number"
+            };
             parse_error(
                 self.line,
-                format!("`{}` is not {kind} ({what})", token.chars().take(24).collect::<String>().escape_debug()),
+                format!(
+                    "`{}` is not {kind} ({what})",
+                    token.chars().take(24).collect::<String>().escape_debug()
+                ),
             )
         })
     }
@@ -283,7 +358,12 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
                 .iter()
                 .position(|p| matches!(p, Property::Scalar { name, .. } if name == axis))
                 .ok_or_else(|| {
-                    parse_error(e.line, format!("the vertex element has no scalar `{axis}` property: give x, y and z"))
+                    parse_error(
+                        e.line,
+                        format!(
+                            "the vertex element has no scalar `{axis}` property: give x, y and z"
+                        ),
+                    )
                 })?;
         }
     }
@@ -297,10 +377,18 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
         (e, named.or(if lists.len() == 1 { Some(lists[0]) } else { None }))
     });
     if let Some((e, None)) = face_list {
-        return Err(parse_error(e.line, "the face element has no `vertex_indices` list property"));
+        return Err(parse_error(
+            e.line,
+            "the face element has no `vertex_indices` list property",
+        ));
     }
 
-    let mut reader = Reader { bytes, pos: header.data_start, encoding: header.encoding, line: header.lines + 1 };
+    let mut reader = Reader {
+        bytes,
+        pos: header.data_start,
+        encoding: header.encoding,
+        line: header.lines + 1,
+    };
     // The data cannot hold more values than bytes: cap allocations by that.
     let cap = |count: u64| count.min(bytes.len() as u64) as usize;
     let mut positions = Vec::new();
@@ -329,11 +417,17 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
                             values[axis] = x;
                         }
                     }
-                    Property::List { name, count, item: item_ty } => {
+                    Property::List {
+                        name,
+                        count,
+                        item: item_ty,
+                    } => {
                         let at = reader.location();
                         let n = reader.read(*count, name)?;
                         let Some(n) = as_index(n) else {
-                            return Err(at.error(format!("the list length {n} of `{name}` is not a whole number")));
+                            return Err(at.error(format!(
+                                "the list length {n} of `{name}` is not a whole number"
+                            )));
                         };
                         let keep = face_property == Some(k);
                         if keep {

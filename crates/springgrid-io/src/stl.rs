@@ -14,9 +14,16 @@ const BINARY_HEADER: usize = 84;
 const BINARY_FACET: usize = 50;
 
 pub(crate) fn read_surface_stl(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
-    let corners = if is_binary(bytes) { parse_binary(bytes)? } else { parse_ascii(bytes)? };
+    let corners = if is_binary(bytes) {
+        parse_binary(bytes)?
+    } else {
+        parse_ascii(bytes)?
+    };
     if corners.is_empty() {
-        return Err(IoError::Empty { path: None, what: "faces" });
+        return Err(IoError::Empty {
+            path: None,
+            what: "faces",
+        });
     }
     let (positions, map) = weld_points(&corners, weld_tolerance(&corners));
     let triangles = map.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
@@ -26,13 +33,19 @@ pub(crate) fn read_surface_stl(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
 /// Binary when the size matches the facet count exactly (some binary headers begin with
 /// `solid` too), or when the file does not begin with `solid`.
 fn is_binary(bytes: &[u8]) -> bool {
-    let exact = binary_count(bytes)
-        .is_some_and(|count| BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count) == bytes.len() as u64);
+    let exact = binary_count(bytes).is_some_and(|count| {
+        BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count) == bytes.len() as u64
+    });
     if exact {
         return true;
     }
-    let start = bytes.iter().position(|b| !b.is_ascii_whitespace()).unwrap_or(bytes.len());
-    !bytes[start..].get(..5).is_some_and(|s| s.eq_ignore_ascii_case(b"solid"))
+    let start = bytes
+        .iter()
+        .position(|b| !b.is_ascii_whitespace())
+        .unwrap_or(bytes.len());
+    !bytes[start..]
+        .get(..5)
+        .is_some_and(|s| s.eq_ignore_ascii_case(b"solid"))
 }
 
 fn binary_count(bytes: &[u8]) -> Option<u32> {
@@ -45,7 +58,10 @@ fn parse_binary(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
     let Some(count) = binary_count(bytes) else {
         return Err(binary_error(
             0,
-            format!("a binary STL has an 84-byte header, but the file has only {} bytes", bytes.len()),
+            format!(
+                "a binary STL has an 84-byte header, but the file has only {} bytes",
+                bytes.len()
+            ),
         ));
     };
     let needed = BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count);
@@ -59,7 +75,14 @@ fn parse_binary(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
             ),
         ));
     }
-    let f32_at = |at: usize| f64::from(f32::from_le_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]));
+    let f32_at = |at: usize| {
+        f64::from(f32::from_le_bytes([
+            bytes[at],
+            bytes[at + 1],
+            bytes[at + 2],
+            bytes[at + 3],
+        ]))
+    };
     let mut corners = Vec::with_capacity(3 * count as usize);
     for t in 0..count as usize {
         let facet = BINARY_HEADER + t * BINARY_FACET;
@@ -134,14 +157,20 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
                     count += 1;
                 }
                 if count != 3 {
-                    return Err(parse_error(line, format!("a corner is `vertex x y z`, but this one has {count} numbers")));
+                    return Err(parse_error(
+                        line,
+                        format!("a corner is `vertex x y z`, but this one has {count} numbers"),
+                    ));
                 }
                 lp.push(DVec3::from_array(xyz));
                 State::InLoop
             }
             (State::InLoop, "endloop") => {
                 if lp.len() < 3 {
-                    return Err(parse_error(line, format!("a facet needs three corners, but this one has {}", lp.len())));
+                    return Err(parse_error(
+                        line,
+                        format!("a facet needs three corners, but this one has {}", lp.len()),
+                    ));
                 }
                 for k in 1..lp.len() - 1 {
                     corners.extend([lp[0], lp[k], lp[k + 1]]);
@@ -152,7 +181,10 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
         };
     }
     if matches!(state, State::InFacet | State::InLoop) {
-        return Err(parse_error(last_line.max(1), "the file ends inside a facet: the ASCII STL is truncated"));
+        return Err(parse_error(
+            last_line.max(1),
+            "the file ends inside a facet: the ASCII STL is truncated",
+        ));
     }
     Ok(corners)
 }

@@ -24,7 +24,10 @@ impl MeshFormat {
     /// # Errors
     /// [`IoError::UnsupportedFormat`] for any other extension, or none.
     pub fn from_path(path: &Path) -> Result<Self, IoError> {
-        let extension = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+        let extension = path
+            .extension()
+            .map(|e| e.to_string_lossy().into_owned())
+            .unwrap_or_default();
         match extension.to_ascii_lowercase().as_str() {
             "obj" => Ok(Self::Obj),
             "ply" => Ok(Self::Ply),
@@ -82,13 +85,22 @@ pub fn read_surface_from_str(text: &str, format: MeshFormat) -> Result<SurfaceMe
 
 /// The whole file, or [`IoError::Io`] naming it.
 pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, IoError> {
-    std::fs::read(path).map_err(|source| IoError::Io { path: path.to_path_buf(), source })
+    std::fs::read(path).map_err(|source| IoError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Drops unused vertices, validates, and reports vertex numbers in the caller's numbering.
-pub(crate) fn build_surface(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>) -> Result<SurfaceMesh, IoError> {
+pub(crate) fn build_surface(
+    positions: Vec<DVec3>,
+    triangles: Vec<[u32; 3]>,
+) -> Result<SurfaceMesh, IoError> {
     if triangles.is_empty() {
-        return Err(IoError::Empty { path: None, what: "faces" });
+        return Err(IoError::Empty {
+            path: None,
+            what: "faces",
+        });
     }
     let mut used = vec![false; positions.len()];
     for t in &triangles {
@@ -122,17 +134,28 @@ pub(crate) fn build_surface(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>) -> 
 fn renumber(e: SurfaceError, kept: &[u32]) -> SurfaceError {
     let old = |v: u32| kept.get(v as usize).copied().unwrap_or(v);
     match e {
-        SurfaceError::NonFiniteCoordinate { vertex } => {
-            SurfaceError::NonFiniteCoordinate { vertex: old(vertex as u32) as usize }
-        }
-        SurfaceError::IndexOutOfRange { triangle, vertex, .. } => {
-            SurfaceError::IndexOutOfRange { triangle, vertex, vertex_count: kept.len() }
-        }
-        SurfaceError::NonManifoldEdge { a, b, triangles } => {
-            SurfaceError::NonManifoldEdge { a: old(a), b: old(b), triangles }
-        }
-        SurfaceError::InconsistentOrientation { a, b } => SurfaceError::InconsistentOrientation { a: old(a), b: old(b) },
-        SurfaceError::NonManifoldVertex { vertex } => SurfaceError::NonManifoldVertex { vertex: old(vertex) },
+        SurfaceError::NonFiniteCoordinate { vertex } => SurfaceError::NonFiniteCoordinate {
+            vertex: old(vertex as u32) as usize,
+        },
+        SurfaceError::IndexOutOfRange {
+            triangle, vertex, ..
+        } => SurfaceError::IndexOutOfRange {
+            triangle,
+            vertex,
+            vertex_count: kept.len(),
+        },
+        SurfaceError::NonManifoldEdge { a, b, triangles } => SurfaceError::NonManifoldEdge {
+            a: old(a),
+            b: old(b),
+            triangles,
+        },
+        SurfaceError::InconsistentOrientation { a, b } => SurfaceError::InconsistentOrientation {
+            a: old(a),
+            b: old(b),
+        },
+        SurfaceError::NonManifoldVertex { vertex } => SurfaceError::NonManifoldVertex {
+            vertex: old(vertex),
+        },
         other => other,
     }
 }
@@ -143,9 +166,18 @@ mod tests {
 
     #[test]
     fn format_from_extension() {
-        assert_eq!(MeshFormat::from_path(Path::new("a/roof.OBJ")).unwrap(), MeshFormat::Obj);
-        assert_eq!(MeshFormat::from_path(Path::new("roof.ply")).unwrap(), MeshFormat::Ply);
-        assert_eq!(MeshFormat::from_path(Path::new("roof.Stl")).unwrap(), MeshFormat::Stl);
+        assert_eq!(
+            MeshFormat::from_path(Path::new("a/roof.OBJ")).unwrap(),
+            MeshFormat::Obj
+        );
+        assert_eq!(
+            MeshFormat::from_path(Path::new("roof.ply")).unwrap(),
+            MeshFormat::Ply
+        );
+        assert_eq!(
+            MeshFormat::from_path(Path::new("roof.Stl")).unwrap(),
+            MeshFormat::Stl
+        );
         assert!(matches!(
             MeshFormat::from_path(Path::new("roof.dxf")),
             Err(IoError::UnsupportedFormat { extension }) if extension == "dxf"
@@ -160,7 +192,10 @@ mod tests {
     fn missing_file_names_the_path() {
         let e = read_surface(Path::new("/nonexistent/springgrid/roof.obj")).unwrap_err();
         assert!(matches!(e, IoError::Io { .. }));
-        assert!(e.to_string().contains("/nonexistent/springgrid/roof.obj"), "{e}");
+        assert!(
+            e.to_string().contains("/nonexistent/springgrid/roof.obj"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -173,6 +208,12 @@ mod tests {
         let mut bad = p;
         bad[2].x = f64::NAN;
         let e = build_surface(bad, vec![[1, 2, 3]]).unwrap_err();
-        assert!(matches!(e, IoError::Surface(SurfaceError::NonFiniteCoordinate { vertex: 2 })), "{e}");
+        assert!(
+            matches!(
+                e,
+                IoError::Surface(SurfaceError::NonFiniteCoordinate { vertex: 2 })
+            ),
+            "{e}"
+        );
     }
 }

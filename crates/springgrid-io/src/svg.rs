@@ -6,7 +6,9 @@ use std::fmt::{self, Write};
 use springgrid_geometry::{DVec3, Grid};
 use springgrid_quality::QualityReport;
 
-use crate::colormap::{DELTA_BAD_DEGREES, Q_BAD, Rgb, fluency_position, regularity_position, viridis};
+use crate::colormap::{
+    DELTA_BAD_DEGREES, Q_BAD, Rgb, fluency_position, regularity_position, viridis,
+};
 
 /// What the cell colours show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,8 +57,12 @@ impl SvgOptions {
     pub const DEFAULT_WIDTH_PX: u32 = 1200;
 
     /// The default options.
-    pub const DEFAULT: Self =
-        Self { width_px: Self::DEFAULT_WIDTH_PX, colour_by: ColourBy::Regularity, view: View::Axonometric, title: None };
+    pub const DEFAULT: Self = Self {
+        width_px: Self::DEFAULT_WIDTH_PX,
+        colour_by: ColourBy::Regularity,
+        view: View::Axonometric,
+        title: None,
+    };
 
     /// These options with picture width `width_px`.
     #[must_use]
@@ -112,7 +118,11 @@ struct Camera {
 impl Camera {
     fn new(view: View) -> Self {
         match view {
-            View::Top => Self { right: DVec3::X, up: DVec3::Y, towards_eye: DVec3::Z },
+            View::Top => Self {
+                right: DVec3::X,
+                up: DVec3::Y,
+                towards_eye: DVec3::Z,
+            },
             View::Axonometric => {
                 let (azimuth, elevation) = (35f64.to_radians(), 30f64.to_radians());
                 let e = DVec3::new(
@@ -121,7 +131,11 @@ impl Camera {
                     elevation.sin(),
                 );
                 let right = DVec3::Z.cross(e).normalize();
-                Self { right, up: e.cross(right), towards_eye: e }
+                Self {
+                    right,
+                    up: e.cross(right),
+                    towards_eye: e,
+                }
             }
         }
     }
@@ -163,8 +177,11 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
     let font = (width / 70.0).clamp(10.0, 18.0);
     let margin = (width * 0.04).max(12.0);
     let camera = Camera::new(options.view);
-    let projected: Vec<Option<DVec3>> =
-        grid.nodes.iter().map(|&p| p.is_finite().then(|| camera.project(p))).collect();
+    let projected: Vec<Option<DVec3>> = grid
+        .nodes
+        .iter()
+        .map(|&p| p.is_finite().then(|| camera.project(p)))
+        .collect();
     let corner = |v: u32| projected.get(v as usize).copied().flatten();
 
     // The drawable cells and their depths; bounds over their corners.
@@ -179,7 +196,10 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
         }
         let mut depth = 0.0;
         for k in 0..v.len() {
-            let (p, q) = (corner(v[k]).unwrap_or_default(), corner(v[(k + 1) % v.len()]).unwrap_or_default());
+            let (p, q) = (
+                corner(v[k]).unwrap_or_default(),
+                corner(v[(k + 1) % v.len()]).unwrap_or_default(),
+            );
             depth += p.z;
             lo = lo.min(p);
             hi = hi.max(p);
@@ -191,19 +211,34 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
     drawn.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
 
     let available = width - 2.0 * margin;
-    let extent = if drawn.is_empty() { DVec3::ZERO } else { hi - lo };
+    let extent = if drawn.is_empty() {
+        DVec3::ZERO
+    } else {
+        hi - lo
+    };
     let scale = {
         let s = (available / extent.x).min(available * MAX_ASPECT / extent.y);
         if s.is_finite() { s } else { 1.0 }
     };
-    let title_height = if options.title.is_some() { font * 2.2 } else { 0.0 };
+    let title_height = if options.title.is_some() {
+        font * 2.2
+    } else {
+        0.0
+    };
     let top = margin + title_height;
-    let draw_height = if drawn.is_empty() { font * 3.0 } else { extent.y * scale };
+    let draw_height = if drawn.is_empty() {
+        font * 3.0
+    } else {
+        extent.y * scale
+    };
     let x0 = margin + 0.5 * (available - extent.x * scale);
     let to_px = |p: DVec3| (x0 + (p.x - lo.x) * scale, top + (p.y - lo.y) * scale);
 
     // Colours, so the legend knows whether a grey swatch is needed.
-    let colours: Vec<Option<Rgb>> = drawn.iter().map(|&(_, c)| cell_colour(grid, report, options.colour_by, c)).collect();
+    let colours: Vec<Option<Rgb>> = drawn
+        .iter()
+        .map(|&(_, c)| cell_colour(grid, report, options.colour_by, c))
+        .collect();
     let any_grey = colours.iter().any(Option::is_none);
 
     let legend_top = top + draw_height + margin * 0.75;
@@ -223,7 +258,10 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
         f = Px(font)
     );
     let _ = writeln!(svg, "<title>{}</title>", Escaped(title));
-    let _ = writeln!(svg, r##"<rect width="100%" height="100%" fill="#ffffff"/>"##);
+    let _ = writeln!(
+        svg,
+        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
+    );
     if let Some(t) = &options.title {
         let _ = writeln!(
             svg,
@@ -236,7 +274,11 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
     }
 
     // The cells.
-    let stroke = if edge_count == 0 { 0.5 } else { (edge_sum / edge_count as f64 * scale * 0.05).clamp(0.2, 1.5) };
+    let stroke = if edge_count == 0 {
+        0.5
+    } else {
+        (edge_sum / edge_count as f64 * scale * 0.05).clamp(0.2, 1.5)
+    };
     let _ = writeln!(
         svg,
         r#"<g stroke="{EDGE_COLOUR}" stroke-width="{stroke:.2}" stroke-linejoin="round">"#
@@ -259,7 +301,16 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
         );
     }
 
-    write_legend(&mut svg, options.colour_by, any_grey, margin, available, font, legend_top, bar_top);
+    write_legend(
+        &mut svg,
+        options.colour_by,
+        any_grey,
+        margin,
+        available,
+        font,
+        legend_top,
+        bar_top,
+    );
 
     let _ = writeln!(
         svg,
@@ -275,13 +326,21 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
 /// The fill of cell `c`, or `None` when the report has no value for it.
 fn cell_colour(grid: &Grid, report: &QualityReport, by: ColourBy, c: usize) -> Option<Rgb> {
     match by {
-        ColourBy::Regularity => {
-            report.cell_q.get(c).copied().filter(|q| q.is_finite()).map(|q| viridis(regularity_position(q)))
-        }
+        ColourBy::Regularity => report
+            .cell_q
+            .get(c)
+            .copied()
+            .filter(|q| q.is_finite())
+            .map(|q| viridis(regularity_position(q))),
         ColourBy::Fluency => {
             let (mut sum, mut n) = (0.0, 0usize);
             for &v in grid.cells.get(c)?.nodes() {
-                let delta = report.vertex_fluency.get(v as usize).copied().flatten().map(|f| f.delta);
+                let delta = report
+                    .vertex_fluency
+                    .get(v as usize)
+                    .copied()
+                    .flatten()
+                    .map(|f| f.delta);
                 if let Some(d) = delta.filter(|d| d.is_finite()) {
                     sum += d;
                     n += 1;
@@ -308,11 +367,24 @@ fn write_legend(
         ColourBy::Fluency => "cell fluency: mean δ of its vertices (Eq. 27), degrees; 0 is ideal",
     };
     let _ = writeln!(svg, r#"<g id="legend">"#);
-    let _ = writeln!(svg, r#"<text x="{}" y="{}">{}</text>"#, Px(x), Px(legend_top + font), Escaped(label));
-    let _ = write!(svg, r#"<defs><linearGradient id="{GRADIENT_ID}" x1="0" y1="0" x2="1" y2="0">"#);
+    let _ = writeln!(
+        svg,
+        r#"<text x="{}" y="{}">{}</text>"#,
+        Px(x),
+        Px(legend_top + font),
+        Escaped(label)
+    );
+    let _ = write!(
+        svg,
+        r#"<defs><linearGradient id="{GRADIENT_ID}" x1="0" y1="0" x2="1" y2="0">"#
+    );
     for k in 0..=10 {
         let t = f64::from(k) / 10.0;
-        let _ = write!(svg, r#"<stop offset="{t:.1}" stop-color="{}"/>"#, viridis(t));
+        let _ = write!(
+            svg,
+            r#"<stop offset="{t:.1}" stop-color="{}"/>"#,
+            viridis(t)
+        );
     }
     let _ = writeln!(svg, "</linearGradient></defs>");
     let _ = writeln!(
@@ -328,14 +400,22 @@ fn write_legend(
         ColourBy::Regularity => (0..=5)
             .map(|k| {
                 let q = Q_BAD + 0.1 * f64::from(k);
-                let label = if k == 0 { format!("≤{q:.1}") } else { format!("{q:.1}") };
+                let label = if k == 0 {
+                    format!("≤{q:.1}")
+                } else {
+                    format!("{q:.1}")
+                };
                 (regularity_position(q), label)
             })
             .collect(),
         ColourBy::Fluency => (0..=5)
             .map(|k| {
                 let d = DELTA_BAD_DEGREES - 2.0 * f64::from(k);
-                let label = if k == 0 { format!("≥{d:.0}°") } else { format!("{d:.0}°") };
+                let label = if k == 0 {
+                    format!("≥{d:.0}°")
+                } else {
+                    format!("{d:.0}°")
+                };
                 (fluency_position(d), label)
             })
             .collect(),
@@ -375,7 +455,9 @@ fn write_legend(
 
 /// The headline numbers: cells, mean q, s, mean δ, singular vertices.
 fn caption(r: &QualityReport) -> String {
-    let opt = |x: Option<f64>, digits: usize| x.map_or_else(|| "–".to_owned(), |v| format!("{v:.digits$}"));
+    let opt = |x: Option<f64>, digits: usize| {
+        x.map_or_else(|| "–".to_owned(), |v| format!("{v:.digits$}"))
+    };
     format!(
         "{} cells ({} tri, {} quad) · mean q {} · s {} · mean δ {}° · {} singular vertices",
         r.cell_count,

@@ -13,7 +13,11 @@ pub fn weld_tolerance(points: &[DVec3]) -> f64 {
         return 0.0;
     }
     let diagonal = lo.distance(hi);
-    if diagonal.is_finite() { tolerance::COINCIDENT_RELATIVE * diagonal } else { 0.0 }
+    if diagonal.is_finite() {
+        tolerance::COINCIDENT_RELATIVE * diagonal
+    } else {
+        0.0
+    }
 }
 
 /// Merges points that are bitwise equal (`0.0` and `-0.0` count as equal) or closer than
@@ -63,9 +67,15 @@ pub fn weld_points(points: &[DVec3], tolerance: f64) -> (Vec<DVec3>, Vec<u32>) {
             for dx in -1..=1i64 {
                 for dy in -1..=1i64 {
                     for dz in -1..=1i64 {
-                        let n = [c[0].saturating_add(dx), c[1].saturating_add(dy), c[2].saturating_add(dz)];
+                        let n = [
+                            c[0].saturating_add(dx),
+                            c[1].saturating_add(dy),
+                            c[2].saturating_add(dz),
+                        ];
                         for &i in cells.get(&n).into_iter().flatten() {
-                            if unique[i as usize].distance(q) <= tolerance && found.is_none_or(|f| i < f) {
+                            if unique[i as usize].distance(q) <= tolerance
+                                && found.is_none_or(|f| i < f)
+                            {
                                 found = Some(i);
                             }
                         }
@@ -106,7 +116,13 @@ mod tests {
 
     #[test]
     fn exact_copies_weld_without_tolerance() {
-        let p = [DVec3::X, DVec3::Y, DVec3::X, DVec3::new(0.0, -0.0, 0.0), DVec3::ZERO];
+        let p = [
+            DVec3::X,
+            DVec3::Y,
+            DVec3::X,
+            DVec3::new(0.0, -0.0, 0.0),
+            DVec3::ZERO,
+        ];
         let (u, m) = weld_points(&p, 0.0);
         assert_eq!(u, vec![DVec3::X, DVec3::Y, DVec3::ZERO]);
         assert_eq!(m, vec![0, 1, 0, 2, 2]);
@@ -114,7 +130,12 @@ mod tests {
 
     #[test]
     fn near_copies_weld_within_tolerance_only() {
-        let p = [DVec3::ZERO, DVec3::new(1e-10, 0.0, 0.0), DVec3::new(1e-8, 0.0, 0.0), DVec3::X];
+        let p = [
+            DVec3::ZERO,
+            DVec3::new(1e-10, 0.0, 0.0),
+            DVec3::new(1e-8, 0.0, 0.0),
+            DVec3::X,
+        ];
         let tol = weld_tolerance(&p);
         assert!((tol - 1e-9).abs() < 1e-24);
         let (u, m) = weld_points(&p, tol);
@@ -126,7 +147,11 @@ mod tests {
     fn no_chaining_and_nan_kept_apart() {
         // 0 -- 0.6 -- 1.2 with tolerance 1: the third point is 1.2 from the first
         // representative, so it stays apart even though it is 0.6 from the second point.
-        let p = [DVec3::ZERO, DVec3::new(0.6, 0.0, 0.0), DVec3::new(1.2, 0.0, 0.0)];
+        let p = [
+            DVec3::ZERO,
+            DVec3::new(0.6, 0.0, 0.0),
+            DVec3::new(1.2, 0.0, 0.0),
+        ];
         let (u, m) = weld_points(&p, 1.0);
         assert_eq!(m, vec![0, 0, 1]);
         assert_eq!(u.len(), 2);

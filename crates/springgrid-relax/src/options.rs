@@ -52,7 +52,7 @@ impl SpringCoefficients {
     /// Default `f_g`: the paper's "good default".
     pub const DEFAULT_F_G: f64 = 0.8;
     /// Default fairness coefficient.
-    pub const DEFAULT_K_FAIR: f64 = 0.0;
+    pub const DEFAULT_K_FAIR: f64 = 100.0;
 
     /// All defaults.
     pub const DEFAULT: Self = Self {

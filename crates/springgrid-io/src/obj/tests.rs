@@ -19,8 +19,13 @@ const QUAD_VERTICES: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 
 #[test]
 fn every_face_form_reads_alike() {
-    for face in ["f 1 2 3 4", "f 1/1 2/2 3/3 4/4", "f 1//1 2//2 3//3 4//4", "f 1/1/1 2/2/2 3/3/3 4/4/4", "f -4 -3 -2 -1"]
-    {
+    for face in [
+        "f 1 2 3 4",
+        "f 1/1 2/2 3/3 4/4",
+        "f 1//1 2//2 3//3 4//4",
+        "f 1/1/1 2/2/2 3/3/3 4/4/4",
+        "f -4 -3 -2 -1",
+    ] {
         let text = format!("{QUAD_VERTICES}vt 0 0\nvn 0 0 1\n{face}\n");
         let m = surface(&text).unwrap_or_else(|e| panic!("{face}: {e}"));
         assert_eq!(m.triangles(), &[[0, 1, 2], [0, 2, 3]], "{face}");
@@ -75,12 +80,24 @@ fn malformed_lines_name_their_line() {
         ("v 0 0 0\nv 1 0\n", 2, "three coordinates"),
         ("v 0 0 0\nv 1 a 0\n", 2, "not a number"),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", 4, "at least three"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 x 3\n", 5, "not a vertex reference"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/3/4/5 3\n", 4, "not a vertex reference"),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 x 3\n",
+            5,
+            "not a vertex reference",
+        ),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/3/4/5 3\n",
+            4,
+            "not a vertex reference",
+        ),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4, "start at 1"),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\n", 4, "twice"),
         ("v 0 0 0\nbogus 1 2 3\n", 2, "unknown OBJ statement"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n", 4, "too large"),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n",
+            4,
+            "too large",
+        ),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1\n", 4, "at least two"),
     ];
     for (text, line, words) in cases {
@@ -95,14 +112,23 @@ fn malformed_lines_name_their_line() {
 fn out_of_range_index_names_the_face_line() {
     let text = format!("{QUAD_VERTICES}f 1 2 3\nf 1 3 5\n");
     let e = surface(&text).unwrap_err();
-    assert!(e.to_string().contains("vertex 5") && e.to_string().contains("only 4"), "{e}");
+    assert!(
+        e.to_string().contains("vertex 5") && e.to_string().contains("only 4"),
+        "{e}"
+    );
     assert_eq!(parse_line(e), 6);
 }
 
 #[test]
 fn nan_coordinate_is_a_surface_error() {
     let e = surface("v 0 0 0\nv 1 NaN 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
-    assert!(matches!(e, IoError::Surface(SurfaceError::NonFiniteCoordinate { vertex: 1 })), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            IoError::Surface(SurfaceError::NonFiniteCoordinate { vertex: 1 })
+        ),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("NaN"));
 }
 
@@ -111,7 +137,17 @@ fn non_manifold_mesh_is_a_surface_error() {
     // Three triangles on the edge 1-2.
     let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 0.5 1\nf 1 2 3\nf 2 4 3\nf 2 3 5\n";
     let e = surface(text).unwrap_err();
-    assert!(matches!(e, IoError::Surface(SurfaceError::NonManifoldEdge { a: 1, b: 2, triangles: 3 })), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            IoError::Surface(SurfaceError::NonManifoldEdge {
+                a: 1,
+                b: 2,
+                triangles: 3
+            })
+        ),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("non-manifold"));
 }
 
@@ -119,19 +155,48 @@ fn non_manifold_mesh_is_a_surface_error() {
 fn unused_vertices_keep_file_numbers_in_errors() {
     // File vertex 0 is an unused stray point; the non-manifold edge is between file vertices
     // 2 and 3 (1 and 2 once the stray point is dropped).
-    let text = "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 0.5 1\nf 2 3 4\nf 3 5 4\nf 3 4 6\n";
+    let text =
+        "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 0.5 1\nf 2 3 4\nf 3 5 4\nf 3 4 6\n";
     let e = surface(text).unwrap_err();
-    assert!(matches!(e, IoError::Surface(SurfaceError::NonManifoldEdge { a: 2, b: 3, triangles: 3 })), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            IoError::Surface(SurfaceError::NonManifoldEdge {
+                a: 2,
+                b: 3,
+                triangles: 3
+            })
+        ),
+        "{e:?}"
+    );
 }
 
 #[test]
 fn empty_file_is_empty() {
-    assert!(matches!(surface("# nothing\n"), Err(IoError::Empty { what: "faces", .. })));
+    assert!(matches!(
+        surface("# nothing\n"),
+        Err(IoError::Empty { what: "faces", .. })
+    ));
     assert!(matches!(surface(QUAD_VERTICES), Err(IoError::Empty { .. })));
-    assert!(matches!(read_grid_from_str(QUAD_VERTICES), Err(IoError::Empty { what: "cells", .. })));
-    assert!(matches!(read_polylines_obj_from_str(QUAD_VERTICES), Err(IoError::Empty { what: "polylines", .. })));
-    assert!(matches!(read_points_obj_from_str("f 1 2 3\n"), Err(IoError::Empty { what: "points", .. })));
-    assert!(matches!(read_points_obj_from_str(""), Err(IoError::Empty { what: "points", .. })));
+    assert!(matches!(
+        read_grid_from_str(QUAD_VERTICES),
+        Err(IoError::Empty { what: "cells", .. })
+    ));
+    assert!(matches!(
+        read_polylines_obj_from_str(QUAD_VERTICES),
+        Err(IoError::Empty {
+            what: "polylines",
+            ..
+        })
+    ));
+    assert!(matches!(
+        read_points_obj_from_str("f 1 2 3\n"),
+        Err(IoError::Empty { what: "points", .. })
+    ));
+    assert!(matches!(
+        read_points_obj_from_str(""),
+        Err(IoError::Empty { what: "points", .. })
+    ));
 }
 
 #[test]
@@ -169,7 +234,10 @@ fn grid_round_trip_is_bit_exact() {
     let mut out = Vec::new();
     write_grid_obj(&grid, &mut out).unwrap();
     let text = String::from_utf8(out).unwrap();
-    assert!(text.starts_with("# springgrid grid: 7 nodes, 4 cells (2 triangles, 2 quadrilaterals)"), "{text}");
+    assert!(
+        text.starts_with("# springgrid grid: 7 nodes, 4 cells (2 triangles, 2 quadrilaterals)"),
+        "{text}"
+    );
     let back = read_grid_from_str(&text).unwrap();
     assert_eq!(back, grid);
     for (a, b) in back.nodes.iter().zip(&grid.nodes) {
@@ -184,10 +252,16 @@ fn grid_round_trip_is_bit_exact() {
 fn grid_cells_keep_their_size_and_reject_pentagons() {
     let text = format!("{QUAD_VERTICES}v 2 0 0\nf 1 2 3 4\nf 2 5 3\nl 1 5\n");
     let g = read_grid_from_str(&text).unwrap();
-    assert_eq!(g.cells, vec![Cell::Quad([0, 1, 2, 3]), Cell::Tri([1, 4, 2])]);
+    assert_eq!(
+        g.cells,
+        vec![Cell::Quad([0, 1, 2, 3]), Cell::Tri([1, 4, 2])]
+    );
     let text = format!("{QUAD_VERTICES}v 2 0 0\nf 1 2 3\nf 1 2 5 3 4\n");
     let e = read_grid_from_str(&text).unwrap_err();
-    assert!(e.to_string().contains("five") || e.to_string().contains("has 5"), "{e}");
+    assert!(
+        e.to_string().contains("five") || e.to_string().contains("has 5"),
+        "{e}"
+    );
     assert_eq!(parse_line(e), 7);
     let e = read_grid_from_str("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
     assert_eq!(parse_line(e), 2);
@@ -201,11 +275,20 @@ fn polylines_and_points() {
     let lines = read_polylines_obj_from_str(text).unwrap();
     assert_eq!(
         lines,
-        vec![vec![DVec3::ZERO, DVec3::X, DVec3::new(2.0, 0.0, 0.0)], vec![DVec3::new(2.0, 0.0, 0.0), DVec3::new(2.0, 1.0, 0.0)]]
+        vec![
+            vec![DVec3::ZERO, DVec3::X, DVec3::new(2.0, 0.0, 0.0)],
+            vec![DVec3::new(2.0, 0.0, 0.0), DVec3::new(2.0, 1.0, 0.0)]
+        ]
     );
-    assert_eq!(read_points_obj_from_str(text).unwrap(), vec![DVec3::new(2.0, 1.0, 0.0), DVec3::ZERO]);
+    assert_eq!(
+        read_points_obj_from_str(text).unwrap(),
+        vec![DVec3::new(2.0, 1.0, 0.0), DVec3::ZERO]
+    );
     // Without `p`, every vertex is a point.
-    assert_eq!(read_points_obj_from_str("v 1 2 3\nv 4 5 6\n").unwrap(), vec![DVec3::new(1.0, 2.0, 3.0), DVec3::new(4.0, 5.0, 6.0)]);
+    assert_eq!(
+        read_points_obj_from_str("v 1 2 3\nv 4 5 6\n").unwrap(),
+        vec![DVec3::new(1.0, 2.0, 3.0), DVec3::new(4.0, 5.0, 6.0)]
+    );
     let e = read_polylines_obj_from_str("v 0 0 0\nl 1 2\n").unwrap_err();
     assert_eq!(parse_line(e), 2);
 }
@@ -213,7 +296,10 @@ fn polylines_and_points() {
 #[test]
 fn mesh_writer_round_trips_and_checks_first() {
     let (p, t) = square(2);
-    let flat: Vec<DVec3> = p.iter().map(|q| DVec3::new(q.x * 0.3, q.y * 0.7, 0.0)).collect();
+    let flat: Vec<DVec3> = p
+        .iter()
+        .map(|q| DVec3::new(q.x * 0.3, q.y * 0.7, 0.0))
+        .collect();
     let mut out = Vec::new();
     write_mesh_obj(&flat, &t, &mut out).unwrap();
     let m = surface(std::str::from_utf8(&out).unwrap()).unwrap();
@@ -236,7 +322,11 @@ fn file_readers_name_the_file() {
     let path = dir.join("bad.obj");
     std::fs::write(&path, "v 0 0 0\nv 1 0\n").unwrap();
     let e = read_grid(&path).unwrap_err();
-    assert!(e.to_string().starts_with(&format!("{}: line 2:", path.display())), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with(&format!("{}: line 2:", path.display())),
+        "{e}"
+    );
     let e = crate::read_surface(&path).unwrap_err();
     assert_eq!(e.path(), Some(path.as_path()));
     let good = dir.join("grid.obj");
@@ -245,6 +335,9 @@ fn file_readers_name_the_file() {
     write_grid_obj(&grid, &mut f).unwrap();
     drop(f);
     assert_eq!(read_grid(&good).unwrap(), grid);
-    assert!(matches!(read_grid(&dir.join("grid.ply")), Err(IoError::UnsupportedFormat { .. })));
+    assert!(matches!(
+        read_grid(&dir.join("grid.ply")),
+        Err(IoError::UnsupportedFormat { .. })
+    ));
     std::fs::remove_dir_all(&dir).unwrap();
 }

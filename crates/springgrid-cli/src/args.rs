@@ -1,0 +1,150 @@
+//! Command-line arguments.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use springgrid::{Example, Pattern, SpringCoefficients};
+
+/// Regular, fluent grids on free-form surfaces for grid shells (the spring net-like method).
+#[derive(Debug, Parser)]
+#[command(name = "springgrid", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+    /// No progress on stderr.
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Generate a grid on a surface mesh (OBJ, PLY or STL) or a built-in example.
+    Generate(GenerateArgs),
+    /// Flatten a surface mesh by LSCM alone and report the angle distortion.
+    Flatten(FlattenArgs),
+    /// The quality indexes of any triangle, quad or mixed grid given as OBJ.
+    Quality(QualityArgs),
+    /// Every pattern and the plain mapping grid on a built-in example, as a table.
+    Compare(CompareArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PatternArg {
+    M1,
+    M2,
+    M3,
+    M4,
+}
+
+impl From<PatternArg> for Pattern {
+    fn from(p: PatternArg) -> Self {
+        match p {
+            PatternArg::M1 => Pattern::M1,
+            PatternArg::M2 => Pattern::M2,
+            PatternArg::M3 => Pattern::M3,
+            PatternArg::M4 => Pattern::M4,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ColourArg {
+    /// Cells coloured by regularity q.
+    Q,
+    /// Cells coloured by fluency delta.
+    Delta,
+}
+
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// Surface mesh (.obj, .ply or .stl). Without it, the example is used.
+    pub input: Option<PathBuf>,
+    /// Built-in example (patch, waist) used when no INPUT is given.
+    #[arg(long, default_value = "patch", value_parser = parse_example)]
+    pub example: Example,
+    /// Node-connection pattern: m1, m2 quads; m3, m4 triangles.
+    #[arg(long, value_enum, default_value = "m4")]
+    pub pattern: PatternArg,
+    /// Interior lines between the divided pair of sides (with --m).
+    #[arg(long, requires = "m", conflicts_with = "edge_length")]
+    pub n: Option<usize>,
+    /// Interior polylines across them (with --n).
+    #[arg(long, requires = "n")]
+    pub m: Option<usize>,
+    /// Target mean edge length, model units (default: the example's, or 1/40 of the
+    /// input's longer side pair).
+    #[arg(long)]
+    pub edge_length: Option<f64>,
+    /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
+    #[arg(long, default_value = "auto")]
+    pub corners: String,
+    /// Output folder for grid.obj, grid.json and grid.svg.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// What the picture is coloured by.
+    #[arg(long, value_enum, default_value = "q")]
+    pub colour: ColourArg,
+    #[command(flatten)]
+    pub springs: SpringArgs,
+}
+
+/// The spring coefficients and relaxation limits (paper section 4.3).
+#[derive(Debug, Args, Clone)]
+pub struct SpringArgs {
+    /// Grid-edge spring coefficient k_g (paper range 260-300).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_G)]
+    pub k_g: f64,
+    /// Face-edge spring coefficient k_f (paper range 260-300).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_F)]
+    pub k_f: f64,
+    /// Visual spring coefficient k_v (paper range 260-300).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_V)]
+    pub k_v: f64,
+    /// Drag coefficient (paper range 25-30).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_DRAG)]
+    pub drag: f64,
+    /// Grid-edge slack factor f_g (Eq. 2).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_F_G)]
+    pub f_g: f64,
+    /// Fairness spring coefficient (beyond the paper; 0 turns it off).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_FAIR)]
+    pub k_fair: f64,
+    /// Maximum Verlet steps of the final relaxation.
+    #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS)]
+    pub max_iterations: usize,
+}
+
+#[derive(Debug, Args)]
+pub struct FlattenArgs {
+    /// Surface mesh (.obj, .ply or .stl).
+    pub input: PathBuf,
+    /// Where to write the planar mesh (OBJ, z = 0).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct QualityArgs {
+    /// A grid as OBJ (triangles, quads or both).
+    pub grid: PathBuf,
+    /// Print the report as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Built-in example.
+    #[arg(long, default_value = "patch", value_parser = parse_example)]
+    pub example: Example,
+    /// Target mean edge length (default: the example's).
+    #[arg(long)]
+    pub edge_length: Option<f64>,
+    /// Output folder for one picture per grid.
+    #[arg(long, default_value = "out/compare")]
+    pub out: PathBuf,
+}
+
+fn parse_example(s: &str) -> Result<Example, String> {
+    s.parse()
+}

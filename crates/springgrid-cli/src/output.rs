@@ -1,0 +1,117 @@
+//! What `generate` writes: grid.obj, grid.json and grid.svg.
+
+use std::fs;
+use std::io::BufWriter;
+use std::path::Path;
+
+use serde::Serialize;
+use springgrid::{GridOptions, GridResult, QualityReport, RelaxOptions};
+use springgrid_io::{ColourBy, SvgOptions, View, grid_svg, write_grid_obj};
+
+/// The headline numbers of a quality report.
+#[derive(Debug, Serialize)]
+pub struct QualitySummary {
+    pub q_mean: Option<f64>,
+    pub q_std: Option<f64>,
+    pub q_min: Option<f64>,
+    pub delta_mean: Option<f64>,
+    pub delta_max: Option<f64>,
+    pub edge_length_mean: Option<f64>,
+    pub singular_vertices: usize,
+    pub interior_vertices: usize,
+    pub cells: usize,
+    pub nodes: usize,
+}
+
+impl From<&QualityReport> for QualitySummary {
+    fn from(q: &QualityReport) -> Self {
+        Self {
+            q_mean: q.q_mean,
+            q_std: q.q_std,
+            q_min: q.q_min,
+            delta_mean: q.delta_mean,
+            delta_max: q.delta_max,
+            edge_length_mean: q.edge_length_mean,
+            singular_vertices: q.singular_vertices,
+            interior_vertices: q.interior_vertices,
+            cells: q.cell_count,
+            nodes: q.node_count,
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+struct Settings<'a> {
+    input: &'a str,
+    requested: &'a GridOptions,
+    n: usize,
+    m: usize,
+    pattern: String,
+    line_pair: springgrid::LinePair,
+    phase: springgrid::DiagonalPhase,
+    node_adjustment: &'a RelaxOptions,
+    relaxation: &'a RelaxOptions,
+}
+
+#[derive(Debug, Serialize)]
+struct GridJson<'a> {
+    springgrid_version: &'static str,
+    settings: Settings<'a>,
+    nodes: Vec<[f64; 3]>,
+    edges: Vec<[u32; 2]>,
+    faces: Vec<&'a [u32]>,
+    face_q: &'a [f64],
+    vertex_delta: Vec<Option<f64>>,
+    quality: QualitySummary,
+    node_adjustment: springgrid::relaxation::RelaxReport,
+    relaxation: springgrid::relaxation::RelaxReport,
+    lscm_angle_distortion_max_deg: f64,
+}
+
+/// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`.
+pub fn write_all(dir: &Path, input: &str, options: &GridOptions, r: &GridResult, colour: ColourBy) -> Result<(), String> {
+    fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let obj_path = dir.join("grid.obj");
+    let file = fs::File::create(&obj_path).map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
+    write_grid_obj(&r.grid, &mut BufWriter::new(file)).map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
+
+    let json = GridJson {
+        springgrid_version: env!("CARGO_PKG_VERSION"),
+        settings: Settings {
+            input,
+            requested: options,
+            n: r.resolved.n,
+            m: r.resolved.m,
+            pattern: r.resolved.pattern.to_string(),
+            line_pair: r.resolved.line_pair,
+            phase: r.resolved.phase,
+            node_adjustment: &options.node_adjustment,
+            relaxation: &options.relaxation,
+        },
+        nodes: r.grid.nodes.iter().map(|p| p.to_array()).collect(),
+        edges: r.grid.edges().into_iter().map(|(a, b)| [a, b]).collect(),
+        faces: r.grid.cells.iter().map(|c| c.nodes()).collect(),
+        face_q: &r.quality.cell_q,
+        vertex_delta: r.quality.vertex_fluency.iter().map(|v| v.map(|v| v.delta)).collect(),
+        quality: QualitySummary::from(&r.quality),
+        node_adjustment: r.node_adjustment,
+        relaxation: r.relaxation,
+        lscm_angle_distortion_max_deg: r.lscm_angle_distortion.to_degrees(),
+    };
+    let json_path = dir.join("grid.json");
+    let text = serde_json::to_string_pretty(&json).map_err(|e| format!("cannot encode the report: {e}"))?;
+    fs::write(&json_path, text).map_err(|e| format!("cannot write {}: {e}", json_path.display()))?;
+
+    let title = format!("springgrid {} {}", r.resolved.pattern, input);
+    write_svg(&dir.join("grid.svg"), &r.grid, &r.quality, colour, &title)
+}
+
+/// Writes an axonometric picture of `grid` coloured by `colour`.
+pub fn write_svg(path: &Path, grid: &springgrid::Grid, report: &QualityReport, colour: ColourBy, title: &str) -> Result<(), String> {
+    let svg = grid_svg(
+        grid,
+        report,
+        &SvgOptions::DEFAULT.with_colour_by(colour).with_view(View::Axonometric).with_title(title),
+    );
+    fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

@@ -1,0 +1,5 @@
+//! springgrid-io integration tests, built as one binary.
+
+mod files;
+mod garbled;
+mod pipeline;
