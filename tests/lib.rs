@@ -1,1 +1,6 @@
+//! Integration tests on the paper's cases, built as one binary (parry's `tests/lib.rs`).
 
+mod invariants;
+mod patch;
+mod pipeline_errors;
+mod waist;

@@ -459,13 +459,14 @@ fn caption(r: &QualityReport) -> String {
         x.map_or_else(|| "–".to_owned(), |v| format!("{v:.digits$}"))
     };
     format!(
-        "{} cells ({} tri, {} quad) · mean q {} · s {} · mean δ {}° · {} singular vertices",
+        "{} cells ({} tri, {} quad) · mean q {} · s {} · mean δ {} · {} singular vertices",
         r.cell_count,
         r.triangle_count,
         r.quad_count,
         opt(r.q_mean, 4),
         opt(r.q_std, 4),
-        opt(r.delta_mean, 2),
+        r.delta_mean
+            .map_or_else(|| "–".to_owned(), |d| format!("{d:.2}°")),
         r.singular_vertices
     )
 }

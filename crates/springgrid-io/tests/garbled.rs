@@ -10,7 +10,7 @@ use springgrid_io::{
 use crate::files;
 
 /// Fixed seed: the mutations are the same on every run.
-const SEED: u64 = 0x5eed_0f_5971_6e67;
+const SEED: u64 = 0x5eed_0f59_716e_6701;
 
 /// A tiny xorshift generator, so the test needs no RNG crate.
 struct Rng(u64);

@@ -216,7 +216,7 @@ fn mixed_grid() -> Grid {
         DVec3::new(0.0, 1.1, std::f64::consts::PI),
         DVec3::new(1.0 / 3.0, 1.0, 5e-324),
         DVec3::new(1.5, 1.7, 0.0),
-        DVec3::new(0.9, 2.3, 123456789.123456789),
+        DVec3::new(0.9, 2.3, 123_456_789.123_456_79),
     ];
     let cells = vec![
         Cell::Quad([0, 1, 4, 3]),

@@ -105,7 +105,7 @@ fn legend_ticks_and_caption_numbers() {
     // ... but a strip of cells has no interior vertex at all: grey cells, swatch, no mean δ.
     let strip = dome(2, 4);
     let svg = grid_svg(&strip, &evaluate(&strip), &fluency);
-    assert!(svg.contains("no δ") && svg.contains("mean δ –°"));
+    assert!(svg.contains("no δ") && svg.contains("mean δ – ·"));
     assert_eq!(svg.matches(&format!("fill=\"{NO_VALUE}\"")).count(), 3 + 1);
 }
 
