@@ -1,0 +1,175 @@
+//! The command line end to end, including every bad-input case giving its message and a
+//! non-zero exit.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_springgrid"))
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("springgrid-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(cmd: &mut Command) -> Output {
+    cmd.output().expect("the binary runs")
+}
+
+fn text(o: &Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}
+
+/// A flat `n x n` square patch as OBJ text, with `extra` appended.
+fn square_obj(n: usize, extra: &str) -> String {
+    let mut s = String::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            s += &format!("v {} {} {}\n", i, j, 0.05 * (i * j) as f64);
+        }
+    }
+    let w = n + 1;
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * w + i + 1;
+            s += &format!("f {} {} {}\nf {} {} {}\n", a, a + 1, a + w + 1, a, a + w + 1, a + w);
+        }
+    }
+    s + extra
+}
+
+fn write(dir: &Path, name: &str, body: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, body).unwrap();
+    p
+}
+
+#[test]
+fn generate_the_built_in_example() {
+    let out = temp_dir("gen");
+    let o = run(bin().args(["generate", "--quiet", "--out"]).arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let t = text(&o);
+    assert!(t.contains("mean q"), "{t}");
+    for f in ["grid.obj", "grid.json", "grid.svg"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
+    let q = &json["quality"];
+    for key in ["q_mean", "q_std", "delta_mean", "edge_length_mean", "singular_vertices"] {
+        assert!(!q[key].is_null(), "quality.{key} missing");
+    }
+    assert!(q["q_mean"].as_f64().unwrap() >= 0.98);
+    assert_eq!(json["faces"].as_array().unwrap().len(), json["face_q"].as_array().unwrap().len());
+    assert_eq!(json["nodes"].as_array().unwrap().len(), json["vertex_delta"].as_array().unwrap().len());
+    assert_eq!(json["settings"]["pattern"], "m4");
+    let svg = std::fs::read_to_string(out.join("grid.svg")).unwrap();
+    assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
+
+    // The written grid measures the same with `quality`.
+    let o = run(bin().args(["quality", "--json"]).arg(out.join("grid.obj")));
+    assert!(o.status.success(), "{}", text(&o));
+    let again: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (a, b) = (again["quality"]["q_mean"].as_f64().unwrap(), q["q_mean"].as_f64().unwrap());
+    assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+}
+
+#[test]
+fn generate_from_a_file_with_counts_and_each_pattern() {
+    let dir = temp_dir("file");
+    let input = write(&dir, "square.obj", &square_obj(16, ""));
+    for pattern in ["m1", "m2", "m3", "m4"] {
+        let out = dir.join(pattern);
+        let o = run(bin().args(["generate", "-q"]).arg(&input).args(["--pattern", pattern, "--n", "6", "--m", "5", "--out"]).arg(&out));
+        assert!(o.status.success(), "{pattern}: {}", text(&o));
+        assert!(out.join("grid.obj").is_file());
+    }
+    let o = run(bin().args(["generate", "-q"]).arg(&input).args(["--corners", "0,16,288,272", "--edge-length", "2", "--out"]).arg(dir.join("c")));
+    assert!(o.status.success(), "{}", text(&o));
+}
+
+#[test]
+fn flatten_writes_a_planar_mesh() {
+    let dir = temp_dir("flat");
+    let input = write(&dir, "square.obj", &square_obj(8, ""));
+    let out = dir.join("flat.obj");
+    let o = run(bin().arg("flatten").arg(&input).arg("--out").arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("angle distortion"));
+    let flat = std::fs::read_to_string(out).unwrap();
+    let vs: Vec<&str> = flat.lines().filter(|l| l.starts_with("v ")).collect();
+    assert_eq!(vs.len(), 81);
+    assert!(vs.iter().all(|l| l.split_whitespace().nth(3).unwrap().parse::<f64>().unwrap() == 0.0));
+}
+
+#[test]
+fn quality_of_a_hand_made_grid() {
+    let dir = temp_dir("quality");
+    // Two unit squares side by side: q = 1 each; no interior vertex.
+    let g = write(&dir, "g.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 5 4\nf 2 3 6 5\n");
+    let o = run(bin().args(["quality", "--json"]).arg(&g));
+    assert!(o.status.success(), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["quality"]["q_mean"].as_f64(), Some(1.0));
+    assert_eq!(v["quality"]["cells"].as_u64(), Some(2));
+}
+
+/// Each bad input exits non-zero with a message naming the problem.
+#[test]
+fn bad_inputs_are_named() {
+    let dir = temp_dir("bad");
+    let n = 4;
+    let cases: Vec<(&str, String, &str)> = vec![
+        ("nonmanifold.obj", square_obj(n, "v 0.5 0.5 3\nf 7 1 26\n"), "non-manifold"),
+        ("degenerate.obj", format!("{}f 1 2 3\n", "v 0 0 0\nv 1 0 0\nv 2 0 0\n"), "degenerate"),
+        ("nan.obj", square_obj(n, "").replacen("v 1 0 0", "v nan 0 0", 1), "NaN"),
+        ("two.obj", square_obj(n, "v 10 0 0\nv 11 0 0\nv 10 1 0\nf 26 27 28\n"), "components"),
+        (
+            "closed.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n".to_string(),
+            "closed",
+        ),
+        ("ring.obj", ring_obj(), "boundary loops"),
+        ("garbled.obj", "v 0 0 zero\n".to_string(), "line 1"),
+    ];
+    for (name, body, needle) in cases {
+        let p = write(&dir, name, &body);
+        let o = run(bin().args(["generate", "-q"]).arg(&p).arg("--out").arg(dir.join("o")));
+        assert!(!o.status.success(), "{name} was accepted");
+        let t = text(&o);
+        assert!(t.to_lowercase().contains(&needle.to_lowercase()), "{name}: '{t}' lacks '{needle}'");
+    }
+    let p = write(&dir, "ok.obj", &square_obj(n, ""));
+    let o = run(bin().args(["generate", "-q"]).arg(&p).args(["--corners", "0,4,6,24", "--out"]).arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("not on the boundary"), "{}", text(&o));
+    let o = run(bin().args(["generate", "-q", "--corners", "1,2,3"]));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("--corners"));
+    let o = run(bin().args(["generate", "-q"]).arg(dir.join("missing.obj")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("missing.obj"));
+    let o = run(bin().args(["generate", "-q", "--edge-length=-1", "--out"]).arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("edge length"));
+}
+
+/// A flat annulus: two boundary loops, which a four-sided patch cannot have.
+fn ring_obj() -> String {
+    let k = 16;
+    let mut s = String::new();
+    for r in [1.0, 2.0] {
+        for i in 0..k {
+            let a = i as f64 * std::f64::consts::TAU / k as f64;
+            s += &format!("v {} {} 0\n", r * a.cos(), r * a.sin());
+        }
+    }
+    for i in 0..k {
+        let (a, b) = (i + 1, (i + 1) % k + 1);
+        s += &format!("f {} {} {}\nf {} {} {}\n", a, a + k, b + k, a, b + k, b);
+    }
+    s
+}
