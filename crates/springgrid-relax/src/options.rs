@@ -153,7 +153,7 @@ pub struct RelaxOptions {
 
 impl RelaxOptions {
     /// Default maximum number of steps.
-    pub const DEFAULT_MAX_ITERATIONS: usize = 400;
+    pub const DEFAULT_MAX_ITERATIONS: usize = 300;
     /// Default displacement tolerance (relative to the mean edge length).
     pub const DEFAULT_TOLERANCE: f64 = 1e-4;
     /// All defaults.

@@ -59,7 +59,7 @@ impl GridOptions {
 
     /// Step limit of node adjustment: by then the quad grid's nodes are spread evenly, and
     /// the final relaxation, with the pattern's own cells, decides the cell shapes.
-    pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 150;
+    pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 100;
 
     /// All defaults.
     pub const DEFAULT: Self = Self {
