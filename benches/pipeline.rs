@@ -12,8 +12,11 @@ use springgrid::{CornerSpec, Example, GridOptions, GridSize, RelaxOptions, gener
 
 /// (label, mesh resolution nu x nv, target edge length): about 500, 2,000 and 10,000 nodes
 /// on about 2,500, 12,000 and 50,000 triangles.
-const SIZES: [(&str, usize, usize, f64); 3] =
-    [("500 nodes / 2.4k tris", 40, 30, 2.4), ("2k nodes / 12k tris", 90, 66, 1.2), ("10k nodes / 50k tris", 200, 125, 0.55)];
+const SIZES: [(&str, usize, usize, f64); 3] = [
+    ("500 nodes / 2.4k tris", 40, 30, 2.4),
+    ("2k nodes / 12k tris", 90, 66, 1.2),
+    ("10k nodes / 50k tris", 200, 125, 0.55),
+];
 
 fn options(nu: usize, nv: usize, l: f64) -> GridOptions {
     GridOptions::DEFAULT
@@ -43,7 +46,9 @@ fn bench_relaxation(c: &mut Criterion) {
         let surface = SurfaceIndex::new(&mesh);
         let net = SpringNet::new(&r.grid).with_lines(r.lines.clone());
         let constraints = Constraints::surface_only(r.grid.nodes.len());
-        let opts = RelaxOptions::DEFAULT.with_max_iterations(100).with_tolerance(0.0);
+        let opts = RelaxOptions::DEFAULT
+            .with_max_iterations(100)
+            .with_tolerance(0.0);
         // Throughput in node-iterations: criterion reports them per second.
         g.throughput(Throughput::Elements(100 * r.grid.nodes.len() as u64));
         g.bench_function(BenchmarkId::from_parameter(label), |b| {
@@ -51,7 +56,15 @@ fn bench_relaxation(c: &mut Criterion) {
                 let mut grid = r.initial.nodes.quad_grid();
                 grid.cells = r.grid.cells.clone();
                 grid.nodes = r.initial.nodes.positions.clone();
-                relax(&mut grid, &net, &surface, &constraints, &opts, &mut |_, _| true).unwrap()
+                relax(
+                    &mut grid,
+                    &net,
+                    &surface,
+                    &constraints,
+                    &opts,
+                    &mut |_, _| true,
+                )
+                .unwrap()
             })
         });
     }
@@ -82,14 +95,28 @@ fn bench_closest_point(c: &mut Criterion) {
             Example::Patch.point(u, v) + springgrid::DVec3::new(0.01, -0.02, 0.03)
         })
         .collect();
-    let hints: Vec<u32> = queries.iter().map(|&p| index.closest_point_exact(p).triangle).collect();
+    let hints: Vec<u32> = queries
+        .iter()
+        .map(|&p| index.closest_point_exact(p).triangle)
+        .collect();
     let mut g = c.benchmark_group("closest point (1000 queries, 50k tris)");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     g.bench_function("warm walk", |b| {
-        b.iter(|| queries.iter().zip(&hints).map(|(&p, &h)| index.closest_point(p, Some(h)).distance_squared).sum::<f64>())
+        b.iter(|| {
+            queries
+                .iter()
+                .zip(&hints)
+                .map(|(&p, &h)| index.closest_point(p, Some(h)).distance_squared)
+                .sum::<f64>()
+        })
     });
     g.bench_function("hierarchy", |b| {
-        b.iter(|| queries.iter().map(|&p| index.closest_point_exact(p).distance_squared).sum::<f64>())
+        b.iter(|| {
+            queries
+                .iter()
+                .map(|&p| index.closest_point_exact(p).distance_squared)
+                .sum::<f64>()
+        })
     });
     g.bench_function("brute force (100 queries)", |b| {
         b.iter(|| {
@@ -109,5 +136,11 @@ fn bench_closest_point(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_lscm, bench_relaxation, bench_pipeline, bench_closest_point);
+criterion_group!(
+    benches,
+    bench_lscm,
+    bench_relaxation,
+    bench_pipeline,
+    bench_closest_point
+);
 criterion_main!(benches);

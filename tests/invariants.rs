@@ -32,12 +32,18 @@ pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
     for (i, &rc) in r.matrix_node.iter().enumerate() {
         if let Some(side) = side_of(rc) {
             let (q, _) = side.closest_point(r.grid.nodes[i]);
-            assert!(q.distance(r.grid.nodes[i]) <= tol, "boundary node {i} at {rc:?} is off its side");
+            assert!(
+                q.distance(r.grid.nodes[i]) <= tol,
+                "boundary node {i} at {rc:?} is off its side"
+            );
         }
         let corner = (rc.0 == 0 || rc.0 == rows - 1) && (rc.1 == 0 || rc.1 == cols - 1);
         if corner {
             let want = r.initial.nodes.at(rc.0 as usize, rc.1 as usize);
-            assert!(r.grid.nodes[i].distance(want) <= 1e-12, "corner node {i} moved");
+            assert!(
+                r.grid.nodes[i].distance(want) <= 1e-12,
+                "corner node {i} moved"
+            );
         }
     }
     // No cell flipped against the surface: each cell's normal agrees with the surface's.

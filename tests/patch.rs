@@ -2,7 +2,8 @@
 //! 2,000 nodes), every pattern, against the plain mapping grid.
 
 use springgrid::{
-    CornerSpec, ConnectOptions, Example, GridOptions, GridResult, GridSize, Pattern, connection, generate, quality,
+    ConnectOptions, CornerSpec, Example, GridOptions, GridResult, GridSize, Pattern, connection,
+    generate, quality,
 };
 
 use crate::invariants;
@@ -21,7 +22,11 @@ fn run(pattern: Pattern) -> (springgrid::SurfaceMesh, GridResult) {
 
 fn mapping(r: &GridResult, pattern: Pattern) -> springgrid::QualityReport {
     let nodes = Example::Patch.mapping_nodes(r.resolved.m + 2, r.resolved.n + 2);
-    quality::evaluate(&connection::connect(&nodes, &ConnectOptions::DEFAULT.with_pattern(pattern)).unwrap().grid)
+    quality::evaluate(
+        &connection::connect(&nodes, &ConnectOptions::DEFAULT.with_pattern(pattern))
+            .unwrap()
+            .grid,
+    )
 }
 
 #[test]
@@ -29,9 +34,17 @@ fn m4_triangles_meet_the_targets() {
     let (mesh, r) = run(Pattern::M4);
     invariants::check(&mesh, &r);
     let q = &r.quality;
-    assert!((1800..2600).contains(&q.node_count), "{} nodes", q.node_count);
+    assert!(
+        (1800..2600).contains(&q.node_count),
+        "{} nodes",
+        q.node_count
+    );
     assert!(q.q_mean.unwrap() >= 0.98, "mean q {:?}", q.q_mean);
-    assert!(q.delta_mean.unwrap() <= 5.0, "mean delta {:?}", q.delta_mean);
+    assert!(
+        q.delta_mean.unwrap() <= 5.0,
+        "mean delta {:?}",
+        q.delta_mean
+    );
     assert_eq!(q.singular_vertices, 0);
     // Every interior vertex of a triangle grid has valence 6.
     assert!(q.interior_vertices > 1500);
@@ -44,7 +57,12 @@ fn m1_quads_beat_the_mapping_grid() {
     let q = &r.quality;
     let map = mapping(&r, Pattern::M1);
     assert!(q.q_mean.unwrap() >= 0.97);
-    assert!(q.q_mean.unwrap() >= map.q_mean.unwrap(), "{:?} vs mapping {:?}", q.q_mean, map.q_mean);
+    assert!(
+        q.q_mean.unwrap() >= map.q_mean.unwrap(),
+        "{:?} vs mapping {:?}",
+        q.q_mean,
+        map.q_mean
+    );
     assert!((q.delta_mean.unwrap() - map.delta_mean.unwrap()).abs() <= 1.0);
     assert_eq!(q.singular_vertices, 0);
 }
@@ -54,7 +72,11 @@ fn m2_and_m3_are_regular_inside() {
     for pattern in [Pattern::M2, Pattern::M3] {
         let (mesh, r) = run(pattern);
         invariants::check(&mesh, &r);
-        assert!(r.quality.q_mean.unwrap() > 0.9, "{pattern}: {:?}", r.quality.q_mean);
+        assert!(
+            r.quality.q_mean.unwrap() > 0.9,
+            "{pattern}: {:?}",
+            r.quality.q_mean
+        );
     }
 }
 

@@ -14,8 +14,17 @@ fn corner_off_the_boundary() {
 #[test]
 fn bad_sizes() {
     let mesh = Example::Patch.mesh(10, 8);
-    for size in [GridSize::EdgeLength(0.0), GridSize::EdgeLength(f64::NAN), GridSize::Counts { n: 0, m: 3 }] {
-        let err = generate(&mesh, &GridOptions::DEFAULT.with_size(size), &mut |_, _, _| true).unwrap_err();
+    for size in [
+        GridSize::EdgeLength(0.0),
+        GridSize::EdgeLength(f64::NAN),
+        GridSize::Counts { n: 0, m: 3 },
+    ] {
+        let err = generate(
+            &mesh,
+            &GridOptions::DEFAULT.with_size(size),
+            &mut |_, _, _| true,
+        )
+        .unwrap_err();
         assert!(matches!(err, GridError::InvalidOptions(_)), "{err}");
     }
 }

@@ -5,12 +5,14 @@ use std::io::BufWriter;
 use std::time::Instant;
 
 use springgrid::{
-    CornerSpec, DVec3, Example, GridOptions, GridResult, GridSize, Pattern, SpringCoefficients, SurfaceMesh, connection,
-    generate, lscm, quality,
+    CornerSpec, DVec3, Example, GridOptions, GridResult, GridSize, Pattern, SpringCoefficients,
+    SurfaceMesh, connection, generate, lscm, quality,
 };
 use springgrid_io::{ColourBy, read_grid, read_surface, write_mesh_obj};
 
-use crate::args::{Cli, ColourArg, Command, CompareArgs, FlattenArgs, GenerateArgs, QualityArgs, SpringArgs};
+use crate::args::{
+    Cli, ColourArg, Command, CompareArgs, FlattenArgs, GenerateArgs, QualityArgs, SpringArgs,
+};
 use crate::output::{QualitySummary, write_all, write_svg};
 use crate::progress::Progress;
 
@@ -30,7 +32,9 @@ fn parse_corners(s: &str) -> Result<CornerSpec, String> {
     let v: Result<Vec<u32>, _> = s.split(',').map(|t| t.trim().parse::<u32>()).collect();
     match v {
         Ok(v) if v.len() == 4 => Ok(CornerSpec::Vertices([v[0], v[1], v[2], v[3]])),
-        _ => Err(format!("--corners takes 'auto' or four vertex indices i,j,k,l, not '{s}'")),
+        _ => Err(format!(
+            "--corners takes 'auto' or four vertex indices i,j,k,l, not '{s}'"
+        )),
     }
 }
 
@@ -47,7 +51,10 @@ fn coefficients(s: &SpringArgs) -> SpringCoefficients {
 }
 
 /// Mesh and default edge length of the input: a file, or the example.
-fn load(input: Option<&std::path::Path>, example: Example) -> Result<(SurfaceMesh, String, f64, Option<CornerSpec>), String> {
+fn load(
+    input: Option<&std::path::Path>,
+    example: Example,
+) -> Result<(SurfaceMesh, String, f64, Option<CornerSpec>), String> {
     match input {
         Some(path) => {
             let mesh = read_surface(path).map_err(|e| e.to_string())?;
@@ -58,7 +65,12 @@ fn load(input: Option<&std::path::Path>, example: Example) -> Result<(SurfaceMes
         None => {
             let (nu, nv) = example.default_resolution();
             let corners = CornerSpec::Vertices(Example::corner_vertices(nu, nv));
-            Ok((example.default_mesh(), format!("example:{}", example.name()), example.default_edge_length(), Some(corners)))
+            Ok((
+                example.default_mesh(),
+                format!("example:{}", example.name()),
+                example.default_edge_length(),
+                Some(corners),
+            ))
         }
     }
 }
@@ -82,14 +94,18 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
     options.relaxation.max_iterations = a.springs.max_iterations;
     let mut progress = Progress::new(quiet);
     let start = Instant::now();
-    let result = generate(&mesh, &options, &mut |s, i, r| progress.report(s, i, r)).map_err(|e| e.to_string())?;
+    let result = generate(&mesh, &options, &mut |s, i, r| progress.report(s, i, r))
+        .map_err(|e| e.to_string())?;
     let colour = match a.colour {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
     };
     write_all(&a.out, &name, &options, &result, colour)?;
     print_result(&name, &result, start.elapsed().as_secs_f64());
-    println!("wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg", a.out.display());
+    println!(
+        "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg",
+        a.out.display()
+    );
     Ok(())
 }
 
@@ -101,7 +117,11 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
         r.resolved.m,
         r.node_adjustment.iterations,
         r.relaxation.iterations,
-        if r.relaxation.converged { "converged" } else { "step limit" },
+        if r.relaxation.converged {
+            "converged"
+        } else {
+            "step limit"
+        },
     );
     println!("{}", r.quality);
 }
@@ -111,7 +131,8 @@ fn flatten_cmd(a: FlattenArgs) -> Result<(), String> {
     let p = lscm::lscm(&mesh, &lscm::LscmOptions::DEFAULT).map_err(|e| e.to_string())?;
     let d = lscm::angle_distortion(&mesh, &p.uv);
     let flat: Vec<DVec3> = p.uv.iter().map(|q| DVec3::new(q.x, q.y, 0.0)).collect();
-    let file = fs::File::create(&a.out).map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
+    let file =
+        fs::File::create(&a.out).map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
     write_mesh_obj(&flat, mesh.triangles(), &mut BufWriter::new(file))
         .map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
     println!(
@@ -137,8 +158,11 @@ fn quality_cmd(a: QualityArgs) -> Result<(), String> {
             quality: QualitySummary,
             report: &'a springgrid::QualityReport,
         }
-        let text = serde_json::to_string_pretty(&Out { quality: QualitySummary::from(&report), report: &report })
-            .map_err(|e| e.to_string())?;
+        let text = serde_json::to_string_pretty(&Out {
+            quality: QualitySummary::from(&report),
+            report: &report,
+        })
+        .map_err(|e| e.to_string())?;
         println!("{text}");
     } else {
         println!("{}: {report}", a.grid.display());
@@ -173,23 +197,57 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
         let r = generate(&mesh, &options, &mut |_, _, _| true).map_err(|e| e.to_string())?;
         let seconds = start.elapsed().as_secs_f64();
         let name = format!("spring net {pattern}");
-        write_svg(&a.out.join(format!("{pattern}.svg")), &r.grid, &r.quality, ColourBy::Regularity, &name)?;
+        write_svg(
+            &a.out.join(format!("{pattern}.svg")),
+            &r.grid,
+            &r.quality,
+            ColourBy::Regularity,
+            &name,
+        )?;
         // The plain mapping grid with the same node matrix size, for comparison.
         if pattern == Pattern::M1 || pattern == Pattern::M4 {
             let nodes = ex.mapping_nodes(r.resolved.m + 2, r.resolved.n + 2);
-            let mapped = connection::connect(&nodes, &springgrid::ConnectOptions::DEFAULT.with_pattern(pattern))
-                .map_err(|e| e.to_string())?
-                .grid;
+            let mapped = connection::connect(
+                &nodes,
+                &springgrid::ConnectOptions::DEFAULT.with_pattern(pattern),
+            )
+            .map_err(|e| e.to_string())?
+            .grid;
             let report = quality::evaluate(&mapped);
             let mname = format!("mapping {pattern}");
-            write_svg(&a.out.join(format!("mapping-{pattern}.svg")), &mapped, &report, ColourBy::Regularity, &mname)?;
-            rows.push(Row { name: mname, report, steps: "-".into(), seconds: 0.0 });
+            write_svg(
+                &a.out.join(format!("mapping-{pattern}.svg")),
+                &mapped,
+                &report,
+                ColourBy::Regularity,
+                &mname,
+            )?;
+            rows.push(Row {
+                name: mname,
+                report,
+                steps: "-".into(),
+                seconds: 0.0,
+            });
         }
-        let steps = format!("{} + {}", r.node_adjustment.iterations, r.relaxation.iterations);
-        rows.push(Row { name, report: r.quality, steps, seconds });
+        let steps = format!(
+            "{} + {}",
+            r.node_adjustment.iterations, r.relaxation.iterations
+        );
+        rows.push(Row {
+            name,
+            report: r.quality,
+            steps,
+            seconds,
+        });
     }
-    println!("Example `{}` ({}), target edge length {l} m:\n", ex.name(), ex.description());
-    println!("| grid | nodes | cells | mean l (m) | mean q | s | min q | mean δ (°) | max δ (°) | singular | steps | time (s) |");
+    println!(
+        "Example `{}` ({}), target edge length {l} m:\n",
+        ex.name(),
+        ex.description()
+    );
+    println!(
+        "| grid | nodes | cells | mean l (m) | mean q | s | min q | mean δ (°) | max δ (°) | singular | steps | time (s) |"
+    );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for r in &rows {
         let q = &r.report;

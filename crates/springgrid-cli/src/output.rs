@@ -69,11 +69,19 @@ struct GridJson<'a> {
 }
 
 /// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`.
-pub fn write_all(dir: &Path, input: &str, options: &GridOptions, r: &GridResult, colour: ColourBy) -> Result<(), String> {
+pub fn write_all(
+    dir: &Path,
+    input: &str,
+    options: &GridOptions,
+    r: &GridResult,
+    colour: ColourBy,
+) -> Result<(), String> {
     fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let obj_path = dir.join("grid.obj");
-    let file = fs::File::create(&obj_path).map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
-    write_grid_obj(&r.grid, &mut BufWriter::new(file)).map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
+    let file = fs::File::create(&obj_path)
+        .map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
+    write_grid_obj(&r.grid, &mut BufWriter::new(file))
+        .map_err(|e| format!("cannot write {}: {e}", obj_path.display()))?;
 
     let json = GridJson {
         springgrid_version: env!("CARGO_PKG_VERSION"),
@@ -92,26 +100,42 @@ pub fn write_all(dir: &Path, input: &str, options: &GridOptions, r: &GridResult,
         edges: r.grid.edges().into_iter().map(|(a, b)| [a, b]).collect(),
         faces: r.grid.cells.iter().map(|c| c.nodes()).collect(),
         face_q: &r.quality.cell_q,
-        vertex_delta: r.quality.vertex_fluency.iter().map(|v| v.map(|v| v.delta)).collect(),
+        vertex_delta: r
+            .quality
+            .vertex_fluency
+            .iter()
+            .map(|v| v.map(|v| v.delta))
+            .collect(),
         quality: QualitySummary::from(&r.quality),
         node_adjustment: r.node_adjustment,
         relaxation: r.relaxation,
         lscm_angle_distortion_max_deg: r.lscm_angle_distortion.to_degrees(),
     };
     let json_path = dir.join("grid.json");
-    let text = serde_json::to_string_pretty(&json).map_err(|e| format!("cannot encode the report: {e}"))?;
-    fs::write(&json_path, text).map_err(|e| format!("cannot write {}: {e}", json_path.display()))?;
+    let text = serde_json::to_string_pretty(&json)
+        .map_err(|e| format!("cannot encode the report: {e}"))?;
+    fs::write(&json_path, text)
+        .map_err(|e| format!("cannot write {}: {e}", json_path.display()))?;
 
     let title = format!("springgrid {} {}", r.resolved.pattern, input);
     write_svg(&dir.join("grid.svg"), &r.grid, &r.quality, colour, &title)
 }
 
 /// Writes an axonometric picture of `grid` coloured by `colour`.
-pub fn write_svg(path: &Path, grid: &springgrid::Grid, report: &QualityReport, colour: ColourBy, title: &str) -> Result<(), String> {
+pub fn write_svg(
+    path: &Path,
+    grid: &springgrid::Grid,
+    report: &QualityReport,
+    colour: ColourBy,
+    title: &str,
+) -> Result<(), String> {
     let svg = grid_svg(
         grid,
         report,
-        &SvgOptions::DEFAULT.with_colour_by(colour).with_view(View::Axonometric).with_title(title),
+        &SvgOptions::DEFAULT
+            .with_colour_by(colour)
+            .with_view(View::Axonometric)
+            .with_title(title),
     );
     fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }

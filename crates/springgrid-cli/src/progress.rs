@@ -14,7 +14,10 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
-        Self { quiet, start: Instant::now() }
+        Self {
+            quiet,
+            start: Instant::now(),
+        }
     }
 
     pub fn report(&mut self, stage: Stage, iteration: usize, residual: f64) -> bool {
@@ -26,7 +29,11 @@ impl Progress {
         if iteration == 0 {
             let _ = writeln!(err, "[{t:6.2}s] {}", stage.name());
         } else if iteration % 50 == 0 {
-            let _ = writeln!(err, "[{t:6.2}s]   {} step {iteration}, largest move {residual:.1e} of an edge", stage.name());
+            let _ = writeln!(
+                err,
+                "[{t:6.2}s]   {} step {iteration}, largest move {residual:.1e} of an edge",
+                stage.name()
+            );
         }
         true
     }

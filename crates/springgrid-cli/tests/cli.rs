@@ -20,7 +20,11 @@ fn run(cmd: &mut Command) -> Output {
 }
 
 fn text(o: &Output) -> String {
-    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
 }
 
 /// A flat `n x n` square patch as OBJ text, with `extra` appended.
@@ -35,7 +39,15 @@ fn square_obj(n: usize, extra: &str) -> String {
     for j in 0..n {
         for i in 0..n {
             let a = j * w + i + 1;
-            s += &format!("f {} {} {}\nf {} {} {}\n", a, a + 1, a + w + 1, a, a + w + 1, a + w);
+            s += &format!(
+                "f {} {} {}\nf {} {} {}\n",
+                a,
+                a + 1,
+                a + w + 1,
+                a,
+                a + w + 1,
+                a + w
+            );
         }
     }
     s + extra
@@ -57,14 +69,27 @@ fn generate_the_built_in_example() {
     for f in ["grid.obj", "grid.json", "grid.svg"] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
     let q = &json["quality"];
-    for key in ["q_mean", "q_std", "delta_mean", "edge_length_mean", "singular_vertices"] {
+    for key in [
+        "q_mean",
+        "q_std",
+        "delta_mean",
+        "edge_length_mean",
+        "singular_vertices",
+    ] {
         assert!(!q[key].is_null(), "quality.{key} missing");
     }
     assert!(q["q_mean"].as_f64().unwrap() >= 0.98);
-    assert_eq!(json["faces"].as_array().unwrap().len(), json["face_q"].as_array().unwrap().len());
-    assert_eq!(json["nodes"].as_array().unwrap().len(), json["vertex_delta"].as_array().unwrap().len());
+    assert_eq!(
+        json["faces"].as_array().unwrap().len(),
+        json["face_q"].as_array().unwrap().len()
+    );
+    assert_eq!(
+        json["nodes"].as_array().unwrap().len(),
+        json["vertex_delta"].as_array().unwrap().len()
+    );
     assert_eq!(json["settings"]["pattern"], "m4");
     let svg = std::fs::read_to_string(out.join("grid.svg")).unwrap();
     assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
@@ -73,7 +98,10 @@ fn generate_the_built_in_example() {
     let o = run(bin().args(["quality", "--json"]).arg(out.join("grid.obj")));
     assert!(o.status.success(), "{}", text(&o));
     let again: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let (a, b) = (again["quality"]["q_mean"].as_f64().unwrap(), q["q_mean"].as_f64().unwrap());
+    let (a, b) = (
+        again["quality"]["q_mean"].as_f64().unwrap(),
+        q["q_mean"].as_f64().unwrap(),
+    );
     assert!((a - b).abs() < 1e-12, "{a} vs {b}");
 }
 
@@ -83,11 +111,19 @@ fn generate_from_a_file_with_counts_and_each_pattern() {
     let input = write(&dir, "square.obj", &square_obj(16, ""));
     for pattern in ["m1", "m2", "m3", "m4"] {
         let out = dir.join(pattern);
-        let o = run(bin().args(["generate", "-q"]).arg(&input).args(["--pattern", pattern, "--n", "6", "--m", "5", "--out"]).arg(&out));
+        let o = run(bin()
+            .args(["generate", "-q"])
+            .arg(&input)
+            .args(["--pattern", pattern, "--n", "6", "--m", "5", "--out"])
+            .arg(&out));
         assert!(o.status.success(), "{pattern}: {}", text(&o));
         assert!(out.join("grid.obj").is_file());
     }
-    let o = run(bin().args(["generate", "-q"]).arg(&input).args(["--corners", "0,16,288,272", "--edge-length", "2", "--out"]).arg(dir.join("c")));
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&input)
+        .args(["--corners", "0,16,288,272", "--edge-length", "2", "--out"])
+        .arg(dir.join("c")));
     assert!(o.status.success(), "{}", text(&o));
 }
 
@@ -102,14 +138,21 @@ fn flatten_writes_a_planar_mesh() {
     let flat = std::fs::read_to_string(out).unwrap();
     let vs: Vec<&str> = flat.lines().filter(|l| l.starts_with("v ")).collect();
     assert_eq!(vs.len(), 81);
-    assert!(vs.iter().all(|l| l.split_whitespace().nth(3).unwrap().parse::<f64>().unwrap() == 0.0));
+    assert!(
+        vs.iter()
+            .all(|l| l.split_whitespace().nth(3).unwrap().parse::<f64>().unwrap() == 0.0)
+    );
 }
 
 #[test]
 fn quality_of_a_hand_made_grid() {
     let dir = temp_dir("quality");
     // Two unit squares side by side: q = 1 each; no interior vertex.
-    let g = write(&dir, "g.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 5 4\nf 2 3 6 5\n");
+    let g = write(
+        &dir,
+        "g.obj",
+        "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 5 4\nf 2 3 6 5\n",
+    );
     let o = run(bin().args(["quality", "--json"]).arg(&g));
     assert!(o.status.success(), "{}", text(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -123,10 +166,26 @@ fn bad_inputs_are_named() {
     let dir = temp_dir("bad");
     let n = 4;
     let cases: Vec<(&str, String, &str)> = vec![
-        ("nonmanifold.obj", square_obj(n, "v 0.5 0.5 3\nf 7 1 26\n"), "non-manifold"),
-        ("degenerate.obj", format!("{}f 1 2 3\n", "v 0 0 0\nv 1 0 0\nv 2 0 0\n"), "degenerate"),
-        ("nan.obj", square_obj(n, "").replacen("v 1 0 0", "v nan 0 0", 1), "NaN"),
-        ("two.obj", square_obj(n, "v 10 0 0\nv 11 0 0\nv 10 1 0\nf 26 27 28\n"), "components"),
+        (
+            "nonmanifold.obj",
+            square_obj(n, "v 0.5 0.5 3\nf 7 1 26\n"),
+            "non-manifold",
+        ),
+        (
+            "degenerate.obj",
+            format!("{}f 1 2 3\n", "v 0 0 0\nv 1 0 0\nv 2 0 0\n"),
+            "degenerate",
+        ),
+        (
+            "nan.obj",
+            square_obj(n, "").replacen("v 1 0 0", "v nan 0 0", 1),
+            "NaN",
+        ),
+        (
+            "two.obj",
+            square_obj(n, "v 10 0 0\nv 11 0 0\nv 10 1 0\nf 26 27 28\n"),
+            "components",
+        ),
         (
             "closed.obj",
             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n".to_string(),
@@ -137,13 +196,24 @@ fn bad_inputs_are_named() {
     ];
     for (name, body, needle) in cases {
         let p = write(&dir, name, &body);
-        let o = run(bin().args(["generate", "-q"]).arg(&p).arg("--out").arg(dir.join("o")));
+        let o = run(bin()
+            .args(["generate", "-q"])
+            .arg(&p)
+            .arg("--out")
+            .arg(dir.join("o")));
         assert!(!o.status.success(), "{name} was accepted");
         let t = text(&o);
-        assert!(t.to_lowercase().contains(&needle.to_lowercase()), "{name}: '{t}' lacks '{needle}'");
+        assert!(
+            t.to_lowercase().contains(&needle.to_lowercase()),
+            "{name}: '{t}' lacks '{needle}'"
+        );
     }
     let p = write(&dir, "ok.obj", &square_obj(n, ""));
-    let o = run(bin().args(["generate", "-q"]).arg(&p).args(["--corners", "0,4,6,24", "--out"]).arg(dir.join("o")));
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&p)
+        .args(["--corners", "0,4,6,24", "--out"])
+        .arg(dir.join("o")));
     assert!(!o.status.success());
     assert!(text(&o).contains("not on the boundary"), "{}", text(&o));
     let o = run(bin().args(["generate", "-q", "--corners", "1,2,3"]));
@@ -152,7 +222,9 @@ fn bad_inputs_are_named() {
     let o = run(bin().args(["generate", "-q"]).arg(dir.join("missing.obj")));
     assert!(!o.status.success());
     assert!(text(&o).contains("missing.obj"));
-    let o = run(bin().args(["generate", "-q", "--edge-length=-1", "--out"]).arg(dir.join("o")));
+    let o = run(bin()
+        .args(["generate", "-q", "--edge-length=-1", "--out"])
+        .arg(dir.join("o")));
     assert!(!o.status.success());
     assert!(text(&o).contains("edge length"));
 }

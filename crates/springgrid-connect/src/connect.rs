@@ -18,7 +18,10 @@ pub struct ConnectOptions {
 
 impl ConnectOptions {
     /// All defaults.
-    pub const DEFAULT: Self = Self { pattern: Pattern::M4, phase: DiagonalPhase::Rising };
+    pub const DEFAULT: Self = Self {
+        pattern: Pattern::M4,
+        phase: DiagonalPhase::Rising,
+    };
 
     /// Sets the pattern.
     pub const fn with_pattern(mut self, pattern: Pattern) -> Self {
@@ -56,9 +59,14 @@ pub enum ConnectError {
 impl std::fmt::Display for ConnectError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::TooSmall { rows, cols } => write!(f, "a {rows} x {cols} node matrix is too small to connect"),
+            Self::TooSmall { rows, cols } => {
+                write!(f, "a {rows} x {cols} node matrix is too small to connect")
+            }
             Self::OddRingForDiagrid { cols } => {
-                write!(f, "the M2 diagrid of a ring needs an even count around, not {cols}")
+                write!(
+                    f,
+                    "the M2 diagrid of a ring needs an even count around, not {cols}"
+                )
             }
         }
     }
@@ -72,7 +80,10 @@ impl std::error::Error for ConnectError {}
 ///
 /// # Errors
 /// [`ConnectError`] for a matrix too small to connect or an odd ring in M2.
-pub fn connect(matrix: &NodeMatrix, options: &ConnectOptions) -> Result<ConnectedGrid, ConnectError> {
+pub fn connect(
+    matrix: &NodeMatrix,
+    options: &ConnectOptions,
+) -> Result<ConnectedGrid, ConnectError> {
     let (rows, cols) = (matrix.rows, matrix.cols);
     if rows < 2 || cols < 2 {
         return Err(ConnectError::TooSmall { rows, cols });
@@ -80,7 +91,10 @@ pub fn connect(matrix: &NodeMatrix, options: &ConnectOptions) -> Result<Connecte
     if matrix.periodic && options.pattern == Pattern::M2 && cols % 2 == 1 {
         return Err(ConnectError::OddRingForDiagrid { cols });
     }
-    let builder = Builder { m: matrix, rising_first: options.phase == DiagonalPhase::Rising };
+    let builder = Builder {
+        m: matrix,
+        rising_first: options.phase == DiagonalPhase::Rising,
+    };
     Ok(match options.pattern {
         Pattern::M1 => builder.m1(),
         Pattern::M2 => builder.m2(),
@@ -129,7 +143,14 @@ impl Builder<'_> {
         let matrix_node = (0..self.m.rows * self.m.cols)
             .map(|k| ((k / self.m.cols) as u32, (k % self.m.cols) as u32))
             .collect();
-        ConnectedGrid { grid: Grid { nodes: self.m.positions.clone(), cells }, matrix_node, lines }
+        ConnectedGrid {
+            grid: Grid {
+                nodes: self.m.positions.clone(),
+                cells,
+            },
+            matrix_node,
+            lines,
+        }
     }
 
     fn m1(&self) -> ConnectedGrid {
@@ -149,13 +170,24 @@ impl Builder<'_> {
         self.all_nodes(cells, lines)
     }
 
-    fn line(&self, r: usize, c: usize, a: (isize, isize), b: (isize, isize), v: u32) -> Option<[u32; 3]> {
+    fn line(
+        &self,
+        r: usize,
+        c: usize,
+        a: (isize, isize),
+        b: (isize, isize),
+        v: u32,
+    ) -> Option<[u32; 3]> {
         Some([self.at(r, c, a.0, a.1)?, v, self.at(r, c, b.0, b.1)?])
     }
 
     /// Whether cell row `r` has rising diagonals `(r,c)-(r+1,c+1)`.
     fn rising(&self, r: usize, alternate: bool) -> bool {
-        if alternate { (r % 2 == 0) == self.rising_first } else { self.rising_first }
+        if alternate {
+            (r % 2 == 0) == self.rising_first
+        } else {
+            self.rising_first
+        }
     }
 
     fn triangles(&self, alternate: bool) -> ConnectedGrid {
@@ -164,7 +196,12 @@ impl Builder<'_> {
             let rising = self.rising(r, alternate);
             for c in 0..self.m.cell_cols() {
                 let c1 = self.m.next_col(c);
-                let (a, b, cc, d) = (self.idx(r, c), self.idx(r, c1), self.idx(r + 1, c1), self.idx(r + 1, c));
+                let (a, b, cc, d) = (
+                    self.idx(r, c),
+                    self.idx(r, c1),
+                    self.idx(r + 1, c1),
+                    self.idx(r + 1, c),
+                );
                 if rising {
                     cells.push(Cell::Tri([a, b, cc]));
                     cells.push(Cell::Tri([a, cc, d]));
@@ -183,8 +220,16 @@ impl Builder<'_> {
                 let v = self.idx(r, c);
                 lines.extend(self.line(r, c, (0, -1), (0, 1), v));
                 // Upper neighbours come from cell row r, lower ones from cell row r - 1.
-                let (ul, ur) = if self.rising(r, alternate) { (0, 1) } else { (-1, 0) };
-                let (ll, lr) = if self.rising(r - 1, alternate) { (-1, 0) } else { (0, 1) };
+                let (ul, ur) = if self.rising(r, alternate) {
+                    (0, 1)
+                } else {
+                    (-1, 0)
+                };
+                let (ll, lr) = if self.rising(r - 1, alternate) {
+                    (-1, 0)
+                } else {
+                    (0, 1)
+                };
                 lines.extend(self.line(r, c, (1, ul), (-1, lr), v));
                 lines.extend(self.line(r, c, (1, ur), (-1, ll), v));
             }
@@ -194,7 +239,9 @@ impl Builder<'_> {
 
     fn m2(&self) -> ConnectedGrid {
         let (rows, cols) = (self.m.rows, self.m.cols);
-        let is_corner = |r: usize, c: usize| !self.m.periodic && (r == 0 || r + 1 == rows) && (c == 0 || c + 1 == cols);
+        let is_corner = |r: usize, c: usize| {
+            !self.m.periodic && (r == 0 || r + 1 == rows) && (c == 0 || c + 1 == cols)
+        };
         let keep = |r: usize, c: usize| (r + c) % 2 == 0 || is_corner(r, c);
         let mut new_index = vec![u32::MAX; rows * cols];
         let mut nodes = Vec::new();
@@ -235,7 +282,10 @@ impl Builder<'_> {
                         cells.push(Cell::Tri([tri[0], tri[1], tri[2]]));
                     }
                     2 => {
-                        let first = ring.iter().enumerate().find(|(k, x)| x.is_some() && ring[(k + 3) % 4].is_none());
+                        let first = ring
+                            .iter()
+                            .enumerate()
+                            .find(|(k, x)| x.is_some() && ring[(k + 3) % 4].is_none());
                         if let Some((k, _)) = first {
                             if let (Some(a), Some(b)) = (ring[k], ring[(k + 1) % 4]) {
                                 cells.push(Cell::Tri([id(r, c), a, b]));
@@ -256,8 +306,14 @@ impl Builder<'_> {
                 }
                 let v = id(r, c);
                 for (a, b) in [((-1, -1), (1, 1)), ((-1, 1), (1, -1))] {
-                    let pa = self.row(r, a.0).zip(self.col(c, a.1)).map(|(rr, cc)| id(rr, cc));
-                    let pb = self.row(r, b.0).zip(self.col(c, b.1)).map(|(rr, cc)| id(rr, cc));
+                    let pa = self
+                        .row(r, a.0)
+                        .zip(self.col(c, a.1))
+                        .map(|(rr, cc)| id(rr, cc));
+                    let pb = self
+                        .row(r, b.0)
+                        .zip(self.col(c, b.1))
+                        .map(|(rr, cc)| id(rr, cc));
                     if let (Some(pa), Some(pb)) = (pa, pb) {
                         if pa != u32::MAX && pb != u32::MAX {
                             lines.push([pa, v, pb]);
@@ -266,6 +322,10 @@ impl Builder<'_> {
                 }
             }
         }
-        ConnectedGrid { grid: Grid { nodes, cells }, matrix_node, lines }
+        ConnectedGrid {
+            grid: Grid { nodes, cells },
+            matrix_node,
+            lines,
+        }
     }
 }

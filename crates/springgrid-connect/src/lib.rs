@@ -20,7 +20,12 @@ mod tests {
                 positions.push(DVec3::new(c as f64, r as f64, 0.0));
             }
         }
-        NodeMatrix { rows, cols, periodic, positions }
+        NodeMatrix {
+            rows,
+            cols,
+            periodic,
+            positions,
+        }
     }
 
     fn valences(g: &Grid) -> Vec<usize> {
@@ -53,7 +58,11 @@ mod tests {
         }
         // Positive (counter-clockwise) signed area for every cell in the plane.
         for cell in &cg.grid.cells {
-            let p: Vec<DVec3> = cell.nodes().iter().map(|&i| cg.grid.nodes[i as usize]).collect();
+            let p: Vec<DVec3> = cell
+                .nodes()
+                .iter()
+                .map(|&i| cg.grid.nodes[i as usize])
+                .collect();
             let mut area = 0.0;
             for k in 0..p.len() {
                 let (a, b) = (p[k], p[(k + 1) % p.len()]);
@@ -66,9 +75,20 @@ mod tests {
     #[test]
     fn every_pattern_is_regular_inside() {
         let m = matrix(7, 9, false);
-        for (pattern, valence) in [(Pattern::M1, 4), (Pattern::M2, 4), (Pattern::M3, 6), (Pattern::M4, 6)] {
+        for (pattern, valence) in [
+            (Pattern::M1, 4),
+            (Pattern::M2, 4),
+            (Pattern::M3, 6),
+            (Pattern::M4, 6),
+        ] {
             for phase in [DiagonalPhase::Rising, DiagonalPhase::Falling] {
-                let cg = connect(&m, &ConnectOptions::DEFAULT.with_pattern(pattern).with_phase(phase)).unwrap();
+                let cg = connect(
+                    &m,
+                    &ConnectOptions::DEFAULT
+                        .with_pattern(pattern)
+                        .with_phase(phase),
+                )
+                .unwrap();
                 check(&cg, valence);
             }
         }
@@ -78,8 +98,22 @@ mod tests {
     fn counts() {
         let m = matrix(5, 6, false);
         let o = ConnectOptions::DEFAULT;
-        assert_eq!(connect(&m, &o.with_pattern(Pattern::M1)).unwrap().grid.cells.len(), 4 * 5);
-        assert_eq!(connect(&m, &o.with_pattern(Pattern::M3)).unwrap().grid.cells.len(), 2 * 4 * 5);
+        assert_eq!(
+            connect(&m, &o.with_pattern(Pattern::M1))
+                .unwrap()
+                .grid
+                .cells
+                .len(),
+            4 * 5
+        );
+        assert_eq!(
+            connect(&m, &o.with_pattern(Pattern::M3))
+                .unwrap()
+                .grid
+                .cells
+                .len(),
+            2 * 4 * 5
+        );
         let m1 = connect(&m, &o.with_pattern(Pattern::M1)).unwrap();
         // Two lines per interior node.
         assert_eq!(m1.lines.len(), 2 * 3 * 4);
@@ -94,7 +128,12 @@ mod tests {
     #[test]
     fn ring_has_no_seam() {
         let m = matrix(5, 8, true);
-        for (pattern, valence) in [(Pattern::M1, 4), (Pattern::M2, 4), (Pattern::M3, 6), (Pattern::M4, 6)] {
+        for (pattern, valence) in [
+            (Pattern::M1, 4),
+            (Pattern::M2, 4),
+            (Pattern::M3, 6),
+            (Pattern::M4, 6),
+        ] {
             let cg = connect(&m, &ConnectOptions::DEFAULT.with_pattern(pattern)).unwrap();
             cg.grid.check_invariants().unwrap();
             let boundary = cg.grid.boundary_nodes();
@@ -107,17 +146,31 @@ mod tests {
                 }
             }
         }
-        assert!(connect(&matrix(5, 7, true), &ConnectOptions::DEFAULT.with_pattern(Pattern::M2)).is_err());
+        assert!(
+            connect(
+                &matrix(5, 7, true),
+                &ConnectOptions::DEFAULT.with_pattern(Pattern::M2)
+            )
+            .is_err()
+        );
     }
 
     #[test]
     fn m4_phase_splits_chosen_corners() {
         let m = matrix(4, 5, false);
         let diagonal_at = |cg: &ConnectedGrid, node: u32| {
-            cg.grid.cells.iter().filter(|c| c.nodes().contains(&node)).count()
+            cg.grid
+                .cells
+                .iter()
+                .filter(|c| c.nodes().contains(&node))
+                .count()
         };
         let rising = connect(&m, &ConnectOptions::DEFAULT).unwrap();
-        let falling = connect(&m, &ConnectOptions::DEFAULT.with_phase(DiagonalPhase::Falling)).unwrap();
+        let falling = connect(
+            &m,
+            &ConnectOptions::DEFAULT.with_phase(DiagonalPhase::Falling),
+        )
+        .unwrap();
         // Corner (0,0) is split (two triangles) with rising row 0, left to one with falling.
         assert_eq!(diagonal_at(&rising, 0), 2);
         assert_eq!(diagonal_at(&falling, 0), 1);

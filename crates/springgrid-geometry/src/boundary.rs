@@ -35,14 +35,21 @@ impl fmt::Display for SidesError {
             Self::WrongBoundaryLoopCount { found, expected } => write!(
                 f,
                 "the surface has {found} boundary loops but a {} needs exactly {expected}",
-                if *expected == 1 { "four-sided patch" } else { "ringed surface" }
+                if *expected == 1 {
+                    "four-sided patch"
+                } else {
+                    "ringed surface"
+                }
             ),
             Self::CornerNotOnBoundary { vertex } => write!(
                 f,
                 "corner vertex {vertex} is not on the boundary loop: name four boundary vertices or use auto corners"
             ),
             Self::RepeatedCorner { vertex } => {
-                write!(f, "corner vertex {vertex} is given twice: name four different boundary vertices")
+                write!(
+                    f,
+                    "corner vertex {vertex} is given twice: name four different boundary vertices"
+                )
             }
             Self::TooFewBoundaryVertices { found } => write!(
                 f,
@@ -75,7 +82,10 @@ impl PatchSides {
     pub fn new(mesh: &SurfaceMesh, corners: CornerSpec) -> Result<Self, SidesError> {
         let loops = mesh.boundary_loops();
         if loops.len() != 1 {
-            return Err(SidesError::WrongBoundaryLoopCount { found: loops.len(), expected: 1 });
+            return Err(SidesError::WrongBoundaryLoopCount {
+                found: loops.len(),
+                expected: 1,
+            });
         }
         let lp = &loops[0];
         if lp.len() < 4 {
@@ -88,7 +98,10 @@ impl PatchSides {
                     if vs[..k].contains(&v) {
                         return Err(SidesError::RepeatedCorner { vertex: v });
                     }
-                    let i = lp.iter().position(|&w| w == v).ok_or(SidesError::CornerNotOnBoundary { vertex: v })?;
+                    let i = lp
+                        .iter()
+                        .position(|&w| w == v)
+                        .ok_or(SidesError::CornerNotOnBoundary { vertex: v })?;
                     at.push(i);
                 }
                 // Keep the user's first corner first, the rest in loop order after it.
@@ -198,7 +211,13 @@ mod tests {
         assert_eq!(s.sides[0].first(), Some(&34));
         assert_eq!(s.sides[3].last(), Some(&34));
         let f2 = s.side_forward(2);
-        assert_eq!(f2.first(), s.sides[3].last().map(|_| &s.corners[0]).and(Some(&s.corners[3])));
+        assert_eq!(
+            f2.first(),
+            s.sides[3]
+                .last()
+                .map(|_| &s.corners[0])
+                .and(Some(&s.corners[3]))
+        );
     }
 
     #[test]

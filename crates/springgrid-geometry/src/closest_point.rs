@@ -91,12 +91,19 @@ const WALK_STEPS: usize = 8;
 impl SurfaceIndex {
     /// Builds the index of `mesh`.
     pub fn new(mesh: &SurfaceMesh) -> Self {
-        let tris: Vec<[DVec3; 3]> = (0..mesh.triangles().len()).map(|t| mesh.triangle_points(t)).collect();
+        let tris: Vec<[DVec3; 3]> = (0..mesh.triangles().len())
+            .map(|t| mesh.triangle_points(t))
+            .collect();
         let centroids: Vec<DVec3> = tris.iter().map(|t| (t[0] + t[1] + t[2]) / 3.0).collect();
         let mut order: Vec<u32> = (0..tris.len() as u32).collect();
         let mut nodes = Vec::with_capacity(2 * tris.len() / LEAF_SIZE + 1);
         build(&mut nodes, &mut order, 0, tris.len(), &tris, &centroids);
-        Self { nodes, order, tris, neighbours: mesh.neighbours().to_vec() }
+        Self {
+            nodes,
+            order,
+            tris,
+            neighbours: mesh.neighbours().to_vec(),
+        }
     }
 
     /// Number of triangles indexed.
@@ -117,7 +124,12 @@ impl SurfaceIndex {
             if best.is_some_and(|bst| d >= bst.distance_squared) {
                 return None;
             }
-            let here = SurfacePoint { point: q, triangle: t, barycentric: w, distance_squared: d };
+            let here = SurfacePoint {
+                point: q,
+                triangle: t,
+                barycentric: w,
+                distance_squared: d,
+            };
             let zeros = w.iter().filter(|&&x| x <= 0.0).count();
             match zeros {
                 0 => return Some(here),
@@ -145,7 +157,12 @@ impl SurfaceIndex {
     /// relaxation is the common case. Otherwise the hierarchy is searched, seeded with the
     /// hint's distance so that few boxes are opened.
     pub fn closest_point(&self, p: DVec3, hint: Option<u32>) -> SurfacePoint {
-        let mut best = SurfacePoint { point: p, triangle: 0, barycentric: [1.0, 0.0, 0.0], distance_squared: f64::INFINITY };
+        let mut best = SurfacePoint {
+            point: p,
+            triangle: 0,
+            barycentric: [1.0, 0.0, 0.0],
+            distance_squared: f64::INFINITY,
+        };
         if let Some(t) = hint.filter(|&t| (t as usize) < self.tris.len()) {
             if let Some(hit) = self.walk(p, t) {
                 return hit;
@@ -157,7 +174,12 @@ impl SurfaceIndex {
 
     /// The closest point by the full hierarchy search alone (no walk).
     pub fn closest_point_exact(&self, p: DVec3) -> SurfacePoint {
-        let best = SurfacePoint { point: p, triangle: 0, barycentric: [1.0, 0.0, 0.0], distance_squared: f64::INFINITY };
+        let best = SurfacePoint {
+            point: p,
+            triangle: 0,
+            barycentric: [1.0, 0.0, 0.0],
+            distance_squared: f64::INFINITY,
+        };
         self.search(p, best)
     }
 
@@ -177,10 +199,22 @@ impl SurfaceIndex {
             } else {
                 let left = stack[top] + 1;
                 let right = node.start;
-                let dl = box_distance_squared(p, self.nodes[left as usize].lo, self.nodes[left as usize].hi);
-                let dr = box_distance_squared(p, self.nodes[right as usize].lo, self.nodes[right as usize].hi);
+                let dl = box_distance_squared(
+                    p,
+                    self.nodes[left as usize].lo,
+                    self.nodes[left as usize].hi,
+                );
+                let dr = box_distance_squared(
+                    p,
+                    self.nodes[right as usize].lo,
+                    self.nodes[right as usize].hi,
+                );
                 // Push the farther child first so the nearer one is opened first.
-                let (first, second) = if dl < dr { (right, left) } else { (left, right) };
+                let (first, second) = if dl < dr {
+                    (right, left)
+                } else {
+                    (left, right)
+                };
                 if top + 2 <= stack.len() {
                     stack[top] = first;
                     stack[top + 1] = second;
@@ -197,7 +231,12 @@ impl SurfaceIndex {
         let (q, bary) = closest_on_triangle(p, a, b, c);
         let d = q.distance_squared(p);
         if d < best.distance_squared {
-            *best = SurfacePoint { point: q, triangle: t, barycentric: bary, distance_squared: d };
+            *best = SurfacePoint {
+                point: q,
+                triangle: t,
+                barycentric: bary,
+                distance_squared: d,
+            };
         }
     }
 }
@@ -207,7 +246,14 @@ fn box_distance_squared(p: DVec3, lo: DVec3, hi: DVec3) -> f64 {
     d.length_squared()
 }
 
-fn build(nodes: &mut Vec<Node>, order: &mut [u32], start: usize, end: usize, tris: &[[DVec3; 3]], centroids: &[DVec3]) -> usize {
+fn build(
+    nodes: &mut Vec<Node>,
+    order: &mut [u32],
+    start: usize,
+    end: usize,
+    tris: &[[DVec3; 3]],
+    centroids: &[DVec3],
+) -> usize {
     let mut lo = DVec3::splat(f64::INFINITY);
     let mut hi = DVec3::splat(f64::NEG_INFINITY);
     for &t in &order[start..end] {
@@ -217,7 +263,12 @@ fn build(nodes: &mut Vec<Node>, order: &mut [u32], start: usize, end: usize, tri
         }
     }
     let me = nodes.len();
-    nodes.push(Node { lo, hi, start: start as u32, count: (end - start) as u32 });
+    nodes.push(Node {
+        lo,
+        hi,
+        start: start as u32,
+        count: (end - start) as u32,
+    });
     if end - start <= LEAF_SIZE {
         return me;
     }
@@ -228,7 +279,13 @@ fn build(nodes: &mut Vec<Node>, order: &mut [u32], start: usize, end: usize, tri
         chi = chi.max(centroids[t as usize]);
     }
     let ext = chi - clo;
-    let axis = if ext.x >= ext.y && ext.x >= ext.z { 0 } else if ext.y >= ext.z { 1 } else { 2 };
+    let axis = if ext.x >= ext.y && ext.x >= ext.z {
+        0
+    } else if ext.y >= ext.z {
+        1
+    } else {
+        2
+    };
     let mid = (start + end) / 2;
     order[start..end].select_nth_unstable_by(mid - start, |&a, &b| {
         centroids[a as usize][axis].total_cmp(&centroids[b as usize][axis])
@@ -287,9 +344,18 @@ mod tests {
     #[test]
     fn triangle_regions() {
         let (a, b, c) = (DVec3::ZERO, DVec3::X, DVec3::Y);
-        assert_eq!(closest_on_triangle(DVec3::new(-1.0, -1.0, 0.0), a, b, c).0, a);
-        assert_eq!(closest_on_triangle(DVec3::new(0.25, 0.25, 3.0), a, b, c).0, DVec3::new(0.25, 0.25, 0.0));
-        assert_eq!(closest_on_triangle(DVec3::new(0.5, -2.0, 1.0), a, b, c).0, DVec3::new(0.5, 0.0, 0.0));
+        assert_eq!(
+            closest_on_triangle(DVec3::new(-1.0, -1.0, 0.0), a, b, c).0,
+            a
+        );
+        assert_eq!(
+            closest_on_triangle(DVec3::new(0.25, 0.25, 3.0), a, b, c).0,
+            DVec3::new(0.25, 0.25, 0.0)
+        );
+        assert_eq!(
+            closest_on_triangle(DVec3::new(0.5, -2.0, 1.0), a, b, c).0,
+            DVec3::new(0.5, 0.0, 0.0)
+        );
         let (q, _) = closest_on_triangle(DVec3::new(1.0, 1.0, 0.0), a, b, c);
         assert!(q.distance(DVec3::new(0.5, 0.5, 0.0)) < 1e-15);
     }

@@ -68,7 +68,10 @@ impl Grid {
         if edges.is_empty() {
             return 0.0;
         }
-        edges.iter().map(|&(a, b)| self.nodes[a as usize].distance(self.nodes[b as usize])).sum::<f64>()
+        edges
+            .iter()
+            .map(|&(a, b)| self.nodes[a as usize].distance(self.nodes[b as usize]))
+            .sum::<f64>()
             / edges.len() as f64
     }
 
@@ -127,7 +130,11 @@ impl Grid {
             let v = cell.nodes();
             for k in 0..v.len() {
                 if v[k] as usize >= self.nodes.len() {
-                    return Err(format!("cell {c} names node {} of {}", v[k], self.nodes.len()));
+                    return Err(format!(
+                        "cell {c} names node {} of {}",
+                        v[k],
+                        self.nodes.len()
+                    ));
                 }
                 for l in k + 1..v.len() {
                     if v[k] == v[l] {
@@ -182,13 +189,21 @@ impl NodeMatrix {
 
     /// Number of cells across a row: `cols - 1`, or `cols` when periodic.
     pub fn cell_cols(&self) -> usize {
-        if self.periodic { self.cols } else { self.cols - 1 }
+        if self.periodic {
+            self.cols
+        } else {
+            self.cols - 1
+        }
     }
 
     /// Column after `c` (wrapping when periodic).
     #[inline]
     pub fn next_col(&self, c: usize) -> usize {
-        if self.periodic { (c + 1) % self.cols } else { c + 1 }
+        if self.periodic {
+            (c + 1) % self.cols
+        } else {
+            c + 1
+        }
     }
 
     /// The matrix as a quadrilateral grid: cell `(r, c)` is `(r,c) (r,c+1) (r+1,c+1) (r+1,c)`.
@@ -205,7 +220,10 @@ impl NodeMatrix {
                 ]));
             }
         }
-        Grid { nodes: self.positions.clone(), cells }
+        Grid {
+            nodes: self.positions.clone(),
+            cells,
+        }
     }
 }
 
@@ -220,7 +238,12 @@ mod tests {
                 positions.push(DVec3::new(c as f64, r as f64, 0.0));
             }
         }
-        NodeMatrix { rows, cols, periodic, positions }
+        NodeMatrix {
+            rows,
+            cols,
+            periodic,
+            positions,
+        }
     }
 
     #[test]

@@ -53,7 +53,9 @@ impl Polyline {
     /// `count + 1` points splitting the polyline into `count` equal-length segments,
     /// both end points included.
     pub fn divide(&self, count: usize) -> Vec<DVec3> {
-        (0..=count).map(|i| self.point_at_fraction(i as f64 / count as f64)).collect()
+        (0..=count)
+            .map(|i| self.point_at_fraction(i as f64 / count as f64))
+            .collect()
     }
 
     /// Segment index and local parameter of arc length `s`.
@@ -64,7 +66,11 @@ impl Polyline {
             Err(i) => (i.max(1) - 1).min(self.points.len() - 2),
         };
         let len = self.cumulative[seg + 1] - self.cumulative[seg];
-        let t = if len > 0.0 { (s - self.cumulative[seg]) / len } else { 0.0 };
+        let t = if len > 0.0 {
+            (s - self.cumulative[seg]) / len
+        } else {
+            0.0
+        };
         (seg, t.clamp(0.0, 1.0))
     }
 
@@ -76,7 +82,8 @@ impl Polyline {
             let (q, t) = closest_on_segment(p, self.points[seg], self.points[seg + 1]);
             let d = q.distance_squared(p);
             if d < best.2 {
-                let s = self.cumulative[seg] + t * (self.cumulative[seg + 1] - self.cumulative[seg]);
+                let s =
+                    self.cumulative[seg] + t * (self.cumulative[seg + 1] - self.cumulative[seg]);
                 best = (q, s, d);
             }
         }
@@ -132,7 +139,9 @@ pub fn closest_on_segment(p: DVec3, a: DVec3, b: DVec3) -> (DVec3, f64) {
 
 /// `count + 1` points evenly spaced on the straight segment `ab` in the parameter plane.
 pub fn divide_segment_2d(a: DVec2, b: DVec2, count: usize) -> Vec<DVec2> {
-    (0..=count).map(|i| a.lerp(b, i as f64 / count as f64)).collect()
+    (0..=count)
+        .map(|i| a.lerp(b, i as f64 / count as f64))
+        .collect()
 }
 
 #[cfg(test)]
@@ -141,7 +150,11 @@ mod tests {
 
     #[test]
     fn lengths_and_division() {
-        let pl = Polyline::new(vec![DVec3::ZERO, DVec3::new(3.0, 0.0, 0.0), DVec3::new(3.0, 4.0, 0.0)]);
+        let pl = Polyline::new(vec![
+            DVec3::ZERO,
+            DVec3::new(3.0, 0.0, 0.0),
+            DVec3::new(3.0, 4.0, 0.0),
+        ]);
         assert_eq!(pl.length(), 7.0);
         assert_eq!(pl.point_at_length(5.0), DVec3::new(3.0, 2.0, 0.0));
         let d = pl.divide(7);
@@ -153,10 +166,12 @@ mod tests {
 
     #[test]
     fn closest_walk_agrees_with_scan() {
-        let pts: Vec<DVec3> = (0..50).map(|i| {
-            let a = i as f64 * 0.1;
-            DVec3::new(a.cos() * 5.0, a.sin() * 5.0, 0.0)
-        }).collect();
+        let pts: Vec<DVec3> = (0..50)
+            .map(|i| {
+                let a = i as f64 * 0.1;
+                DVec3::new(a.cos() * 5.0, a.sin() * 5.0, 0.0)
+            })
+            .collect();
         let pl = Polyline::new(pts);
         for k in 0..40 {
             let a = k as f64 * 0.11 + 0.05;

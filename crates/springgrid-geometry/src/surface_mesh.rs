@@ -16,7 +16,11 @@ pub enum SurfaceError {
     /// A coordinate is NaN or infinite.
     NonFiniteCoordinate { vertex: usize },
     /// A triangle names a vertex that does not exist.
-    IndexOutOfRange { triangle: usize, vertex: u32, vertex_count: usize },
+    IndexOutOfRange {
+        triangle: usize,
+        vertex: u32,
+        vertex_count: usize,
+    },
     /// A triangle names the same vertex twice.
     RepeatedVertex { triangle: usize },
     /// A triangle has (almost) zero area.
@@ -41,7 +45,11 @@ impl fmt::Display for SurfaceError {
                 f,
                 "vertex {vertex} has a NaN or infinite coordinate: fix or remove that vertex"
             ),
-            Self::IndexOutOfRange { triangle, vertex, vertex_count } => write!(
+            Self::IndexOutOfRange {
+                triangle,
+                vertex,
+                vertex_count,
+            } => write!(
                 f,
                 "triangle {triangle} names vertex {vertex}, but the mesh has only {vertex_count} vertices"
             ),
@@ -115,7 +123,11 @@ impl SurfaceMesh {
         for (t, tri) in triangles.iter().enumerate() {
             for &v in tri {
                 if v as usize >= vertex_count {
-                    return Err(SurfaceError::IndexOutOfRange { triangle: t, vertex: v, vertex_count });
+                    return Err(SurfaceError::IndexOutOfRange {
+                        triangle: t,
+                        vertex: v,
+                        vertex_count,
+                    });
                 }
             }
             if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
@@ -125,13 +137,18 @@ impl SurfaceMesh {
         let mut edge_sum = 0.0;
         for tri in &triangles {
             for k in 0..3 {
-                edge_sum += positions[tri[k] as usize].distance(positions[tri[(k + 1) % 3] as usize]);
+                edge_sum +=
+                    positions[tri[k] as usize].distance(positions[tri[(k + 1) % 3] as usize]);
             }
         }
         let mean_edge = edge_sum / (3 * triangles.len()) as f64;
         let min_area = tolerance::DEGENERATE_AREA_RELATIVE * mean_edge * mean_edge;
         for (t, tri) in triangles.iter().enumerate() {
-            let area = triangle_area(positions[tri[0] as usize], positions[tri[1] as usize], positions[tri[2] as usize]);
+            let area = triangle_area(
+                positions[tri[0] as usize],
+                positions[tri[1] as usize],
+                positions[tri[2] as usize],
+            );
             if area.is_nan() || area <= min_area {
                 return Err(SurfaceError::DegenerateTriangle { triangle: t, area });
             }
@@ -145,7 +162,13 @@ impl SurfaceMesh {
         if boundary_loops.is_empty() {
             return Err(SurfaceError::NoBoundary);
         }
-        Ok(Self { positions, triangles, neighbours, boundary_loops, mean_edge })
+        Ok(Self {
+            positions,
+            triangles,
+            neighbours,
+            boundary_loops,
+            mean_edge,
+        })
     }
 
     /// Vertex positions, `#V` points.
@@ -177,7 +200,11 @@ impl SurfaceMesh {
     /// The three corner points of triangle `t`.
     pub fn triangle_points(&self, t: usize) -> [DVec3; 3] {
         let [a, b, c] = self.triangles[t];
-        [self.positions[a as usize], self.positions[b as usize], self.positions[c as usize]]
+        [
+            self.positions[a as usize],
+            self.positions[b as usize],
+            self.positions[c as usize],
+        ]
     }
 
     /// Total area of the surface.
@@ -315,7 +342,9 @@ fn build_boundary_loops(
             lp.push(v);
             v = next[v as usize];
             if v == u32::MAX {
-                return Err(SurfaceError::NonManifoldVertex { vertex: *lp.last().unwrap_or(&0) });
+                return Err(SurfaceError::NonManifoldVertex {
+                    vertex: *lp.last().unwrap_or(&0),
+                });
             }
         }
         if v as usize != start {
@@ -374,17 +403,30 @@ mod tests {
     fn rejects_nan() {
         let (mut p, t) = square(2);
         p[3].y = f64::NAN;
-        assert_eq!(SurfaceMesh::new(p, t).unwrap_err(), SurfaceError::NonFiniteCoordinate { vertex: 3 });
+        assert_eq!(
+            SurfaceMesh::new(p, t).unwrap_err(),
+            SurfaceError::NonFiniteCoordinate { vertex: 3 }
+        );
     }
 
     #[test]
     fn rejects_out_of_range_and_repeated() {
         let (p, mut t) = square(2);
         t[1][2] = 99;
-        assert!(matches!(SurfaceMesh::new(p.clone(), t), Err(SurfaceError::IndexOutOfRange { triangle: 1, vertex: 99, .. })));
+        assert!(matches!(
+            SurfaceMesh::new(p.clone(), t),
+            Err(SurfaceError::IndexOutOfRange {
+                triangle: 1,
+                vertex: 99,
+                ..
+            })
+        ));
         let (_, mut t) = square(2);
         t[0] = [0, 0, 1];
-        assert_eq!(SurfaceMesh::new(p, t).unwrap_err(), SurfaceError::RepeatedVertex { triangle: 0 });
+        assert_eq!(
+            SurfaceMesh::new(p, t).unwrap_err(),
+            SurfaceError::RepeatedVertex { triangle: 0 }
+        );
     }
 
     #[test]
@@ -392,9 +434,12 @@ mod tests {
         let (mut p, t) = square(2);
         // Collapse vertex 4 (centre) onto the segment 0-8 diagonal makes triangles 0 and 1 slivers.
         p[1] = DVec3::new(0.5, 0.0, 0.0);
-        p[4] = DVec3::new(0.5, 0.0, 0.0) ;
+        p[4] = DVec3::new(0.5, 0.0, 0.0);
         let err = SurfaceMesh::new(p, t).unwrap_err();
-        assert!(matches!(err, SurfaceError::DegenerateTriangle { .. }), "{err}");
+        assert!(
+            matches!(err, SurfaceError::DegenerateTriangle { .. }),
+            "{err}"
+        );
     }
 
     #[test]
@@ -403,14 +448,20 @@ mod tests {
         p.push(DVec3::new(0.5, 0.5, 1.0));
         t.push([0, 4, 3]);
         let err = SurfaceMesh::new(p, t).unwrap_err();
-        assert!(matches!(err, SurfaceError::NonManifoldEdge { triangles: 3, .. }), "{err}");
+        assert!(
+            matches!(err, SurfaceError::NonManifoldEdge { triangles: 3, .. }),
+            "{err}"
+        );
     }
 
     #[test]
     fn rejects_flipped_triangle() {
         let (p, mut t) = square(2);
         t[3].swap(1, 2);
-        assert!(matches!(SurfaceMesh::new(p, t), Err(SurfaceError::InconsistentOrientation { .. })));
+        assert!(matches!(
+            SurfaceMesh::new(p, t),
+            Err(SurfaceError::InconsistentOrientation { .. })
+        ));
     }
 
     #[test]
@@ -423,14 +474,20 @@ mod tests {
         for tri in t.clone() {
             t.push([tri[0] + off, tri[1] + off, tri[2] + off]);
         }
-        assert_eq!(SurfaceMesh::new(p, t).unwrap_err(), SurfaceError::SeveralComponents { count: 2 });
+        assert_eq!(
+            SurfaceMesh::new(p, t).unwrap_err(),
+            SurfaceError::SeveralComponents { count: 2 }
+        );
     }
 
     #[test]
     fn rejects_closed_mesh() {
         let p = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z];
         let t = vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]];
-        assert_eq!(SurfaceMesh::new(p, t).unwrap_err(), SurfaceError::NoBoundary);
+        assert_eq!(
+            SurfaceMesh::new(p, t).unwrap_err(),
+            SurfaceError::NoBoundary
+        );
     }
 
     #[test]
@@ -438,8 +495,16 @@ mod tests {
         // 3 x 3 squares with the centre square and the top-right square removed: the two
         // squares beside them touch only at vertex 10, where the boundary passes twice.
         let (p, t) = square(3);
-        let t: Vec<[u32; 3]> = t.into_iter().enumerate().filter(|(k, _)| ![8, 9, 16, 17].contains(k)).map(|(_, t)| t).collect();
-        assert_eq!(SurfaceMesh::new(p, t).unwrap_err(), SurfaceError::NonManifoldVertex { vertex: 10 });
+        let t: Vec<[u32; 3]> = t
+            .into_iter()
+            .enumerate()
+            .filter(|(k, _)| ![8, 9, 16, 17].contains(k))
+            .map(|(_, t)| t)
+            .collect();
+        assert_eq!(
+            SurfaceMesh::new(p, t).unwrap_err(),
+            SurfaceError::NonManifoldVertex { vertex: 10 }
+        );
     }
 
     #[test]

@@ -45,8 +45,12 @@ impl InitialGridOptions {
     /// Default `ρ`: the middle of the paper's range `(0, 0.2)`.
     pub const DEFAULT_RHO: f64 = 0.1;
     /// All defaults.
-    pub const DEFAULT: Self =
-        Self { n: Self::DEFAULT_N, m: Self::DEFAULT_M, rho: Self::DEFAULT_RHO, line_pair: LinePair::First };
+    pub const DEFAULT: Self = Self {
+        n: Self::DEFAULT_N,
+        m: Self::DEFAULT_M,
+        rho: Self::DEFAULT_RHO,
+        line_pair: LinePair::First,
+    };
 
     /// Sets `n` and `m`.
     pub const fn with_counts(mut self, n: usize, m: usize) -> Self {
@@ -91,13 +95,22 @@ impl fmt::Display for InitialGridError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::TooFewLines { n, m } => {
-                write!(f, "n = {n} and m = {m}: both need at least one interior line")
+                write!(
+                    f,
+                    "n = {n} and m = {m}: both need at least one interior line"
+                )
             }
             Self::RhoOutOfRange { rho } => {
-                write!(f, "rho = {rho} is outside (0, 0.2), the range of the paper's Eq. (14)")
+                write!(
+                    f,
+                    "rho = {rho} is outside (0, 0.2), the range of the paper's Eq. (14)"
+                )
             }
             Self::UvCountMismatch { uv, vertices } => {
-                write!(f, "the parameterization has {uv} points for a mesh of {vertices} vertices")
+                write!(
+                    f,
+                    "the parameterization has {uv} points for a mesh of {vertices} vertices"
+                )
             }
             Self::DegenerateLine { line } => write!(
                 f,
@@ -132,7 +145,12 @@ struct SideCurve {
 
 impl SideCurve {
     fn new(mesh: &SurfaceMesh, uv: &[DVec2], chain: &[u32]) -> Self {
-        let xyz = Polyline::new(chain.iter().map(|&v| mesh.positions()[v as usize]).collect());
+        let xyz = Polyline::new(
+            chain
+                .iter()
+                .map(|&v| mesh.positions()[v as usize])
+                .collect(),
+        );
         let uv = chain.iter().map(|&v| uv[v as usize]).collect();
         Self { xyz, uv }
     }
@@ -149,8 +167,15 @@ impl SideCurve {
             loop {
                 let len = pts[seg].distance(pts[seg + 1]);
                 if acc + len >= s || seg + 2 == pts.len() {
-                    let t = if len > 0.0 { ((s - acc) / len).clamp(0.0, 1.0) } else { 0.0 };
-                    out.push((pts[seg].lerp(pts[seg + 1], t), self.uv[seg].lerp(self.uv[seg + 1], t)));
+                    let t = if len > 0.0 {
+                        ((s - acc) / len).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    out.push((
+                        pts[seg].lerp(pts[seg + 1], t),
+                        self.uv[seg].lerp(self.uv[seg + 1], t),
+                    ));
                     break;
                 }
                 acc += len;
@@ -174,7 +199,12 @@ pub fn initial_grid(
     sides: &PatchSides,
     options: &InitialGridOptions,
 ) -> Result<InitialGrid, InitialGridError> {
-    let InitialGridOptions { n, m, rho, line_pair } = *options;
+    let InitialGridOptions {
+        n,
+        m,
+        rho,
+        line_pair,
+    } = *options;
     if n == 0 || m == 0 {
         return Err(InitialGridError::TooFewLines { n, m });
     }
@@ -182,7 +212,10 @@ pub fn initial_grid(
         return Err(InitialGridError::RhoOutOfRange { rho });
     }
     if uv.len() != mesh.positions().len() {
-        return Err(InitialGridError::UvCountMismatch { uv: uv.len(), vertices: mesh.positions().len() });
+        return Err(InitialGridError::UvCountMismatch {
+            uv: uv.len(),
+            vertices: mesh.positions().len(),
+        });
     }
     let k = match line_pair {
         LinePair::First => 0,
@@ -204,7 +237,9 @@ pub fn initial_grid(
 
     let a = row_first.divide(n + 1);
     let b = row_last.divide(n + 1);
-    let d_min = (1..=n).map(|i| a[i].1.distance(b[i].1)).fold(f64::INFINITY, f64::min);
+    let d_min = (1..=n)
+        .map(|i| a[i].1.distance(b[i].1))
+        .fold(f64::INFINITY, f64::min);
     if let Some(line) = (1..=n).find(|&i| a[i].1.distance(b[i].1) <= 0.0) {
         return Err(InitialGridError::DegenerateLine { line });
     }
@@ -256,7 +291,12 @@ pub fn initial_grid(
         positions[(rows - 1) * cols + c] = *p;
     }
     Ok(InitialGrid {
-        nodes: NodeMatrix { rows, cols, periodic: false, positions },
+        nodes: NodeMatrix {
+            rows,
+            cols,
+            periodic: false,
+            positions,
+        },
         sides: [row_first.xyz, col_last.xyz, row_last.xyz, col_first.xyz],
         clamped_samples,
         samples,
@@ -293,12 +333,22 @@ mod tests {
     fn rectangle_gives_a_uniform_lattice() {
         let (mesh, uv) = rect();
         let sides = PatchSides::new(&mesh, CornerSpec::Vertices([0, 8, 44, 36])).unwrap();
-        let g = initial_grid(&mesh, &uv, &sides, &InitialGridOptions::DEFAULT.with_counts(7, 3)).unwrap();
+        let g = initial_grid(
+            &mesh,
+            &uv,
+            &sides,
+            &InitialGridOptions::DEFAULT.with_counts(7, 3),
+        )
+        .unwrap();
         assert_eq!((g.nodes.rows, g.nodes.cols), (5, 9));
         for r in 0..5 {
             for c in 0..9 {
                 let want = DVec3::new(c as f64 * 0.5, r as f64 * 0.5, 0.0);
-                assert!(g.nodes.at(r, c).distance(want) < 1e-9, "({r},{c}) {} vs {want}", g.nodes.at(r, c));
+                assert!(
+                    g.nodes.at(r, c).distance(want) < 1e-9,
+                    "({r},{c}) {} vs {want}",
+                    g.nodes.at(r, c)
+                );
             }
         }
         assert_eq!(g.clamped_samples, 0);
@@ -310,7 +360,9 @@ mod tests {
     fn second_pair_turns_the_grid() {
         let (mesh, uv) = rect();
         let sides = PatchSides::new(&mesh, CornerSpec::Vertices([0, 8, 44, 36])).unwrap();
-        let opts = InitialGridOptions::DEFAULT.with_counts(3, 7).with_line_pair(LinePair::Second);
+        let opts = InitialGridOptions::DEFAULT
+            .with_counts(3, 7)
+            .with_line_pair(LinePair::Second);
         let g = initial_grid(&mesh, &uv, &sides, &opts).unwrap();
         assert_eq!((g.nodes.rows, g.nodes.cols), (9, 5));
         // Row 0 now lies on the right side x = 4.

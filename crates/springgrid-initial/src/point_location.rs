@@ -41,7 +41,9 @@ impl<'a> PlanarLocator<'a> {
             hi = hi.max(p);
         }
         let ext = (hi - lo).max(DVec2::splat(f64::MIN_POSITIVE));
-        let cell = ((ext.x * ext.y) / triangles.len().max(1) as f64).sqrt().max(ext.max_element() * 1e-6);
+        let cell = ((ext.x * ext.y) / triangles.len().max(1) as f64)
+            .sqrt()
+            .max(ext.max_element() * 1e-6);
         let nx = ((ext.x / cell).ceil() as usize).max(1);
         let ny = ((ext.y / cell).ceil() as usize).max(1);
         let mut counts = vec![0u32; nx * ny + 1];
@@ -81,7 +83,16 @@ impl<'a> PlanarLocator<'a> {
                 }
             }
         }
-        Self { uv, triangles, lo, cell, nx, ny, start, items }
+        Self {
+            uv,
+            triangles,
+            lo,
+            cell,
+            nx,
+            ny,
+            start,
+            items,
+        }
     }
 
     fn bucket(&self, i: usize, j: usize) -> &[u32] {
@@ -103,12 +114,17 @@ impl<'a> PlanarLocator<'a> {
     pub fn locate(&self, p: DVec2) -> Location {
         let fi = ((p.x - self.lo.x) / self.cell).floor();
         let fj = ((p.y - self.lo.y) / self.cell).floor();
-        let inside_box = fi >= 0.0 && fj >= 0.0 && (fi as usize) < self.nx && (fj as usize) < self.ny;
+        let inside_box =
+            fi >= 0.0 && fj >= 0.0 && (fi as usize) < self.nx && (fj as usize) < self.ny;
         if inside_box {
             for &t in self.bucket(fi as usize, fj as usize) {
                 let w = self.barycentric(t, p);
                 if w.iter().all(|&x| x >= -tolerance::BARYCENTRIC_SLACK) {
-                    return Location { triangle: t, barycentric: normalise(w), clamped: false };
+                    return Location {
+                        triangle: t,
+                        barycentric: normalise(w),
+                        clamped: false,
+                    };
                 }
             }
         }
@@ -125,11 +141,15 @@ impl<'a> PlanarLocator<'a> {
             for j in cj - ring..=cj + ring {
                 for i in ci - ring..=ci + ring {
                     let on_ring = (i - ci).abs() == ring || (j - cj).abs() == ring;
-                    if !on_ring || i < 0 || j < 0 || i >= self.nx as isize || j >= self.ny as isize {
+                    if !on_ring || i < 0 || j < 0 || i >= self.nx as isize || j >= self.ny as isize
+                    {
                         continue;
                     }
                     for &t in self.bucket(i as usize, j as usize) {
-                        let (q, w) = closest_in_triangle_2d(p, self.triangles[t as usize].map(|v| self.uv[v as usize]));
+                        let (q, w) = closest_in_triangle_2d(
+                            p,
+                            self.triangles[t as usize].map(|v| self.uv[v as usize]),
+                        );
                         let d = q.distance_squared(p);
                         if best.is_none_or(|b| d < b.0) {
                             best = Some((d, t, w));
@@ -141,12 +161,20 @@ impl<'a> PlanarLocator<'a> {
             if let Some((d, t, w)) = best {
                 let reach = ring as f64 * self.cell;
                 if d <= reach * reach {
-                    return Location { triangle: t, barycentric: w, clamped: true };
+                    return Location {
+                        triangle: t,
+                        barycentric: w,
+                        clamped: true,
+                    };
                 }
             }
         }
         let (_, t, w) = best.unwrap_or((0.0, 0, [1.0, 0.0, 0.0]));
-        Location { triangle: t, barycentric: w, clamped: true }
+        Location {
+            triangle: t,
+            barycentric: w,
+            clamped: true,
+        }
     }
 }
 

@@ -26,7 +26,11 @@ pub struct Constraints {
 impl Constraints {
     /// No constraint but the surface, for `nodes` nodes.
     pub fn surface_only(nodes: usize) -> Self {
-        Self { curves: Vec::new(), node_curve: vec![None; nodes], points: Vec::new() }
+        Self {
+            curves: Vec::new(),
+            node_curve: vec![None; nodes],
+            points: Vec::new(),
+        }
     }
 
     /// Checks the constraints against a grid of `nodes` nodes.
@@ -35,22 +39,32 @@ impl Constraints {
     /// A sentence naming the first inconsistency.
     pub fn validate(&self, nodes: usize) -> Result<(), String> {
         if self.node_curve.len() != nodes {
-            return Err(format!("curve assignment for {} nodes, but the grid has {nodes}", self.node_curve.len()));
+            return Err(format!(
+                "curve assignment for {} nodes, but the grid has {nodes}",
+                self.node_curve.len()
+            ));
         }
-        if let Some((i, c)) = self
-            .node_curve
-            .iter()
-            .enumerate()
-            .find_map(|(i, c)| c.filter(|&c| c as usize >= self.curves.len()).map(|c| (i, c)))
-        {
-            return Err(format!("node {i} is held on curve {c}, but there are {} curves", self.curves.len()));
+        if let Some((i, c)) = self.node_curve.iter().enumerate().find_map(|(i, c)| {
+            c.filter(|&c| c as usize >= self.curves.len())
+                .map(|c| (i, c))
+        }) {
+            return Err(format!(
+                "node {i} is held on curve {c}, but there are {} curves",
+                self.curves.len()
+            ));
         }
         for p in &self.points {
             if p.node as usize >= nodes {
-                return Err(format!("a point constraint names node {} of {nodes}", p.node));
+                return Err(format!(
+                    "a point constraint names node {} of {nodes}",
+                    p.node
+                ));
             }
             if !p.target.is_finite() {
-                return Err(format!("the point constraint of node {} is not finite", p.node));
+                return Err(format!(
+                    "the point constraint of node {} is not finite",
+                    p.node
+                ));
             }
         }
         Ok(())

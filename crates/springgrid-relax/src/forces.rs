@@ -35,14 +35,33 @@ pub(crate) struct Scratch {
 /// Each edge's length is computed once: its grid-edge spring and the face-edge springs of
 /// the one or two cells beside it act along the same line, so their tensions are summed per
 /// edge and applied in one pass.
-pub(crate) fn edge_springs(x: &[DVec3], f: &mut [DVec3], net: &SpringNet, c: &SpringCoefficients, s: &mut Scratch) -> f64 {
+pub(crate) fn edge_springs(
+    x: &[DVec3],
+    f: &mut [DVec3],
+    net: &SpringNet,
+    c: &SpringCoefficients,
+    s: &mut Scratch,
+) -> f64 {
     let edges = &net.edges;
     s.len.clear();
-    s.len.extend(edges.iter().map(|&(a, b)| x[a as usize].distance(x[b as usize])));
-    let l_mean = if edges.is_empty() { 0.0 } else { s.len.iter().sum::<f64>() / edges.len() as f64 };
+    s.len.extend(
+        edges
+            .iter()
+            .map(|&(a, b)| x[a as usize].distance(x[b as usize])),
+    );
+    let l_mean = if edges.is_empty() {
+        0.0
+    } else {
+        s.len.iter().sum::<f64>() / edges.len() as f64
+    };
     s.tension.clear();
     match &net.edge_springs {
-        Some((rest, k)) => s.tension.extend(s.len.iter().zip(rest.iter().zip(k)).map(|(&l, (&e, &k))| k * (l - e))),
+        Some((rest, k)) => s.tension.extend(
+            s.len
+                .iter()
+                .zip(rest.iter().zip(k))
+                .map(|(&l, (&e, &k))| k * (l - e)),
+        ),
         // Eq. (2): e_g = f_g l̄, refreshed every step.
         None => {
             let e_g = c.f_g * l_mean;
@@ -61,7 +80,9 @@ pub(crate) fn edge_springs(x: &[DVec3], f: &mut [DVec3], net: &SpringNet, c: &Sp
             s.tension[e as usize] += c.k_f * (s.len[e as usize] - e_f);
         }
         if let (Cell::Quad([a, b, cc, d]), true) = (cell, c.k_v > 0.0) {
-            let ev = (x[*a as usize].distance(x[*cc as usize]) + x[*b as usize].distance(x[*d as usize])) / 2.0;
+            let ev = (x[*a as usize].distance(x[*cc as usize])
+                + x[*b as usize].distance(x[*d as usize]))
+                / 2.0;
             spring(x, f, *a, *cc, c.k_v, ev);
             spring(x, f, *b, *d, c.k_v, ev);
         }

@@ -30,7 +30,11 @@ mod tests {
         let mut p = Vec::new();
         for j in 0..=8 {
             for i in 0..=8 {
-                p.push(DVec3::new(-10.0 + 2.5 * i as f64, -10.0 + 2.5 * j as f64, 0.0));
+                p.push(DVec3::new(
+                    -10.0 + 2.5 * i as f64,
+                    -10.0 + 2.5 * j as f64,
+                    0.0,
+                ));
             }
         }
         let mut t = Vec::new();
@@ -51,18 +55,26 @@ mod tests {
         };
         let mut c = Constraints::surface_only(3);
         c.points = vec![
-            PointConstraint { node: 0, target: grid.nodes[0] },
-            PointConstraint { node: 1, target: grid.nodes[1] },
+            PointConstraint {
+                node: 0,
+                target: grid.nodes[0],
+            },
+            PointConstraint {
+                node: 1,
+                target: grid.nodes[1],
+            },
         ];
         (grid, c)
     }
 
     fn run(grid: &mut Grid, c: &Constraints, coeff: SpringCoefficients) -> RelaxReport {
-        let opts = RelaxOptions::DEFAULT.with_coefficients(coeff).with_tolerance(1e-12).with_max_iterations(100_000);
+        let opts = RelaxOptions::DEFAULT
+            .with_coefficients(coeff)
+            .with_tolerance(1e-12)
+            .with_max_iterations(100_000);
         let net = SpringNet::new(grid);
         relax(grid, &net, &plane(), c, &opts, &mut |_, _| true).unwrap()
     }
-
 
     #[test]
     fn grid_edge_springs_settle_where_statics_says() {
@@ -71,11 +83,19 @@ mod tests {
         // are slack, |d| = e_g = f_g l̄ with l̄ = (2|d| + 3) / 3, so |d| = 3 f_g / (3 - 2 f_g)
         // = 2.4 / 1.4 for f_g = 0.8, at height sqrt(|d|² - 1.5²).
         let (mut g, c) = triangle(DVec3::new(1.2, 0.4, 0.0));
-        let rep = run(&mut g, &c, SpringCoefficients::DEFAULT.with_k_f(0.0).with_k_v(0.0));
+        let rep = run(
+            &mut g,
+            &c,
+            SpringCoefficients::DEFAULT.with_k_f(0.0).with_k_v(0.0),
+        );
         assert!(rep.converged, "{rep:?}");
         let d = 2.4 / 1.4;
         let h = (d * d - 1.5f64 * 1.5).sqrt();
-        assert!(g.nodes[2].distance(DVec3::new(1.5, h, 0.0)) < 1e-6, "{}", g.nodes[2]);
+        assert!(
+            g.nodes[2].distance(DVec3::new(1.5, h, 0.0)) < 1e-6,
+            "{}",
+            g.nodes[2]
+        );
         assert_eq!(g.nodes[0], DVec3::ZERO);
     }
 
@@ -86,7 +106,11 @@ mod tests {
         let (mut g, c) = triangle(DVec3::new(0.7, 1.0, 0.0));
         let rep = run(&mut g, &c, SpringCoefficients::DEFAULT.with_k_g(0.0));
         assert!(rep.converged);
-        assert!(g.nodes[2].distance(DVec3::new(1.5, 1.5 * 3f64.sqrt(), 0.0)) < 1e-6, "{}", g.nodes[2]);
+        assert!(
+            g.nodes[2].distance(DVec3::new(1.5, 1.5 * 3f64.sqrt(), 0.0)) < 1e-6,
+            "{}",
+            g.nodes[2]
+        );
     }
 
     #[test]
@@ -119,11 +143,19 @@ mod tests {
         let before = g.clone();
         c.node_curve[2] = Some(5);
         let net = SpringNet::new(&g);
-        let err = relax(&mut g, &net, &plane(), &c, &RelaxOptions::DEFAULT, &mut |_, _| true);
+        let err = relax(
+            &mut g,
+            &net,
+            &plane(),
+            &c,
+            &RelaxOptions::DEFAULT,
+            &mut |_, _| true,
+        );
         assert!(matches!(err, Err(RelaxError::InvalidInput(_))));
         assert_eq!(g, before);
         let c = triangle(DVec3::ZERO).1;
-        let opts = RelaxOptions::DEFAULT.with_coefficients(SpringCoefficients::DEFAULT.with_k_g(f64::NAN));
+        let opts =
+            RelaxOptions::DEFAULT.with_coefficients(SpringCoefficients::DEFAULT.with_k_g(f64::NAN));
         let net = SpringNet::new(&g);
         assert!(relax(&mut g, &net, &plane(), &c, &opts, &mut |_, _| true).is_err());
         assert_eq!(g, before);
@@ -132,7 +164,15 @@ mod tests {
     #[test]
     fn sized_springs_must_match_the_edges() {
         let (g, _) = triangle(DVec3::new(1.0, 1.0, 0.0));
-        assert!(SpringNet::new(&g).with_edge_springs(vec![1.0; 2], vec![1.0; 3]).is_err());
-        assert!(SpringNet::new(&g).with_edge_springs(vec![1.0; 3], vec![1.0; 3]).is_ok());
+        assert!(
+            SpringNet::new(&g)
+                .with_edge_springs(vec![1.0; 2], vec![1.0; 3])
+                .is_err()
+        );
+        assert!(
+            SpringNet::new(&g)
+                .with_edge_springs(vec![1.0; 3], vec![1.0; 3])
+                .is_ok()
+        );
     }
 }

@@ -119,9 +119,17 @@ pub struct Strictness {
 
 impl Strictness {
     /// Everything strict: nodes stay on the surface and the boundary exactly.
-    pub const ALL: Self = Self { surface: true, curves: true, points: true };
+    pub const ALL: Self = Self {
+        surface: true,
+        curves: true,
+        points: true,
+    };
     /// Nothing strict: the paper's constraint springs alone.
-    pub const NONE: Self = Self { surface: false, curves: false, points: false };
+    pub const NONE: Self = Self {
+        surface: false,
+        curves: false,
+        points: false,
+    };
 }
 
 impl Default for Strictness {

@@ -89,7 +89,10 @@ pub fn relax(
     let stiffness = node_stiffness(n, net, constraints, options);
     let (mass, dt) = integration_constants(&stiffness, net, options);
 
-    let mut hints = Hints { triangle: vec![None; n], arc: vec![0.0; n] };
+    let mut hints = Hints {
+        triangle: vec![None; n],
+        arc: vec![0.0; n],
+    };
     // Start on the constraints so the first step measures only the springs' motion.
     let mut x = grid.nodes.clone();
     project(&mut x, surface, constraints, strict, &mut hints, true);
@@ -101,8 +104,14 @@ pub fn relax(
     }
     let dt2_m = dt * dt / mass;
     let mut scratch = forces::Scratch::default();
-    let mut report =
-        RelaxReport { iterations: 0, residual: f64::INFINITY, converged: false, cancelled: false, mass, time_step: dt };
+    let mut report = RelaxReport {
+        iterations: 0,
+        residual: f64::INFINITY,
+        converged: false,
+        cancelled: false,
+        mass,
+        time_step: dt,
+    };
     for it in 1..=options.max_iterations {
         f.iter_mut().for_each(|v| *v = DVec3::ZERO);
         let l_mean = forces::edge_springs(&x, &mut f, net, &c, &mut scratch);
@@ -146,28 +155,53 @@ pub fn relax(
     Ok(report)
 }
 
-fn validate(grid: &Grid, net: &SpringNet, constraints: &Constraints, options: &RelaxOptions) -> Result<(), RelaxError> {
+fn validate(
+    grid: &Grid,
+    net: &SpringNet,
+    constraints: &Constraints,
+    options: &RelaxOptions,
+) -> Result<(), RelaxError> {
     let n = grid.nodes.len();
     grid.check_invariants().map_err(RelaxError::InvalidInput)?;
-    if let Some(&(a, b)) = net.edges.iter().find(|&&(a, b)| a as usize >= n || b as usize >= n) {
-        return Err(RelaxError::InvalidInput(format!("the spring net names edge {a}-{b} of a grid of {n} nodes")));
+    if let Some(&(a, b)) = net
+        .edges
+        .iter()
+        .find(|&&(a, b)| a as usize >= n || b as usize >= n)
+    {
+        return Err(RelaxError::InvalidInput(format!(
+            "the spring net names edge {a}-{b} of a grid of {n} nodes"
+        )));
     }
-    if let Some(l) = net.lines.iter().find(|l| l.iter().any(|&v| v as usize >= n)) {
-        return Err(RelaxError::InvalidInput(format!("the fairness line {l:?} names a node beyond {n}")));
+    if let Some(l) = net
+        .lines
+        .iter()
+        .find(|l| l.iter().any(|&v| v as usize >= n))
+    {
+        return Err(RelaxError::InvalidInput(format!(
+            "the fairness line {l:?} names a node beyond {n}"
+        )));
     }
     constraints.validate(n).map_err(RelaxError::InvalidInput)?;
     let c = &options.coefficients;
-    let all = [c.k_g, c.k_f, c.k_v, c.k_s, c.k_c, c.k_p, c.drag, c.f_g, c.k_fair];
+    let all = [
+        c.k_g, c.k_f, c.k_v, c.k_s, c.k_c, c.k_p, c.drag, c.f_g, c.k_fair,
+    ];
     if all.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
-        return Err(RelaxError::InvalidInput("every spring coefficient must be finite and non-negative".into()));
+        return Err(RelaxError::InvalidInput(
+            "every spring coefficient must be finite and non-negative".into(),
+        ));
     }
     if !(options.tolerance.is_finite() && options.tolerance >= 0.0) {
-        return Err(RelaxError::InvalidInput("the tolerance must be finite and non-negative".into()));
+        return Err(RelaxError::InvalidInput(
+            "the tolerance must be finite and non-negative".into(),
+        ));
     }
     for (name, v) in [("mass", options.mass), ("time step", options.time_step)] {
         if let Some(v) = v {
             if !(v.is_finite() && v > 0.0) {
-                return Err(RelaxError::InvalidInput(format!("the {name} must be finite and positive, not {v}")));
+                return Err(RelaxError::InvalidInput(format!(
+                    "the {name} must be finite and positive, not {v}"
+                )));
             }
         }
     }
@@ -176,7 +210,12 @@ fn validate(grid: &Grid, net: &SpringNet, constraints: &Constraints, options: &R
 
 /// Per node, the sum of the coefficients of the springs acting on it (an upper bound on the
 /// stiffness it feels, used for the stable time step).
-fn node_stiffness(n: usize, net: &SpringNet, constraints: &Constraints, options: &RelaxOptions) -> Vec<f64> {
+fn node_stiffness(
+    n: usize,
+    net: &SpringNet,
+    constraints: &Constraints,
+    options: &RelaxOptions,
+) -> Vec<f64> {
     let c = &options.coefficients;
     let mut s = vec![0.0; n];
     match &net.edge_springs {
@@ -237,12 +276,20 @@ fn integration_constants(stiffness: &[f64], net: &SpringNet, options: &RelaxOpti
     let drag = options.coefficients.drag;
     let mass = options.mass.unwrap_or_else(|| {
         let k_low = (k_mean * std::f64::consts::PI.powi(2) / n).clamp(1e-12, k_mean.max(1e-12));
-        if drag > 0.0 { drag * drag / (4.0 * k_low) } else { 1.0 }
+        if drag > 0.0 {
+            drag * drag / (4.0 * k_low)
+        } else {
+            1.0
+        }
     });
     let dt = options.time_step.unwrap_or_else(|| {
         let omega_max = (2.0 * k_max / mass).sqrt();
         // Explicit drag is stable only while c dt / m stays below 2; keep it at 1 at most.
-        let drag_limit = if drag > 0.0 { mass / drag } else { f64::INFINITY };
+        let drag_limit = if drag > 0.0 {
+            mass / drag
+        } else {
+            f64::INFINITY
+        };
         (0.5 * 2.0 / omega_max).min(drag_limit)
     });
     let _ = net;
@@ -303,7 +350,11 @@ fn project(
         for (i, curve) in constraints.node_curve.iter().enumerate() {
             if let Some(k) = curve {
                 let curve = &constraints.curves[*k as usize];
-                let (q, s) = if all { curve.closest_point(x[i]) } else { curve.closest_point_near(x[i], hints.arc[i]) };
+                let (q, s) = if all {
+                    curve.closest_point(x[i])
+                } else {
+                    curve.closest_point_near(x[i], hints.arc[i])
+                };
                 hints.arc[i] = s;
                 x[i] = q;
             }

@@ -20,7 +20,11 @@ impl SpringNet {
     /// The springs of `grid`, without fairness lines.
     pub fn new(grid: &Grid) -> Self {
         let edges = grid.edges();
-        let find = |a: u32, b: u32| edges.binary_search(&(a.min(b), a.max(b))).map_or(u32::MAX, |i| i as u32);
+        let find = |a: u32, b: u32| {
+            edges
+                .binary_search(&(a.min(b), a.max(b)))
+                .map_or(u32::MAX, |i| i as u32)
+        };
         let cell_edges = grid
             .cells
             .iter()
@@ -33,7 +37,13 @@ impl SpringNet {
                 e
             })
             .collect();
-        Self { edges, cells: grid.cells.clone(), lines: Vec::new(), edge_springs: None, cell_edges }
+        Self {
+            edges,
+            cells: grid.cells.clone(),
+            lines: Vec::new(),
+            edge_springs: None,
+            cell_edges,
+        }
     }
 
     /// Adds fairness lines: triples `[a, v, b]` where `a - v - b` are consecutive nodes of one
@@ -58,7 +68,9 @@ impl SpringNet {
             ));
         }
         if rest.iter().chain(&k).any(|x| !(x.is_finite() && *x >= 0.0)) {
-            return Err("grid-edge slack lengths and coefficients must be finite and non-negative".into());
+            return Err(
+                "grid-edge slack lengths and coefficients must be finite and non-negative".into(),
+            );
         }
         self.edge_springs = Some((rest, k));
         Ok(self)

@@ -30,8 +30,12 @@ impl Example {
     /// One sentence on what the example is.
     pub fn description(self) -> &'static str {
         match self {
-            Example::Patch => "doubly curved four-sided roof, 60 x 40 m in plan with bowed sides, 9 m rise, twisted",
-            Example::Waist => "slender-waist surface of the paper's Fig. 18, 48 m long, 24 m wide at the ends, 8 m at the waist",
+            Example::Patch => {
+                "doubly curved four-sided roof, 60 x 40 m in plan with bowed sides, 9 m rise, twisted"
+            }
+            Example::Waist => {
+                "slender-waist surface of the paper's Fig. 18, 48 m long, 24 m wide at the ends, 8 m at the waist"
+            }
         }
     }
 
@@ -51,7 +55,8 @@ impl Example {
                 let (s, t) = (2.0 * u - 1.0, 2.0 * v - 1.0);
                 let x = 30.0 * s + 2.5 * (PI * v).sin() * (1.0 - 0.3 * s);
                 let y = 20.0 * t + 1.8 * (PI * u).sin();
-                let z = 9.0 * (1.0 - 0.75 * s * s) * (1.0 - 0.55 * t * t) + 2.5 * s * t - 1.0 * (PI * u).sin() * t;
+                let z = 9.0 * (1.0 - 0.75 * s * s) * (1.0 - 0.55 * t * t) + 2.5 * s * t
+                    - 1.0 * (PI * u).sin() * t;
                 DVec3::new(x, y, z)
             }
             Example::Waist => {
@@ -123,10 +128,16 @@ impl Example {
         let mut positions = Vec::with_capacity(rows * cols);
         for r in 0..rows {
             for c in 0..cols {
-                positions.push(self.point(c as f64 / (cols - 1) as f64, r as f64 / (rows - 1) as f64));
+                positions
+                    .push(self.point(c as f64 / (cols - 1) as f64, r as f64 / (rows - 1) as f64));
             }
         }
-        NodeMatrix { rows, cols, periodic: false, positions }
+        NodeMatrix {
+            rows,
+            cols,
+            periodic: false,
+            positions,
+        }
     }
 }
 
@@ -136,7 +147,12 @@ impl std::str::FromStr for Example {
         Example::ALL
             .into_iter()
             .find(|e| e.name() == s)
-            .ok_or_else(|| format!("unknown example '{s}': choose one of {}", Example::ALL.map(Example::name).join(", ")))
+            .ok_or_else(|| {
+                format!(
+                    "unknown example '{s}': choose one of {}",
+                    Example::ALL.map(Example::name).join(", ")
+                )
+            })
     }
 }
 

@@ -8,7 +8,17 @@
 //! (geometry)   (lscm)       (initial)                     (relax)  (connect)          (relax)  (quality)
 //! ```
 //!
-//! [`generate`] runs it end to end on a four-sided patch.
+//! [`generate`] runs it end to end on a four-sided patch:
+//!
+//! ```
+//! use springgrid::{generate, Example, GridOptions, GridSize, Pattern};
+//!
+//! let mesh = Example::Patch.mesh(45, 30);
+//! let options = GridOptions::DEFAULT.with_size(GridSize::EdgeLength(2.4)).with_pattern(Pattern::M4);
+//! let result = generate(&mesh, &options, &mut |_stage, _step, _residual| true).unwrap();
+//! assert!(result.quality.q_mean.unwrap() > 0.98);
+//! assert_eq!(result.quality.singular_vertices, 0);
+//! ```
 #![forbid(unsafe_code)]
 
 mod error;
@@ -22,7 +32,9 @@ pub use options::{GridOptions, GridSize};
 pub use pipeline::{GridResult, Resolved, Stage, generate};
 
 pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, Pattern};
-pub use springgrid_geometry::{self as geometry, Cell, CornerSpec, DVec2, DVec3, Grid, NodeMatrix, SurfaceMesh};
+pub use springgrid_geometry::{
+    self as geometry, Cell, CornerSpec, DVec2, DVec3, Grid, NodeMatrix, SurfaceMesh,
+};
 pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair};
 pub use springgrid_lscm::{self as lscm, LscmOptions};
 pub use springgrid_quality::{self as quality, QualityReport};

@@ -63,14 +63,18 @@ impl GridOptions {
 
     /// All defaults.
     pub const DEFAULT: Self = Self {
-        size: GridSize::Counts { n: InitialGridOptions::DEFAULT_N, m: InitialGridOptions::DEFAULT_M },
+        size: GridSize::Counts {
+            n: InitialGridOptions::DEFAULT_N,
+            m: InitialGridOptions::DEFAULT_M,
+        },
         corners: CornerSpec::Auto,
         line_pair: None,
         pattern: Pattern::M4,
         phase: None,
         rho: InitialGridOptions::DEFAULT_RHO,
         lscm: LscmOptions::DEFAULT,
-        node_adjustment: RelaxOptions::DEFAULT.with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
+        node_adjustment: RelaxOptions::DEFAULT
+            .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
         relaxation: RelaxOptions::DEFAULT,
     };
 

@@ -104,20 +104,34 @@ pub fn generate(
     let side_len: Vec<f64> = sides
         .sides
         .iter()
-        .map(|s| s.windows(2).map(|w| mesh.positions()[w[0] as usize].distance(mesh.positions()[w[1] as usize])).sum())
+        .map(|s| {
+            s.windows(2)
+                .map(|w| mesh.positions()[w[0] as usize].distance(mesh.positions()[w[1] as usize]))
+                .sum()
+        })
         .collect();
-    let line_pair = options.line_pair.unwrap_or(if side_len[0] + side_len[2] >= side_len[1] + side_len[3] {
-        LinePair::First
-    } else {
-        LinePair::Second
-    });
+    let line_pair =
+        options
+            .line_pair
+            .unwrap_or(if side_len[0] + side_len[2] >= side_len[1] + side_len[3] {
+                LinePair::First
+            } else {
+                LinePair::Second
+            });
     let k = if line_pair == LinePair::First { 0 } else { 1 };
     // Corner angles, in matrix orientation: (0,0), (0,n+1), (m+1,n+1), (m+1,0).
     let sums = mesh.angle_sums();
     let angle = |j: usize| sums[sides.corners[(k + j) % 4] as usize];
-    let (row_len, col_len) = ((side_len[k] + side_len[k + 2]) / 2.0, (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0);
+    let (row_len, col_len) = (
+        (side_len[k] + side_len[k + 2]) / 2.0,
+        (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0,
+    );
     let (n, m_ideal) = counts(options.size, options.pattern, row_len, col_len);
-    let phase = options.phase.unwrap_or(if angle(0) >= angle(1) { DiagonalPhase::Rising } else { DiagonalPhase::Falling });
+    let phase = options.phase.unwrap_or(if angle(0) >= angle(1) {
+        DiagonalPhase::Rising
+    } else {
+        DiagonalPhase::Falling
+    });
     let m = match (options.size, options.pattern, options.phase) {
         (GridSize::EdgeLength(_), Pattern::M4, None) => {
             // Row m (the last cell row) is rising when m is even and row 0 rises (M4
@@ -128,7 +142,9 @@ pub fn generate(
             let base = m_ideal.round().max(1.0) as usize;
             if parity_ok(base) {
                 base
-            } else if (m_ideal - (base as f64 - 1.0)).abs() < (m_ideal - (base as f64 + 1.0)).abs() && base > 1 {
+            } else if (m_ideal - (base as f64 - 1.0)).abs() < (m_ideal - (base as f64 + 1.0)).abs()
+                && base > 1
+            {
                 base - 1
             } else {
                 base + 1
@@ -136,38 +152,74 @@ pub fn generate(
         }
         _ => m_ideal.round().max(1.0) as usize,
     };
-    let init_opts = InitialGridOptions { n, m, rho: options.rho, line_pair };
+    let init_opts = InitialGridOptions {
+        n,
+        m,
+        rho: options.rho,
+        line_pair,
+    };
     let initial = initial_grid(mesh, &param.uv, &sides, &init_opts)?;
     let surface = SurfaceIndex::new(mesh);
 
     go(progress, Stage::NodeAdjustment)?;
     let mut quad = initial.nodes.quad_grid();
-    let quad_lines = connect(&initial.nodes, &ConnectOptions::DEFAULT.with_pattern(Pattern::M1))?.lines;
-    let constraints = matrix_constraints(&initial, &initial.nodes, &all_matrix_nodes(&initial.nodes));
+    let quad_lines = connect(
+        &initial.nodes,
+        &ConnectOptions::DEFAULT.with_pattern(Pattern::M1),
+    )?
+    .lines;
+    let constraints =
+        matrix_constraints(&initial, &initial.nodes, &all_matrix_nodes(&initial.nodes));
     let net = SpringNet::new(&quad).with_lines(quad_lines);
     let mut cancelled = false;
-    let node_adjustment = relax(&mut quad, &net, &surface, &constraints, &options.node_adjustment, &mut |it, r| {
-        let go_on = progress(Stage::NodeAdjustment, it, r);
-        cancelled |= !go_on;
-        go_on
-    })?;
+    let node_adjustment = relax(
+        &mut quad,
+        &net,
+        &surface,
+        &constraints,
+        &options.node_adjustment,
+        &mut |it, r| {
+            let go_on = progress(Stage::NodeAdjustment, it, r);
+            cancelled |= !go_on;
+            go_on
+        },
+    )?;
     if cancelled {
         return Err(GridError::Cancelled);
     }
 
     go(progress, Stage::Connection)?;
-    let adjusted = NodeMatrix { positions: quad.nodes, ..initial.nodes.clone() };
-    let ConnectedGrid { mut grid, matrix_node, lines } =
-        connect(&adjusted, &ConnectOptions { pattern: options.pattern, phase })?;
+    let adjusted = NodeMatrix {
+        positions: quad.nodes,
+        ..initial.nodes.clone()
+    };
+    let ConnectedGrid {
+        mut grid,
+        matrix_node,
+        lines,
+    } = connect(
+        &adjusted,
+        &ConnectOptions {
+            pattern: options.pattern,
+            phase,
+        },
+    )?;
 
     go(progress, Stage::Relaxation)?;
     let constraints = matrix_constraints(&initial, &adjusted, &matrix_node);
     let net = SpringNet::new(&grid).with_lines(lines.clone());
-    let relaxation = relax(&mut grid, &net, &surface, &constraints, &options.relaxation, &mut |it, r| {
-        let go_on = progress(Stage::Relaxation, it, r);
-        cancelled |= !go_on;
-        go_on
-    })?;
+    let relaxation = relax(
+        &mut grid,
+        &net,
+        &surface,
+        &constraints,
+        &options.relaxation,
+        &mut |it, r| {
+            let go_on = progress(Stage::Relaxation, it, r);
+            cancelled |= !go_on;
+            go_on
+        },
+    )?;
     if cancelled {
         return Err(GridError::Cancelled);
     }
@@ -179,7 +231,13 @@ pub fn generate(
         quality,
         lines,
         matrix_node,
-        resolved: Resolved { n, m, line_pair, phase, pattern: options.pattern },
+        resolved: Resolved {
+            n,
+            m,
+            line_pair,
+            phase,
+            pattern: options.pattern,
+        },
         initial,
         node_adjustment,
         relaxation,
@@ -199,7 +257,9 @@ fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usiz
                 // Equilateral rows are √3/2 L apart.
                 Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
             };
-            let n = ((row_len / along).round() as usize).saturating_sub(1).max(1);
+            let n = ((row_len / along).round() as usize)
+                .saturating_sub(1)
+                .max(1);
             let m = (col_len / across - 1.0).max(1.0);
             (n, m)
         }
@@ -208,24 +268,30 @@ fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usiz
 
 fn validate_options(o: &GridOptions) -> Result<(), GridError> {
     match o.size {
-        GridSize::Counts { n, m } if n == 0 || m == 0 || n > 5000 || m > 5000 => {
-            Err(GridError::InvalidOptions(format!("n = {n}, m = {m}: each must be between 1 and 5000")))
-        }
-        GridSize::EdgeLength(l) if !(l.is_finite() && l > 0.0) => {
-            Err(GridError::InvalidOptions(format!("the edge length must be finite and positive, not {l}")))
-        }
+        GridSize::Counts { n, m } if n == 0 || m == 0 || n > 5000 || m > 5000 => Err(
+            GridError::InvalidOptions(format!("n = {n}, m = {m}: each must be between 1 and 5000")),
+        ),
+        GridSize::EdgeLength(l) if !(l.is_finite() && l > 0.0) => Err(GridError::InvalidOptions(
+            format!("the edge length must be finite and positive, not {l}"),
+        )),
         _ => Ok(()),
     }
 }
 
 fn all_matrix_nodes(m: &NodeMatrix) -> Vec<(u32, u32)> {
-    (0..m.rows * m.cols).map(|k| ((k / m.cols) as u32, (k % m.cols) as u32)).collect()
+    (0..m.rows * m.cols)
+        .map(|k| ((k / m.cols) as u32, (k % m.cols) as u32))
+        .collect()
 }
 
 /// Constraints of a grid whose nodes sit at `matrix_node` in the node matrix: boundary rows
 /// and columns on their sides (curves 0-3 as in [`InitialGrid::sides`]), the four corners on
 /// their points.
-fn matrix_constraints(initial: &InitialGrid, matrix: &NodeMatrix, matrix_node: &[(u32, u32)]) -> Constraints {
+fn matrix_constraints(
+    initial: &InitialGrid,
+    matrix: &NodeMatrix,
+    matrix_node: &[(u32, u32)],
+) -> Constraints {
     let (rows, cols) = (matrix.rows as u32, matrix.cols as u32);
     let mut node_curve = Vec::with_capacity(matrix_node.len());
     let mut points = Vec::new();
@@ -244,12 +310,23 @@ fn matrix_constraints(initial: &InitialGrid, matrix: &NodeMatrix, matrix_node: &
         node_curve.push(curve);
         let corner = (r == 0 || r == rows - 1) && (c == 0 || c == cols - 1) && !matrix.periodic;
         if corner {
-            points.push(PointConstraint { node: i as u32, target: initial.nodes.at(r as usize, c as usize) });
+            points.push(PointConstraint {
+                node: i as u32,
+                target: initial.nodes.at(r as usize, c as usize),
+            });
         }
     }
-    Constraints { curves: initial.sides.to_vec(), node_curve, points }
+    Constraints {
+        curves: initial.sides.to_vec(),
+        node_curve,
+        points,
+    }
 }
 
 fn go(progress: &mut dyn FnMut(Stage, usize, f64) -> bool, stage: Stage) -> Result<(), GridError> {
-    if progress(stage, 0, 0.0) { Ok(()) } else { Err(GridError::Cancelled) }
+    if progress(stage, 0, 0.0) {
+        Ok(())
+    } else {
+        Err(GridError::Cancelled)
+    }
 }
