@@ -3,4 +3,5 @@
 mod invariants;
 mod patch;
 mod pipeline_errors;
+mod stages;
 mod waist;

@@ -48,6 +48,13 @@ impl From<PatternArg> for Pattern {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LinePairArg {
+    Auto,
+    First,
+    Second,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ColourArg {
     /// Cells coloured by regularity q.
     Q,
@@ -78,6 +85,10 @@ pub struct GenerateArgs {
     /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
     #[arg(long, default_value = "auto")]
     pub corners: String,
+    /// Which pair of opposite sides carries the n lines: auto (the longer pair, so rows run
+    /// along the longer sides), first (sides 0 and 2, from corner 0) or second.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub line_pair: LinePairArg,
     /// Output folder for grid.obj, grid.json and grid.svg.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
@@ -109,6 +120,19 @@ pub struct SpringArgs {
     /// Fairness spring coefficient (beyond the paper; 0 turns it off).
     #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_FAIR)]
     pub k_fair: f64,
+    /// Use the paper's constraint springs (k_s, k_c, k_p) instead of exact projection onto
+    /// the surface, the sides and the corners.
+    #[arg(long)]
+    pub soft_constraints: bool,
+    /// Surface constraint spring coefficient k_s (with --soft-constraints; paper 2800-3200).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_S)]
+    pub k_s: f64,
+    /// Curve constraint spring coefficient k_c (with --soft-constraints; paper 2800-3200).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_C)]
+    pub k_c: f64,
+    /// Point constraint spring coefficient k_p (with --soft-constraints; paper 8000-10000).
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_P)]
+    pub k_p: f64,
     /// Maximum Verlet steps of the final relaxation.
     #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS)]
     pub max_iterations: usize,

@@ -5,16 +5,25 @@ use std::io::BufWriter;
 use std::time::Instant;
 
 use springgrid::{
-    CornerSpec, DVec3, Example, GridOptions, GridResult, GridSize, Pattern, SpringCoefficients,
-    SurfaceMesh, connection, generate, lscm, quality,
+    CornerSpec, DVec3, Example, GridOptions, GridResult, GridSize, LinePair, Pattern,
+    SpringCoefficients, Strictness, SurfaceMesh, connection, generate, lscm, quality,
 };
 use springgrid_io::{ColourBy, read_grid, read_surface, write_mesh_obj};
 
 use crate::args::{
-    Cli, ColourArg, Command, CompareArgs, FlattenArgs, GenerateArgs, QualityArgs, SpringArgs,
+    Cli, ColourArg, Command, CompareArgs, FlattenArgs, GenerateArgs, LinePairArg, QualityArgs,
+    SpringArgs,
 };
 use crate::output::{QualitySummary, write_all, write_svg};
 use crate::progress::Progress;
+
+/// Prints a line to stdout, ignoring a closed pipe (`springgrid ... | head` must not panic).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
 
 pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
@@ -46,7 +55,9 @@ fn coefficients(s: &SpringArgs) -> SpringCoefficients {
         drag: s.drag,
         f_g: s.f_g,
         k_fair: s.k_fair,
-        ..SpringCoefficients::DEFAULT
+        k_s: s.k_s,
+        k_c: s.k_c,
+        k_p: s.k_p,
     }
 }
 
@@ -92,6 +103,15 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         .with_corners(corners)
         .with_coefficients(coefficients(&a.springs));
     options.relaxation.max_iterations = a.springs.max_iterations;
+    options.line_pair = match a.line_pair {
+        LinePairArg::Auto => None,
+        LinePairArg::First => Some(LinePair::First),
+        LinePairArg::Second => Some(LinePair::Second),
+    };
+    if a.springs.soft_constraints {
+        options.node_adjustment.strict = Strictness::NONE;
+        options.relaxation.strict = Strictness::NONE;
+    }
     let mut progress = Progress::new(quiet);
     let start = Instant::now();
     let result = generate(&mesh, &options, &mut |s, i, r| progress.report(s, i, r))
@@ -102,7 +122,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
     };
     write_all(&a.out, &name, &options, &result, colour)?;
     print_result(&name, &result, start.elapsed().as_secs_f64());
-    println!(
+    say!(
         "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg",
         a.out.display()
     );
@@ -110,7 +130,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
 }
 
 fn print_result(name: &str, r: &GridResult, seconds: f64) {
-    println!(
+    say!(
         "{name}: pattern {}, n = {}, m = {}, {} + {} relaxation steps ({}), {seconds:.2} s",
         r.resolved.pattern,
         r.resolved.n,
@@ -123,7 +143,7 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
             "step limit"
         },
     );
-    println!("{}", r.quality);
+    say!("{}", r.quality);
 }
 
 fn flatten_cmd(a: FlattenArgs) -> Result<(), String> {
@@ -135,7 +155,7 @@ fn flatten_cmd(a: FlattenArgs) -> Result<(), String> {
         fs::File::create(&a.out).map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
     write_mesh_obj(&flat, mesh.triangles(), &mut BufWriter::new(file))
         .map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
-    println!(
+    say!(
         "{}: {} vertices, {} triangles flattened by LSCM; angle distortion max {:.4} deg, mean {:.4} deg; pins {} and {}",
         a.input.display(),
         mesh.positions().len(),
@@ -145,7 +165,7 @@ fn flatten_cmd(a: FlattenArgs) -> Result<(), String> {
         p.pins[0],
         p.pins[1]
     );
-    println!("wrote {}", a.out.display());
+    say!("wrote {}", a.out.display());
     Ok(())
 }
 
@@ -163,9 +183,9 @@ fn quality_cmd(a: QualityArgs) -> Result<(), String> {
             report: &report,
         })
         .map_err(|e| e.to_string())?;
-        println!("{text}");
+        say!("{text}");
     } else {
-        println!("{}: {report}", a.grid.display());
+        say!("{}: {report}", a.grid.display());
     }
     Ok(())
 }
@@ -240,19 +260,19 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
             seconds,
         });
     }
-    println!(
+    say!(
         "Example `{}` ({}), target edge length {l} m:\n",
         ex.name(),
         ex.description()
     );
-    println!(
+    say!(
         "| grid | nodes | cells | mean l (m) | mean q | s | min q | mean δ (°) | max δ (°) | singular | steps | time (s) |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    say!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for r in &rows {
         let q = &r.report;
         let f = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |v| format!("{v:.d$}"));
-        println!(
+        say!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} |",
             r.name,
             q.node_count,
@@ -268,6 +288,6 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
             r.seconds
         );
     }
-    println!("\npictures in {}", a.out.display());
+    say!("\npictures in {}", a.out.display());
     Ok(())
 }

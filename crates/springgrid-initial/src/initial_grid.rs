@@ -21,6 +21,20 @@ pub enum LinePair {
     Second,
 }
 
+/// The shape of the `n` lines in the parameter plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum LineShape {
+    /// Straight segments between matching side points, as in the paper (Fig. 13(d)). On a
+    /// non-convex parameter domain a line can leave the domain; its samples there are clamped
+    /// to the domain's nearest point.
+    Straight,
+    /// The segments bent like the two sides they run between (transfinite, Coons-style
+    /// blending of the other pair of sides): identical to `Straight` where those sides are
+    /// straight, and inside the domain where they bow inward.
+    #[default]
+    Blended,
+}
+
 /// Options of the initial grid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InitialGridOptions {
@@ -35,6 +49,8 @@ pub struct InitialGridOptions {
     pub rho: f64,
     /// Which pair of sides is divided into `n + 1`. Default: [`LinePair::First`].
     pub line_pair: LinePair,
+    /// Straight or blended lines. Default: [`LineShape::Blended`].
+    pub lines: LineShape,
 }
 
 impl InitialGridOptions {
@@ -50,6 +66,7 @@ impl InitialGridOptions {
         m: Self::DEFAULT_M,
         rho: Self::DEFAULT_RHO,
         line_pair: LinePair::First,
+        lines: LineShape::Blended,
     };
 
     /// Sets `n` and `m`.
@@ -62,6 +79,12 @@ impl InitialGridOptions {
     /// Sets `ρ`.
     pub const fn with_rho(mut self, rho: f64) -> Self {
         self.rho = rho;
+        self
+    }
+
+    /// Sets the line shape.
+    pub const fn with_lines(mut self, lines: LineShape) -> Self {
+        self.lines = lines;
         self
     }
 
@@ -155,6 +178,26 @@ impl SideCurve {
         Self { xyz, uv }
     }
 
+    /// The parameter-plane point at the fraction `t` of the side's 3D length.
+    fn uv_at(&self, t: f64) -> DVec2 {
+        let pts = self.xyz.points();
+        let target = t.clamp(0.0, 1.0) * self.xyz.length();
+        let mut acc = 0.0;
+        for seg in 0..pts.len() - 1 {
+            let len = pts[seg].distance(pts[seg + 1]);
+            if acc + len >= target || seg + 2 == pts.len() {
+                let f = if len > 0.0 {
+                    ((target - acc) / len).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                return self.uv[seg].lerp(self.uv[seg + 1], f);
+            }
+            acc += len;
+        }
+        self.uv[self.uv.len() - 1]
+    }
+
     /// `count + 1` points dividing the side into equal 3D arc lengths, with their plane points.
     fn divide(&self, count: usize) -> Vec<(DVec3, DVec2)> {
         let total = self.xyz.length();
@@ -204,6 +247,7 @@ pub fn initial_grid(
         m,
         rho,
         line_pair,
+        lines,
     } = *options;
     if n == 0 || m == 0 {
         return Err(InitialGridError::TooFewLines { n, m });
@@ -261,14 +305,24 @@ pub fn initial_grid(
     set_column(0, &first, &mut positions);
     let last: Vec<DVec3> = col_last.xyz.divide(m + 1);
     set_column(n + 1, &last, &mut positions);
+    let (left_0, left_1) = (a[0].1, b[0].1);
+    let (right_0, right_1) = (a[n + 1].1, b[n + 1].1);
     for i in 1..=n {
         let (pa, ua) = a[i];
         let (pb, ub) = b[i];
+        let across = i as f64 / (n + 1) as f64;
         let count = ((ua.distance(ub) / eps).ceil() as usize).max(m + 1);
         let mut line = Vec::with_capacity(count + 1);
         line.push(pa);
         for s in 1..count {
-            let q = ua.lerp(ub, s as f64 / count as f64);
+            let t = s as f64 / count as f64;
+            let mut q = ua.lerp(ub, t);
+            if lines == LineShape::Blended {
+                // How far the two bounding sides bow from their chords at t, blended.
+                let bow_left = col_first.uv_at(t) - left_0.lerp(left_1, t);
+                let bow_right = col_last.uv_at(t) - right_0.lerp(right_1, t);
+                q += bow_left * (1.0 - across) + bow_right * across;
+            }
             let loc = locator.locate(q);
             clamped_samples += usize::from(loc.clamped);
             let [va, vb, vc] = mesh.triangles()[loc.triangle as usize];
@@ -369,6 +423,50 @@ mod tests {
         for c in 0..5 {
             assert!((g.nodes.at(0, c).x - 4.0).abs() < 1e-9);
         }
+    }
+
+    /// A plane patch whose left side bows inward: x from `0.6 sin(πy/2)` to 4, y in [0, 2].
+    fn bowed() -> (SurfaceMesh, Vec<DVec2>) {
+        let (nx, ny) = (16u32, 12u32);
+        let mut p = Vec::new();
+        for j in 0..=ny {
+            let y = 2.0 * j as f64 / ny as f64;
+            let left = 0.6 * (std::f64::consts::FRAC_PI_2 * y).sin();
+            for i in 0..=nx {
+                p.push(DVec3::new(
+                    left + (4.0 - left) * i as f64 / nx as f64,
+                    y,
+                    0.0,
+                ));
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                let a = j * (nx + 1) + i;
+                t.push([a, a + 1, a + nx + 2]);
+                t.push([a, a + nx + 2, a + nx + 1]);
+            }
+        }
+        let uv = p.iter().map(|q| DVec2::new(q.x, q.y)).collect();
+        (SurfaceMesh::new(p, t).unwrap(), uv)
+    }
+
+    #[test]
+    fn blended_lines_stay_inside_a_bowed_domain() {
+        let (mesh, uv) = bowed();
+        // Rows along the bottom and top (x direction): the lines run from y = 0 to y = 2.
+        let sides = PatchSides::new(&mesh, CornerSpec::Vertices([0, 16, 220, 204])).unwrap();
+        let o = InitialGridOptions::DEFAULT.with_counts(9, 6);
+        let straight =
+            initial_grid(&mesh, &uv, &sides, &o.with_lines(LineShape::Straight)).unwrap();
+        let blended = initial_grid(&mesh, &uv, &sides, &o).unwrap();
+        assert!(straight.clamped_samples > 0);
+        assert_eq!(blended.clamped_samples, 0);
+        // The first interior line follows the bowed side: at mid-height it is pushed right.
+        let mid = blended.nodes.at(blended.nodes.rows / 2, 1);
+        let chord = straight.nodes.at(straight.nodes.rows / 2, 1);
+        assert!(mid.x > chord.x + 0.2, "{mid} vs {chord}");
     }
 
     #[test]

@@ -5,5 +5,7 @@
 mod initial_grid;
 mod point_location;
 
-pub use initial_grid::{InitialGrid, InitialGridError, InitialGridOptions, LinePair, initial_grid};
+pub use initial_grid::{
+    InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
+};
 pub use point_location::{Location, PlanarLocator};

@@ -35,7 +35,7 @@ pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, 
 pub use springgrid_geometry::{
     self as geometry, Cell, CornerSpec, DVec2, DVec3, Grid, NodeMatrix, SurfaceMesh,
 };
-pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair};
+pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair, LineShape};
 pub use springgrid_lscm::{self as lscm, LscmOptions};
 pub use springgrid_quality::{self as quality, QualityReport};
 pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};

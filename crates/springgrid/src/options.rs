@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use springgrid_connect::{DiagonalPhase, Pattern};
 use springgrid_geometry::CornerSpec;
-use springgrid_initial::{InitialGridOptions, LinePair};
+use springgrid_initial::{InitialGridOptions, LinePair, LineShape};
 use springgrid_lscm::LscmOptions;
 use springgrid_relax::{RelaxOptions, SpringCoefficients};
 
@@ -39,6 +39,8 @@ pub struct GridOptions {
     /// end of the rows and, when the size is an edge length, picks the parity of `m` that
     /// splits the more obtuse corner at the far end too.
     pub phase: Option<DiagonalPhase>,
+    /// Shape of the initial lines in the parameter plane. Default: [`LineShape::Blended`].
+    pub lines: LineShape,
     /// Sampling factor `ρ` of Eq. (14). Default: 0.1.
     pub rho: f64,
     /// LSCM options.
@@ -71,6 +73,7 @@ impl GridOptions {
         line_pair: None,
         pattern: Pattern::M4,
         phase: None,
+        lines: LineShape::Blended,
         rho: InitialGridOptions::DEFAULT_RHO,
         lscm: LscmOptions::DEFAULT,
         node_adjustment: RelaxOptions::DEFAULT

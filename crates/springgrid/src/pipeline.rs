@@ -157,6 +157,7 @@ pub fn generate(
         m,
         rho: options.rho,
         line_pair,
+        lines: options.lines,
     };
     let initial = initial_grid(mesh, &param.uv, &sides, &init_opts)?;
     let surface = SurfaceIndex::new(mesh);
