@@ -46,16 +46,27 @@ pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
             );
         }
     }
-    // No cell flipped against the surface: each cell's normal agrees with the surface's.
-    for (c, cell) in r.grid.cells.iter().enumerate() {
+    assert_eq!(flipped_cells(mesh, &index, &r.grid), 0, "flipped cells");
+    assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");
+}
+
+/// Cells whose normal points against the surface's (a fold or an overlap): for a quad, either
+/// of its two triangles.
+pub fn flipped_cells(mesh: &SurfaceMesh, index: &SurfaceIndex, grid: &springgrid::Grid) -> usize {
+    let mut flipped = 0;
+    for cell in &grid.cells {
         let v = cell.nodes();
-        let p: Vec<_> = v.iter().map(|&k| r.grid.nodes[k as usize]).collect();
-        let n = (p[1] - p[0]).cross(p[2] - p[0]);
+        let p: Vec<_> = v.iter().map(|&k| grid.nodes[k as usize]).collect();
         let centre = p.iter().copied().sum::<springgrid::DVec3>() / p.len() as f64;
         let hit = index.closest_point_exact(centre);
-        let [a, b, cc] = mesh.triangle_points(hit.triangle as usize);
-        let surface_normal = (b - a).cross(cc - a);
-        assert!(n.dot(surface_normal) > 0.0, "cell {c} is flipped");
+        let [a, b, c] = mesh.triangle_points(hit.triangle as usize);
+        let surface_normal = (b - a).cross(c - a);
+        let n = p.len();
+        let bad = (0..n).step_by(2).any(|k| {
+            let (x, y, z) = (p[k], p[(k + 1) % n], p[(k + 2) % n]);
+            (y - x).cross(z - x).dot(surface_normal) <= 0.0
+        });
+        flipped += usize::from(bad);
     }
-    assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");
+    flipped
 }

@@ -1,23 +1,54 @@
 //! The slender-waist surface of the paper's Fig. 18. Without grid size control the waist
-//! cells crowd and fold (Fig. 18(b)); the grid still stays on the surface and its outline.
+//! cells crowd and fold (Fig. 18(b)); with it (section 6, Eqs. 15-17) no cell overlaps or
+//! flips (Fig. 18(c)).
 
-use springgrid::{CornerSpec, Example, GridOptions, GridSize, Pattern, generate};
+use springgrid::geometry::SurfaceIndex;
+use springgrid::{
+    CornerSpec, Example, GridOptions, GridResult, GridSize, Pattern, SurfaceMesh, generate,
+};
 
-#[test]
-fn waist_without_size_control_stays_on_the_surface() {
+use crate::invariants;
+
+fn run(pattern: Pattern, size_control: bool) -> (SurfaceMesh, GridResult) {
     let ex = Example::Waist;
-    let mesh = ex.mesh(60, 24);
-    let (nu, nv) = (60, 24);
+    let mesh = ex.default_mesh();
+    let (nu, nv) = ex.default_resolution();
     let options = GridOptions::DEFAULT
-        .with_size(GridSize::EdgeLength(2.0))
-        .with_pattern(Pattern::M1)
+        .with_size(GridSize::EdgeLength(ex.default_edge_length()))
+        .with_pattern(pattern)
+        .with_size_control(size_control)
         .with_corners(CornerSpec::Vertices(Example::corner_vertices(nu, nv)));
     let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
-    r.grid.check_invariants().unwrap();
-    let index = springgrid::geometry::SurfaceIndex::new(&mesh);
-    for p in &r.grid.nodes {
-        assert!(index.closest_point_exact(*p).distance_squared.sqrt() < 1e-6);
+    (mesh, r)
+}
+
+#[test]
+fn without_size_control_the_waist_folds() {
+    for pattern in [Pattern::M1, Pattern::M4] {
+        let (mesh, r) = run(pattern, false);
+        r.grid.check_invariants().unwrap();
+        let index = SurfaceIndex::new(&mesh);
+        for p in &r.grid.nodes {
+            assert!(index.closest_point_exact(*p).distance_squared.sqrt() < 1e-6);
+        }
+        assert!(
+            invariants::flipped_cells(&mesh, &index, &r.grid) > 0,
+            "{pattern}"
+        );
+        assert!(r.quality.q_min.unwrap() < 0.1);
     }
-    // The uniform slack crowds the waist: its cells are much worse than the ends'.
-    assert!(r.quality.q_min.unwrap() < r.quality.q_mean.unwrap() - 0.2);
+}
+
+#[test]
+fn with_size_control_nothing_folds() {
+    for pattern in [Pattern::M1, Pattern::M4] {
+        let (mesh, r) = run(pattern, true);
+        invariants::check(&mesh, &r);
+        assert!(
+            r.quality.q_min.unwrap() > 0.5,
+            "{pattern}: {:?}",
+            r.quality.q_min
+        );
+        assert!(r.quality.q_std.unwrap() < 0.1);
+    }
 }

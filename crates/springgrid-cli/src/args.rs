@@ -85,6 +85,9 @@ pub struct GenerateArgs {
     /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
     #[arg(long, default_value = "auto")]
     pub corners: String,
+    /// Grid size control (paper section 6, Eqs. 15-17): cells grade with the surface.
+    #[arg(long)]
+    pub size_control: bool,
     /// Which pair of opposite sides carries the n lines: auto (the longer pair, so rows run
     /// along the longer sides), first (sides 0 and 2, from corner 0) or second.
     #[arg(long, value_enum, default_value = "auto")]

@@ -103,6 +103,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         .with_corners(corners)
         .with_coefficients(coefficients(&a.springs));
     options.relaxation.max_iterations = a.springs.max_iterations;
+    options.size_control = a.size_control;
     options.line_pair = match a.line_pair {
         LinePairArg::Auto => None,
         LinePairArg::First => Some(LinePair::First),

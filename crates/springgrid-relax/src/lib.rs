@@ -13,11 +13,13 @@ mod constraints;
 mod forces;
 mod options;
 mod relax;
+mod size_control;
 mod spring_net;
 
 pub use constraints::{Constraints, PointConstraint};
 pub use options::{RelaxOptions, SpringCoefficients, Strictness};
 pub use relax::{RelaxError, RelaxReport, relax};
+pub use size_control::{eq16_slack_lengths, eq17_coefficients, size_control_springs};
 pub use spring_net::SpringNet;
 
 #[cfg(test)]

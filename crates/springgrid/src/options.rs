@@ -43,6 +43,10 @@ pub struct GridOptions {
     pub lines: LineShape,
     /// Sampling factor `ρ` of Eq. (14). Default: 0.1.
     pub rho: f64,
+    /// Grid size control (paper section 6, Eqs. 15-17): grid-edge springs whose slack and
+    /// coefficient follow their own grid curve, so cells grade with the surface instead of
+    /// being pulled to one size. Default: off (the uniform springs of Eq. 2).
+    pub size_control: bool,
     /// LSCM options.
     #[serde(skip)]
     pub lscm: LscmOptions,
@@ -75,6 +79,7 @@ impl GridOptions {
         phase: None,
         lines: LineShape::Blended,
         rho: InitialGridOptions::DEFAULT_RHO,
+        size_control: false,
         lscm: LscmOptions::DEFAULT,
         node_adjustment: RelaxOptions::DEFAULT
             .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
@@ -89,6 +94,11 @@ impl GridOptions {
     /// Sets the pattern.
     pub const fn with_pattern(mut self, pattern: Pattern) -> Self {
         self.pattern = pattern;
+        self
+    }
+    /// Turns grid size control (Eqs. 15-17) on or off.
+    pub const fn with_size_control(mut self, on: bool) -> Self {
+        self.size_control = on;
         self
     }
     /// Sets the corners.

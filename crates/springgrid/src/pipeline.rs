@@ -7,7 +7,9 @@ use springgrid_geometry::{Grid, NodeMatrix, PatchSides, SurfaceIndex, SurfaceMes
 use springgrid_initial::{InitialGrid, InitialGridOptions, LinePair, initial_grid};
 use springgrid_lscm::lscm;
 use springgrid_quality::{QualityReport, evaluate};
-use springgrid_relax::{Constraints, PointConstraint, RelaxReport, SpringNet, relax};
+use springgrid_relax::{
+    Constraints, PointConstraint, RelaxReport, SpringNet, relax, size_control_springs,
+};
 
 use crate::error::GridError;
 use crate::options::{GridOptions, GridSize};
@@ -171,7 +173,16 @@ pub fn generate(
     .lines;
     let constraints =
         matrix_constraints(&initial, &initial.nodes, &all_matrix_nodes(&initial.nodes));
-    let net = SpringNet::new(&quad).with_lines(quad_lines);
+    let mut net = SpringNet::new(&quad).with_lines(quad_lines);
+    if options.size_control {
+        let c = &options.node_adjustment.coefficients;
+        let all = all_matrix_nodes(&initial.nodes);
+        let (slack, k) =
+            size_control_springs(&initial.nodes, &all, net.edges(), c.f_g, c.k_g, false);
+        net = net
+            .with_edge_springs(slack, k)
+            .map_err(GridError::InvalidOptions)?;
+    }
     let mut cancelled = false;
     let node_adjustment = relax(
         &mut quad,
@@ -208,7 +219,16 @@ pub fn generate(
 
     go(progress, Stage::Relaxation)?;
     let constraints = matrix_constraints(&initial, &adjusted, &matrix_node);
-    let net = SpringNet::new(&grid).with_lines(lines.clone());
+    let mut net = SpringNet::new(&grid).with_lines(lines.clone());
+    if options.size_control {
+        let c = &options.relaxation.coefficients;
+        let diagrid = options.pattern == Pattern::M2;
+        let (slack, k) =
+            size_control_springs(&adjusted, &matrix_node, net.edges(), c.f_g, c.k_g, diagrid);
+        net = net
+            .with_edge_springs(slack, k)
+            .map_err(GridError::InvalidOptions)?;
+    }
     let relaxation = relax(
         &mut grid,
         &net,
