@@ -31,5 +31,27 @@ cargo run --release --locked --quiet -p springgrid-cli -- generate --quiet --out
 test -s "$out/grid.obj" && test -s "$out/grid.json" && test -s "$out/grid.svg"
 rm -rf "$out"
 
+step "C ABI: header current (pinned cbindgen), version macros, C tests under valgrind"
+CBINDGEN_VERSION=0.29.4
+if [ "$(cbindgen --version 2>/dev/null)" != "cbindgen $CBINDGEN_VERSION" ]; then
+    cargo install cbindgen --version "$CBINDGEN_VERSION" --locked --quiet
+fi
+command -v gcc >/dev/null && command -v g++ >/dev/null \
+    || { apt-get update -qq && apt-get install -y -qq gcc g++; }
+command -v valgrind >/dev/null || { apt-get update -qq && apt-get install -y -qq valgrind; }
+header=$(mktemp)
+cbindgen --quiet --config ffi/cbindgen.toml --crate springgrid-ffi --output "$header"
+diff -u include/springgrid.h "$header" \
+    || { echo "include/springgrid.h is stale: regenerate it (see ffi/cbindgen.toml)"; exit 1; }
+rm -f "$header"
+version=$(sed -n 's/^version = "\(.*\)"$/\1/p' Cargo.toml | head -n 1)
+IFS=. read -r major minor patch <<<"$version"
+{ grep -qx "#define SPRINGGRID_VERSION \"$version\"" include/springgrid.h \
+    && grep -qx "#define SPRINGGRID_VERSION_MAJOR $major" include/springgrid.h \
+    && grep -qx "#define SPRINGGRID_VERSION_MINOR $minor" include/springgrid.h \
+    && grep -qx "#define SPRINGGRID_VERSION_PATCH $patch" include/springgrid.h; } \
+    || { echo "the header's version macros differ from Cargo.toml's $version"; exit 1; }
+bash tests/c/run.sh
+
 echo
 echo "all suites passed"

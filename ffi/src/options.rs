@@ -1,0 +1,526 @@
+//! The options of every stage as `#[repr(C)]` structs, their `sg_*_options_default()`
+//! functions (built from the Rust `DEFAULT` constants, so they cannot drift), and the checked
+//! conversions to the Rust options.
+//!
+//! Conversions to the Rust options end in `..DEFAULT` even where every field is set today, so
+//! a field added to a stage's options keeps its Rust default until the C ABI exposes it.
+#![allow(clippy::needless_update)]
+
+use springgrid::{
+    ConnectOptions, CornerSpec, DiagonalPhase, GridOptions, GridSize, InitialGridOptions, LinePair,
+    LineShape, LscmOptions, Pattern, RelaxOptions, SpringCoefficients, Strictness,
+};
+
+use crate::boundary::{Error, Result, ffi_boundary};
+
+/// Pattern M1: quads along the grid lines.
+pub const SG_PATTERN_M1: u32 = 1;
+/// Pattern M2: quads along the diagonals (a diagrid).
+pub const SG_PATTERN_M2: u32 = 2;
+/// Pattern M3: triangles, one diagonal direction everywhere.
+pub const SG_PATTERN_M3: u32 = 3;
+/// Pattern M4: triangles, diagonals alternating from row to row (the default).
+pub const SG_PATTERN_M4: u32 = 4;
+
+/// Diagonal phase chosen by the pipeline (only in `sg_generate_options`): split the more
+/// obtuse corner at each end of the rows.
+pub const SG_PHASE_AUTO: u32 = 0;
+/// Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/").
+pub const SG_PHASE_RISING: u32 = 1;
+/// Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\").
+pub const SG_PHASE_FALLING: u32 = 2;
+
+/// Divided pair of sides chosen by the pipeline (only in `sg_generate_options`): the longer pair.
+pub const SG_LINE_PAIR_AUTO: u32 = 0;
+/// Sides 0 and 2 (corner 0 to 1, corner 3 to 2) are divided into `n + 1`.
+pub const SG_LINE_PAIR_FIRST: u32 = 1;
+/// Sides 1 and 3 are divided into `n + 1`: the grid turned by a quarter.
+pub const SG_LINE_PAIR_SECOND: u32 = 2;
+
+/// Grid size by counts: `n` lines and `m` polylines (node matrix `(m+2) x (n+2)`).
+pub const SG_SIZE_COUNTS: u32 = 0;
+/// Grid size by a target mean edge length, model units.
+pub const SG_SIZE_EDGE_LENGTH: u32 = 1;
+/// Initial lines: straight segments in the parameter plane, as in the paper.
+pub const SG_LINES_STRAIGHT: u32 = 0;
+/// Initial lines: bent like the two sides they run between (the default).
+pub const SG_LINES_BLENDED: u32 = 1;
+
+/// Elastic coefficients of the springs (paper section 4.3), N/m, and the drag, kg/s.
+/// The paper's ranges: `k_s`, `k_c` 2800-3200; `k_p` 8000-10000; `k_g`, `k_f`, `k_v` 260-300;
+/// drag 25-30. Each must be finite and non-negative.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct sg_spring_coefficients {
+    /// Grid-edge springs `k_g` (Eq. 3). Default 280.
+    pub k_g: f64,
+    /// Face-edge springs `k_f` (Eq. 5). Default 280.
+    pub k_f: f64,
+    /// Visual springs on quad diagonals `k_v` (Eq. 6). Default 280.
+    pub k_v: f64,
+    /// Surface constraint springs `k_s` (Eq. 9), used when the surface is not strict. Default 3000.
+    pub k_s: f64,
+    /// Curve constraint springs `k_c` (Eq. 10), used when curves are not strict. Default 3000.
+    pub k_c: f64,
+    /// Point constraint springs `k_p` (Eq. 11), used when points are not strict. Default 9000.
+    pub k_p: f64,
+    /// Drag coefficient `k_ve` (Eq. 12). Default 27.
+    pub drag: f64,
+    /// Slack factor `f_g` of the grid-edge springs (Eq. 2), below 1. Default 0.8.
+    pub f_g: f64,
+    /// Fairness springs along grid lines (beyond the paper); 0 turns them off. Default 100.
+    pub k_fair: f64,
+}
+
+/// Which constraints are met exactly by projection after each step rather than by springs.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct sg_strictness {
+    /// Nodes projected onto the surface. Default true.
+    pub surface: bool,
+    /// Boundary nodes projected onto their curves. Default true.
+    pub curves: bool,
+    /// Point-constrained nodes placed on their points. Default true.
+    pub points: bool,
+}
+
+/// Options of one relaxation run.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct sg_relax_options {
+    /// Spring coefficients.
+    pub coefficients: sg_spring_coefficients,
+    /// Which constraints are strict.
+    pub strict: sg_strictness,
+    /// Maximum number of Verlet steps. Default 300.
+    pub max_iterations: usize,
+    /// Stop when the largest step of a node falls below this fraction of the mean edge
+    /// length; finite, non-negative. Default 1e-4.
+    pub tolerance: f64,
+    /// Particle mass, kg; 0 (the default) chooses it so the drag critically damps the net.
+    pub mass: f64,
+    /// Time step, s; 0 (the default) takes half the explicit stability limit.
+    pub time_step: f64,
+}
+
+/// Options of the LSCM parameterization.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct sg_lscm_options {
+    /// Whether `pins` is used; false (the default) picks two far-apart boundary vertices.
+    pub pins_given: bool,
+    /// The two pinned vertices: the first maps to (0, 0), the second to (d, 0), d their 3D
+    /// distance.
+    pub pins: [u32; 2],
+}
+
+/// The four patch corners: detected, or four boundary vertex indices.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct sg_corners {
+    /// Whether `vertices` is used; false (the default) takes the four boundary vertices with
+    /// the sharpest turn.
+    pub given: bool,
+    /// Four boundary vertex indices, any order; the first is corner 0.
+    pub vertices: [u32; 4],
+}
+
+/// Options of the initial grid (`sg_initial_grid_new`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct sg_initial_grid_options {
+    /// Interior lines between the divided pair of sides, at least 1 (the matrix has `n + 2`
+    /// columns). Default 20.
+    pub n: usize,
+    /// Interior polylines across them, at least 1 (`m + 2` rows). Default 20.
+    pub m: usize,
+    /// Sampling factor rho of Eq. (14), in (0, 0.2). Default 0.1.
+    pub rho: f64,
+    /// `SG_LINE_PAIR_FIRST` (the default) or `SG_LINE_PAIR_SECOND`.
+    pub line_pair: u32,
+    /// The patch corners. Default: detected.
+    pub corners: sg_corners,
+    /// `SG_LINES_BLENDED` (the default) or `SG_LINES_STRAIGHT`.
+    pub lines: u32,
+}
+
+/// Options of node connection (`sg_connect`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct sg_connect_options {
+    /// One of `SG_PATTERN_M1` .. `SG_PATTERN_M4`. Default `SG_PATTERN_M4`.
+    pub pattern: u32,
+    /// `SG_PHASE_RISING` (the default) or `SG_PHASE_FALLING`; used by M3 and M4.
+    pub phase: u32,
+}
+
+/// Options of the whole pipeline (`sg_generate`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct sg_generate_options {
+    /// `SG_SIZE_COUNTS` (the default: use `n`, `m`) or `SG_SIZE_EDGE_LENGTH` (use `edge_length`).
+    pub size: u32,
+    /// Interior lines, 1 to 5000. Default 20.
+    pub n: usize,
+    /// Interior polylines, 1 to 5000. Default 20.
+    pub m: usize,
+    /// Target mean edge length, model units, finite and positive. Default 0 (unused with
+    /// `SG_SIZE_COUNTS`).
+    pub edge_length: f64,
+    /// The patch corners. Default: detected.
+    pub corners: sg_corners,
+    /// `SG_LINE_PAIR_AUTO` (the default: the longer pair), `_FIRST` or `_SECOND`.
+    pub line_pair: u32,
+    /// One of `SG_PATTERN_M1` .. `SG_PATTERN_M4`. Default `SG_PATTERN_M4`.
+    pub pattern: u32,
+    /// `SG_PHASE_AUTO` (the default), `SG_PHASE_RISING` or `SG_PHASE_FALLING`.
+    pub phase: u32,
+    /// Sampling factor rho of Eq. (14), in (0, 0.2). Default 0.1.
+    pub rho: f64,
+    /// `SG_LINES_BLENDED` (the default) or `SG_LINES_STRAIGHT`.
+    pub lines: u32,
+    /// Grid size control (paper section 6, Eqs. 15-17): true grades the cells with the
+    /// surface. Default false.
+    pub size_control: bool,
+    /// LSCM options.
+    pub lscm: sg_lscm_options,
+    /// Node adjustment: relaxation of the initial quad grid. Default: the relaxation defaults
+    /// with at most 100 steps.
+    pub node_adjustment: sg_relax_options,
+    /// Relaxation of the connected grid. Default: the relaxation defaults (300 steps).
+    pub relaxation: sg_relax_options,
+}
+
+impl From<SpringCoefficients> for sg_spring_coefficients {
+    fn from(c: SpringCoefficients) -> Self {
+        Self {
+            k_g: c.k_g,
+            k_f: c.k_f,
+            k_v: c.k_v,
+            k_s: c.k_s,
+            k_c: c.k_c,
+            k_p: c.k_p,
+            drag: c.drag,
+            f_g: c.f_g,
+            k_fair: c.k_fair,
+        }
+    }
+}
+
+impl From<sg_spring_coefficients> for SpringCoefficients {
+    fn from(c: sg_spring_coefficients) -> Self {
+        Self {
+            k_g: c.k_g,
+            k_f: c.k_f,
+            k_v: c.k_v,
+            k_s: c.k_s,
+            k_c: c.k_c,
+            k_p: c.k_p,
+            drag: c.drag,
+            f_g: c.f_g,
+            k_fair: c.k_fair,
+            ..SpringCoefficients::DEFAULT
+        }
+    }
+}
+
+impl From<RelaxOptions> for sg_relax_options {
+    fn from(o: RelaxOptions) -> Self {
+        Self {
+            coefficients: o.coefficients.into(),
+            strict: sg_strictness {
+                surface: o.strict.surface,
+                curves: o.strict.curves,
+                points: o.strict.points,
+            },
+            max_iterations: o.max_iterations,
+            tolerance: o.tolerance,
+            mass: o.mass.unwrap_or(0.0),
+            time_step: o.time_step.unwrap_or(0.0),
+        }
+    }
+}
+
+impl From<sg_relax_options> for RelaxOptions {
+    /// The stage validates the values (finite, non-negative coefficients and so on).
+    fn from(o: sg_relax_options) -> Self {
+        let auto = |v: f64| (v != 0.0).then_some(v);
+        Self {
+            coefficients: o.coefficients.into(),
+            strict: Strictness {
+                surface: o.strict.surface,
+                curves: o.strict.curves,
+                points: o.strict.points,
+            },
+            max_iterations: o.max_iterations,
+            tolerance: o.tolerance,
+            mass: auto(o.mass),
+            time_step: auto(o.time_step),
+            ..RelaxOptions::DEFAULT
+        }
+    }
+}
+
+impl From<LscmOptions> for sg_lscm_options {
+    fn from(o: LscmOptions) -> Self {
+        Self {
+            pins_given: o.pins.is_some(),
+            pins: o.pins.unwrap_or([0, 0]),
+        }
+    }
+}
+
+impl From<sg_lscm_options> for LscmOptions {
+    fn from(o: sg_lscm_options) -> Self {
+        Self {
+            pins: o.pins_given.then_some(o.pins),
+            ..LscmOptions::DEFAULT
+        }
+    }
+}
+
+impl From<CornerSpec> for sg_corners {
+    fn from(c: CornerSpec) -> Self {
+        match c {
+            CornerSpec::Auto => Self {
+                given: false,
+                vertices: [0; 4],
+            },
+            CornerSpec::Vertices(v) => Self {
+                given: true,
+                vertices: v,
+            },
+        }
+    }
+}
+
+impl From<sg_corners> for CornerSpec {
+    fn from(c: sg_corners) -> Self {
+        if c.given {
+            CornerSpec::Vertices(c.vertices)
+        } else {
+            CornerSpec::Auto
+        }
+    }
+}
+
+pub(crate) fn pattern_from(v: u32) -> Result<Pattern> {
+    match v {
+        SG_PATTERN_M1 => Ok(Pattern::M1),
+        SG_PATTERN_M2 => Ok(Pattern::M2),
+        SG_PATTERN_M3 => Ok(Pattern::M3),
+        SG_PATTERN_M4 => Ok(Pattern::M4),
+        _ => Err(Error::invalid(format!(
+            "pattern {v} is not one of SG_PATTERN_M1 (1) .. SG_PATTERN_M4 (4)"
+        ))),
+    }
+}
+
+pub(crate) fn pattern_to(p: Pattern) -> u32 {
+    match p {
+        Pattern::M1 => SG_PATTERN_M1,
+        Pattern::M2 => SG_PATTERN_M2,
+        Pattern::M3 => SG_PATTERN_M3,
+        Pattern::M4 => SG_PATTERN_M4,
+    }
+}
+
+/// `None` for `SG_PHASE_AUTO` when `auto_ok`.
+fn phase_from(v: u32, auto_ok: bool) -> Result<Option<DiagonalPhase>> {
+    match v {
+        SG_PHASE_AUTO if auto_ok => Ok(None),
+        SG_PHASE_RISING => Ok(Some(DiagonalPhase::Rising)),
+        SG_PHASE_FALLING => Ok(Some(DiagonalPhase::Falling)),
+        _ => Err(Error::invalid(format!(
+            "phase {v} is not {}SG_PHASE_RISING (1) or SG_PHASE_FALLING (2)",
+            if auto_ok { "SG_PHASE_AUTO (0), " } else { "" }
+        ))),
+    }
+}
+
+pub(crate) fn phase_to(p: DiagonalPhase) -> u32 {
+    match p {
+        DiagonalPhase::Rising => SG_PHASE_RISING,
+        DiagonalPhase::Falling => SG_PHASE_FALLING,
+    }
+}
+
+/// `None` for `SG_LINE_PAIR_AUTO` when `auto_ok`.
+fn line_pair_from(v: u32, auto_ok: bool) -> Result<Option<LinePair>> {
+    match v {
+        SG_LINE_PAIR_AUTO if auto_ok => Ok(None),
+        SG_LINE_PAIR_FIRST => Ok(Some(LinePair::First)),
+        SG_LINE_PAIR_SECOND => Ok(Some(LinePair::Second)),
+        _ => Err(Error::invalid(format!(
+            "line pair {v} is not {}SG_LINE_PAIR_FIRST (1) or SG_LINE_PAIR_SECOND (2)",
+            if auto_ok {
+                "SG_LINE_PAIR_AUTO (0), "
+            } else {
+                ""
+            }
+        ))),
+    }
+}
+
+pub(crate) fn line_pair_to(p: LinePair) -> u32 {
+    match p {
+        LinePair::First => SG_LINE_PAIR_FIRST,
+        LinePair::Second => SG_LINE_PAIR_SECOND,
+    }
+}
+
+impl sg_initial_grid_options {
+    pub(crate) fn to_rust(self) -> Result<(InitialGridOptions, CornerSpec)> {
+        let line_pair = line_pair_from(self.line_pair, false)?.unwrap_or_default();
+        Ok((
+            InitialGridOptions {
+                n: self.n,
+                m: self.m,
+                rho: self.rho,
+                line_pair,
+                lines: lines_from(self.lines)?,
+            },
+            self.corners.into(),
+        ))
+    }
+}
+
+impl sg_connect_options {
+    pub(crate) fn to_rust(self) -> Result<ConnectOptions> {
+        Ok(ConnectOptions {
+            pattern: pattern_from(self.pattern)?,
+            phase: phase_from(self.phase, false)?.unwrap_or_default(),
+        })
+    }
+}
+
+impl sg_generate_options {
+    pub(crate) fn to_rust(self) -> Result<GridOptions> {
+        let size = match self.size {
+            SG_SIZE_COUNTS => GridSize::Counts {
+                n: self.n,
+                m: self.m,
+            },
+            SG_SIZE_EDGE_LENGTH => GridSize::EdgeLength(self.edge_length),
+            v => {
+                return Err(Error::invalid(format!(
+                    "size {v} is not SG_SIZE_COUNTS (0) or SG_SIZE_EDGE_LENGTH (1)"
+                )));
+            }
+        };
+        Ok(GridOptions {
+            size,
+            corners: self.corners.into(),
+            line_pair: line_pair_from(self.line_pair, true)?,
+            pattern: pattern_from(self.pattern)?,
+            phase: phase_from(self.phase, true)?,
+            rho: self.rho,
+            lines: lines_from(self.lines)?,
+            size_control: self.size_control,
+            lscm: self.lscm.into(),
+            node_adjustment: self.node_adjustment.into(),
+            relaxation: self.relaxation.into(),
+        })
+    }
+
+    fn from_rust(o: &GridOptions) -> Self {
+        let (size, n, m, edge_length) = match o.size {
+            GridSize::Counts { n, m } => (SG_SIZE_COUNTS, n, m, 0.0),
+            GridSize::EdgeLength(l) => (
+                SG_SIZE_EDGE_LENGTH,
+                InitialGridOptions::DEFAULT_N,
+                InitialGridOptions::DEFAULT_M,
+                l,
+            ),
+        };
+        Self {
+            size,
+            n,
+            m,
+            edge_length,
+            corners: o.corners.into(),
+            line_pair: o.line_pair.map_or(SG_LINE_PAIR_AUTO, line_pair_to),
+            pattern: pattern_to(o.pattern),
+            phase: o.phase.map_or(SG_PHASE_AUTO, phase_to),
+            rho: o.rho,
+            lines: lines_to(o.lines),
+            size_control: o.size_control,
+            lscm: o.lscm.into(),
+            node_adjustment: o.node_adjustment.into(),
+            relaxation: o.relaxation.into(),
+        }
+    }
+}
+
+fn lines_from(v: u32) -> Result<LineShape> {
+    match v {
+        SG_LINES_STRAIGHT => Ok(LineShape::Straight),
+        SG_LINES_BLENDED => Ok(LineShape::Blended),
+        v => Err(Error::invalid(format!(
+            "lines {v} is not SG_LINES_STRAIGHT (0) or SG_LINES_BLENDED (1)"
+        ))),
+    }
+}
+
+fn lines_to(l: LineShape) -> u32 {
+    match l {
+        LineShape::Straight => SG_LINES_STRAIGHT,
+        LineShape::Blended => SG_LINES_BLENDED,
+    }
+}
+
+/// The paper's spring coefficients (`SpringCoefficients::DEFAULT`). Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_spring_coefficients_default() -> sg_spring_coefficients {
+    ffi_boundary!(value Default::default(), { SpringCoefficients::DEFAULT.into() })
+}
+
+/// The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
+/// 300 steps, tolerance 1e-4, automatic mass and time step. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_relax_options_default() -> sg_relax_options {
+    ffi_boundary!(value Default::default(), { RelaxOptions::DEFAULT.into() })
+}
+
+/// The LSCM defaults (`LscmOptions::DEFAULT`): automatic pins. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_lscm_options_default() -> sg_lscm_options {
+    ffi_boundary!(value Default::default(), { LscmOptions::DEFAULT.into() })
+}
+
+/// The initial-grid defaults (`InitialGridOptions::DEFAULT`): n = m = 20, rho = 0.1, first
+/// line pair, detected corners. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_initial_grid_options_default() -> sg_initial_grid_options {
+    ffi_boundary!(value Default::default(), {
+        let o = InitialGridOptions::DEFAULT;
+        sg_initial_grid_options {
+            n: o.n,
+            m: o.m,
+            rho: o.rho,
+            line_pair: line_pair_to(o.line_pair),
+            corners: CornerSpec::Auto.into(),
+            lines: lines_to(o.lines),
+        }
+    })
+}
+
+/// The connection defaults (`ConnectOptions::DEFAULT`): M4, rising. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_connect_options_default() -> sg_connect_options {
+    ffi_boundary!(value Default::default(), {
+        let o = ConnectOptions::DEFAULT;
+        sg_connect_options {
+            pattern: pattern_to(o.pattern),
+            phase: phase_to(o.phase),
+        }
+    })
+}
+
+/// The pipeline defaults (`GridOptions::DEFAULT`): n = m = 20, detected corners, automatic
+/// line pair and phase, M4, rho = 0.1, automatic LSCM pins, 100 node-adjustment steps and 300
+/// relaxation steps with the paper's coefficients. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_generate_options_default() -> sg_generate_options {
+    ffi_boundary!(value Default::default(), { sg_generate_options::from_rust(&GridOptions::DEFAULT) })
+}
