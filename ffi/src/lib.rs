@@ -2,7 +2,7 @@
 //! `include/springgrid.h`, generated from this crate by cbindgen.
 //!
 //! The conventions (naming, statuses, ownership, the two-call pattern, errors, threads,
-//! callbacks) are written once in `ffi/README.md`. Each file wraps one stage:
+//! callbacks) are written once, in the top README ("The C ABI"). Each file wraps one stage:
 //! `surface.rs` (meshes and built-in examples), `lscm.rs`, `initial.rs`, `relax.rs`,
 //! `connect.rs`, `quality.rs`, `generate.rs` (the whole pipeline), over `grid.rs` (the grid
 //! handle) and `options.rs` (the `#[repr(C)]` options). `boundary.rs` is the panic boundary
@@ -12,7 +12,7 @@
 #![allow(non_camel_case_types)]
 // The exported functions take raw pointers but are not `unsafe fn`: C sees no difference, and
 // their contract (valid memory behind every non-NULL pointer, documented per function and in
-// ffi/README.md) is the caller's. Everything checkable (NULL, alignment, lengths, indices) is
+// the README) is the caller's. Everything checkable (NULL, alignment, lengths, indices) is
 // checked in `ptr.rs` before use.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
