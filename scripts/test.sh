@@ -53,5 +53,8 @@ IFS=. read -r major minor patch <<<"$version"
     || { echo "the header's version macros differ from Cargo.toml's $version"; exit 1; }
 bash tests/c/run.sh
 
+step "C# binding layer under Mono (installs mono-mcs and mono-runtime when missing)"
+bash gh-component/tests/run.sh
+
 echo
 echo "all suites passed"

@@ -1,0 +1,150 @@
+// Managed mirrors of the C option structs. Defaults come from the library's own
+// sg_*_options_default(), so they never drift from the Rust DEFAULTs.
+using System;
+
+namespace SpringGrid.Native
+{
+    /// <summary>Pipeline stages reported to the progress callback (SG_STAGE_*).</summary>
+    public enum Stage : uint { Parameterization = 0, InitialGrid = 1, NodeAdjustment = 2, Connection = 3, Relaxation = 4, Quality = 5 }
+
+    /// <summary>Cell patterns (SG_PATTERN_M1..M4).</summary>
+    public enum Pattern : uint { M1 = 1, M2 = 2, M3 = 3, M4 = 4 }
+
+    public enum Phase : uint { Auto = 0, Rising = 1, Falling = 2 }
+
+    public enum LinePair : uint { Auto = 0, First = 1, Second = 2 }
+
+    public enum SizeMode : uint { Counts = 0, EdgeLength = 1 }
+
+    public enum InitialLines : uint { Straight = 0, Blended = 1 }
+
+    public enum Example : uint { Patch = 0, Waist = 1 }
+
+    /// <summary>Spring coefficients (paper section 4.3), N/m; drag kg/s. See sg_spring_coefficients.</summary>
+    public sealed class SpringCoefficients
+    {
+        public double Kg, Kf, Kv, Ks, Kc, Kp, Drag, Fg, KFair;
+
+        internal SpringCoefficients(SgSpringCoefficients c)
+        {
+            Kg = c.k_g; Kf = c.k_f; Kv = c.k_v; Ks = c.k_s; Kc = c.k_c; Kp = c.k_p; Drag = c.drag; Fg = c.f_g; KFair = c.k_fair;
+        }
+
+        internal SgSpringCoefficients ToNative()
+        {
+            return new SgSpringCoefficients { k_g = Kg, k_f = Kf, k_v = Kv, k_s = Ks, k_c = Kc, k_p = Kp, drag = Drag, f_g = Fg, k_fair = KFair };
+        }
+    }
+
+    /// <summary>Options of one relaxation run (sg_relax_options).</summary>
+    public sealed class RelaxOptions
+    {
+        public SpringCoefficients Coefficients;
+        public bool StrictSurface, StrictCurves, StrictPoints;
+        /// <summary>Maximum number of Verlet steps.</summary>
+        public long MaxIterations;
+        public double Tolerance;
+        /// <summary>Particle mass, kg; 0 = automatic.</summary>
+        public double Mass;
+        /// <summary>Time step, s; 0 = automatic.</summary>
+        public double TimeStep;
+
+        /// <summary>The library's defaults (sg_relax_options_default).</summary>
+        public static RelaxOptions Default()
+        {
+            Library.EnsureLoaded();
+            return new RelaxOptions(NativeMethods.sg_relax_options_default());
+        }
+
+        internal RelaxOptions(SgRelaxOptions o)
+        {
+            Coefficients = new SpringCoefficients(o.coefficients);
+            StrictSurface = o.strict.surface != 0; StrictCurves = o.strict.curves != 0; StrictPoints = o.strict.points != 0;
+            MaxIterations = (long)o.max_iterations.ToUInt64();
+            Tolerance = o.tolerance; Mass = o.mass; TimeStep = o.time_step;
+        }
+
+        internal SgRelaxOptions ToNative()
+        {
+            if (Coefficients == null) throw new ArgumentNullException("Coefficients");
+            if (MaxIterations < 0) throw new ArgumentOutOfRangeException("MaxIterations", "must not be negative");
+            return new SgRelaxOptions
+            {
+                coefficients = Coefficients.ToNative(),
+                strict = new SgStrictness { surface = B(StrictSurface), curves = B(StrictCurves), points = B(StrictPoints) },
+                max_iterations = (UIntPtr)(ulong)MaxIterations,
+                tolerance = Tolerance, mass = Mass, time_step = TimeStep,
+            };
+        }
+
+        internal static byte B(bool b) { return b ? (byte)1 : (byte)0; }
+    }
+
+    /// <summary>Options of the whole pipeline (sg_generate_options). Range checks are the library's:
+    /// a bad value gives a <see cref="SpringGridException"/> with status InvalidArgument.</summary>
+    public sealed class GenerateOptions
+    {
+        public SizeMode Size;
+        /// <summary>Interior lines, 1..5000 (with SizeMode.Counts).</summary>
+        public long N;
+        /// <summary>Interior polylines, 1..5000 (with SizeMode.Counts).</summary>
+        public long M;
+        /// <summary>Target mean edge length, model units (with SizeMode.EdgeLength).</summary>
+        public double EdgeLength;
+        /// <summary>Four boundary vertex indices, or null to detect the corners.</summary>
+        public int[] Corners;
+        public LinePair LinePair;
+        public Pattern Pattern;
+        public Phase Phase;
+        /// <summary>Sampling factor rho of Eq. (14), in (0, 0.2).</summary>
+        public double Rho;
+        public InitialLines Lines;
+        /// <summary>Grid size control (paper section 6).</summary>
+        public bool SizeControl;
+        /// <summary>Two pinned LSCM vertices, or null for automatic pins.</summary>
+        public int[] LscmPins;
+        public RelaxOptions NodeAdjustment;
+        public RelaxOptions Relaxation;
+
+        /// <summary>The library's defaults (sg_generate_options_default).</summary>
+        public static GenerateOptions Default()
+        {
+            Library.EnsureLoaded();
+            return new GenerateOptions(NativeMethods.sg_generate_options_default());
+        }
+
+        private GenerateOptions(SgGenerateOptions o)
+        {
+            Size = (SizeMode)o.size;
+            N = (long)o.n.ToUInt64(); M = (long)o.m.ToUInt64();
+            EdgeLength = o.edge_length;
+            Corners = o.corners.given != 0 ? new[] { (int)o.corners.v0, (int)o.corners.v1, (int)o.corners.v2, (int)o.corners.v3 } : null;
+            LinePair = (LinePair)o.line_pair; Pattern = (Pattern)o.pattern; Phase = (Phase)o.phase;
+            Rho = o.rho; Lines = (InitialLines)o.lines; SizeControl = o.size_control != 0;
+            LscmPins = o.lscm.pins_given != 0 ? new[] { (int)o.lscm.pin0, (int)o.lscm.pin1 } : null;
+            NodeAdjustment = new RelaxOptions(o.node_adjustment);
+            Relaxation = new RelaxOptions(o.relaxation);
+        }
+
+        internal SgGenerateOptions ToNative()
+        {
+            if (N < 0) throw new ArgumentOutOfRangeException("N", "must not be negative");
+            if (M < 0) throw new ArgumentOutOfRangeException("M", "must not be negative");
+            if (NodeAdjustment == null) throw new ArgumentNullException("NodeAdjustment");
+            if (Relaxation == null) throw new ArgumentNullException("Relaxation");
+            return new SgGenerateOptions
+            {
+                size = (uint)Size,
+                n = (UIntPtr)(ulong)N,
+                m = (UIntPtr)(ulong)M,
+                edge_length = EdgeLength,
+                corners = Surface.NativeCorners(Corners),
+                line_pair = (uint)LinePair, pattern = (uint)Pattern, phase = (uint)Phase,
+                rho = Rho, lines = (uint)Lines, size_control = RelaxOptions.B(SizeControl),
+                lscm = Lscm.NativeOptions(LscmPins),
+                node_adjustment = NodeAdjustment.ToNative(),
+                relaxation = Relaxation.ToNative(),
+            };
+        }
+    }
+}

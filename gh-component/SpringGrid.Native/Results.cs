@@ -1,0 +1,101 @@
+using System;
+
+namespace SpringGrid.Native
+{
+    /// <summary>The quality numbers of a grid (sg_quality_summary). Statistics with no samples are NaN.</summary>
+    public sealed class QualitySummary
+    {
+        public long NodeCount, CellCount, TriangleCount, QuadCount, InvalidCells, FoldedQuads;
+        /// <summary>Mean q, Eq. (23); larger is more regular.</summary>
+        public double QMean;
+        public double QStd, QMin, QMax;
+        public long InteriorVertices, RegularVertices, SingularVertices, BoundaryVertices, NonEvaluableVertices, IsolatedNodes;
+        /// <summary>Mean delta, degrees, Eqs. (25-27); smaller is more fluent.</summary>
+        public double DeltaMean;
+        public double DeltaMax;
+        public long EdgeCount;
+        public double EdgeLengthMean, EdgeLengthStd, EdgeLengthMin, EdgeLengthMax;
+
+        internal QualitySummary(SgQualitySummary s)
+        {
+            NodeCount = L(s.node_count); CellCount = L(s.cell_count); TriangleCount = L(s.triangle_count);
+            QuadCount = L(s.quad_count); InvalidCells = L(s.invalid_cells); FoldedQuads = L(s.folded_quads);
+            QMean = s.q_mean; QStd = s.q_std; QMin = s.q_min; QMax = s.q_max;
+            InteriorVertices = L(s.interior_vertices); RegularVertices = L(s.regular_vertices);
+            SingularVertices = L(s.singular_vertices); BoundaryVertices = L(s.boundary_vertices);
+            NonEvaluableVertices = L(s.non_evaluable_vertices); IsolatedNodes = L(s.isolated_nodes);
+            DeltaMean = s.delta_mean; DeltaMax = s.delta_max; EdgeCount = L(s.edge_count);
+            EdgeLengthMean = s.edge_length_mean; EdgeLengthStd = s.edge_length_std;
+            EdgeLengthMin = s.edge_length_min; EdgeLengthMax = s.edge_length_max;
+        }
+
+        internal static long L(UIntPtr v) { return checked((long)v.ToUInt64()); }
+    }
+
+    /// <summary>How a relaxation run ended (sg_relax_report).</summary>
+    public sealed class RelaxReport
+    {
+        public long Iterations;
+        public double Residual;
+        public bool Converged;
+        public double Mass, TimeStep;
+
+        internal RelaxReport(SgRelaxReport r)
+        {
+            Iterations = QualitySummary.L(r.iterations); Residual = r.residual; Converged = r.converged != 0;
+            Mass = r.mass; TimeStep = r.time_step;
+        }
+    }
+
+    /// <summary>What the pipeline settled on (sg_generate_report).</summary>
+    public sealed class GenerateReport
+    {
+        public long N, M;
+        public LinePair LinePair;
+        public Phase Phase;
+        public Pattern Pattern;
+        public RelaxReport NodeAdjustment, Relaxation;
+        /// <summary>Largest angle distortion of the parameterization, radians.</summary>
+        public double LscmAngleDistortion;
+
+        internal GenerateReport(SgGenerateReport r)
+        {
+            N = QualitySummary.L(r.n); M = QualitySummary.L(r.m);
+            LinePair = (LinePair)r.line_pair; Phase = (Phase)r.phase; Pattern = (Pattern)r.pattern;
+            NodeAdjustment = new RelaxReport(r.node_adjustment); Relaxation = new RelaxReport(r.relaxation);
+            LscmAngleDistortion = r.lscm_angle_distortion;
+        }
+    }
+
+    /// <summary>Quality indexes of a grid: per-cell q, per-node delta and the summary.</summary>
+    public sealed class QualityResult
+    {
+        /// <summary>q of each cell, in [0, 1], in cell order.</summary>
+        public double[] CellQ;
+        /// <summary>delta of each node, degrees; NaN where a node has no fluency index.</summary>
+        public double[] VertexDelta;
+        public QualitySummary Summary;
+    }
+
+    /// <summary>Everything <see cref="GridGenerator.Generate"/> produced, copied into managed arrays
+    /// (nothing native is held: no Dispose needed).</summary>
+    public sealed class GridResult
+    {
+        /// <summary>Node positions, 3 doubles per node.</summary>
+        public double[] Nodes;
+        /// <summary>Cells, 4 node indices each, counter-clockwise; a triangle's 4th entry is -1
+        /// (the C ABI's SG_NO_NODE = UINT32_MAX).</summary>
+        public int[] Cells;
+        /// <summary>Grid lines, 3 node indices a v b each (consecutive nodes of one line through v).</summary>
+        public int[] Lines;
+        /// <summary>q of each cell, in [0, 1].</summary>
+        public double[] CellQ;
+        /// <summary>delta of each node, degrees; NaN where a node has no fluency index.</summary>
+        public double[] VertexDelta;
+        public QualitySummary Summary;
+        public GenerateReport Report;
+
+        public int NodeCount { get { return Nodes.Length / 3; } }
+        public int CellCount { get { return Cells.Length / 4; } }
+    }
+}
