@@ -13,7 +13,7 @@ rustup component list --installed 2>/dev/null | grep -q '^clippy' || rustup comp
 step "format"
 cargo fmt --all -- --check
 
-step "lints"
+step "lints (all targets: the benchmarks and examples are type-checked here too)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "docs"
@@ -21,9 +21,6 @@ RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 
 step "unit, property, integration and command-line tests"
 cargo test --workspace --locked
-
-step "benchmarks compile"
-cargo bench --workspace --locked --no-run --quiet
 
 step "the README's first command runs"
 out=$(mktemp -d)
