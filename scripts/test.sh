@@ -53,5 +53,8 @@ bash tests/c/run.sh
 step "C# binding layer under Mono (installs mono-mcs and mono-runtime when missing)"
 bash gh-component/tests/run.sh
 
+step "Python package: ctypes over the C ABI, with and without numpy, .3dm round trip"
+bash python/tests/run.sh
+
 echo
 echo "all suites passed"

@@ -1,0 +1,164 @@
+"""The whole method (`sg_generate` -> `sg_grid_result`) and relaxation (`sg_relax`)."""
+
+from __future__ import annotations
+
+import ctypes
+from ctypes import byref, c_double, c_size_t, c_uint32
+
+from . import _arrays, _lib
+from ._handle import Handle, out_handle
+from ._progress import Progress
+from .errors import check, invalid
+from .grid import Grid
+from .options import generate_kwargs, relax_kwargs, relax_struct
+from .options import generate_struct as _generate_struct
+from .quality import Quality, RelaxReport, Report
+
+
+class GridResult(Handle):
+    """Everything `generate` produced. The arrays are copied out at once; the handle stays
+    open for `grid()` until `close()` (or the end of a `with` block, or GC).
+
+    - `nodes`: (x, y, z) per node ((N, 3) numpy array when numpy is installed);
+    - `cells`: lists of 3 or 4 node indices, counter-clockwise;
+    - `lines`: triples `a v b` of grid lines;
+    - `cell_q`: q per cell; `vertex_delta`: delta per node, degrees, None where undefined;
+    - `quality`: the summary (Quality); `report`: the counts and relaxations (Report).
+    """
+
+    _free_name = "sg_grid_result_free"
+    _what = "grid result"
+
+    def __init__(self, ptr):
+        super().__init__(ptr)
+        lib, p = _lib.lib(), self._p
+        self.nodes = _arrays.points(_arrays.two_call(lib.sg_grid_result_nodes, p, c_double), 3)
+        self.cells = _arrays.index_rows(
+            _arrays.two_call(lib.sg_grid_result_cells, p, c_uint32), 4, strip_pad=True)
+        self.lines = _arrays.index_rows(_arrays.two_call(lib.sg_grid_result_lines, p, c_uint32), 3)
+        self.cell_q = _arrays.scalars(_arrays.two_call(lib.sg_grid_result_cell_q, p, c_double))
+        self.vertex_delta = _arrays.scalars(
+            _arrays.two_call(lib.sg_grid_result_vertex_delta, p, c_double), nan_as_none=True)
+        s = _lib.sg_quality_summary()
+        check(lib.sg_grid_result_get_summary(p, byref(s)))
+        self.quality = Quality._from_summary(s, self.cell_q, self.vertex_delta)
+        r = _lib.sg_generate_report()
+        check(lib.sg_grid_result_get_report(p, byref(r)))
+        self.report = Report._from(r)
+        assert lib.sg_grid_result_node_count(p) == len(self.nodes)
+        assert lib.sg_grid_result_cell_count(p) == len(self.cells)
+
+    @property
+    def node_count(self):
+        return len(self.nodes)
+
+    @property
+    def cell_count(self):
+        return len(self.cells)
+
+    def grid(self):
+        """The final grid as a Grid handle (for `relax` or `evaluate`)."""
+        out = out_handle()
+        check(_lib.lib().sg_grid_result_grid(self._p, byref(out)))
+        return Grid(out.value)
+
+    def __repr__(self):
+        q = self.quality
+        return (f"<springgrid.GridResult {q.node_count} nodes, {q.cell_count} cells, "
+                f"q_mean {q.q_mean}, delta_mean {q.delta_mean}>")
+
+
+def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
+             phase, rho, lscm_pins, node_adjustment_iterations, k_g, k_f, k_v, k_s, k_c, k_p,
+             drag, f_g, k_fair, strict_surface, strict_curves, strict_points, max_iterations,
+             tolerance, mass, time_step, progress=None):
+    """Runs the whole method on a four-sided patch (`sg_generate`); returns a GridResult.
+
+    Every keyword's default is the library's (`springgrid.defaults()["generate"]`, read from
+    `sg_generate_options_default()` at import). Size: `n` lines x `m` polylines, or a target
+    mean `edge_length` (model units) when given. `pattern` "m1".."m4"; `line_pair`
+    "auto"/"first"/"second"; `phase` "auto"/"rising"/"falling"; `lines` "blended"/"straight";
+    `corners` four boundary vertex indices or None (detected); `lscm_pins` two vertex indices
+    or None. The spring coefficients, strictness, `tolerance`, `mass` and `time_step` apply to
+    both relaxations; `max_iterations` is the final relaxation's step limit and
+    `node_adjustment_iterations` the first's.
+
+    `progress(stage_name, iteration, residual)` is called at each stage start and after
+    each relaxation step; returning False cancels (Cancelled). An exception raised in it (also
+    KeyboardInterrupt) cancels the run and is re-raised here.
+
+    Raises InvalidArgument (options), InvalidGeometry (surface), Failed (diverged), Cancelled.
+    """
+    kw = dict(locals())
+    del kw["surface"], kw["progress"]
+    o = _generate_struct(kw)
+    cb = Progress(progress)
+    out = out_handle()
+    with cb:
+        status = _lib.lib().sg_generate(surface._p, byref(o), cb.c_fn, None, byref(out))
+    if status == _lib.OK and (cb.interrupted or cb.exception is not None):  # drop it, no leak
+        _lib.lib().sg_grid_result_free(out)
+    cb.finish(status)
+    return GridResult(out.value)
+
+
+generate.__kwdefaults__ = {**generate_kwargs(), "progress": None}
+
+
+def _curves(curves):
+    if not curves:
+        return None, None, 0
+    pts, counts = [], []
+    for i, c in enumerate(curves):
+        buf, k = _arrays.flat_doubles(c, 3, f"curves[{i}]")
+        pts.extend(buf)
+        counts.append(k)
+    return (c_double * len(pts))(*pts), (c_size_t * len(counts))(*counts), len(counts)
+
+
+def relax(surface, grid, *, curves=None, node_curve=None, points=None, progress=None, k_g,
+          k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
+          strict_points, max_iterations, tolerance, mass, time_step):
+    """Relaxes a copy of `grid` as a spring net on `surface` (`sg_relax`).
+
+    `curves`: polylines (lists of (x, y, z)); `node_curve`: per node the index of its curve
+    or None (all nodes, or None for no curve constraints); `points`: {node: (x, y, z)}.
+    Keyword defaults are `sg_relax_options_default()`'s. Returns (Grid, RelaxReport).
+    """
+    kw = {k: v for k, v in locals().items()
+          if k not in ("surface", "grid", "curves", "node_curve", "points", "progress")}
+    o = relax_struct(kw)
+    cpts, ccounts, ncurves = _curves(curves)
+    nc_buf, nc_len = None, 0
+    if node_curve is not None:
+        nc = [_lib.NO_NODE if v is None else v for v in node_curve]
+        nc_buf, nc_len = _arrays.flat_indices(nc, 1, "node_curve")
+    pn, pt, npts = None, None, 0
+    if points:
+        items = sorted(points.items())
+        pn, npts = _arrays.flat_indices([k for k, _ in items], 1, "points")
+        pt, k = _arrays.flat_doubles([v for _, v in items], 3, "points")
+        if k != npts:
+            raise invalid("points: one (x, y, z) per node")
+    cons = _lib.sg_constraints(
+        _arrays.ptr(cpts, c_double), _arrays.ptr(ccounts, c_size_t), ncurves,
+        _arrays.ptr(nc_buf, c_uint32), nc_len, _arrays.ptr(pn, c_uint32),
+        _arrays.ptr(pt, c_double), npts)
+    cb = Progress(progress)
+    out = out_handle()
+    report = _lib.sg_relax_report()
+    with cb:
+        status = _lib.lib().sg_relax(surface._p, grid._p, byref(cons), byref(o), cb.c_fn, None,
+                                     byref(out), byref(report))
+    if status == _lib.OK and (cb.interrupted or cb.exception is not None):  # drop it, no leak
+        _lib.lib().sg_grid_free(out)
+    cb.finish(status)
+    return Grid(out.value), RelaxReport._from(report)
+
+
+relax.__kwdefaults__ = {
+    **relax_kwargs(_lib.lib().sg_relax_options_default()),
+    "curves": None, "node_curve": None, "points": None, "progress": None,
+}
+
+del ctypes
