@@ -78,8 +78,8 @@ pub struct GenerateArgs {
     /// Interior polylines across them (with --n).
     #[arg(long, requires = "n")]
     pub m: Option<usize>,
-    /// Target mean edge length, model units (default: the example's, or 1/40 of the
-    /// input's longer side pair).
+    /// Target mean edge length, model units (default: the example's, or for an input file
+    /// the length that gives about 2,000 nodes).
     #[arg(long)]
     pub edge_length: Option<f64>,
     /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
