@@ -140,9 +140,7 @@ impl Builder<'_> {
     }
 
     fn all_nodes(&self, cells: Vec<Cell>, lines: Vec<[u32; 3]>) -> ConnectedGrid {
-        let matrix_node = (0..self.m.rows * self.m.cols)
-            .map(|k| ((k / self.m.cols) as u32, (k % self.m.cols) as u32))
-            .collect();
+        let matrix_node = self.m.coordinates();
         ConnectedGrid {
             grid: Grid {
                 nodes: self.m.positions.clone(),

@@ -187,6 +187,13 @@ impl NodeMatrix {
         self.positions[r * self.cols + c]
     }
 
+    /// `(row, column)` of every node, in storage order.
+    pub fn coordinates(&self) -> Vec<(u32, u32)> {
+        (0..self.rows * self.cols)
+            .map(|k| ((k / self.cols) as u32, (k % self.cols) as u32))
+            .collect()
+    }
+
     /// Number of cells across a row: `cols - 1`, or `cols` when periodic.
     pub fn cell_cols(&self) -> usize {
         if self.periodic {

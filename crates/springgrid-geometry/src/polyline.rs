@@ -41,7 +41,7 @@ impl Polyline {
 
     /// The point at arc length `s` (clamped to `[0, length]`).
     pub fn point_at_length(&self, s: f64) -> DVec3 {
-        let (seg, t) = self.locate(s);
+        let (seg, t) = self.locate_length(s);
         self.points[seg].lerp(self.points[seg + 1], t)
     }
 
@@ -58,8 +58,9 @@ impl Polyline {
             .collect()
     }
 
-    /// Segment index and local parameter of arc length `s`.
-    fn locate(&self, s: f64) -> (usize, f64) {
+    /// Segment index and local parameter in `[0, 1]` of arc length `s` (clamped to
+    /// `[0, length]`): the lookup every other point-at-length query uses.
+    pub fn locate_length(&self, s: f64) -> (usize, f64) {
         let s = s.clamp(0.0, self.length());
         let seg = match self.cumulative.binary_search_by(|c| c.total_cmp(&s)) {
             Ok(i) => i.min(self.points.len() - 2),
@@ -94,7 +95,7 @@ impl Polyline {
     /// length `hint`, while the distance decreases. Returns the point and its arc length.
     /// Cost: the number of segments walked, typically one or two per relaxation step.
     pub fn closest_point_near(&self, p: DVec3, hint: f64) -> (DVec3, f64) {
-        let (mut seg, _) = self.locate(hint);
+        let (mut seg, _) = self.locate_length(hint);
         let eval = |seg: usize| {
             let (q, t) = closest_on_segment(p, self.points[seg], self.points[seg + 1]);
             (q, t, q.distance_squared(p))

@@ -178,54 +178,27 @@ impl SideCurve {
         Self { xyz, uv }
     }
 
+    /// The 3D point at arc length `s` and its parameter-plane point.
+    fn at_length(&self, s: f64) -> (DVec3, DVec2) {
+        let (seg, t) = self.xyz.locate_length(s);
+        let pts = self.xyz.points();
+        (
+            pts[seg].lerp(pts[seg + 1], t),
+            self.uv[seg].lerp(self.uv[seg + 1], t),
+        )
+    }
+
     /// The parameter-plane point at the fraction `t` of the side's 3D length.
     fn uv_at(&self, t: f64) -> DVec2 {
-        let pts = self.xyz.points();
-        let target = t.clamp(0.0, 1.0) * self.xyz.length();
-        let mut acc = 0.0;
-        for seg in 0..pts.len() - 1 {
-            let len = pts[seg].distance(pts[seg + 1]);
-            if acc + len >= target || seg + 2 == pts.len() {
-                let f = if len > 0.0 {
-                    ((target - acc) / len).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                return self.uv[seg].lerp(self.uv[seg + 1], f);
-            }
-            acc += len;
-        }
-        self.uv[self.uv.len() - 1]
+        self.at_length(t.clamp(0.0, 1.0) * self.xyz.length()).1
     }
 
     /// `count + 1` points dividing the side into equal 3D arc lengths, with their plane points.
     fn divide(&self, count: usize) -> Vec<(DVec3, DVec2)> {
         let total = self.xyz.length();
-        let pts = self.xyz.points();
-        let mut out = Vec::with_capacity(count + 1);
-        let mut seg = 0;
-        let mut acc = 0.0;
-        for i in 0..=count {
-            let s = total * i as f64 / count as f64;
-            loop {
-                let len = pts[seg].distance(pts[seg + 1]);
-                if acc + len >= s || seg + 2 == pts.len() {
-                    let t = if len > 0.0 {
-                        ((s - acc) / len).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    out.push((
-                        pts[seg].lerp(pts[seg + 1], t),
-                        self.uv[seg].lerp(self.uv[seg + 1], t),
-                    ));
-                    break;
-                }
-                acc += len;
-                seg += 1;
-            }
-        }
-        out
+        (0..=count)
+            .map(|i| self.at_length(total * i as f64 / count as f64))
+            .collect()
     }
 }
 

@@ -87,7 +87,7 @@ pub fn relax(
     let input = grid.nodes.clone();
 
     let stiffness = node_stiffness(n, net, constraints, options);
-    let (mass, dt) = integration_constants(&stiffness, net, options);
+    let (mass, dt) = integration_constants(&stiffness, options);
 
     let mut hints = Hints {
         triangle: vec![None; n],
@@ -269,7 +269,7 @@ fn node_stiffness(
 /// `c` is `c² / (4 K_low)`. The step is half the explicit stability limit `2 / ω_max`, with
 /// `ω_max² = 2 K_max / m` (Gershgorin), and never more than `m / c`, where explicit drag
 /// would overshoot.
-fn integration_constants(stiffness: &[f64], net: &SpringNet, options: &RelaxOptions) -> (f64, f64) {
+fn integration_constants(stiffness: &[f64], options: &RelaxOptions) -> (f64, f64) {
     let n = stiffness.len().max(1) as f64;
     let k_max = stiffness.iter().copied().fold(0.0, f64::max).max(1e-12);
     let k_mean = stiffness.iter().sum::<f64>() / n;
@@ -292,7 +292,6 @@ fn integration_constants(stiffness: &[f64], net: &SpringNet, options: &RelaxOpti
         };
         (0.5 * 2.0 / omega_max).min(drag_limit)
     });
-    let _ = net;
     (mass, dt)
 }
 

@@ -171,12 +171,11 @@ pub fn generate(
         &ConnectOptions::DEFAULT.with_pattern(Pattern::M1),
     )?
     .lines;
-    let constraints =
-        matrix_constraints(&initial, &initial.nodes, &all_matrix_nodes(&initial.nodes));
+    let all = initial.nodes.coordinates();
+    let constraints = matrix_constraints(&initial, &initial.nodes, &all);
     let mut net = SpringNet::new(&quad).with_lines(quad_lines);
     if options.size_control {
         let c = &options.node_adjustment.coefficients;
-        let all = all_matrix_nodes(&initial.nodes);
         let (slack, k) =
             size_control_springs(&initial.nodes, &all, net.edges(), c.f_g, c.k_g, false);
         net = net
@@ -297,12 +296,6 @@ fn validate_options(o: &GridOptions) -> Result<(), GridError> {
         )),
         _ => Ok(()),
     }
-}
-
-fn all_matrix_nodes(m: &NodeMatrix) -> Vec<(u32, u32)> {
-    (0..m.rows * m.cols)
-        .map(|k| ((k / m.cols) as u32, (k % m.cols) as u32))
-        .collect()
 }
 
 /// Constraints of a grid whose nodes sit at `matrix_node` in the node matrix: boundary rows
