@@ -53,9 +53,9 @@ fn bench_relaxation(c: &mut Criterion) {
         g.throughput(Throughput::Elements(100 * r.grid.nodes.len() as u64));
         g.bench_function(BenchmarkId::from_parameter(label), |b| {
             b.iter(|| {
-                let mut grid = r.initial.nodes.quad_grid();
+                let mut grid = r.initial.quad_grid();
                 grid.cells = r.grid.cells.clone();
-                grid.nodes = r.initial.nodes.positions.clone();
+                grid.nodes = r.initial.positions.clone();
                 relax(
                     &mut grid,
                     &net,

@@ -39,12 +39,22 @@
  * against an older header (a changed struct layout, a renumbered constant). Bindings compare
  * it with `sg_abi_version()` at load time.
  */
-#define SG_ABI_VERSION 1
+#define SG_ABI_VERSION 2
 
 /**
  * The same as `SG_ABI_VERSION`.
  */
 #define SPRINGGRID_ABI_VERSION SG_ABI_VERSION
+
+/**
+ * A trim loop is a hole: the grid inside it is removed (paper 7.3).
+ */
+#define SG_TRIM_HOLE 0
+
+/**
+ * A trim loop is an outline: only the grid inside it is kept (paper 7.4).
+ */
+#define SG_TRIM_OUTLINE 1
 
 /**
  * The padding of a triangle in a 4-wide cell array, and "no node" wherever an index is
@@ -114,6 +124,21 @@
 #define SG_SIZE_EDGE_LENGTH 1
 
 /**
+ * Topology from the mesh: one boundary loop is a patch, two a ring (the default).
+ */
+#define SG_TOPOLOGY_AUTO 0
+
+/**
+ * A four-sided patch (paper 5.1).
+ */
+#define SG_TOPOLOGY_PATCH 1
+
+/**
+ * A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
+ */
+#define SG_TOPOLOGY_RING 2
+
+/**
  * Initial lines: straight segments in the parameter plane, as in the paper.
  */
 #define SG_LINES_STRAIGHT 0
@@ -154,6 +179,12 @@
 #define SG_STAGE_QUALITY 5
 
 /**
+ * Stage: filtering against the trim loops (`sg_generate_with` with trims; ABI 2). It comes
+ * after `SG_STAGE_CONNECTION` and before `SG_STAGE_RELAXATION`.
+ */
+#define SG_STAGE_FILTERING 6
+
+/**
  * The built-in doubly curved four-sided patch, 60 x 40 m in plan, 9 m rise, twisted.
  */
 #define SG_EXAMPLE_PATCH 0
@@ -162,6 +193,11 @@
  * The slender-waist surface of the paper's Fig. 18.
  */
 #define SG_EXAMPLE_WAIST 1
+
+/**
+ * The Sun Valley funnel of the paper's section 9.1: a ring (two boundary loops; ABI 2).
+ */
+#define SG_EXAMPLE_SUNVALLEY 2
 
 /**
  * Largest `nu` or `nv` of `sg_example_surface`.
@@ -210,6 +246,13 @@ typedef enum {
    */
   SG_PANIC = 7,
 } sg_status;
+
+/**
+ * What `sg_filter` produced (opaque, ABI 2): the filtered grid and, per node, where it came
+ * from and which trim loop holds it. Immutable; shareable across threads. Free with
+ * `sg_filter_result_free`.
+ */
+typedef struct sg_filter_result sg_filter_result;
 
 /**
  * A grid (opaque): nodes joined into triangles and quads, and, for a grid made by
@@ -262,6 +305,85 @@ typedef struct {
    */
   uint32_t phase;
 } sg_connect_options;
+
+/**
+ * Thresholds of the grid filter (paper Eqs. 18-19): `S_in / S_out` of a cell against the
+ * trimmed region.
+ */
+typedef struct {
+  /**
+   * A quad with `S_in / S_out` at most this is removed (Eq. 18). Default 1/3.
+   */
+  double remove_at_most;
+  /**
+   * A quad above this is kept whole; in between, its corner triangle that overlaps the
+   * kept region most is kept (Eq. 18). Default 3.
+   */
+  double keep_above;
+  /**
+   * A triangle above this is kept (Eq. 19). Default 1.
+   */
+  double triangle_keep_above;
+  /**
+   * Remove ears left on a created boundary (a cell with a node no other cell uses), so
+   * holding the boundary on the trim cannot flatten them. Default true.
+   */
+  bool remove_ears;
+  /**
+   * An ear whose own `S_in / S_out` is at least this stays. Default infinity (all go).
+   */
+  double ear_keep_above;
+  /**
+   * Cut convex two-triangle corners of the created boundary. Default true.
+   */
+  bool cut_corners;
+} sg_filter_options;
+
+/**
+ * What `sg_generate_with` takes besides the surface and the options: trim loops and anchors
+ * (ABI 2). All arrays are only read during the call; a zero count with a NULL pointer means
+ * none. `sg_grid_inputs_default()` gives none of either.
+ */
+typedef struct {
+  /**
+   * The trim loops' points on the untrimmed surface, 3 doubles each, loop after loop.
+   */
+  const double *trim_points;
+  /**
+   * Number of points in `trim_points`.
+   */
+  size_t trim_point_count;
+  /**
+   * Per loop, its number of points (at least 3); they sum to `trim_point_count`.
+   */
+  const uint32_t *trim_loop_sizes;
+  /**
+   * Per loop, `SG_TRIM_HOLE` or `SG_TRIM_OUTLINE`; NULL means all holes.
+   */
+  const uint32_t *trim_kinds;
+  /**
+   * Number of loops.
+   */
+  size_t trim_loop_count;
+  /**
+   * Anchor points, 3 doubles each: each holds the nearest node (strictly, by default).
+   */
+  const double *anchor_points;
+  /**
+   * Per anchor, the node-matrix `row, column` to hold instead of the nearest node
+   * (`SG_NO_NODE, SG_NO_NODE` for the nearest); NULL means nearest for all.
+   */
+  const uint32_t *anchor_nodes;
+  /**
+   * Number of anchors.
+   */
+  size_t anchor_count;
+  /**
+   * How far from the surface a trim point or an anchor may be, model units; 0 (the
+   * default) means twice the surface mesh's mean edge length.
+   */
+  double tolerance;
+} sg_grid_inputs;
 
 /**
  * The four patch corners: detected, or four boundary vertex indices.
@@ -449,6 +571,20 @@ typedef struct {
    * Relaxation of the connected grid. Default: the relaxation defaults (300 steps).
    */
   sg_relax_options relaxation;
+  /**
+   * `SG_TOPOLOGY_AUTO` (the default), `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`. (ABI 2.)
+   */
+  uint32_t topology;
+  /**
+   * Factor on `k_g` for rings, finite and non-negative: a weak uniform-length pull lets the
+   * cells grade with the ring's circumference. Default 0.05. (ABI 2.)
+   */
+  double ring_grid_edge;
+  /**
+   * Filtering against trim loops (`sg_generate_with`). Default: the paper's thresholds.
+   * (ABI 2.)
+   */
+  sg_filter_options filter;
 } sg_generate_options;
 
 /**
@@ -618,9 +754,14 @@ typedef struct {
    */
   sg_relax_report relaxation;
   /**
-   * Largest angle distortion of the parameterization, radians.
+   * Largest angle distortion of the LSCM parameterization, radians; NaN for a ring (which
+   * uses its cylinder map, not LSCM).
    */
   double lscm_angle_distortion;
+  /**
+   * `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`: what the surface was gridded as. (ABI 2.)
+   */
+  uint32_t topology;
 } sg_generate_report;
 
 /**
@@ -713,7 +854,7 @@ typedef struct {
   double default_edge_length;
   /**
    * The four corner vertices of the mesh at the resolution asked for, counter-clockwise
-   * from `(u, v) = (0, 0)`.
+   * from `(u, v) = (0, 0)`; `SG_NO_NODE` for a ring, which has no corners.
    */
   uint32_t corners[4];
 } sg_example_info;
@@ -771,23 +912,128 @@ sg_status sg_connect(const double *positions,
                      sg_grid **out);
 
 /**
- * Runs the whole spring net-like method on a four-sided patch: LSCM, initial grid, node
- * adjustment, connection, relaxation, quality (`springgrid::generate`). `options` may be NULL
- * for the defaults; `progress` NULL for no callback (see `sg_progress_fn`: stages in the
- * order above, `SG_STAGE_*`). On success `*out` receives the result, which the caller frees
- * with `sg_grid_result_free`.
+ * Filters `grid` against trim loops in the parameter plane (ABI 2).
+ *
+ * `node_uv` holds `2 * node_count` doubles, each node's parameter-plane point (`node_count`
+ * must equal the grid's). The loops are `loop_count` closed polygons in the same plane:
+ * `loop_points` holds `2 * loop_point_count` doubles, loop after loop, `loop_sizes[i]` points
+ * each (at least 3, summing to `loop_point_count`); `loop_kinds[i]` is `SG_TRIM_HOLE` or
+ * `SG_TRIM_OUTLINE` (NULL: all holes). `period` is the period of `u` for a ring's cylinder
+ * plane, or 0 for none. `options` may be NULL for the paper's thresholds. Each quad follows
+ * Eq. (18), each triangle Eq. (19); ears and two-triangle corners left on the new boundary are
+ * cleaned up. The grid's lines and matrix nodes are carried over. On success `*out` receives
+ * a result the caller frees with `sg_filter_result_free`.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `grid`, `node_uv`, `loop_points`, `loop_sizes` (with
+ * loops) or `out`; `SG_INVALID_ARGUMENT` for counts that do not match, NaN or infinite
+ * values, a loop of fewer than 3 points, an unknown kind, a negative or non-finite period,
+ * or bad options; `SG_INVALID_GEOMETRY` for loops that cross themselves or each other, or
+ * that leave no cell. On error `*out` is not touched.
+ */
+sg_status sg_filter(const sg_grid *grid,
+                    const double *node_uv,
+                    size_t node_count,
+                    const double *loop_points,
+                    size_t loop_point_count,
+                    const uint32_t *loop_sizes,
+                    const uint32_t *loop_kinds,
+                    size_t loop_count,
+                    double period,
+                    const sg_filter_options *options,
+                    sg_filter_result **out);
+
+/**
+ * A copy of the filtered grid (lines and matrix nodes carried over) as a new grid handle
+ * the caller frees with `sg_grid_free`; usable with `sg_relax`, `sg_evaluate` and the grid
+ * getters.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `result` or `out`.
+ */
+sg_status sg_filter_result_grid(const sg_filter_result *result, sg_grid **out);
+
+/**
+ * Per node of the filtered grid, its index in the input grid (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `result` or `needed`.
+ */
+sg_status sg_filter_result_node_origin(const sg_filter_result *result,
+                                       uint32_t *buf,
+                                       size_t len,
+                                       size_t *needed);
+
+/**
+ * Per node of the filtered grid, the trim loop it lies on (a boundary edge the filtering
+ * created), or `SG_NO_NODE` (two-call pattern). These are the nodes to hold on their loops
+ * (as curves) when relaxing the filtered grid.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `result` or `needed`.
+ */
+sg_status sg_filter_result_trim_loops(const sg_filter_result *result,
+                                      uint32_t *buf,
+                                      size_t len,
+                                      size_t *needed);
+
+/**
+ * Per cell of the input grid, `S_in / S_out` (Eq. 18), infinity for a cell wholly inside
+ * (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `result` or `needed`.
+ */
+sg_status sg_filter_result_ratios(const sg_filter_result *result,
+                                  double *buf,
+                                  size_t len,
+                                  size_t *needed);
+
+/**
+ * Frees a filter result. NULL is fine.
+ */
+void sg_filter_result_free(sg_filter_result *result);
+
+/**
+ * No trims, no anchors, the default tolerance. Never fails.
+ */
+sg_grid_inputs sg_grid_inputs_default(void);
+
+/**
+ * Runs the whole spring net-like method: parameterization, initial grid, node adjustment,
+ * connection, relaxation, quality (`springgrid::generate`), on a four-sided patch or a ring
+ * (`topology` in the options; by default from the number of boundary loops). `options` may
+ * be NULL for the defaults; `progress` NULL for no callback (see `sg_progress_fn`: stages in
+ * the order above, `SG_STAGE_*`). On success `*out` receives the result, which the caller
+ * frees with `sg_grid_result_free`. The same as `sg_generate_with` with no trims or anchors.
  *
  * Returns `SG_NULL_POINTER` for a NULL `surface` or `out`; `SG_INVALID_ARGUMENT` for options
  * out of range (counts outside 1..5000, a non-positive edge length, an unknown enum value,
  * rho outside (0, 0.2), bad pins or corners, bad coefficients); `SG_INVALID_GEOMETRY` for a
- * surface that is not a single-loop patch or does not flatten; `SG_FAILED` if a relaxation
- * diverged; `SG_CANCELLED` if `progress` returned false. On error `*out` is not touched.
+ * surface that is neither a patch nor a ring (or not the topology asked for) or does not
+ * flatten; `SG_FAILED` if a relaxation diverged; `SG_CANCELLED` if `progress` returned false.
+ * On error `*out` is not touched.
  */
 sg_status sg_generate(const sg_surface *surface,
                       const sg_generate_options *options,
                       sg_progress_fn progress,
                       void *user_data,
                       sg_grid_result **out);
+
+/**
+ * `sg_generate` with trim loops and anchors (ABI 2; paper 7.3, 7.4 and 4.1.3). The grid is
+ * generated on the untrimmed surface, filtered against the trims by Eqs. (18-19) (stage
+ * `SG_STAGE_FILTERING`), and relaxed with the new boundary nodes held on their trim loops;
+ * each anchor holds its node (the nearest, or the named matrix node) by a point constraint.
+ * `inputs` may be NULL for none.
+ *
+ * Returns, besides `sg_generate`'s statuses, `SG_NULL_POINTER` for a NULL array with a
+ * non-zero count; `SG_INVALID_ARGUMENT` for NaN or infinite points, loop sizes that do not
+ * add up, a loop of fewer than 3 points, an unknown trim kind or a bad tolerance;
+ * `SG_INVALID_GEOMETRY` for a trim that leaves the surface, crosses itself or another, an
+ * anchor too far from the surface, or trims that leave no cell.
+ */
+sg_status sg_generate_with(const sg_surface *surface,
+                           const sg_generate_options *options,
+                           const sg_grid_inputs *inputs,
+                           sg_progress_fn progress,
+                           void *user_data,
+                           sg_grid_result **out);
 
 /**
  * Number of grid nodes; 0 for NULL.
@@ -1062,6 +1308,11 @@ sg_status sg_angle_distortion(const sg_surface *surface,
                               double *out_mean);
 
 /**
+ * The filter defaults (the paper's thresholds 1/3, 3 and 1; ears removed). Never fails.
+ */
+sg_filter_options sg_filter_options_default(void);
+
+/**
  * The paper's spring coefficients (`SpringCoefficients::DEFAULT`). Never fails.
  */
 sg_spring_coefficients sg_spring_coefficients_default(void);
@@ -1180,14 +1431,17 @@ sg_status sg_surface_new(const double *positions,
                          sg_surface **out);
 
 /**
- * Builds a built-in example surface (`SG_EXAMPLE_PATCH` or `SG_EXAMPLE_WAIST`) meshed into
- * `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
+ * Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST` or the ring
+ * `SG_EXAMPLE_SUNVALLEY`) meshed into `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
  * frees `*out` with `sg_surface_free`.
  *
  * Returns `SG_NULL_POINTER` for a NULL `out`; `SG_INVALID_ARGUMENT` for an unknown example
  * or a resolution above `SG_EXAMPLE_MAX_RESOLUTION`.
  */
-sg_status sg_example_surface(uint32_t example, size_t nu, size_t nv, sg_surface **out);
+sg_status sg_example_surface(uint32_t example,
+                             size_t nu,
+                             size_t nv,
+                             sg_surface **out);
 
 /**
  * Writes the example's default resolution and edge length, and its corner vertices at

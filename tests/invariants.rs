@@ -15,36 +15,30 @@ pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
         let d = index.closest_point_exact(*p).distance_squared.sqrt();
         assert!(d <= tol, "node {i} is {d} off the surface");
     }
-    let (rows, cols) = (r.initial.nodes.rows as u32, r.initial.nodes.cols as u32);
-    let side_of = |(row, col): (u32, u32)| -> Option<&Polyline> {
-        if row == 0 {
-            Some(&r.initial.sides[0])
-        } else if row == rows - 1 {
-            Some(&r.initial.sides[2])
-        } else if col == 0 {
-            Some(&r.initial.sides[3])
-        } else if col == cols - 1 {
-            Some(&r.initial.sides[1])
-        } else {
-            None
-        }
-    };
-    for (i, &rc) in r.matrix_node.iter().enumerate() {
-        if let Some(side) = side_of(rc) {
-            let (q, _) = side.closest_point(r.grid.nodes[i]);
+    for (i, c) in r.constraints.node_curve.iter().enumerate() {
+        if let Some(c) = c {
+            let curve: &Polyline = &r.curves[*c as usize];
+            let (q, _) = curve.closest_point(r.grid.nodes[i]);
             assert!(
                 q.distance(r.grid.nodes[i]) <= tol,
-                "boundary node {i} at {rc:?} is off its side"
+                "boundary node {i} at {:?} is off its curve {c}",
+                r.matrix_node[i]
             );
         }
-        let corner = (rc.0 == 0 || rc.0 == rows - 1) && (rc.1 == 0 || rc.1 == cols - 1);
-        if corner {
-            let want = r.initial.nodes.at(rc.0 as usize, rc.1 as usize);
-            assert!(
-                r.grid.nodes[i].distance(want) <= 1e-12,
-                "corner node {i} moved"
-            );
-        }
+    }
+    // Every grid boundary node is held on a curve.
+    for (i, b) in r.grid.boundary_nodes().into_iter().enumerate() {
+        assert!(
+            !b || r.constraints.node_curve[i].is_some(),
+            "boundary node {i} is free"
+        );
+    }
+    for p in &r.constraints.points {
+        assert!(
+            r.grid.nodes[p.node as usize].distance(p.target) <= 1e-9,
+            "node {} is off its point",
+            p.node
+        );
     }
     assert_eq!(flipped_cells(mesh, &index, &r.grid), 0, "flipped cells");
     assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");

@@ -3,5 +3,6 @@
 mod invariants;
 mod patch;
 mod pipeline_errors;
+mod ring;
 mod stages;
 mod waist;

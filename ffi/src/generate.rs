@@ -2,15 +2,16 @@
 
 use std::ffi::c_void;
 
-use springgrid::{Stage, generate};
+use springgrid::{Anchor, DVec3, GridInputs, Stage, Trim, TrimKind, generate_with};
 
-use crate::boundary::{ffi_boundary, sg_status};
+use crate::boundary::{Error, Result, ffi_boundary, sg_status};
+use crate::grid::SG_NO_NODE;
 use crate::grid::{copy_cells, copy_lines, sg_grid};
-use crate::options::{line_pair_to, pattern_to, phase_to, sg_generate_options};
+use crate::options::{line_pair_to, pattern_to, phase_to, sg_generate_options, topology_to};
 use crate::ptr::{self, Out};
 use crate::quality::{sg_quality, sg_quality_summary};
 use crate::relax::{
-    SG_STAGE_CONNECTION, SG_STAGE_INITIAL_GRID, SG_STAGE_NODE_ADJUSTMENT,
+    SG_STAGE_CONNECTION, SG_STAGE_FILTERING, SG_STAGE_INITIAL_GRID, SG_STAGE_NODE_ADJUSTMENT,
     SG_STAGE_PARAMETERIZATION, SG_STAGE_QUALITY, SG_STAGE_RELAXATION, report, sg_progress_fn,
     sg_relax_report,
 };
@@ -34,8 +35,168 @@ pub struct sg_generate_report {
     pub node_adjustment: sg_relax_report,
     /// Relaxation of the connected grid.
     pub relaxation: sg_relax_report,
-    /// Largest angle distortion of the parameterization, radians.
+    /// Largest angle distortion of the LSCM parameterization, radians; NaN for a ring (which
+    /// uses its cylinder map, not LSCM).
     pub lscm_angle_distortion: f64,
+    /// `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`: what the surface was gridded as. (ABI 2.)
+    pub topology: u32,
+}
+
+/// A trim loop is a hole: the grid inside it is removed (paper 7.3).
+pub const SG_TRIM_HOLE: u32 = 0;
+/// A trim loop is an outline: only the grid inside it is kept (paper 7.4).
+pub const SG_TRIM_OUTLINE: u32 = 1;
+
+/// What `sg_generate_with` takes besides the surface and the options: trim loops and anchors
+/// (ABI 2). All arrays are only read during the call; a zero count with a NULL pointer means
+/// none. `sg_grid_inputs_default()` gives none of either.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct sg_grid_inputs {
+    /// The trim loops' points on the untrimmed surface, 3 doubles each, loop after loop.
+    pub trim_points: *const f64,
+    /// Number of points in `trim_points`.
+    pub trim_point_count: usize,
+    /// Per loop, its number of points (at least 3); they sum to `trim_point_count`.
+    pub trim_loop_sizes: *const u32,
+    /// Per loop, `SG_TRIM_HOLE` or `SG_TRIM_OUTLINE`; NULL means all holes.
+    pub trim_kinds: *const u32,
+    /// Number of loops.
+    pub trim_loop_count: usize,
+    /// Anchor points, 3 doubles each: each holds the nearest node (strictly, by default).
+    pub anchor_points: *const f64,
+    /// Per anchor, the node-matrix `row, column` to hold instead of the nearest node
+    /// (`SG_NO_NODE, SG_NO_NODE` for the nearest); NULL means nearest for all.
+    pub anchor_nodes: *const u32,
+    /// Number of anchors.
+    pub anchor_count: usize,
+    /// How far from the surface a trim point or an anchor may be, model units; 0 (the
+    /// default) means twice the surface mesh's mean edge length.
+    pub tolerance: f64,
+}
+
+/// No trims, no anchors, the default tolerance. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_grid_inputs_default() -> sg_grid_inputs {
+    let none = sg_grid_inputs {
+        trim_points: std::ptr::null(),
+        trim_point_count: 0,
+        trim_loop_sizes: std::ptr::null(),
+        trim_kinds: std::ptr::null(),
+        trim_loop_count: 0,
+        anchor_points: std::ptr::null(),
+        anchor_nodes: std::ptr::null(),
+        anchor_count: 0,
+        tolerance: 0.0,
+    };
+    ffi_boundary!(value none, { none })
+}
+
+impl sg_grid_inputs {
+    /// The inputs as Rust values, every pointer and count checked.
+    ///
+    /// # Safety
+    /// The arrays hold what the counts say, by the caller's contract.
+    unsafe fn to_rust(self) -> Result<GridInputs> {
+        let points = if self.trim_point_count == 0 && self.trim_points.is_null() {
+            Vec::new()
+        } else {
+            // SAFETY: forwarded contract.
+            unsafe { ptr::read_points(self.trim_points, self.trim_point_count, "trim_points")? }
+        };
+        ptr::finite(&points, "trim_points")?;
+        // SAFETY: forwarded contract.
+        let sizes = unsafe {
+            ptr::optional(
+                self.trim_loop_sizes,
+                self.trim_loop_count,
+                "trim_loop_sizes",
+            )?
+        };
+        if self.trim_loop_count > 0 && self.trim_loop_sizes.is_null() {
+            return Err(Error::null("trim_loop_sizes"));
+        }
+        // SAFETY: forwarded contract.
+        let kinds = unsafe {
+            ptr::optional(
+                self.trim_kinds,
+                if self.trim_kinds.is_null() {
+                    0
+                } else {
+                    self.trim_loop_count
+                },
+                "trim_kinds",
+            )?
+        };
+        let total: usize = sizes.iter().map(|&s| s as usize).sum();
+        if total != points.len() {
+            return Err(Error::invalid(format!(
+                "the trim loop sizes add up to {total} points, but trim_point_count is {}",
+                points.len()
+            )));
+        }
+        let mut trims = Vec::with_capacity(sizes.len());
+        let mut start = 0;
+        for (i, &n) in sizes.iter().enumerate() {
+            if n < 3 {
+                return Err(Error::invalid(format!(
+                    "trim loop {i} has {n} point(s): a loop needs at least 3"
+                )));
+            }
+            let kind = match kinds.get(i).copied().unwrap_or(SG_TRIM_HOLE) {
+                SG_TRIM_HOLE => TrimKind::Hole,
+                SG_TRIM_OUTLINE => TrimKind::Outline,
+                k => {
+                    return Err(Error::invalid(format!(
+                        "trim loop {i} has kind {k}, not SG_TRIM_HOLE (0) or SG_TRIM_OUTLINE (1)"
+                    )));
+                }
+            };
+            trims.push(Trim {
+                points: points[start..start + n as usize].to_vec(),
+                kind,
+            });
+            start += n as usize;
+        }
+        // SAFETY: forwarded contract.
+        let anchor_points: Vec<DVec3> = if self.anchor_count == 0 && self.anchor_points.is_null() {
+            Vec::new()
+        } else {
+            unsafe { ptr::read_points(self.anchor_points, self.anchor_count, "anchor_points")? }
+        };
+        ptr::finite(&anchor_points, "anchor_points")?;
+        let n = ptr::times(self.anchor_count, 2, "anchor_nodes")?;
+        // SAFETY: forwarded contract.
+        let nodes = unsafe {
+            ptr::optional(
+                self.anchor_nodes,
+                if self.anchor_nodes.is_null() { 0 } else { n },
+                "anchor_nodes",
+            )?
+        };
+        let anchors = anchor_points
+            .iter()
+            .enumerate()
+            .map(|(i, &point)| {
+                let node = nodes
+                    .get(2 * i..2 * i + 2)
+                    .filter(|rc| rc[0] != SG_NO_NODE && rc[1] != SG_NO_NODE)
+                    .map(|rc| (rc[0], rc[1]));
+                Anchor { point, node }
+            })
+            .collect();
+        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
+            return Err(Error::invalid(format!(
+                "tolerance {} must be finite and non-negative (0 for the default)",
+                self.tolerance
+            )));
+        }
+        Ok(GridInputs {
+            trims,
+            anchors,
+            tolerance: (self.tolerance > 0.0).then_some(self.tolerance),
+        })
+    }
 }
 
 /// Everything `sg_generate` produced (opaque). Immutable after creation; shareable across
@@ -53,22 +214,25 @@ fn stage_number(stage: Stage) -> u32 {
         Stage::InitialGrid => SG_STAGE_INITIAL_GRID,
         Stage::NodeAdjustment => SG_STAGE_NODE_ADJUSTMENT,
         Stage::Connection => SG_STAGE_CONNECTION,
+        Stage::Filtering => SG_STAGE_FILTERING,
         Stage::Relaxation => SG_STAGE_RELAXATION,
         Stage::Quality => SG_STAGE_QUALITY,
     }
 }
 
-/// Runs the whole spring net-like method on a four-sided patch: LSCM, initial grid, node
-/// adjustment, connection, relaxation, quality (`springgrid::generate`). `options` may be NULL
-/// for the defaults; `progress` NULL for no callback (see `sg_progress_fn`: stages in the
-/// order above, `SG_STAGE_*`). On success `*out` receives the result, which the caller frees
-/// with `sg_grid_result_free`.
+/// Runs the whole spring net-like method: parameterization, initial grid, node adjustment,
+/// connection, relaxation, quality (`springgrid::generate`), on a four-sided patch or a ring
+/// (`topology` in the options; by default from the number of boundary loops). `options` may
+/// be NULL for the defaults; `progress` NULL for no callback (see `sg_progress_fn`: stages in
+/// the order above, `SG_STAGE_*`). On success `*out` receives the result, which the caller
+/// frees with `sg_grid_result_free`. The same as `sg_generate_with` with no trims or anchors.
 ///
 /// Returns `SG_NULL_POINTER` for a NULL `surface` or `out`; `SG_INVALID_ARGUMENT` for options
 /// out of range (counts outside 1..5000, a non-positive edge length, an unknown enum value,
 /// rho outside (0, 0.2), bad pins or corners, bad coefficients); `SG_INVALID_GEOMETRY` for a
-/// surface that is not a single-loop patch or does not flatten; `SG_FAILED` if a relaxation
-/// diverged; `SG_CANCELLED` if `progress` returned false. On error `*out` is not touched.
+/// surface that is neither a patch nor a ring (or not the topology asked for) or does not
+/// flatten; `SG_FAILED` if a relaxation diverged; `SG_CANCELLED` if `progress` returned false.
+/// On error `*out` is not touched.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_generate(
     surface: *const sg_surface,
@@ -78,37 +242,84 @@ pub extern "C" fn sg_generate(
     out: *mut *mut sg_grid_result,
 ) -> sg_status {
     ffi_boundary!({
-        // SAFETY: a live surface by the caller's contract.
-        let s = unsafe { ptr::handle(surface, "surface")? };
-        let out = Out::new(out, "out")?;
-        // SAFETY: NULL or an initialised struct by the caller's contract.
-        let options =
-            unsafe { ptr::struct_or(options, crate::options::sg_generate_options_default()) }
-                .to_rust()?;
-        let r = generate(&s.mesh, &options, &mut |stage, it, res| {
-            report(progress, user_data, stage_number(stage), it, res)
-        })?;
-        let result = sg_grid_result {
-            quality: sg_quality::from(&r.quality),
-            report: sg_generate_report {
-                n: r.resolved.n,
-                m: r.resolved.m,
-                line_pair: line_pair_to(r.resolved.line_pair),
-                phase: phase_to(r.resolved.phase),
-                pattern: pattern_to(r.resolved.pattern),
-                node_adjustment: r.node_adjustment.into(),
-                relaxation: r.relaxation.into(),
-                lscm_angle_distortion: r.lscm_angle_distortion,
-            },
-            grid: sg_grid {
-                grid: r.grid,
-                lines: r.lines,
-                matrix_node: r.matrix_node,
-            },
-        };
-        ptr::give(out, result);
-        Ok(())
+        run(
+            surface,
+            options,
+            GridInputs::default(),
+            progress,
+            user_data,
+            out,
+        )
     })
+}
+
+/// `sg_generate` with trim loops and anchors (ABI 2; paper 7.3, 7.4 and 4.1.3). The grid is
+/// generated on the untrimmed surface, filtered against the trims by Eqs. (18-19) (stage
+/// `SG_STAGE_FILTERING`), and relaxed with the new boundary nodes held on their trim loops;
+/// each anchor holds its node (the nearest, or the named matrix node) by a point constraint.
+/// `inputs` may be NULL for none.
+///
+/// Returns, besides `sg_generate`'s statuses, `SG_NULL_POINTER` for a NULL array with a
+/// non-zero count; `SG_INVALID_ARGUMENT` for NaN or infinite points, loop sizes that do not
+/// add up, a loop of fewer than 3 points, an unknown trim kind or a bad tolerance;
+/// `SG_INVALID_GEOMETRY` for a trim that leaves the surface, crosses itself or another, an
+/// anchor too far from the surface, or trims that leave no cell.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_generate_with(
+    surface: *const sg_surface,
+    options: *const sg_generate_options,
+    inputs: *const sg_grid_inputs,
+    progress: sg_progress_fn,
+    user_data: *mut c_void,
+    out: *mut *mut sg_grid_result,
+) -> sg_status {
+    ffi_boundary!({
+        // SAFETY: NULL or an initialised struct by the caller's contract.
+        let inputs = unsafe { ptr::struct_or(inputs, sg_grid_inputs_default()) };
+        // SAFETY: its arrays hold what its counts say by the caller's contract.
+        let inputs = unsafe { inputs.to_rust()? };
+        run(surface, options, inputs, progress, user_data, out)
+    })
+}
+
+fn run(
+    surface: *const sg_surface,
+    options: *const sg_generate_options,
+    inputs: GridInputs,
+    progress: sg_progress_fn,
+    user_data: *mut c_void,
+    out: *mut *mut sg_grid_result,
+) -> Result<()> {
+    // SAFETY: a live surface by the caller's contract.
+    let s = unsafe { ptr::handle(surface, "surface")? };
+    let out = Out::new(out, "out")?;
+    // SAFETY: NULL or an initialised struct by the caller's contract.
+    let options = unsafe { ptr::struct_or(options, crate::options::sg_generate_options_default()) }
+        .to_rust()?;
+    let r = generate_with(&s.mesh, &inputs, &options, &mut |stage, it, res| {
+        report(progress, user_data, stage_number(stage), it, res)
+    })?;
+    let result = sg_grid_result {
+        quality: sg_quality::from(&r.quality),
+        report: sg_generate_report {
+            n: r.resolved.n,
+            m: r.resolved.m,
+            line_pair: line_pair_to(r.resolved.line_pair),
+            phase: phase_to(r.resolved.phase),
+            pattern: pattern_to(r.resolved.pattern),
+            node_adjustment: r.node_adjustment.into(),
+            relaxation: r.relaxation.into(),
+            lscm_angle_distortion: r.lscm_angle_distortion.unwrap_or(f64::NAN),
+            topology: topology_to(r.resolved.topology),
+        },
+        grid: sg_grid {
+            grid: r.grid,
+            lines: r.lines,
+            matrix_node: r.matrix_node,
+        },
+    };
+    ptr::give(out, result);
+    Ok(())
 }
 
 /// Number of grid nodes; 0 for NULL.

@@ -18,6 +18,7 @@
 
 mod boundary;
 mod connect;
+mod filter;
 mod generate;
 mod grid;
 mod initial;
@@ -36,6 +37,7 @@ use std::ffi::c_char;
 use boundary::{Error, SG_OK, ffi_boundary, sg_status};
 
 pub use connect::*;
+pub use filter::*;
 pub use generate::*;
 pub use grid::*;
 pub use initial::*;
@@ -55,7 +57,7 @@ pub const SPRINGGRID_VERSION_PATCH: u32 = 0;
 /// Version of the binary interface: raised on every change that breaks a caller compiled
 /// against an older header (a changed struct layout, a renumbered constant). Bindings compare
 /// it with `sg_abi_version()` at load time.
-pub const SG_ABI_VERSION: u32 = 1;
+pub const SG_ABI_VERSION: u32 = 2;
 /// The same as `SG_ABI_VERSION`.
 pub const SPRINGGRID_ABI_VERSION: u32 = SG_ABI_VERSION;
 

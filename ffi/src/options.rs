@@ -7,8 +7,9 @@
 #![allow(clippy::needless_update)]
 
 use springgrid::{
-    ConnectOptions, CornerSpec, DiagonalPhase, GridOptions, GridSize, InitialGridOptions, LinePair,
-    LineShape, LscmOptions, Pattern, RelaxOptions, SpringCoefficients, Strictness,
+    ConnectOptions, CornerSpec, DiagonalPhase, FilterOptions, GridOptions, GridSize,
+    InitialGridOptions, LinePair, LineShape, LscmOptions, Pattern, RelaxOptions,
+    SpringCoefficients, Strictness, Topology,
 };
 
 use crate::boundary::{Error, Result, ffi_boundary};
@@ -41,6 +42,13 @@ pub const SG_LINE_PAIR_SECOND: u32 = 2;
 pub const SG_SIZE_COUNTS: u32 = 0;
 /// Grid size by a target mean edge length, model units.
 pub const SG_SIZE_EDGE_LENGTH: u32 = 1;
+/// Topology from the mesh: one boundary loop is a patch, two a ring (the default).
+pub const SG_TOPOLOGY_AUTO: u32 = 0;
+/// A four-sided patch (paper 5.1).
+pub const SG_TOPOLOGY_PATCH: u32 = 1;
+/// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
+pub const SG_TOPOLOGY_RING: u32 = 2;
+
 /// Initial lines: straight segments in the parameter plane, as in the paper.
 pub const SG_LINES_STRAIGHT: u32 = 0;
 /// Initial lines: bent like the two sides they run between (the default).
@@ -189,6 +197,90 @@ pub struct sg_generate_options {
     pub node_adjustment: sg_relax_options,
     /// Relaxation of the connected grid. Default: the relaxation defaults (300 steps).
     pub relaxation: sg_relax_options,
+    /// `SG_TOPOLOGY_AUTO` (the default), `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`. (ABI 2.)
+    pub topology: u32,
+    /// Factor on `k_g` for rings, finite and non-negative: a weak uniform-length pull lets the
+    /// cells grade with the ring's circumference. Default 0.05. (ABI 2.)
+    pub ring_grid_edge: f64,
+    /// Filtering against trim loops (`sg_generate_with`). Default: the paper's thresholds.
+    /// (ABI 2.)
+    pub filter: sg_filter_options,
+}
+
+/// Thresholds of the grid filter (paper Eqs. 18-19): `S_in / S_out` of a cell against the
+/// trimmed region.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct sg_filter_options {
+    /// A quad with `S_in / S_out` at most this is removed (Eq. 18). Default 1/3.
+    pub remove_at_most: f64,
+    /// A quad above this is kept whole; in between, its corner triangle that overlaps the
+    /// kept region most is kept (Eq. 18). Default 3.
+    pub keep_above: f64,
+    /// A triangle above this is kept (Eq. 19). Default 1.
+    pub triangle_keep_above: f64,
+    /// Remove ears left on a created boundary (a cell with a node no other cell uses), so
+    /// holding the boundary on the trim cannot flatten them. Default true.
+    pub remove_ears: bool,
+    /// An ear whose own `S_in / S_out` is at least this stays. Default infinity (all go).
+    pub ear_keep_above: f64,
+    /// Cut convex two-triangle corners of the created boundary. Default true.
+    pub cut_corners: bool,
+}
+
+impl From<FilterOptions> for sg_filter_options {
+    fn from(o: FilterOptions) -> Self {
+        Self {
+            remove_at_most: o.remove_at_most,
+            keep_above: o.keep_above,
+            triangle_keep_above: o.triangle_keep_above,
+            remove_ears: o.remove_ears,
+            ear_keep_above: o.ear_keep_above,
+            cut_corners: o.cut_corners,
+        }
+    }
+}
+
+impl sg_filter_options {
+    pub(crate) fn to_rust(self) -> Result<FilterOptions> {
+        let o = FilterOptions {
+            remove_at_most: self.remove_at_most,
+            keep_above: self.keep_above,
+            triangle_keep_above: self.triangle_keep_above,
+            remove_ears: self.remove_ears,
+            ear_keep_above: self.ear_keep_above,
+            cut_corners: self.cut_corners,
+            ..FilterOptions::DEFAULT
+        };
+        o.validate()
+            .map_err(|e| Error::invalid(format!("filter options: {e}")))?;
+        Ok(o)
+    }
+}
+
+/// The filter defaults (the paper's thresholds 1/3, 3 and 1; ears removed). Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_filter_options_default() -> sg_filter_options {
+    ffi_boundary!(value Default::default(), { FilterOptions::DEFAULT.into() })
+}
+
+fn topology_from(v: u32) -> Result<Topology> {
+    match v {
+        SG_TOPOLOGY_AUTO => Ok(Topology::Auto),
+        SG_TOPOLOGY_PATCH => Ok(Topology::Patch),
+        SG_TOPOLOGY_RING => Ok(Topology::Ring),
+        v => Err(Error::invalid(format!(
+            "topology {v} is not SG_TOPOLOGY_AUTO (0), SG_TOPOLOGY_PATCH (1) or SG_TOPOLOGY_RING (2)"
+        ))),
+    }
+}
+
+pub(crate) fn topology_to(t: Topology) -> u32 {
+    match t {
+        Topology::Auto => SG_TOPOLOGY_AUTO,
+        Topology::Patch => SG_TOPOLOGY_PATCH,
+        Topology::Ring => SG_TOPOLOGY_RING,
+    }
 }
 
 impl From<SpringCoefficients> for sg_spring_coefficients {
@@ -408,7 +500,16 @@ impl sg_generate_options {
                 )));
             }
         };
+        if !(self.ring_grid_edge.is_finite() && self.ring_grid_edge >= 0.0) {
+            return Err(Error::invalid(format!(
+                "ring_grid_edge {} must be finite and non-negative",
+                self.ring_grid_edge
+            )));
+        }
         Ok(GridOptions {
+            topology: topology_from(self.topology)?,
+            ring_grid_edge: self.ring_grid_edge,
+            filter: self.filter.to_rust()?,
             size,
             corners: self.corners.into(),
             line_pair: line_pair_from(self.line_pair, true)?,
@@ -448,6 +549,9 @@ impl sg_generate_options {
             lscm: o.lscm.into(),
             node_adjustment: o.node_adjustment.into(),
             relaxation: o.relaxation.into(),
+            topology: topology_to(o.topology),
+            ring_grid_edge: o.ring_grid_edge,
+            filter: o.filter.into(),
         }
     }
 }

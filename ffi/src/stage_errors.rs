@@ -85,6 +85,9 @@ impl From<GridError> for Error {
             GridError::Relax(e) => e.into(),
             GridError::Connect(e) => e.into(),
             GridError::InvalidOptions(s) => Error::invalid(format!("invalid options: {s}")),
+            GridError::InvalidInput(s) => {
+                Error::new(SG_INVALID_GEOMETRY, format!("invalid input: {s}"))
+            }
             GridError::Cancelled => Error::cancelled(),
         }
     }

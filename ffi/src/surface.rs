@@ -14,6 +14,8 @@ use crate::ptr::{self, Out};
 pub const SG_EXAMPLE_PATCH: u32 = 0;
 /// The slender-waist surface of the paper's Fig. 18.
 pub const SG_EXAMPLE_WAIST: u32 = 1;
+/// The Sun Valley funnel of the paper's section 9.1: a ring (two boundary loops; ABI 2).
+pub const SG_EXAMPLE_SUNVALLEY: u32 = 2;
 
 /// Largest `nu` or `nv` of `sg_example_surface`.
 pub const SG_EXAMPLE_MAX_RESOLUTION: usize = 2000;
@@ -51,7 +53,7 @@ pub struct sg_example_info {
     /// The default target edge length, model units (about 2,000 grid nodes).
     pub default_edge_length: f64,
     /// The four corner vertices of the mesh at the resolution asked for, counter-clockwise
-    /// from `(u, v) = (0, 0)`.
+    /// from `(u, v) = (0, 0)`; `SG_NO_NODE` for a ring, which has no corners.
     pub corners: [u32; 4],
 }
 
@@ -59,8 +61,9 @@ pub(crate) fn example_from(v: u32) -> Result<Example> {
     match v {
         SG_EXAMPLE_PATCH => Ok(Example::Patch),
         SG_EXAMPLE_WAIST => Ok(Example::Waist),
+        SG_EXAMPLE_SUNVALLEY => Ok(Example::SunValley),
         _ => Err(Error::invalid(format!(
-            "example {v} is not SG_EXAMPLE_PATCH (0) or SG_EXAMPLE_WAIST (1)"
+            "example {v} is not SG_EXAMPLE_PATCH (0), SG_EXAMPLE_WAIST (1) or SG_EXAMPLE_SUNVALLEY (2)"
         ))),
     }
 }
@@ -111,8 +114,8 @@ pub extern "C" fn sg_surface_new(
     })
 }
 
-/// Builds a built-in example surface (`SG_EXAMPLE_PATCH` or `SG_EXAMPLE_WAIST`) meshed into
-/// `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
+/// Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST` or the ring
+/// `SG_EXAMPLE_SUNVALLEY`) meshed into `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
 /// frees `*out` with `sg_surface_free`.
 ///
 /// Returns `SG_NULL_POINTER` for a NULL `out`; `SG_INVALID_ARGUMENT` for an unknown example
@@ -153,7 +156,11 @@ pub extern "C" fn sg_example_get_info(
             default_nu,
             default_nv,
             default_edge_length: example.default_edge_length(),
-            corners: Example::corner_vertices(nu, nv),
+            corners: if example.is_ring() {
+                [crate::grid::SG_NO_NODE; 4]
+            } else {
+                Example::corner_vertices(nu, nv)
+            },
         });
         Ok(())
     })

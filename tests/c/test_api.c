@@ -225,16 +225,29 @@ static void test_surface(void) {
     sg_surface_free(s);
     mesh_free(&m);
 
-    /* A mesh with a hole has two boundary loops: no four-sided patch. */
+    /* A mesh with a hole has two boundary loops: no four-sided patch, but a ring. */
     mesh h = square_mesh(3, 3);
     memmove(h.triangles + 3 * 8, h.triangles + 3 * 10, 3 * 8 * sizeof(uint32_t));
     EXPECT(sg_surface_new(h.positions, h.vertex_count, h.triangles, h.triangle_count - 2, &s), SG_OK);
     CHECK(sg_surface_boundary_loop_count(s) == 2);
     EXPECT(sg_surface_patch_corners(s, NULL, corners), SG_INVALID_GEOMETRY);
     sg_generate_options o = sg_generate_options_default();
+    o.topology = SG_TOPOLOGY_PATCH;
     sg_grid_result *r = UNTOUCHED;
     EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_GEOMETRY);
-    CHECK(r == UNTOUCHED && error_contains("boundary loops"));
+    CHECK(r == UNTOUCHED && error_contains("boundary loop"));
+    o.topology = 9;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("topology"));
+    o.topology = SG_TOPOLOGY_AUTO;
+    o.n = 8;
+    o.m = 1;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    sg_generate_report rep;
+    EXPECT(sg_grid_result_get_report(r, &rep), SG_OK);
+    CHECK(rep.topology == SG_TOPOLOGY_RING && rep.n == 8 && isnan(rep.lscm_angle_distortion));
+    CHECK(sg_grid_result_node_count(r) == 3 * 8 && sg_grid_result_cell_count(r) == 2 * 2 * 8);
+    sg_grid_result_free(r);
     sg_surface_free(s);
     mesh_free(&h);
 }
@@ -997,6 +1010,241 @@ static void test_generate(void) {
     sg_surface_free(s);
 }
 
+/* ABI 2: rings, trims, anchors, the filtering kernel. */
+static bool cancel_at_filtering(void *user_data, uint32_t stage, size_t iteration, double residual) {
+    (void)iteration;
+    (void)residual;
+    int *seen = user_data;
+    if (stage == SG_STAGE_FILTERING) {
+        (*seen)++;
+        return false;
+    }
+    return true;
+}
+
+static void test_rings_trims_anchors(void) {
+    /* The Sun Valley ring. */
+    sg_surface *s = UNTOUCHED;
+    EXPECT(sg_example_surface(SG_EXAMPLE_SUNVALLEY, 80, 20, &s), SG_OK);
+    CHECK(sg_surface_boundary_loop_count(s) == 2);
+    sg_generate_options o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 5.0;
+    sg_grid_result *r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    sg_generate_report rep;
+    sg_quality_summary q;
+    EXPECT(sg_grid_result_get_report(r, &rep), SG_OK);
+    EXPECT(sg_grid_result_get_summary(r, &q), SG_OK);
+    CHECK(rep.topology == SG_TOPOLOGY_RING);
+    CHECK(q.q_mean > 0.98 && q.singular_vertices == 0);
+    sg_grid_result_free(r);
+    o.ring_grid_edge = -1.0;
+    r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("ring_grid_edge"));
+    sg_surface_free(s);
+
+    /* A 12 x 8 plate with a round hole of radius 2 at (6, 4) and an anchor. */
+    mesh m = square_mesh(24, 16);
+    for (size_t v = 0; v < m.vertex_count; v++) {
+        m.positions[3 * v] *= 0.5;
+        m.positions[3 * v + 1] *= 0.5;
+    }
+    EXPECT(sg_surface_new(m.positions, m.vertex_count, m.triangles, m.triangle_count, &s), SG_OK);
+    enum { K = 48 };
+    double circle[3 * K];
+    for (int k = 0; k < K; k++) {
+        double a = 2.0 * 3.14159265358979 * k / K;
+        double x = 6.0 + 2.0 * cos(a), y = 4.0 + 2.0 * sin(a);
+        circle[3 * k] = x;
+        circle[3 * k + 1] = y;
+        circle[3 * k + 2] = 0.05 * sin(0.7 * 2 * x) * cos(0.5 * 2 * y);
+    }
+    uint32_t sizes[1] = {K};
+    uint32_t kinds[1] = {SG_TRIM_HOLE};
+    double anchor[3] = {2.02, 2.03, 0.05 * sin(0.7 * 4.04) * cos(0.5 * 4.06)};
+    sg_grid_inputs in = sg_grid_inputs_default();
+    CHECK(in.trim_loop_count == 0 && in.anchor_count == 0 && in.tolerance == 0.0);
+    in.trim_points = circle;
+    in.trim_point_count = K;
+    in.trim_loop_sizes = sizes;
+    in.trim_kinds = kinds;
+    in.trim_loop_count = 1;
+    in.anchor_points = anchor;
+    in.anchor_count = 1;
+    o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 0.5;
+    EXPECT(sg_generate_with(s, &o, &in, NULL, NULL, &r), SG_OK);
+    size_t n = sg_grid_result_node_count(r), needed = 0;
+    double *nodes = malloc(3 * n * sizeof(double));
+    EXPECT(sg_grid_result_nodes(r, nodes, 3 * n, &needed), SG_OK);
+    int inside = 0, anchored = 0;
+    for (size_t i = 0; i < n; i++) {
+        double dx = nodes[3 * i] - 6.0, dy = nodes[3 * i + 1] - 4.0;
+        if (sqrt(dx * dx + dy * dy) < 2.0 - 0.01) inside++;
+        double ax = nodes[3 * i] - anchor[0], ay = nodes[3 * i + 1] - anchor[1];
+        if (sqrt(ax * ax + ay * ay) < 1e-3) anchored++;
+    }
+    CHECK(inside == 0);
+    CHECK(anchored == 1);
+    EXPECT(sg_grid_result_get_summary(r, &q), SG_OK);
+    CHECK(q.q_min > 0.3 && q.q_mean > 0.95);
+    free(nodes);
+    sg_grid_result_free(r);
+    /* NULL inputs are the same as none. */
+    EXPECT(sg_generate_with(s, &o, NULL, NULL, NULL, &r), SG_OK);
+    CHECK(sg_grid_result_cell_count(r) > 0);
+    sg_grid_result_free(r);
+    /* Cancel at the filtering stage. */
+    int seen = 0;
+    r = UNTOUCHED;
+    EXPECT(sg_generate_with(s, &o, &in, cancel_at_filtering, &seen, &r), SG_CANCELLED);
+    CHECK(seen == 1 && r == UNTOUCHED);
+
+    /* Every input error, *out untouched. */
+    sg_grid_inputs bad = in;
+    bad.trim_points = NULL;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_NULL_POINTER);
+    bad = in;
+    bad.trim_loop_sizes = NULL;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_NULL_POINTER);
+    bad = in;
+    bad.anchor_points = NULL;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_NULL_POINTER);
+    bad = in;
+    bad.trim_point_count = K - 1;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("add up"));
+    uint32_t tiny[2] = {2, K - 2};
+    bad = in;
+    bad.trim_loop_sizes = tiny;
+    bad.trim_loop_count = 2;
+    bad.trim_kinds = NULL;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("at least 3"));
+    uint32_t odd_kind[1] = {7};
+    bad = in;
+    bad.trim_kinds = odd_kind;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("kind 7"));
+    double saved = circle[4];
+    circle[4] = NAN;
+    EXPECT(sg_generate_with(s, &o, &in, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    circle[4] = INFINITY;
+    EXPECT(sg_generate_with(s, &o, &in, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    circle[4] = saved + 5.0;
+    EXPECT(sg_generate_with(s, &o, &in, NULL, NULL, &r), SG_INVALID_GEOMETRY);
+    CHECK(error_contains("leaves the surface"));
+    circle[4] = saved;
+    /* A figure eight: swap two opposite points. */
+    double eight[3 * 4] = {4, 2, 0, 8, 6, 0, 8, 2, 0, 4, 6, 0};
+    uint32_t four[1] = {4};
+    bad = in;
+    bad.trim_points = eight;
+    bad.trim_point_count = 4;
+    bad.trim_loop_sizes = four;
+    bad.tolerance = 1.0;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_GEOMETRY);
+    CHECK(error_contains("cross"));
+    bad = in;
+    bad.tolerance = -1.0;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    bad = in;
+    double far[3] = {2, 2, 40};
+    bad.anchor_points = far;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_GEOMETRY);
+    CHECK(error_contains("from the surface"));
+    /* An outline that keeps everything but a sliver: nothing wrong. A hole over everything. */
+    double all[3 * 4] = {-1, -1, 0, 13, -1, 0, 13, 9, 0, -1, 9, 0};
+    bad = in;
+    bad.trim_points = all;
+    bad.trim_point_count = 4;
+    bad.trim_loop_sizes = four;
+    bad.tolerance = 10.0;
+    EXPECT(sg_generate_with(s, &o, &bad, NULL, NULL, &r), SG_INVALID_GEOMETRY);
+    CHECK(error_contains("cells were removed"));
+    CHECK(r == UNTOUCHED);
+    EXPECT(sg_generate_with(NULL, &o, &in, NULL, NULL, &r), SG_NULL_POINTER);
+    EXPECT(sg_generate_with(s, &o, &in, NULL, NULL, NULL), SG_NULL_POINTER);
+    sg_surface_free(s);
+    mesh_free(&m);
+
+    /* The filtering kernel in its own plane: 4 x 4 unit quads, a square hole over the middle
+     * four cells' centre region. */
+    double gn[3 * 25];
+    double uv[2 * 25];
+    for (int j = 0; j < 5; j++) {
+        for (int i = 0; i < 5; i++) {
+            int v = 5 * j + i;
+            gn[3 * v] = i;
+            gn[3 * v + 1] = j;
+            gn[3 * v + 2] = 0;
+            uv[2 * v] = i;
+            uv[2 * v + 1] = j;
+        }
+    }
+    uint32_t cells[4 * 16];
+    for (int j = 0; j < 4; j++) {
+        for (int i = 0; i < 4; i++) {
+            uint32_t a = 5 * j + i;
+            uint32_t c[4] = {a, a + 1, a + 6, a + 5};
+            memcpy(cells + 4 * (4 * j + i), c, sizeof c);
+        }
+    }
+    sg_grid *g = NULL;
+    EXPECT(sg_grid_new(gn, 25, cells, 16, NULL, 0, &g), SG_OK);
+    /* The hole covers cells (1,1), (2,1), (1,2), (2,2) wholly: [1, 3] x [1, 3], a bit more. */
+    double hole[2 * 4] = {0.9, 0.9, 3.1, 0.9, 3.1, 3.1, 0.9, 3.1};
+    sg_filter_result *fr = UNTOUCHED;
+    EXPECT(sg_filter(g, uv, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_OK);
+    sg_grid *kept = NULL;
+    EXPECT(sg_filter_result_grid(fr, &kept), SG_OK);
+    CHECK(sg_grid_cell_count(kept) == 12);
+    CHECK(sg_grid_node_count(kept) == 25 - 1);
+    uint32_t origin[25], loops[25];
+    EXPECT(sg_filter_result_node_origin(fr, NULL, 0, &needed), SG_OK);
+    CHECK(needed == 24);
+    EXPECT(sg_filter_result_node_origin(fr, origin, 3, &needed), SG_BUFFER_TOO_SMALL);
+    EXPECT(sg_filter_result_node_origin(fr, origin, 25, &needed), SG_OK);
+    CHECK(origin[0] == 0 && origin[12] == 13); /* node 12, the centre, is gone */
+    EXPECT(sg_filter_result_trim_loops(fr, loops, 25, &needed), SG_OK);
+    int on_trim = 0;
+    for (size_t i = 0; i < needed; i++) on_trim += loops[i] == 0;
+    CHECK(on_trim == 8);
+    CHECK(loops[0] == SG_NO_NODE);
+    double ratios[16];
+    EXPECT(sg_filter_result_ratios(fr, ratios, 16, &needed), SG_OK);
+    CHECK(needed == 16 && fabs(ratios[0] - 99.0) < 1e-9 && ratios[5] == 0.0);
+    sg_grid_free(kept);
+    sg_filter_result_free(fr);
+    fr = UNTOUCHED;
+    EXPECT(sg_filter(NULL, uv, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
+    EXPECT(sg_filter(g, NULL, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
+    EXPECT(sg_filter(g, uv, 24, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("node_count"));
+    EXPECT(sg_filter(g, uv, 25, hole, 3, four, NULL, 1, 0.0, NULL, &fr), SG_INVALID_ARGUMENT);
+    EXPECT(sg_filter(g, uv, 25, hole, 4, four, NULL, 1, -2.0, NULL, &fr), SG_INVALID_ARGUMENT);
+    EXPECT(sg_filter(g, uv, 25, hole, 4, four, odd_kind, 1, 0.0, NULL, &fr), SG_INVALID_ARGUMENT);
+    double nan_uv[2 * 25];
+    memcpy(nan_uv, uv, sizeof uv);
+    nan_uv[7] = NAN;
+    EXPECT(sg_filter(g, nan_uv, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_INVALID_ARGUMENT);
+    double cross[2 * 4] = {0.9, 0.9, 3.1, 3.1, 3.1, 0.9, 0.9, 3.1};
+    EXPECT(sg_filter(g, uv, 25, cross, 4, four, NULL, 1, 0.0, NULL, &fr), SG_INVALID_GEOMETRY);
+    sg_filter_options fo = sg_filter_options_default();
+    CHECK(fabs(fo.remove_at_most - 1.0 / 3.0) < 1e-15 && fo.keep_above == 3.0 && fo.triangle_keep_above == 1.0);
+    CHECK(fo.remove_ears && fo.cut_corners && isinf(fo.ear_keep_above));
+    fo.keep_above = 0.1;
+    EXPECT(sg_filter(g, uv, 25, hole, 4, four, NULL, 1, 0.0, &fo, &fr), SG_INVALID_ARGUMENT);
+    EXPECT(sg_filter(g, uv, 25, hole, 4, four, NULL, 1, 0.0, NULL, NULL), SG_NULL_POINTER);
+    CHECK(fr == UNTOUCHED);
+    EXPECT(sg_filter_result_grid(NULL, &kept), SG_NULL_POINTER);
+    EXPECT(sg_filter_result_ratios(NULL, ratios, 16, &needed), SG_NULL_POINTER);
+    sg_grid_free(g);
+}
+
 static void test_free_null(void) {
     sg_surface_free(NULL);
     sg_parameterization_free(NULL);
@@ -1004,6 +1252,7 @@ static void test_free_null(void) {
     sg_grid_free(NULL);
     sg_quality_free(NULL);
     sg_grid_result_free(NULL);
+    sg_filter_result_free(NULL);
     passed++;
 }
 
@@ -1016,6 +1265,7 @@ int main(int argc, char **argv) {
     test_grid_and_quality();
     test_relax();
     test_generate();
+    test_rings_trims_anchors();
     test_free_null();
     if (argc > 1) dump_generate(argv[1]);
     printf("test_api: %d passed, %d failed\n", passed, failed);

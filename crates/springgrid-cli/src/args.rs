@@ -19,7 +19,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Generate a grid on a surface mesh (OBJ, PLY or STL) or a built-in example.
-    Generate(GenerateArgs),
+    Generate(Box<GenerateArgs>),
     /// Flatten a surface mesh by LSCM alone and report the angle distortion.
     Flatten(FlattenArgs),
     /// The quality indexes of any triangle, quad or mixed grid given as OBJ.
@@ -48,6 +48,23 @@ impl From<PatternArg> for Pattern {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TopologyArg {
+    Auto,
+    Patch,
+    Ring,
+}
+
+impl From<TopologyArg> for springgrid::Topology {
+    fn from(t: TopologyArg) -> Self {
+        match t {
+            TopologyArg::Auto => springgrid::Topology::Auto,
+            TopologyArg::Patch => springgrid::Topology::Patch,
+            TopologyArg::Ring => springgrid::Topology::Ring,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum LinePairArg {
     Auto,
     First,
@@ -66,9 +83,31 @@ pub enum ColourArg {
 pub struct GenerateArgs {
     /// Surface mesh (.obj, .ply or .stl). Without it, the example is used.
     pub input: Option<PathBuf>,
-    /// Built-in example (patch, waist) used when no INPUT is given.
+    /// Built-in example used when no INPUT is given: patch, waist, sunvalley, patch-hole,
+    /// patch-outline, sunvalley-trimmed (the last three bring their own trims).
     #[arg(long, default_value = "patch", value_parser = parse_example)]
     pub example: Example,
+    /// Patch or ring; auto takes one boundary loop as a patch and two as a ring.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub topology: TopologyArg,
+    /// Holes to cut: closed polylines on the untrimmed surface, as OBJ `l` elements or JSON
+    /// (`[[[x,y,z],...],...]`, or `{"holes": [...], "outlines": [...]}`).
+    #[arg(long, value_name = "FILE")]
+    pub trims: Option<PathBuf>,
+    /// Outlines to keep (a complex outer boundary): closed polylines, OBJ `l` or JSON.
+    #[arg(long, value_name = "FILE")]
+    pub outline: Option<PathBuf>,
+    /// Anchors: points the nearest node is held on, as OBJ `v`/`p` or JSON
+    /// (`[[x,y,z],...]`, or `[{"point": [x,y,z], "node": [row, col]}, ...]`).
+    #[arg(long, value_name = "FILE")]
+    pub anchors: Option<PathBuf>,
+    /// Keep the convex two-triangle corners the filtering leaves along a trim (by default
+    /// they are cut: the node dropped and its neighbours connected).
+    #[arg(long)]
+    pub keep_trim_corners: bool,
+    /// Factor on k_g for rings (weak uniform-length pull, so cells grade with the ring).
+    #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_RING_GRID_EDGE)]
+    pub ring_grid_edge: f64,
     /// Node-connection pattern: m1, m2 quads; m3, m4 triangles.
     #[arg(long, value_enum, default_value = "m4")]
     pub pattern: PatternArg,

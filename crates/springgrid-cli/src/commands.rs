@@ -5,8 +5,9 @@ use std::io::BufWriter;
 use std::time::Instant;
 
 use springgrid::{
-    CornerSpec, DVec3, Example, GridOptions, GridResult, GridSize, LinePair, Pattern,
-    SpringCoefficients, Strictness, SurfaceMesh, connection, generate, lscm, quality,
+    CornerSpec, DVec3, Example, GridInputs, GridOptions, GridResult, GridSize, LinePair, Pattern,
+    SpringCoefficients, Strictness, SurfaceMesh, TrimKind, connection, generate_with, lscm,
+    quality,
 };
 use springgrid_io::{ColourBy, read_grid, read_surface, write_mesh_obj};
 
@@ -27,7 +28,7 @@ macro_rules! say {
 
 pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::Generate(a) => generate_cmd(a, cli.quiet),
+        Command::Generate(a) => generate_cmd(*a, cli.quiet),
         Command::Flatten(a) => flatten_cmd(a),
         Command::Quality(a) => quality_cmd(a),
         Command::Compare(a) => compare_cmd(a, cli.quiet),
@@ -113,10 +114,32 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         options.node_adjustment.strict = Strictness::NONE;
         options.relaxation.strict = Strictness::NONE;
     }
+    options.topology = a.topology.into();
+    options.ring_grid_edge = a.ring_grid_edge;
+    options.filter.cut_corners = !a.keep_trim_corners;
+    let mut inputs = GridInputs::default();
+    if a.input.is_none() {
+        inputs.trims = a.example.trims();
+    }
+    if let Some(p) = &a.trims {
+        inputs
+            .trims
+            .extend(crate::inputs::read_trims(p, TrimKind::Hole)?);
+    }
+    if let Some(p) = &a.outline {
+        inputs
+            .trims
+            .extend(crate::inputs::read_trims(p, TrimKind::Outline)?);
+    }
+    if let Some(p) = &a.anchors {
+        inputs.anchors = crate::inputs::read_anchors(p)?;
+    }
     let mut progress = Progress::new(quiet);
     let start = Instant::now();
-    let result = generate(&mesh, &options, &mut |s, i, r| progress.report(s, i, r))
-        .map_err(|e| e.to_string())?;
+    let result = generate_with(&mesh, &inputs, &options, &mut |s, i, r| {
+        progress.report(s, i, r)
+    })
+    .map_err(|e| e.to_string())?;
     let colour = match a.colour {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
@@ -215,7 +238,12 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
             eprintln!("{} {pattern} ...", ex.name());
         }
         let start = Instant::now();
-        let r = generate(&mesh, &options, &mut |_, _, _| true).map_err(|e| e.to_string())?;
+        let inputs = GridInputs {
+            trims: ex.trims(),
+            ..GridInputs::default()
+        };
+        let r = generate_with(&mesh, &inputs, &options, &mut |_, _, _| true)
+            .map_err(|e| e.to_string())?;
         let seconds = start.elapsed().as_secs_f64();
         let name = format!("spring net {pattern}");
         write_svg(
@@ -225,19 +253,37 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
             ColourBy::Regularity,
             &name,
         )?;
-        // The plain mapping grid with the same node matrix size, for comparison.
-        if pattern == Pattern::M1 || pattern == Pattern::M4 {
+        // The plain mapping grid for comparison: a patch's with the same node matrix size; a
+        // ring's with the same count around and the same mean edge length (paper Table 3),
+        // in both triangle patterns for a triangle grid.
+        let mappings: Vec<(Pattern, springgrid::Grid)> = if ex.is_ring() {
+            let l = r.quality.edge_length_mean.unwrap_or(l);
+            let patterns: &[Pattern] = match pattern {
+                Pattern::M4 => &[Pattern::M3, Pattern::M4],
+                Pattern::M1 => &[Pattern::M1],
+                _ => &[],
+            };
+            patterns
+                .iter()
+                .map(|&p| (p, ex.mapping_grid(p, r.resolved.n, l)))
+                .collect()
+        } else if pattern == Pattern::M1 || pattern == Pattern::M4 {
             let nodes = ex.mapping_nodes(r.resolved.m + 2, r.resolved.n + 2);
-            let mapped = connection::connect(
+            let grid = connection::connect(
                 &nodes,
                 &springgrid::ConnectOptions::DEFAULT.with_pattern(pattern),
             )
             .map_err(|e| e.to_string())?
             .grid;
+            vec![(pattern, grid)]
+        } else {
+            Vec::new()
+        };
+        for (p, mapped) in mappings {
             let report = quality::evaluate(&mapped);
-            let mname = format!("mapping {pattern}");
+            let mname = format!("mapping {p}");
             write_svg(
-                &a.out.join(format!("mapping-{pattern}.svg")),
+                &a.out.join(format!("mapping-{p}.svg")),
                 &mapped,
                 &report,
                 ColourBy::Regularity,

@@ -11,6 +11,7 @@
 
 mod args;
 mod commands;
+mod inputs;
 mod output;
 mod progress;
 

@@ -65,7 +65,7 @@ struct GridJson<'a> {
     quality: QualitySummary,
     node_adjustment: springgrid::relaxation::RelaxReport,
     relaxation: springgrid::relaxation::RelaxReport,
-    lscm_angle_distortion_max_deg: f64,
+    lscm_angle_distortion_max_deg: Option<f64>,
 }
 
 /// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`.
@@ -109,7 +109,7 @@ pub fn write_all(
         quality: QualitySummary::from(&r.quality),
         node_adjustment: r.node_adjustment,
         relaxation: r.relaxation,
-        lscm_angle_distortion_max_deg: r.lscm_angle_distortion.to_degrees(),
+        lscm_angle_distortion_max_deg: r.lscm_angle_distortion.map(f64::to_degrees),
     };
     let json_path = dir.join("grid.json");
     let text = serde_json::to_string_pretty(&json)

@@ -191,7 +191,6 @@ fn bad_inputs_are_named() {
             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n".to_string(),
             "closed",
         ),
-        ("ring.obj", ring_obj(), "boundary loops"),
         ("garbled.obj", "v 0 0 zero\n".to_string(), "line 1"),
     ];
     for (name, body, needle) in cases {
@@ -227,9 +226,60 @@ fn bad_inputs_are_named() {
         .arg(dir.join("o")));
     assert!(!o.status.success());
     assert!(text(&o).contains("edge length"));
+    // A ring is gridded as a ring, and refused as a patch.
+    let ring = write(&dir, "ring.obj", &ring_obj());
+    let o = run(bin()
+        .args(["generate", "-q", "--topology", "patch"])
+        .arg(&ring)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("boundary loop"), "{}", text(&o));
+    let o = run(bin()
+        .args(["generate", "-q", "--edge-length", "0.4"])
+        .arg(&ring)
+        .arg("--out")
+        .arg(dir.join("r")));
+    assert!(o.status.success(), "{}", text(&o));
+    // Trims off the surface and anchors far from it are refused with their reason.
+    let flat = write(&dir, "flat.obj", &square_obj(n, ""));
+    let off = write(&dir, "off.obj", "v 0 0 5\nv 1 0 5\nv 0 1 5\nl 1 2 3 1\n");
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&flat)
+        .args(["--n", "6", "--m", "6", "--trims"])
+        .arg(&off)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("leaves the surface"), "{}", text(&o));
+    let far = write(&dir, "far.json", "[[0, 0, 100]]");
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&flat)
+        .args(["--n", "6", "--m", "6", "--anchors"])
+        .arg(&far)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("from the surface"), "{}", text(&o));
+    let eight = write(
+        &dir,
+        "eight.json",
+        r#"[[[1, 1, 0.05], [3, 3, 0.45], [3, 1, 0.15], [1, 3, 0.15]]]"#,
+    );
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&flat)
+        .args(["--n", "6", "--m", "6", "--trims"])
+        .arg(&eight)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("cross"), "{}", text(&o));
 }
 
-/// A flat annulus: two boundary loops, which a four-sided patch cannot have.
+/// A flat annulus: two boundary loops, a ring.
 fn ring_obj() -> String {
     let k = 16;
     let mut s = String::new();

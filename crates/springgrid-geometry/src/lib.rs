@@ -5,6 +5,7 @@
 //! speaks in these types.
 #![forbid(unsafe_code)]
 
+mod annulus_map;
 mod boundary;
 mod closest_point;
 mod grid;
@@ -12,6 +13,7 @@ mod polyline;
 mod surface_mesh;
 pub mod tolerance;
 
+pub use annulus_map::{AnnulusMap, unwrap_near};
 pub use boundary::{CornerSpec, PatchSides, SidesError};
 pub use closest_point::{SurfaceIndex, SurfacePoint, closest_on_triangle};
 pub use glam::{DVec2, DVec3};

@@ -4,8 +4,10 @@
 
 mod initial_grid;
 mod point_location;
+mod ring_grid;
 
 pub use initial_grid::{
     InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
 };
 pub use point_location::{Location, PlanarLocator};
+pub use ring_grid::{RingGrid, RingGridOptions, RowSpacing, ring_grid};

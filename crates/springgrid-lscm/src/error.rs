@@ -26,6 +26,8 @@ pub enum LscmError {
     NonFiniteResult { vertex: u32 },
     /// Some parameter-plane triangles are flipped or collapsed: the map is not bijective.
     FlippedTriangles { count: usize, first: usize },
+    /// The ring map needs a mesh with exactly two boundary loops.
+    NotARing { loops: usize },
 }
 
 impl fmt::Display for LscmError {
@@ -70,6 +72,11 @@ impl fmt::Display for LscmError {
                 "the LSCM map flips {count} triangle(s) (first: triangle {first}), so it is not one-to-one: \
                  the surface is too far from developable for one free-boundary map; cut it into patches, \
                  remesh it more evenly, or pin other vertices"
+            ),
+            Self::NotARing { loops } => write!(
+                f,
+                "a ringed surface has exactly two boundary loops, this mesh has {loops}: \
+                 give a ring (annulus) mesh, or grid it as a patch"
             ),
         }
     }

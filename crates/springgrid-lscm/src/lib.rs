@@ -33,6 +33,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod annulus;
 mod distortion;
 mod energy;
 mod error;
@@ -45,6 +46,7 @@ mod system;
 #[cfg(test)]
 mod test_meshes;
 
+pub use annulus::annulus_map;
 pub use distortion::{AngleDistortion, angle_distortion};
 pub use energy::lscm_energy;
 pub use error::LscmError;

@@ -25,6 +25,8 @@ pub enum GridError {
     Connect(ConnectError),
     /// An option is out of range.
     InvalidOptions(String),
+    /// A trim curve or an anchor does not fit the surface.
+    InvalidInput(String),
     /// The progress callback asked to stop.
     Cancelled,
 }
@@ -39,6 +41,7 @@ impl fmt::Display for GridError {
             Self::Relax(e) => write!(f, "relaxation failed: {e}"),
             Self::Connect(e) => write!(f, "node connection failed: {e}"),
             Self::InvalidOptions(e) => write!(f, "invalid options: {e}"),
+            Self::InvalidInput(e) => write!(f, "invalid input: {e}"),
             Self::Cancelled => write!(f, "cancelled"),
         }
     }

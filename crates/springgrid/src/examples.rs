@@ -1,8 +1,13 @@
-//! Built-in example surfaces, each a parametric patch `S(u, v)` over `[0, 1]²` meshed into
+//! Built-in example surfaces, each a parametric surface `S(u, v)` over `[0, 1]²` meshed into
 //! triangles, with its own "plain mapping grid" (uniform steps of `u` and `v`) for comparison.
+//! Four-sided patches have corners at the four parameter corners; the ring (`sunvalley`) is
+//! periodic in `u`.
 
 use serde::{Deserialize, Serialize};
-use springgrid_geometry::{DVec3, NodeMatrix, SurfaceMesh};
+use springgrid_connect::{ConnectOptions, Pattern, connect};
+use springgrid_geometry::{DVec3, Grid, NodeMatrix, SurfaceMesh};
+
+use crate::inputs::Trim;
 
 /// A built-in example surface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -13,17 +18,86 @@ pub enum Example {
     /// The slender-waist surface of the paper's Fig. 18: 48 m long, 24 m wide at the ends and
     /// 8 m at the waist, arched (`waist`).
     Waist,
+    /// The Sun Valley of Expo Axis, Shanghai (paper section 9.1), reconstructed from its
+    /// published dimensions: a flaring funnel from a 30 m x 27 m bottom ellipse to a 100 m x
+    /// 80 m top ellipse, 40 m high, the bottom set 6 m off-centre (`sunvalley`). A ring.
+    SunValley,
+    /// `patch` with an elliptic hole of about 14 m x 12 m, off-centre (paper 7.3, Fig. 28):
+    /// `patch-hole`.
+    PatchHole,
+    /// `patch` cut down to a free-form lobed outline inside it (paper 7.4, Fig. 29):
+    /// `patch-outline`.
+    PatchOutline,
+    /// `sunvalley` trimmed by two closed curves, two openings in the funnel wall (paper
+    /// Fig. 33): `sunvalley-trimmed`.
+    SunValleyTrimmed,
 }
 
 impl Example {
     /// All examples.
-    pub const ALL: [Example; 2] = [Example::Patch, Example::Waist];
+    pub const ALL: [Example; 6] = [
+        Example::Patch,
+        Example::Waist,
+        Example::SunValley,
+        Example::PatchHole,
+        Example::PatchOutline,
+        Example::SunValleyTrimmed,
+    ];
+
+    /// The untrimmed surface the example is gridded on.
+    pub fn base(self) -> Example {
+        match self {
+            Example::PatchHole | Example::PatchOutline => Example::Patch,
+            Example::SunValleyTrimmed => Example::SunValley,
+            e => e,
+        }
+    }
+
+    /// The example's trim curves on its base surface (none for the untrimmed examples).
+    pub fn trims(self) -> Vec<Trim> {
+        use std::f64::consts::TAU;
+        let base = self.base();
+        // A closed curve (u(φ), v(φ)) in the parameter square, sampled on the exact surface.
+        let curve = |count: usize, f: &dyn Fn(f64) -> (f64, f64)| -> Vec<DVec3> {
+            (0..count)
+                .map(|k| {
+                    let (u, v) = f(TAU * k as f64 / count as f64);
+                    base.point(u, v)
+                })
+                .collect()
+        };
+        match self {
+            Example::PatchHole => vec![Trim::hole(curve(120, &|a| {
+                (0.56 + 0.115 * a.cos(), 0.47 + 0.15 * a.sin())
+            }))],
+            Example::PatchOutline => vec![Trim::outline(curve(240, &|a| {
+                let r = 1.0 + 0.13 * (3.0 * a).cos() + 0.05 * (5.0 * a + 0.7).sin();
+                (0.5 + 0.40 * r * a.cos(), 0.5 + 0.38 * r * a.sin())
+            }))],
+            Example::SunValleyTrimmed => vec![
+                Trim::hole(curve(160, &|a| {
+                    (0.25 + 0.075 * a.cos(), 0.58 + 0.2 * a.sin())
+                })),
+                Trim::hole(curve(160, &|a| {
+                    (
+                        0.75 + 0.06 * a.cos() + 0.01 * (2.0 * a).sin(),
+                        0.5 + 0.24 * a.sin(),
+                    )
+                })),
+            ],
+            _ => Vec::new(),
+        }
+    }
 
     /// The example's command-line name.
     pub fn name(self) -> &'static str {
         match self {
             Example::Patch => "patch",
             Example::Waist => "waist",
+            Example::SunValley => "sunvalley",
+            Example::PatchHole => "patch-hole",
+            Example::PatchOutline => "patch-outline",
+            Example::SunValleyTrimmed => "sunvalley-trimmed",
         }
     }
 
@@ -36,6 +110,12 @@ impl Example {
             Example::Waist => {
                 "slender-waist surface of the paper's Fig. 18, 48 m long, 24 m wide at the ends, 8 m at the waist"
             }
+            Example::SunValley => {
+                "ringed funnel of the Expo Axis Sun Valley: 30 x 27 m bottom ellipse, 100 x 80 m top ellipse, 40 m high"
+            }
+            Example::PatchHole => "the patch with an elliptic hole of about 14 x 12 m",
+            Example::PatchOutline => "the patch cut to a free lobed outline inside it",
+            Example::SunValleyTrimmed => "the Sun Valley funnel with two openings in its wall",
         }
     }
 
@@ -44,13 +124,15 @@ impl Example {
         match self {
             Example::Patch => 1.2,
             Example::Waist => 1.0,
+            Example::SunValley | Example::SunValleyTrimmed => 2.5,
+            Example::PatchHole | Example::PatchOutline => 1.2,
         }
     }
 
     /// The surface point at parameters `(u, v)` in `[0, 1]²`, m.
     pub fn point(self, u: f64, v: f64) -> DVec3 {
         use std::f64::consts::PI;
-        match self {
+        match self.base() {
             Example::Patch => {
                 let (s, t) = (2.0 * u - 1.0, 2.0 * v - 1.0);
                 let x = 30.0 * s + 2.5 * (PI * v).sin() * (1.0 - 0.3 * s);
@@ -67,13 +149,30 @@ impl Example {
                 let z = 6.0 * (1.0 - s * s) + 1.5 * (1.0 - (2.0 * v - 1.0).powi(2));
                 DVec3::new(x, y, z)
             }
+            _ => {
+                // The Sun Valley. u runs once around (counter-clockwise seen from above), v from the bottom
+                // ellipse up; the flare s(v) = v² makes the wall vertical at the bottom.
+                let (sin, cos) = (std::f64::consts::TAU * u).sin_cos();
+                let s = v * v;
+                let (a, b) = (15.0 + 35.0 * s, 13.5 + 26.5 * s);
+                let offset = 6.0 * (1.0 - s);
+                DVec3::new(offset + a * cos, b * sin, 40.0 * v)
+            }
         }
+    }
+
+    /// Whether the example is a ring (periodic in `u`, two boundary loops).
+    pub fn is_ring(self) -> bool {
+        self.base() == Example::SunValley
     }
 
     /// The example meshed into `2 x nu x nv` triangles, diagonals alternating in a
     /// checkerboard so the mesh has no preferred direction; corners are vertices
     /// `0, nu, (nu+1)(nv+1)-1, nv(nu+1)` (see [`Example::corner_vertices`]).
     pub fn mesh(self, nu: usize, nv: usize) -> SurfaceMesh {
+        if self.is_ring() {
+            return self.ring_mesh(nu.max(3), nv.max(1));
+        }
         let nu = nu.max(1);
         let nv = nv.max(1);
         let mut positions = Vec::with_capacity((nu + 1) * (nv + 1));
@@ -101,6 +200,34 @@ impl Example {
         SurfaceMesh::new(positions, triangles).expect("built-in example surfaces are valid meshes")
     }
 
+    /// A ring meshed `nu` around and `nv` up, `2 nu nv` triangles, counter-clockwise seen
+    /// from outside; vertex `(i, j)` is `j nu + i`.
+    fn ring_mesh(self, nu: usize, nv: usize) -> SurfaceMesh {
+        let mut positions = Vec::with_capacity(nu * (nv + 1));
+        for j in 0..=nv {
+            for i in 0..nu {
+                positions.push(self.point(i as f64 / nu as f64, j as f64 / nv as f64));
+            }
+        }
+        let w = nu as u32;
+        let mut triangles = Vec::with_capacity(2 * nu * nv);
+        for j in 0..nv as u32 {
+            for i in 0..w {
+                let a = j * w + i;
+                let b = j * w + (i + 1) % w;
+                let (c, d) = (b + w, a + w);
+                if (i + j) % 2 == 0 {
+                    triangles.push([a, b, c]);
+                    triangles.push([a, c, d]);
+                } else {
+                    triangles.push([a, b, d]);
+                    triangles.push([b, c, d]);
+                }
+            }
+        }
+        SurfaceMesh::new(positions, triangles).expect("built-in example surfaces are valid meshes")
+    }
+
     /// The default surface mesh: about 10,000 triangles.
     pub fn default_mesh(self) -> SurfaceMesh {
         let (nu, nv) = self.default_resolution();
@@ -109,9 +236,10 @@ impl Example {
 
     /// The default mesh resolution `(nu, nv)`.
     pub fn default_resolution(self) -> (usize, usize) {
-        match self {
+        match self.base() {
             Example::Patch => (90, 60),
             Example::Waist => (100, 40),
+            _ => (160, 40),
         }
     }
 
@@ -123,21 +251,47 @@ impl Example {
     }
 
     /// The plain mapping grid: `rows x cols` nodes at uniform steps of `v` (rows) and `u`
-    /// (columns), on the exact surface, no relaxation.
+    /// (columns), on the exact surface, no relaxation. For a ring the columns close around
+    /// (`u = c / cols`, periodic matrix).
     pub fn mapping_nodes(self, rows: usize, cols: usize) -> NodeMatrix {
+        let ring = self.is_ring();
+        let du = if ring { cols } else { cols - 1 } as f64;
         let mut positions = Vec::with_capacity(rows * cols);
         for r in 0..rows {
             for c in 0..cols {
-                positions
-                    .push(self.point(c as f64 / (cols - 1) as f64, r as f64 / (rows - 1) as f64));
+                positions.push(self.point(c as f64 / du, r as f64 / (rows - 1) as f64));
             }
         }
         NodeMatrix {
             rows,
             cols,
-            periodic: false,
+            periodic: ring,
             positions,
         }
+    }
+}
+
+impl Example {
+    /// The plain mapping grid in `pattern` with `cols` nodes across (around, for a ring) and
+    /// the number of rows whose connected grid's mean edge length is nearest `mean_edge`:
+    /// the comparison "at the same mean edge length" of the paper's Table 3.
+    pub fn mapping_grid(self, pattern: Pattern, cols: usize, mean_edge: f64) -> Grid {
+        let grid = |rows: usize| {
+            connect(
+                &self.mapping_nodes(rows, cols),
+                &ConnectOptions::DEFAULT.with_pattern(pattern),
+            )
+            .expect("a mapping matrix of at least 3 x 3 connects")
+            .grid
+        };
+        (3..(4 * cols).max(8))
+            .map(grid)
+            .min_by(|a, b| {
+                (a.mean_edge_length() - mean_edge)
+                    .abs()
+                    .total_cmp(&(b.mean_edge_length() - mean_edge).abs())
+            })
+            .expect("the range of row counts is not empty")
     }
 }
 
@@ -162,13 +316,27 @@ mod tests {
 
     #[test]
     fn meshes_are_valid_single_patches() {
-        for e in Example::ALL {
+        for e in [Example::Patch, Example::Waist] {
             let m = e.mesh(20, 12);
             assert_eq!(m.boundary_loops().len(), 1);
             assert_eq!(m.triangles().len(), 2 * 20 * 12);
             let c = Example::corner_vertices(20, 12);
             assert_eq!(m.positions()[c[2] as usize], e.point(1.0, 1.0));
         }
+    }
+
+    #[test]
+    fn sun_valley_is_a_ring_of_the_published_size() {
+        let m = Example::SunValley.mesh(80, 20);
+        assert_eq!(m.boundary_loops().len(), 2);
+        let (lo, hi) = m.bounds();
+        assert!((hi.z - lo.z - 40.0).abs() < 1e-9);
+        // Top ellipse 100 x 80 m, bottom 30 x 27 m (the bottom is off-centre inside the top).
+        assert!((hi.x - lo.x - 100.0).abs() < 1e-9 && (hi.y - lo.y - 80.0).abs() < 1e-9);
+        let bottom: Vec<_> = m.positions().iter().filter(|p| p.z == 0.0).collect();
+        let w = bottom.iter().map(|p| p.x).fold(f64::MIN, f64::max)
+            - bottom.iter().map(|p| p.x).fold(f64::MAX, f64::min);
+        assert!((w - 30.0).abs() < 1e-9);
     }
 
     #[test]

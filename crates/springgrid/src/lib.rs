@@ -23,15 +23,19 @@
 
 mod error;
 mod examples;
+mod inputs;
+mod layout;
 mod options;
 mod pipeline;
 
 pub use error::GridError;
 pub use examples::Example;
-pub use options::{GridOptions, GridSize};
-pub use pipeline::{GridResult, Resolved, Stage, generate};
+pub use inputs::{Anchor, GridInputs, Trim};
+pub use options::{GridOptions, GridSize, Topology};
+pub use pipeline::{GridResult, Resolved, Stage, generate, generate_with};
 
 pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, Pattern};
+pub use springgrid_filter::{self as filtering, FilterOptions, TrimKind};
 pub use springgrid_geometry::{
     self as geometry, Cell, CornerSpec, DVec2, DVec3, Grid, NodeMatrix, SurfaceMesh,
 };

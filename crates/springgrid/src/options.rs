@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 use springgrid_connect::{DiagonalPhase, Pattern};
+use springgrid_filter::FilterOptions;
 use springgrid_geometry::CornerSpec;
 use springgrid_initial::{InitialGridOptions, LinePair, LineShape};
 use springgrid_lscm::LscmOptions;
@@ -23,10 +24,47 @@ pub enum GridSize {
     EdgeLength(f64),
 }
 
+/// The surface's topology, which decides how the initial grid is laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Topology {
+    /// From the mesh: one boundary loop is a patch, two are a ring.
+    #[default]
+    Auto,
+    /// A four-sided patch (paper 5.1), its boundary cut at four corners.
+    Patch,
+    /// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
+    Ring,
+}
+
+impl Topology {
+    /// The lower-case name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Topology::Auto => "auto",
+            Topology::Patch => "patch",
+            Topology::Ring => "ring",
+        }
+    }
+}
+
+impl std::str::FromStr for Topology {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        [Topology::Auto, Topology::Patch, Topology::Ring]
+            .into_iter()
+            .find(|t| t.name() == s)
+            .ok_or_else(|| format!("unknown topology '{s}': choose auto, patch or ring"))
+    }
+}
+
 /// Options of [`crate::generate`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridOptions {
-    /// Cell size. Default: `Counts { n: 20, m: 20 }`.
+    /// Patch or ring. Default: [`Topology::Auto`] (from the number of boundary loops).
+    pub topology: Topology,
+    /// Cell size. Default: `Counts { n: 20, m: 20 }`. For a ring, `n` is the count around
+    /// and `m` the number of interior rings; an edge length sets the count around from the
+    /// loops' length and the rings from the ring's conformal modulus.
     pub size: GridSize,
     /// The four patch corners. Default: detected.
     pub corners: CornerSpec,
@@ -47,6 +85,14 @@ pub struct GridOptions {
     /// coefficient follow their own grid curve, so cells grade with the surface instead of
     /// being pulled to one size. Default: off (the uniform springs of Eq. 2).
     pub size_control: bool,
+    /// Factor on the grid-edge coefficient `k_g` for rings. A ring of fixed count around has
+    /// cells that must grade with its circumference to stay regular, which the uniform-length
+    /// pull of the grid-edge springs (Eq. 2) fights; the face and visual springs, which are
+    /// scale-free, keep the cells regular. Default: [`GridOptions::DEFAULT_RING_GRID_EDGE`].
+    pub ring_grid_edge: f64,
+    /// Filtering against trim curves (Eqs. 18-19). Default: the paper's thresholds.
+    #[serde(skip)]
+    pub filter: FilterOptions,
     /// LSCM options.
     #[serde(skip)]
     pub lscm: LscmOptions,
@@ -67,8 +113,14 @@ impl GridOptions {
     /// the final relaxation, with the pattern's own cells, decides the cell shapes.
     pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 100;
 
+    /// Default [`GridOptions::ring_grid_edge`]: measured on `sunvalley` (README, "Rings").
+    pub const DEFAULT_RING_GRID_EDGE: f64 = 0.05;
+
     /// All defaults.
     pub const DEFAULT: Self = Self {
+        topology: Topology::Auto,
+        ring_grid_edge: Self::DEFAULT_RING_GRID_EDGE,
+        filter: FilterOptions::DEFAULT,
         size: GridSize::Counts {
             n: InitialGridOptions::DEFAULT_N,
             m: InitialGridOptions::DEFAULT_M,
@@ -89,6 +141,11 @@ impl GridOptions {
     /// Sets the size.
     pub const fn with_size(mut self, size: GridSize) -> Self {
         self.size = size;
+        self
+    }
+    /// Sets the topology.
+    pub const fn with_topology(mut self, topology: Topology) -> Self {
+        self.topology = topology;
         self
     }
     /// Sets the pattern.
@@ -123,6 +180,16 @@ impl GridOptions {
         self.node_adjustment.coefficients.k_fair = k;
         self.relaxation.coefficients.k_fair = k;
         self
+    }
+}
+
+impl GridOptions {
+    /// A stage's relaxation options as run on `topology` (rings weaken the grid-edge springs).
+    pub fn stage_relax_options(&self, topology: Topology, mut stage: RelaxOptions) -> RelaxOptions {
+        if topology == Topology::Ring {
+            stage.coefficients.k_g *= self.ring_grid_edge;
+        }
+        stage
     }
 }
 

@@ -1,18 +1,21 @@
-//! The whole spring net-like method on a four-sided patch (paper sections 5.1-5.3):
-//! LSCM -> initial grid -> node adjustment -> node connection -> relaxation -> quality.
+//! The whole spring net-like method (paper sections 5.1-5.3, 7): parameterization -> initial
+//! grid -> node adjustment -> node connection -> (filtering) -> relaxation -> quality, on a
+//! four-sided patch or a ring.
 
 use serde::{Deserialize, Serialize};
 use springgrid_connect::{ConnectOptions, ConnectedGrid, DiagonalPhase, Pattern, connect};
-use springgrid_geometry::{Grid, NodeMatrix, PatchSides, SurfaceIndex, SurfaceMesh};
-use springgrid_initial::{InitialGrid, InitialGridOptions, LinePair, initial_grid};
-use springgrid_lscm::lscm;
+use springgrid_filter::filter;
+use springgrid_geometry::{DVec3, Grid, NodeMatrix, Polyline, SurfaceIndex, SurfaceMesh};
+use springgrid_initial::LinePair;
 use springgrid_quality::{QualityReport, evaluate};
 use springgrid_relax::{
     Constraints, PointConstraint, RelaxReport, SpringNet, relax, size_control_springs,
 };
 
 use crate::error::GridError;
-use crate::options::{GridOptions, GridSize};
+use crate::inputs::{Anchor, GridInputs, Trim};
+use crate::layout::{Layout, patch_layout, resolve_topology, ring_layout};
+use crate::options::{GridOptions, GridSize, Topology};
 
 /// A pipeline stage, as reported to the progress callback.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -25,6 +28,8 @@ pub enum Stage {
     NodeAdjustment,
     /// Node connection into the pattern.
     Connection,
+    /// Filtering against the trim curves (only with trims).
+    Filtering,
     /// Relaxation of the connected grid.
     Relaxation,
     /// Quality indexes.
@@ -39,6 +44,7 @@ impl Stage {
             Stage::InitialGrid => "initial grid",
             Stage::NodeAdjustment => "node adjustment",
             Stage::Connection => "connection",
+            Stage::Filtering => "filtering",
             Stage::Relaxation => "relaxation",
             Stage::Quality => "quality",
         }
@@ -48,9 +54,11 @@ impl Stage {
 /// The counts and choices the pipeline settled on.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Resolved {
-    /// Interior lines `n`.
+    /// Patch or ring.
+    pub topology: Topology,
+    /// Interior lines `n` (a ring: nodes around).
     pub n: usize,
-    /// Interior polylines `m`.
+    /// Interior polylines `m` (a ring: interior rings).
     pub m: usize,
     /// The divided pair of sides.
     pub line_pair: LinePair,
@@ -73,20 +81,26 @@ pub struct GridResult {
     pub matrix_node: Vec<(u32, u32)>,
     /// The settled counts and choices.
     pub resolved: Resolved,
-    /// The initial grid (before relaxation).
-    pub initial: InitialGrid,
+    /// The initial node matrix (before node adjustment): `(m + 2) x (n + 2)`, or `(m + 2) x n`
+    /// and periodic for a ring.
+    pub initial: NodeMatrix,
+    /// The curves boundary nodes are held on: a patch's four sides `[row 0, last column, last
+    /// row, column 0]`, a ring's loops `[inner, outer]`, then any trim curves.
+    pub curves: Vec<Polyline>,
+    /// The constraints of the final relaxation: per node its curve (into `curves`), and the
+    /// point constraints (corners, anchors).
+    pub constraints: Constraints,
     /// How node adjustment ended.
     pub node_adjustment: RelaxReport,
     /// How the final relaxation ended.
     pub relaxation: RelaxReport,
-    /// Largest angle distortion of the parameterization, radians.
-    pub lscm_angle_distortion: f64,
+    /// Largest angle distortion of the LSCM map, radians (`None` for a ring, which uses its
+    /// cylinder map).
+    pub lscm_angle_distortion: Option<f64>,
 }
 
-/// Runs the whole method on a four-sided patch.
-///
-/// `progress(stage, iteration, residual)` is called at each stage start (iteration 0) and
-/// after each relaxation step; returning `false` cancels with [`GridError::Cancelled`].
+/// Runs the whole method: a four-sided patch or a ring, as the surface's boundary (or
+/// [`GridOptions::topology`]) says, with no trims or anchors. See [`generate_with`].
 ///
 /// # Errors
 /// [`GridError`] naming the stage that refused; no partial result.
@@ -95,100 +109,69 @@ pub fn generate(
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<GridResult, GridError> {
+    generate_with(mesh, &GridInputs::default(), options, progress)
+}
+
+/// Runs the whole method with trims and anchors.
+///
+/// `progress(stage, iteration, residual)` is called at each stage start (iteration 0) and
+/// after each relaxation step; returning `false` cancels with [`GridError::Cancelled`].
+///
+/// # Errors
+/// [`GridError`] naming the stage that refused, or the input (a trim off the surface, an
+/// anchor far from it); no partial result.
+pub fn generate_with(
+    mesh: &SurfaceMesh,
+    inputs: &GridInputs,
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<GridResult, GridError> {
     validate_options(options)?;
-    let sides = PatchSides::new(mesh, options.corners)?;
-
-    go(progress, Stage::Parameterization)?;
-    let param = lscm(mesh, &options.lscm)?;
-    let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
-
-    go(progress, Stage::InitialGrid)?;
-    let side_len: Vec<f64> = sides
-        .sides
-        .iter()
-        .map(|s| {
-            s.windows(2)
-                .map(|w| mesh.positions()[w[0] as usize].distance(mesh.positions()[w[1] as usize]))
-                .sum()
-        })
-        .collect();
-    let line_pair =
-        options
-            .line_pair
-            .unwrap_or(if side_len[0] + side_len[2] >= side_len[1] + side_len[3] {
-                LinePair::First
-            } else {
-                LinePair::Second
-            });
-    let k = if line_pair == LinePair::First { 0 } else { 1 };
-    // Corner angles, in matrix orientation: (0,0), (0,n+1), (m+1,n+1), (m+1,0).
-    let sums = mesh.angle_sums();
-    let angle = |j: usize| sums[sides.corners[(k + j) % 4] as usize];
-    let (row_len, col_len) = (
-        (side_len[k] + side_len[k + 2]) / 2.0,
-        (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0,
-    );
-    let (n, m_ideal) = counts(options.size, options.pattern, row_len, col_len);
-    let phase = options.phase.unwrap_or(if angle(0) >= angle(1) {
-        DiagonalPhase::Rising
-    } else {
-        DiagonalPhase::Falling
-    });
-    let m = match (options.size, options.pattern, options.phase) {
-        (GridSize::EdgeLength(_), Pattern::M4, None) => {
-            // Row m (the last cell row) is rising when m is even and row 0 rises (M4
-            // alternates); rising splits corner (m+1, n+1), falling splits (m+1, 0).
-            let want_rising_last = angle(2) >= angle(3);
-            let rising_first = phase == DiagonalPhase::Rising;
-            let parity_ok = |m: usize| ((m % 2 == 0) == rising_first) == want_rising_last;
-            let base = m_ideal.round().max(1.0) as usize;
-            if parity_ok(base) {
-                base
-            } else if (m_ideal - (base as f64 - 1.0)).abs() < (m_ideal - (base as f64 + 1.0)).abs()
-                && base > 1
-            {
-                base - 1
-            } else {
-                base + 1
-            }
-        }
-        _ => m_ideal.round().max(1.0) as usize,
-    };
-    let init_opts = InitialGridOptions {
-        n,
-        m,
-        rho: options.rho,
-        line_pair,
-        lines: options.lines,
-    };
-    let initial = initial_grid(mesh, &param.uv, &sides, &init_opts)?;
+    let topology = resolve_topology(mesh, options.topology)?;
     let surface = SurfaceIndex::new(mesh);
+    let anchors = inputs.validated_anchors(mesh, &surface)?;
+    let layout = match topology {
+        Topology::Ring => ring_layout(mesh, options, progress)?,
+        _ => patch_layout(mesh, options, progress)?,
+    };
+    let trims = inputs.plane_trims(mesh, &surface, &layout.plane)?;
+    let Layout {
+        nodes: initial,
+        mut curves,
+        sides,
+        fixed_corners,
+        resolved,
+        plane,
+        distortion,
+    } = layout;
 
     go(progress, Stage::NodeAdjustment)?;
-    let mut quad = initial.nodes.quad_grid();
-    let quad_lines = connect(
-        &initial.nodes,
-        &ConnectOptions::DEFAULT.with_pattern(Pattern::M1),
-    )?
-    .lines;
-    let all = initial.nodes.coordinates();
-    let constraints = matrix_constraints(&initial, &initial.nodes, &all);
+    let mut quad = initial.quad_grid();
+    let quad_lines = connect(&initial, &ConnectOptions::DEFAULT.with_pattern(Pattern::M1))?.lines;
+    let all = initial.coordinates();
+    let boundary = MatrixBoundary {
+        matrix: &initial,
+        sides,
+        fixed_corners,
+    };
+    let mut constraints = boundary.constraints(&all, &curves);
+    anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors);
     let mut net = SpringNet::new(&quad).with_lines(quad_lines);
     if options.size_control {
         let c = &options.node_adjustment.coefficients;
-        let (slack, k) =
-            size_control_springs(&initial.nodes, &all, net.edges(), c.f_g, c.k_g, false);
+        let (slack, k) = size_control_springs(&initial, &all, net.edges(), c.f_g, c.k_g, false);
         net = net
             .with_edge_springs(slack, k)
             .map_err(GridError::InvalidOptions)?;
     }
+    let adjustment_options = options.stage_relax_options(topology, options.node_adjustment);
     let mut cancelled = false;
     let node_adjustment = relax(
         &mut quad,
         &net,
         &surface,
         &constraints,
-        &options.node_adjustment,
+        &adjustment_options,
         &mut |it, r| {
             let go_on = progress(Stage::NodeAdjustment, it, r);
             cancelled |= !go_on;
@@ -202,22 +185,47 @@ pub fn generate(
     go(progress, Stage::Connection)?;
     let adjusted = NodeMatrix {
         positions: quad.nodes,
-        ..initial.nodes.clone()
+        ..initial.clone()
     };
     let ConnectedGrid {
         mut grid,
-        matrix_node,
-        lines,
+        mut matrix_node,
+        mut lines,
     } = connect(
         &adjusted,
         &ConnectOptions {
             pattern: options.pattern,
-            phase,
+            phase: resolved.phase,
         },
     )?;
+    let mut trim_node = Vec::new();
+    if !trims.is_empty() {
+        go(progress, Stage::Filtering)?;
+        let node_uv = plane.project(mesh, &surface, &grid.nodes);
+        let f = filter(&grid, &node_uv, &trims, plane.period, &options.filter)
+            .map_err(|e| GridError::InvalidInput(e.to_string()))?;
+        lines = f.carry_lines(&lines);
+        matrix_node = f
+            .node_origin
+            .iter()
+            .map(|&o| matrix_node[o as usize])
+            .collect();
+        let base = curves.len() as u32;
+        curves.extend(inputs.trims.iter().map(Trim::closed_polyline));
+        trim_node = f.trim_node.iter().map(|t| t.map(|k| base + k)).collect();
+        grid = f.grid;
+    }
 
     go(progress, Stage::Relaxation)?;
-    let constraints = matrix_constraints(&initial, &adjusted, &matrix_node);
+    let mut constraints = boundary.constraints(&matrix_node, &curves);
+    for (i, t) in trim_node.iter().enumerate() {
+        // A node on a created boundary follows its trim; one still on the surface's own
+        // boundary keeps that curve.
+        if t.is_some() && constraints.node_curve[i].is_none() {
+            constraints.node_curve[i] = *t;
+        }
+    }
+    anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors);
     let mut net = SpringNet::new(&grid).with_lines(lines.clone());
     if options.size_control {
         let c = &options.relaxation.coefficients;
@@ -228,12 +236,13 @@ pub fn generate(
             .with_edge_springs(slack, k)
             .map_err(GridError::InvalidOptions)?;
     }
+    let relaxation_options = options.stage_relax_options(topology, options.relaxation);
     let relaxation = relax(
         &mut grid,
         &net,
         &surface,
         &constraints,
-        &options.relaxation,
+        &relaxation_options,
         &mut |it, r| {
             let go_on = progress(Stage::Relaxation, it, r);
             cancelled |= !go_on;
@@ -251,38 +260,42 @@ pub fn generate(
         quality,
         lines,
         matrix_node,
-        resolved: Resolved {
-            n,
-            m,
-            line_pair,
-            phase,
-            pattern: options.pattern,
-        },
+        resolved,
         initial,
+        curves,
+        constraints,
         node_adjustment,
         relaxation,
         lscm_angle_distortion: distortion,
     })
 }
 
-/// `(n, m)` for a size request: `n` from the row sides, `m` (unrounded) from the column sides.
-fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usize, f64) {
-    match size {
-        GridSize::Counts { n, m } => (n, m as f64),
-        GridSize::EdgeLength(l) => {
-            let (along, across) = match pattern {
-                Pattern::M1 => (l, l),
-                // The diamond edge is a cell diagonal.
-                Pattern::M2 => (l / std::f64::consts::SQRT_2, l / std::f64::consts::SQRT_2),
-                // Equilateral rows are √3/2 L apart.
-                Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
-            };
-            let n = ((row_len / along).round() as usize)
-                .saturating_sub(1)
-                .max(1);
-            let m = (col_len / across - 1.0).max(1.0);
-            (n, m)
+/// Holds the node nearest each anchor (or the anchor's own matrix node) on it.
+fn anchor_nodes(
+    constraints: &mut Constraints,
+    nodes: &[DVec3],
+    matrix_node: &[(u32, u32)],
+    anchors: &[Anchor],
+) {
+    for a in anchors {
+        let node = match a.node {
+            Some(rc) => matrix_node.iter().position(|&x| x == rc),
+            None => None,
         }
+        .unwrap_or_else(|| {
+            (0..nodes.len())
+                .min_by(|&i, &j| {
+                    nodes[i]
+                        .distance_squared(a.point)
+                        .total_cmp(&nodes[j].distance_squared(a.point))
+                })
+                .unwrap_or(0)
+        }) as u32;
+        constraints.points.retain(|p| p.node != node);
+        constraints.points.push(PointConstraint {
+            node,
+            target: a.point,
+        });
     }
 }
 
@@ -298,46 +311,56 @@ fn validate_options(o: &GridOptions) -> Result<(), GridError> {
     }
 }
 
-/// Constraints of a grid whose nodes sit at `matrix_node` in the node matrix: boundary rows
-/// and columns on their sides (curves 0-3 as in [`InitialGrid::sides`]), the four corners on
-/// their points.
-fn matrix_constraints(
-    initial: &InitialGrid,
-    matrix: &NodeMatrix,
-    matrix_node: &[(u32, u32)],
-) -> Constraints {
-    let (rows, cols) = (matrix.rows as u32, matrix.cols as u32);
-    let mut node_curve = Vec::with_capacity(matrix_node.len());
-    let mut points = Vec::new();
-    for (i, &(r, c)) in matrix_node.iter().enumerate() {
-        let curve = if r == 0 {
-            Some(0)
-        } else if r == rows - 1 {
-            Some(2)
-        } else if !matrix.periodic && c == 0 {
-            Some(3)
-        } else if !matrix.periodic && c == cols - 1 {
-            Some(1)
-        } else {
-            None
-        };
-        node_curve.push(curve);
-        let corner = (r == 0 || r == rows - 1) && (c == 0 || c == cols - 1) && !matrix.periodic;
-        if corner {
-            points.push(PointConstraint {
-                node: i as u32,
-                target: initial.nodes.at(r as usize, c as usize),
-            });
+/// What holds a node matrix's boundary: curves per side, fixed corners.
+#[derive(Clone, Copy)]
+struct MatrixBoundary<'a> {
+    matrix: &'a NodeMatrix,
+    /// Curve of row 0, the last column, the last row, column 0.
+    sides: [Option<u32>; 4],
+    fixed_corners: bool,
+}
+
+impl MatrixBoundary<'_> {
+    /// Constraints of a grid whose nodes sit at `matrix_node` in the node matrix: boundary
+    /// rows and columns on their curves, the corners (of a patch) on their points.
+    fn constraints(&self, matrix_node: &[(u32, u32)], curves: &[Polyline]) -> Constraints {
+        let (rows, cols) = (self.matrix.rows as u32, self.matrix.cols as u32);
+        let periodic = self.matrix.periodic;
+        let mut node_curve = Vec::with_capacity(matrix_node.len());
+        let mut points = Vec::new();
+        for (i, &(r, c)) in matrix_node.iter().enumerate() {
+            let curve = if r == 0 {
+                self.sides[0]
+            } else if r == rows - 1 {
+                self.sides[2]
+            } else if !periodic && c == 0 {
+                self.sides[3]
+            } else if !periodic && c == cols - 1 {
+                self.sides[1]
+            } else {
+                None
+            };
+            node_curve.push(curve);
+            let corner = (r == 0 || r == rows - 1) && (c == 0 || c == cols - 1) && !periodic;
+            if corner && self.fixed_corners {
+                points.push(PointConstraint {
+                    node: i as u32,
+                    target: self.matrix.at(r as usize, c as usize),
+                });
+            }
         }
-    }
-    Constraints {
-        curves: initial.sides.to_vec(),
-        node_curve,
-        points,
+        Constraints {
+            curves: curves.to_vec(),
+            node_curve,
+            points,
+        }
     }
 }
 
-fn go(progress: &mut dyn FnMut(Stage, usize, f64) -> bool, stage: Stage) -> Result<(), GridError> {
+pub(crate) fn go(
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+    stage: Stage,
+) -> Result<(), GridError> {
     if progress(stage, 0, 0.0) {
         Ok(())
     } else {

@@ -1,0 +1,193 @@
+//! Corner cutting on a created boundary (paper 7.3: "the edges around the boundary are
+//! adjusted ... by connecting the related nodes"): a boundary node left with only two
+//! triangles sits at a convex corner of the filtered outline (120° in a triangle lattice).
+//! Held on a smooth trim curve, that corner is forced towards 180° and both triangles shear,
+//! so the node is dropped and its two outer neighbours connected instead, where that makes the
+//! better triangle once the boundary nodes sit on the trim. The cut leaves the inner node one
+//! triangle short (an irregular vertex), so it is only made where it pays.
+
+use springgrid_geometry::{Cell, DVec2};
+
+use crate::cleanup::{EdgeCounts, edge_key};
+
+/// The corner cuts made: `(kept cell, removed cell, new triangle)` in input indices.
+pub(crate) type Cut = (usize, usize, [u32; 3]);
+
+/// Cuts every convex corner of two triangles whose both outer edges are boundary edges the
+/// filtering created (not boundary edges of `input`), until none is left. `shapes` holds one
+/// entry per input cell (`None` once removed); `node_uv` orients the new triangle.
+///
+/// # Runtime
+/// `O(C log C)` per pass; a pass that cuts nothing ends it.
+pub(crate) fn cut_corners(
+    input: &[Cell],
+    shapes: &mut [Option<Cell>],
+    node_uv: &[DVec2],
+    period: Option<f64>,
+    project: &dyn Fn(DVec2) -> DVec2,
+) -> Vec<Cut> {
+    let input_edges = EdgeCounts::new(input.iter());
+    let mut cuts = Vec::new();
+    loop {
+        let edges = EdgeCounts::new(shapes.iter().flatten());
+        let created =
+            |a: u32, b: u32| edges.get(edge_key(a, b)) == 1 && input_edges.get(edge_key(a, b)) != 1;
+        let mut around: Vec<Vec<usize>> = vec![Vec::new(); node_uv.len()];
+        for (c, s) in shapes.iter().enumerate() {
+            if let Some(s) = s {
+                for &v in s.nodes() {
+                    around[v as usize].push(c);
+                }
+            }
+        }
+        let mut touched = vec![false; node_uv.len()];
+        let mut any = false;
+        for v in 0..node_uv.len() as u32 {
+            let cells = &around[v as usize];
+            if cells.len() != 2 {
+                continue;
+            }
+            let (c1, c2) = (cells[0], cells[1]);
+            let (Some(Cell::Tri(t1)), Some(Cell::Tri(t2))) = (shapes[c1], shapes[c2]) else {
+                continue;
+            };
+            // Rotate each so it starts at v: t = (v, a, b).
+            let rot = |t: [u32; 3]| {
+                let k = t.iter().position(|&x| x == v).unwrap();
+                [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+            };
+            let (mut t1, mut t2) = (rot(t1), rot(t2));
+            // Order them around v so they share (v, b): t1 = (v, x1, b), t2 = (v, b, x2).
+            if t1[2] != t2[1] {
+                std::mem::swap(&mut t1, &mut t2);
+            }
+            if t1[2] != t2[1] {
+                continue;
+            }
+            let (x1, b, x2) = (t1[1], t1[2], t2[2]);
+            if x1 == x2 || !created(v, x1) || !created(v, x2) || edges.get(edge_key(x1, x2)) > 0 {
+                continue;
+            }
+            if [v, x1, b, x2].iter().any(|&n| touched[n as usize]) {
+                continue;
+            }
+            let p = |n: u32| {
+                let q = node_uv[n as usize];
+                match period {
+                    Some(per) => DVec2::new(
+                        springgrid_geometry::unwrap_near(q.x, node_uv[v as usize].x, per),
+                        q.y,
+                    ),
+                    None => q,
+                }
+            };
+            let area = |a: DVec2, b: DVec2, c: DVec2| (b - a).perp_dot(c - a);
+            let old = area(p(v), p(x1), p(b));
+            let new = area(p(x1), p(b), p(x2));
+            // Only a convex corner (the two triangles span less than 180° at v) whose new
+            // triangle turns the same way, with real area.
+            let spread = (p(x1) - p(v)).perp_dot(p(x2) - p(v));
+            if old == 0.0 || spread * old.signum() <= 0.0 || new * old.signum() <= 1e-3 * old.abs()
+            {
+                continue;
+            }
+            // Predicted shapes with the boundary nodes on the trim: the corner's two triangles
+            // against the cut's one.
+            let (v_on, x1_on, x2_on) = (project(p(v)), project(p(x1)), project(p(x2)));
+            let kept = shape_quality(v_on, x1_on, p(b)).min(shape_quality(v_on, p(b), x2_on));
+            if shape_quality(x1_on, p(b), x2_on) <= kept {
+                continue;
+            }
+            shapes[c1] = Some(Cell::Tri([x1, b, x2]));
+            shapes[c2] = None;
+            cuts.push((c1, c2, [x1, b, x2]));
+            for n in [v, x1, b, x2] {
+                touched[n as usize] = true;
+            }
+            any = true;
+        }
+        if !any {
+            return cuts;
+        }
+    }
+}
+
+/// `4√3 A / (a² + b² + c²)`: 1 for an equilateral triangle, 0 for a flat one, negative
+/// when it turns clockwise.
+fn shape_quality(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    let area = 0.5 * (b - a).perp_dot(c - a);
+    let sum = a.distance_squared(b) + b.distance_squared(c) + c.distance_squared(a);
+    if sum > 0.0 {
+        4.0 * 3f64.sqrt() * area / sum
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sharp_corner_on_a_straight_trim_is_cut_and_a_mild_one_kept() {
+        // The trim is the line y = 0 through x1 = 0 and x2 = 1; v sticks out above it, b is
+        // inside below. The cells above v were removed, so v-x1 and v-x2 are created edges.
+        //        w     w2
+        //          v
+        //   x1 ---------- x2      (the trim)
+        //          b
+        let mut uv = vec![
+            DVec2::new(0.0, 0.0),  // 0 x1
+            DVec2::new(2.0, 0.0),  // 1 x2
+            DVec2::new(1.0, -1.7), // 2 b
+            DVec2::new(1.0, 0.5),  // 3 v
+            DVec2::new(0.0, 1.5),  // 4 w
+            DVec2::new(2.0, 1.5),  // 5 w2
+        ];
+        let input = vec![
+            Cell::Tri([3, 0, 2]),
+            Cell::Tri([3, 2, 1]),
+            Cell::Tri([0, 3, 4]),
+            Cell::Tri([3, 1, 5]),
+        ];
+        let on_trim = |p: DVec2| DVec2::new(p.x, 0.0);
+        let fresh = || vec![Some(input[0]), Some(input[1]), None, None];
+        // On the trim, v flattens the corner's two triangles (q 0.76) while x1 b x2 is
+        // equilateral-like (q 1.0): cut.
+        let mut shapes = fresh();
+        let cuts = cut_corners(&input, &mut shapes, &uv, None, &on_trim);
+        assert_eq!(cuts, vec![(0, 1, [0, 2, 1])]);
+        assert_eq!(shapes[0], Some(Cell::Tri([0, 2, 1])));
+        assert_eq!(shapes[1], None);
+        // With b close under the trim the two triangles stay better than the cut: kept.
+        uv[2] = DVec2::new(1.0, -0.8);
+        let mut shapes = fresh();
+        assert!(cut_corners(&input, &mut shapes, &uv, None, &on_trim).is_empty());
+        assert_eq!(shapes, fresh());
+    }
+
+    #[test]
+    fn a_reflex_corner_is_left_alone() {
+        // Node 0 with two triangles spanning more than 180 degrees.
+        let uv = vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.2),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(-1.0, 0.2),
+            DVec2::new(0.0, -1.0),
+        ];
+        let input = vec![
+            Cell::Tri([0, 1, 2]),
+            Cell::Tri([0, 2, 3]),
+            Cell::Tri([0, 3, 4]),
+            Cell::Tri([0, 4, 1]),
+        ];
+        let mut shapes = vec![Some(input[0]), Some(input[1]), None, None];
+        // Two triangles over 0: angles 1-0-2 and 2-0-3 sum below 180 here, so make it reflex:
+        // move 1 and 3 below 0.
+        let mut uv2 = uv.clone();
+        uv2[1] = DVec2::new(1.0, -0.5);
+        uv2[3] = DVec2::new(-1.0, -0.5);
+        assert!(cut_corners(&input, &mut shapes, &uv2, None, &|p| p).is_empty());
+    }
+}

@@ -1,0 +1,377 @@
+//! The initial grid of a ringed surface (paper section 7.1): both boundary loops divided into
+//! `n` segments from matching start points, `n` lines between matching points, each divided
+//! into `m + 1`; the periodic `(m + 2) x n` node matrix (no seam, no duplicated nodes).
+//!
+//! The lines are straight in the ring's cylinder map ([`AnnulusMap`], computed by
+//! `springgrid_lscm::annulus_map`),
+//! where both loops are straight, so every line stays on the surface.
+
+use serde::{Deserialize, Serialize};
+use springgrid_geometry::{AnnulusMap, unwrap_near};
+use springgrid_geometry::{DVec2, DVec3, NodeMatrix, Polyline, SurfaceMesh};
+
+use crate::InitialGridError;
+use crate::point_location::PlanarLocator;
+
+/// Where the `m` interior rings sit along each line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum RowSpacing {
+    /// Equal steps of the conformal radial coordinate: cells stay near-square in the cylinder
+    /// map, so their size grades with the ring's circumference.
+    #[default]
+    Conformal,
+    /// Equal 3D arc lengths along each line, as the paper divides them.
+    ArcLength,
+}
+
+/// Options of [`ring_grid`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RingGridOptions {
+    /// Nodes around each ring (the matrix has `n` columns), at least 3. Default: 48.
+    pub n: usize,
+    /// Interior rings (the matrix has `m + 2` rows), at least 1. Default: 12.
+    pub m: usize,
+    /// Row spacing along the lines. Default: [`RowSpacing::Conformal`].
+    pub spacing: RowSpacing,
+    /// Sampling factor `ρ` of Eq. (14) for [`RowSpacing::ArcLength`]. Default: 0.1.
+    pub rho: f64,
+}
+
+impl RingGridOptions {
+    /// All defaults.
+    pub const DEFAULT: Self = Self {
+        n: 48,
+        m: 12,
+        spacing: RowSpacing::Conformal,
+        rho: 0.1,
+    };
+
+    /// Sets the counts.
+    pub const fn with_counts(mut self, n: usize, m: usize) -> Self {
+        self.n = n;
+        self.m = m;
+        self
+    }
+
+    /// Sets the row spacing.
+    pub const fn with_spacing(mut self, spacing: RowSpacing) -> Self {
+        self.spacing = spacing;
+        self
+    }
+}
+
+impl Default for RingGridOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// The initial grid of a ring.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RingGrid {
+    /// The periodic `(m + 2) x n` node matrix: row 0 on the inner loop, row `m + 1` on the
+    /// outer loop; columns run so that the matrix cells are counter-clockwise.
+    pub nodes: NodeMatrix,
+    /// The two loops as closed 3D polylines (last point equal to the first), `[inner, outer]`.
+    pub loops: [Polyline; 2],
+}
+
+/// Builds the initial grid of a ring on `mesh` with its cylinder map `map`.
+///
+/// # Runtime
+/// `O(F)` to index the cylinder plane, then `O(n m)` located points (`O(n m / ρ)` samples
+/// for [`RowSpacing::ArcLength`]).
+///
+/// # Errors
+/// [`InitialGridError::TooFewLines`] for `n < 3` or `m < 1`;
+/// [`InitialGridError::UvCountMismatch`] when the map does not belong to the mesh;
+/// [`InitialGridError::RhoOutOfRange`].
+pub fn ring_grid(
+    mesh: &SurfaceMesh,
+    map: &AnnulusMap,
+    options: &RingGridOptions,
+) -> Result<RingGrid, InitialGridError> {
+    let RingGridOptions { n, m, spacing, rho } = *options;
+    if n < 3 || m == 0 {
+        return Err(InitialGridError::TooFewLines { n, m });
+    }
+    if !(rho > 0.0 && rho < 0.2) {
+        return Err(InitialGridError::RhoOutOfRange { rho });
+    }
+    let v_count = mesh.positions().len();
+    if map.angular.len() != v_count || map.radial.len() != v_count {
+        return Err(InitialGridError::UvCountMismatch {
+            uv: map.angular.len().min(map.radial.len()),
+            vertices: v_count,
+        });
+    }
+    let period = map.period;
+    let loops = mesh.boundary_loops();
+    let inner = LoopCurve::new(mesh, map, &loops[map.inner_loop], None);
+    let outer = LoopCurve::new(mesh, map, &loops[map.outer_loop], Some(inner.angle[0]));
+    let a = inner.divide(n);
+    let b = outer.divide(n);
+
+    // The cylinder plane (θ, ρ): every triangle unwrapped on its own, then copied one period
+    // either side so that any θ in [0, P) falls inside a copy.
+    let f_count = mesh.triangles().len();
+    let mut plane = Vec::with_capacity(9 * f_count);
+    let mut plane_tris = Vec::with_capacity(3 * f_count);
+    for shift in [-period, 0.0, period] {
+        for t in 0..f_count {
+            let th = map.triangle_angles(mesh, t);
+            let tri = mesh.triangles()[t];
+            let base = plane.len() as u32;
+            for k in 0..3 {
+                plane.push(DVec2::new(th[k] + shift, map.radial[tri[k] as usize]));
+            }
+            plane_tris.push([base, base + 1, base + 2]);
+        }
+    }
+    let locator = PlanarLocator::new(&plane, &plane_tris);
+    let surface_point = |q: DVec2| -> DVec3 {
+        let q = DVec2::new(q.x.rem_euclid(period), q.y);
+        let loc = locator.locate(q);
+        let tri = mesh.triangles()[loc.triangle as usize % f_count];
+        let w = loc.barycentric;
+        mesh.positions()[tri[0] as usize] * w[0]
+            + mesh.positions()[tri[1] as usize] * w[1]
+            + mesh.positions()[tri[2] as usize] * w[2]
+    };
+
+    let rows = m + 2;
+    let mut positions = vec![DVec3::ZERO; rows * n];
+    // Eq. (14) spacing for arc-length division: the shortest line in the plane.
+    let lines: Vec<(DVec2, DVec2)> = (0..n)
+        .map(|j| {
+            let ua = DVec2::new(a[j].1, 0.0);
+            let ub = DVec2::new(unwrap_near(b[j].1, a[j].1, period), 1.0);
+            (ua, ub)
+        })
+        .collect();
+    let d_min = lines
+        .iter()
+        .map(|(p, q)| p.distance(*q))
+        .fold(f64::INFINITY, f64::min);
+    let eps = rho * d_min / (m + 1) as f64;
+    for (j, &(ua, ub)) in lines.iter().enumerate() {
+        positions[j] = a[j].0;
+        positions[(rows - 1) * n + j] = b[j].0;
+        let interior: Vec<DVec3> = match spacing {
+            RowSpacing::Conformal => (1..=m)
+                .map(|r| surface_point(ua.lerp(ub, r as f64 / (m + 1) as f64)))
+                .collect(),
+            RowSpacing::ArcLength => {
+                let count = ((ua.distance(ub) / eps).ceil() as usize).max(m + 1);
+                let mut line = vec![a[j].0];
+                line.extend(
+                    (1..count).map(|s| surface_point(ua.lerp(ub, s as f64 / count as f64))),
+                );
+                line.push(b[j].0);
+                let pts = Polyline::new(line).divide(m + 1);
+                pts[1..=m].to_vec()
+            }
+        };
+        for (r, p) in interior.into_iter().enumerate() {
+            positions[(r + 1) * n + j] = p;
+        }
+    }
+    Ok(RingGrid {
+        nodes: NodeMatrix {
+            rows,
+            cols: n,
+            periodic: true,
+            positions,
+        },
+        loops: [inner.xyz, outer.xyz],
+    })
+}
+
+/// A boundary loop as a closed polyline running with decreasing `θ` (so that, with rows going
+/// from the inner to the outer loop, matrix cells are counter-clockwise), with the unwrapped
+/// angle of each of its points.
+struct LoopCurve {
+    xyz: Polyline,
+    angle: Vec<f64>,
+}
+
+impl LoopCurve {
+    /// The loop through `vertices`, starting at its first vertex, or where its angle equals
+    /// `start` when given.
+    fn new(mesh: &SurfaceMesh, map: &AnnulusMap, vertices: &[u32], start: Option<f64>) -> Self {
+        let p = map.period;
+        let mut verts = vertices.to_vec();
+        let turn: f64 = (0..verts.len())
+            .map(|k| {
+                let a = map.angular[verts[k] as usize];
+                unwrap_near(map.angular[verts[(k + 1) % verts.len()] as usize], a, p) - a
+            })
+            .sum();
+        if turn > 0.0 {
+            verts.reverse();
+        }
+        // Unwrapped angles along the loop, decreasing by one period in all.
+        let mut pts: Vec<DVec3> = verts
+            .iter()
+            .map(|&v| mesh.positions()[v as usize])
+            .collect();
+        let mut ang = vec![map.angular[verts[0] as usize]];
+        for k in 1..verts.len() {
+            let prev = ang[k - 1];
+            ang.push(unwrap_near(map.angular[verts[k] as usize], prev, p));
+        }
+        pts.push(pts[0]);
+        ang.push(ang[0] - p);
+        if let Some(s) = start {
+            // Rotate so the loop starts where θ = s (mod P), splitting that segment.
+            let s = unwrap_near(s, ang[0], p);
+            let s = if s > ang[0] { s - p } else { s };
+            let k = (0..pts.len() - 1)
+                .find(|&k| ang[k] >= s && ang[k + 1] <= s)
+                .unwrap_or(0);
+            let t = if ang[k] > ang[k + 1] {
+                (ang[k] - s) / (ang[k] - ang[k + 1])
+            } else {
+                0.0
+            };
+            let q = pts[k].lerp(pts[k + 1], t);
+            let mut new_pts = vec![q];
+            let mut new_ang = vec![s];
+            let last = pts.len() - 1;
+            for i in 1..=last {
+                let idx = k + i;
+                if idx < last {
+                    new_pts.push(pts[idx]);
+                    new_ang.push(ang[idx]);
+                } else {
+                    new_pts.push(pts[idx - last]);
+                    new_ang.push(ang[idx - last] - p);
+                }
+            }
+            new_pts.push(q);
+            new_ang.push(s - p);
+            pts = new_pts;
+            ang = new_ang;
+        }
+        Self {
+            xyz: Polyline::new(pts),
+            angle: ang,
+        }
+    }
+
+    /// `n` points dividing the closed loop into equal 3D arc lengths from its start, each with
+    /// its angle.
+    fn divide(&self, n: usize) -> Vec<(DVec3, f64)> {
+        let total = self.xyz.length();
+        (0..n)
+            .map(|i| {
+                let (seg, t) = self.xyz.locate_length(total * i as f64 / n as f64);
+                let pts = self.xyz.points();
+                (
+                    pts[seg].lerp(pts[seg + 1], t),
+                    self.angle[seg] + (self.angle[seg + 1] - self.angle[seg]) * t,
+                )
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use springgrid_lscm::annulus_map;
+    use std::f64::consts::TAU;
+
+    /// A cone ring between radii 2 and 6, counter-clockwise seen from +z.
+    fn cone() -> SurfaceMesh {
+        let (nt, nr) = (64usize, 16usize);
+        let mut p = Vec::new();
+        for j in 0..=nr {
+            let r = 2.0 + 4.0 * j as f64 / nr as f64;
+            for i in 0..nt {
+                let a = TAU * i as f64 / nt as f64;
+                p.push(DVec3::new(r * a.cos(), r * a.sin(), 0.5 * r));
+            }
+        }
+        let n = nt as u32;
+        let mut t = Vec::new();
+        for j in 0..nr as u32 {
+            for i in 0..n {
+                let (a, b) = (j * n + i, j * n + (i + 1) % n);
+                let (c, d) = ((j + 1) * n + (i + 1) % n, (j + 1) * n + i);
+                t.push([a, c, b]);
+                t.push([a, d, c]);
+            }
+        }
+        SurfaceMesh::new(p, t).unwrap()
+    }
+
+    #[test]
+    fn ring_closes_without_seam_and_cells_turn_with_the_mesh() {
+        let mesh = cone();
+        let map = annulus_map(&mesh).unwrap();
+        let g = ring_grid(&mesh, &map, &RingGridOptions::DEFAULT.with_counts(30, 6)).unwrap();
+        assert_eq!(
+            (g.nodes.rows, g.nodes.cols, g.nodes.periodic),
+            (8, 30, true)
+        );
+        let quads = g.nodes.quad_grid();
+        assert_eq!(quads.cells.len(), 7 * 30);
+        quads.check_invariants().unwrap();
+        // Row 0 on the inner circle (r = 2), the last row on the outer (r = 6), evenly spaced.
+        for c in 0..30 {
+            let r0 = g.nodes.at(0, c).truncate().length();
+            let r1 = g.nodes.at(7, c).truncate().length();
+            assert!(
+                (r0 - 2.0).abs() < 0.01 && (r1 - 6.0).abs() < 0.01,
+                "{r0} {r1}"
+            );
+        }
+        // Every matrix cell counter-clockwise seen from the mesh normal (+z here).
+        for cell in &quads.cells {
+            let v = cell.nodes();
+            let [a, b, c] = [v[0], v[1], v[2]].map(|i| quads.nodes[i as usize]);
+            assert!((b - a).cross(c - a).z > 0.0);
+        }
+        // No duplicated node: all distinct.
+        for i in 0..quads.nodes.len() {
+            for j in 0..i {
+                assert!(quads.nodes[i].distance(quads.nodes[j]) > 0.05);
+            }
+        }
+        assert!((g.loops[0].length() - TAU * 2.0).abs() < 0.05);
+        assert_eq!(g.loops[1].points()[0], *g.loops[1].points().last().unwrap());
+    }
+
+    #[test]
+    fn conformal_rows_grade_geometrically_and_arc_length_rows_do_not() {
+        let mesh = cone();
+        let map = annulus_map(&mesh).unwrap();
+        let o = RingGridOptions::DEFAULT.with_counts(24, 3);
+        let conformal = ring_grid(&mesh, &map, &o).unwrap();
+        let arc = ring_grid(&mesh, &map, &o.with_spacing(RowSpacing::ArcLength)).unwrap();
+        let radius = |g: &RingGrid, r: usize| g.nodes.at(r, 0).truncate().length();
+        // Conformal: radii in geometric progression 2 · 3^(r/4).
+        for r in 0..5 {
+            assert!((radius(&conformal, r) - 2.0 * 3f64.powf(r as f64 / 4.0)).abs() < 0.03);
+            assert!((radius(&arc, r) - (2.0 + r as f64)).abs() < 0.03);
+        }
+    }
+
+    #[test]
+    fn errors() {
+        let mesh = cone();
+        let map = annulus_map(&mesh).unwrap();
+        let o = RingGridOptions::DEFAULT;
+        assert!(matches!(
+            ring_grid(&mesh, &map, &o.with_counts(2, 3)),
+            Err(InitialGridError::TooFewLines { .. })
+        ));
+        let mut short = map.clone();
+        short.radial.pop();
+        assert!(matches!(
+            ring_grid(&mesh, &short, &o),
+            Err(InitialGridError::UvCountMismatch { .. })
+        ));
+    }
+}

@@ -1,0 +1,320 @@
+//! The first two stages per topology: the parameterization and the initial node matrix of a
+//! four-sided patch (paper 5.1) or of a ring (7.1), with the curves its boundary rows and
+//! columns are held on.
+
+use springgrid_connect::{DiagonalPhase, Pattern};
+use springgrid_geometry::{DVec2, NodeMatrix, PatchSides, Polyline, SurfaceIndex, SurfaceMesh};
+use springgrid_initial::{
+    InitialGridOptions, LinePair, RingGridOptions, RowSpacing, initial_grid, ring_grid,
+};
+use springgrid_lscm::{annulus_map, lscm};
+
+use crate::error::GridError;
+use crate::options::{GridOptions, GridSize, Topology};
+use crate::pipeline::{Resolved, Stage};
+
+/// The node matrix with what holds its boundary, and the plane the filter works in.
+#[derive(Debug, Clone)]
+pub(crate) struct Layout {
+    pub nodes: NodeMatrix,
+    /// Curves boundary nodes are held on.
+    pub curves: Vec<Polyline>,
+    /// Curve of row 0, the last column, the last row, column 0 (`None`: no curve, a ring's
+    /// columns).
+    pub sides: [Option<u32>; 4],
+    /// Whether the four matrix corners are held on their points.
+    pub fixed_corners: bool,
+    pub resolved: Resolved,
+    /// Per mesh vertex, its parameter-plane point (patch: LSCM; ring: `(θ, ρ)` scaled to the
+    /// ring's mean circumference), and the period of the first coordinate for a ring.
+    pub plane: Plane,
+    /// Largest angle distortion of the LSCM map, radians (patches only).
+    pub distortion: Option<f64>,
+}
+
+/// A parameter plane for filtering: per-vertex points and, for a ring, the period of `u`.
+#[derive(Debug, Clone)]
+pub(crate) struct Plane {
+    pub uv: Vec<DVec2>,
+    pub period: Option<f64>,
+}
+
+impl Plane {
+    /// The plane point of a surface point on triangle `t` with barycentric `w`.
+    pub fn at(&self, mesh: &SurfaceMesh, t: u32, w: [f64; 3]) -> DVec2 {
+        let tri = mesh.triangles()[t as usize];
+        let p = tri.map(|v| self.uv[v as usize]);
+        match self.period {
+            None => p[0] * w[0] + p[1] * w[1] + p[2] * w[2],
+            Some(period) => {
+                let x = [0, 1, 2].map(|k| springgrid_geometry::unwrap_near(p[k].x, p[0].x, period));
+                let u = x[0] * w[0] + x[1] * w[1] + x[2] * w[2];
+                DVec2::new(
+                    u.rem_euclid(period),
+                    p[0].y * w[0] + p[1].y * w[1] + p[2].y * w[2],
+                )
+            }
+        }
+    }
+
+    /// The plane points of surface points (nearest surface point of each).
+    pub fn project(
+        &self,
+        mesh: &SurfaceMesh,
+        index: &SurfaceIndex,
+        pts: &[springgrid_geometry::DVec3],
+    ) -> Vec<DVec2> {
+        let mut hint = None;
+        pts.iter()
+            .map(|&p| {
+                let sp = index.closest_point(p, hint);
+                hint = Some(sp.triangle);
+                self.at(mesh, sp.triangle, sp.barycentric)
+            })
+            .collect()
+    }
+}
+
+/// The topology the options ask for, or the one the mesh has.
+pub(crate) fn resolve_topology(
+    mesh: &SurfaceMesh,
+    topology: Topology,
+) -> Result<Topology, GridError> {
+    let loops = mesh.boundary_loops().len();
+    match (topology, loops) {
+        (Topology::Auto, 2) => Ok(Topology::Ring),
+        (Topology::Auto, 1) => Ok(Topology::Patch),
+        (Topology::Ring, 2) | (Topology::Patch, 1) => Ok(topology),
+        (Topology::Auto, n) => Err(GridError::InvalidInput(format!(
+            "the surface has {n} boundary loops: springgrid grids a patch (one loop) or a ring \
+             (two); trim holes with trim curves on the untrimmed surface instead"
+        ))),
+        (t, n) => Err(GridError::InvalidInput(format!(
+            "topology '{}' needs {} boundary loop(s), the surface has {n}",
+            t.name(),
+            if t == Topology::Ring { 2 } else { 1 }
+        ))),
+    }
+}
+
+/// The four-sided patch: LSCM, then the initial grid of section 5.1.
+pub(crate) fn patch_layout(
+    mesh: &SurfaceMesh,
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<Layout, GridError> {
+    let sides = PatchSides::new(mesh, options.corners)?;
+    crate::pipeline::go(progress, Stage::Parameterization)?;
+    let param = lscm(mesh, &options.lscm)?;
+    let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
+
+    crate::pipeline::go(progress, Stage::InitialGrid)?;
+    let side_len: Vec<f64> = sides
+        .sides
+        .iter()
+        .map(|s| {
+            s.windows(2)
+                .map(|w| mesh.positions()[w[0] as usize].distance(mesh.positions()[w[1] as usize]))
+                .sum()
+        })
+        .collect();
+    let line_pair =
+        options
+            .line_pair
+            .unwrap_or(if side_len[0] + side_len[2] >= side_len[1] + side_len[3] {
+                LinePair::First
+            } else {
+                LinePair::Second
+            });
+    let k = if line_pair == LinePair::First { 0 } else { 1 };
+    // Corner angles, in matrix orientation: (0,0), (0,n+1), (m+1,n+1), (m+1,0).
+    let sums = mesh.angle_sums();
+    let angle = |j: usize| sums[sides.corners[(k + j) % 4] as usize];
+    let (row_len, col_len) = (
+        (side_len[k] + side_len[k + 2]) / 2.0,
+        (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0,
+    );
+    let (n, m_ideal) = counts(options.size, options.pattern, row_len, col_len);
+    let phase = options.phase.unwrap_or(if angle(0) >= angle(1) {
+        DiagonalPhase::Rising
+    } else {
+        DiagonalPhase::Falling
+    });
+    let m = match (options.size, options.pattern, options.phase) {
+        (GridSize::EdgeLength(_), Pattern::M4, None) => {
+            // Row m (the last cell row) is rising when m is even and row 0 rises (M4
+            // alternates); rising splits corner (m+1, n+1), falling splits (m+1, 0).
+            let want_rising_last = angle(2) >= angle(3);
+            let rising_first = phase == DiagonalPhase::Rising;
+            let parity_ok = |m: usize| ((m % 2 == 0) == rising_first) == want_rising_last;
+            let base = m_ideal.round().max(1.0) as usize;
+            if parity_ok(base) {
+                base
+            } else if (m_ideal - (base as f64 - 1.0)).abs() < (m_ideal - (base as f64 + 1.0)).abs()
+                && base > 1
+            {
+                base - 1
+            } else {
+                base + 1
+            }
+        }
+        _ => m_ideal.round().max(1.0) as usize,
+    };
+    let init_opts = InitialGridOptions {
+        n,
+        m,
+        rho: options.rho,
+        line_pair,
+        lines: options.lines,
+    };
+    let initial = initial_grid(mesh, &param.uv, &sides, &init_opts)?;
+    Ok(Layout {
+        nodes: initial.nodes,
+        curves: initial.sides.to_vec(),
+        sides: [Some(0), Some(1), Some(2), Some(3)],
+        fixed_corners: true,
+        resolved: Resolved {
+            topology: Topology::Patch,
+            n,
+            m,
+            line_pair,
+            phase,
+            pattern: options.pattern,
+        },
+        plane: Plane {
+            uv: param.uv,
+            period: None,
+        },
+        distortion: Some(distortion),
+    })
+}
+
+/// The ring: the cylinder map, then the initial grid of section 7.1 with the count around
+/// from the edge length and the number of rings from the conformal modulus.
+pub(crate) fn ring_layout(
+    mesh: &SurfaceMesh,
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<Layout, GridError> {
+    crate::pipeline::go(progress, Stage::Parameterization)?;
+    let map = annulus_map(mesh)?;
+    crate::pipeline::go(progress, Stage::InitialGrid)?;
+    let loops = mesh.boundary_loops();
+    let loop_len = |l: &[u32]| -> f64 {
+        (0..l.len())
+            .map(|k| {
+                mesh.positions()[l[k] as usize]
+                    .distance(mesh.positions()[l[(k + 1) % l.len()] as usize])
+            })
+            .sum()
+    };
+    let mean_circumference = 0.5 * (loop_len(&loops[0]) + loop_len(&loops[1]));
+    let phase = options.phase.unwrap_or(DiagonalPhase::Rising);
+    // Rows per node around for square cells in the cylinder map, or equilateral rows √3/2 of
+    // a cell apart for triangles, and diagonal squares for the diagrid.
+    let rows_per_col = match options.pattern {
+        Pattern::M1 | Pattern::M2 => 1.0,
+        Pattern::M3 | Pattern::M4 => 2.0 / 3f64.sqrt(),
+    } / map.period;
+    let m_for = |n: usize| {
+        ((n as f64 * rows_per_col).round() as usize)
+            .saturating_sub(1)
+            .max(1)
+    };
+    let even = |n: usize| {
+        if options.pattern == Pattern::M2 && n % 2 == 1 {
+            n + 1
+        } else {
+            n
+        }
+    };
+    let build = |n: usize, m: usize| {
+        ring_grid(
+            mesh,
+            &map,
+            &RingGridOptions {
+                n,
+                m,
+                spacing: RowSpacing::Conformal,
+                rho: options.rho,
+            },
+        )
+    };
+    let (n, m, ring) = match options.size {
+        GridSize::Counts { n, m } => (n, m, build(n, m)?),
+        GridSize::EdgeLength(l) => {
+            // Start from the mean loop length, then rescale by the mean edge the relaxed
+            // pattern will have: its matrix cells' sides, w around and h across, become
+            // equilateral triangles of side w (h = √3/2 w), squares of side w, or diamonds
+            // of side √2 w.
+            let along = match options.pattern {
+                Pattern::M2 => l / std::f64::consts::SQRT_2,
+                _ => l,
+            };
+            let relaxed_per_matrix_edge = match options.pattern {
+                Pattern::M1 => 1.0,
+                Pattern::M2 => std::f64::consts::SQRT_2,
+                Pattern::M3 | Pattern::M4 => 2.0 / (1.0 + 3f64.sqrt() / 2.0),
+            };
+            let mut n = even(((mean_circumference / along).round() as usize).max(3));
+            let mut ring = build(n, m_for(n))?;
+            for _ in 0..3 {
+                let mean = ring.nodes.quad_grid().mean_edge_length() * relaxed_per_matrix_edge;
+                let next = even(((n as f64 * mean / l).round() as usize).max(3));
+                if next == n {
+                    break;
+                }
+                n = next;
+                ring = build(n, m_for(n))?;
+            }
+            (n, m_for(n), ring)
+        }
+    };
+    let scale = mean_circumference / map.period;
+    let uv = map
+        .angular
+        .iter()
+        .zip(&map.radial)
+        .map(|(&t, &r)| DVec2::new(t * scale, r * scale))
+        .collect();
+    Ok(Layout {
+        nodes: ring.nodes,
+        curves: ring.loops.to_vec(),
+        sides: [Some(0), None, Some(1), None],
+        fixed_corners: false,
+        resolved: Resolved {
+            topology: Topology::Ring,
+            n,
+            m,
+            line_pair: LinePair::First,
+            phase,
+            pattern: options.pattern,
+        },
+        plane: Plane {
+            uv,
+            period: Some(map.period * scale),
+        },
+        distortion: None,
+    })
+}
+
+/// `(n, m)` for a size request: `n` from the row sides, `m` (unrounded) from the column sides.
+fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usize, f64) {
+    match size {
+        GridSize::Counts { n, m } => (n, m as f64),
+        GridSize::EdgeLength(l) => {
+            let (along, across) = match pattern {
+                Pattern::M1 => (l, l),
+                // The diamond edge is a cell diagonal.
+                Pattern::M2 => (l / std::f64::consts::SQRT_2, l / std::f64::consts::SQRT_2),
+                // Equilateral rows are √3/2 L apart.
+                Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
+            };
+            let n = ((row_len / along).round() as usize)
+                .saturating_sub(1)
+                .max(1);
+            let m = (col_len / across - 1.0).max(1.0);
+            (n, m)
+        }
+    }
+}
