@@ -1,15 +1,35 @@
 // Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// (Inside namespace SpringGrid.Grasshopper the name "Grasshopper" means ours: the SDK is global::Grasshopper.)
 using System;
+using System.Drawing;
 using Grasshopper.Kernel;
+using SpringGrid.Grasshopper.Components;
+using SpringGrid.Grasshopper.Core;
 
 namespace SpringGrid.Grasshopper
 {
+    /// <summary>The plugin's identity; the values live in Core/PluginInfo.cs, where a test checks
+    /// them against packaging/manifest.yml and Cargo.toml.</summary>
     public sealed class SpringGridInfo : GH_AssemblyInfo
     {
-        public override string Name => "SpringGrid";
-        public override string Description => "Regular, fluent grids on free-form surfaces for grid-shell roofs.";
-        // Never change once released.
-        public override Guid Id => new Guid("5b0c7f0e-3c57-4c52-9a51-6f3b2d1e8a01");
-        public override string Version => "0.1.0";
+        public override string Name => PluginInfo.Name;
+        public override string Description => PluginInfo.Description;
+        public override Guid Id => new Guid(PluginInfo.AssemblyId);
+        public override string Version => PluginInfo.Version;
+        public override string AuthorName => PluginInfo.AuthorName;
+        public override string AuthorContact => PluginInfo.AuthorContact;
+        public override Bitmap Icon => Icons.Load("springgrid");
+    }
+
+    /// <summary>The SpringGrid tab's icon and symbol, registered when Grasshopper loads the plugin.</summary>
+    public sealed class SpringGridCategory : GH_AssemblyPriority
+    {
+        public override GH_LoadingInstruction PriorityLoad()
+        {
+            var icon = Icons.Load("springgrid");
+            if (icon != null) global::Grasshopper.Instances.ComponentServer.AddCategoryIcon(PluginInfo.Category, icon);
+            global::Grasshopper.Instances.ComponentServer.AddCategorySymbolName(PluginInfo.Category, 'S');
+            return GH_LoadingInstruction.Proceed;
+        }
     }
 }

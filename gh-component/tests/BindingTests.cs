@@ -665,4 +665,40 @@ internal static class BindingTests
             Throws<CallbackBoom>(() => Relaxation.Relax(s, r.Nodes, r.Cells, null, o, (st, it, res) => { throw new CallbackBoom("x"); }), "relax callback exception");
         }
     }
+    // ---- the pending ABI 2 entry point (PendingAbi2.cs): real argument checks, then an honest failure
+
+    private static void TestTrimAndAnchorNeedAbi2()
+    {
+        True(!PendingAbi2.IsAvailable, "ABI 2 entry point available with an ABI 1 binding");
+        var square = new double[] { 0, 0, 0, 10, 0, 0, 10, 10, 0, 0, 10, 0 };
+        var c = new GridConstraints { FirstIsOuter = true };
+        True(c.IsEmpty, "new constraints are empty");
+        c.Loops.Add(square);
+        var e = Throws<AbiFeatureMissingException>(() => PendingAbi2.EnsureAvailable(c), "one loop");
+        True(e.Message.StartsWith("trimming needs springgrid ABI 2", StringComparison.Ordinal), e.Message);
+        True(e.Message.Contains("1 trim loop"), e.Message);
+        Equal(2u, e.RequiredAbi, "required ABI"); Equal(1u, e.LoadedAbi, "loaded ABI");
+        True(e is NotSupportedException, "a NotSupportedException");
+
+        var anchors = new GridConstraints { Anchors = new double[] { 1, 2, 3 } };
+        True(Throws<AbiFeatureMissingException>(() => PendingAbi2.EnsureAvailable(anchors), "anchors").Message.Contains("1 anchor"), "anchor count in message");
+
+        // Bad input is reported as such, before the ABI.
+        var twoPoints = new GridConstraints();
+        twoPoints.Loops.Add(new double[] { 0, 0, 0, 1, 0, 0 });
+        True(Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(twoPoints), "2-point loop").Message.Contains("at least 3"), "loop size message");
+        var nan = new GridConstraints { Anchors = new[] { 0, double.NaN, 0 } };
+        True(Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(nan), "NaN anchor").Message.Contains("NaN"), "NaN message");
+        Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(new GridConstraints { Anchors = new double[] { 1, 2 } }), "anchors not x y z");
+        Throws<ArgumentNullException>(() => PendingAbi2.EnsureAvailable(null), "null constraints");
+
+        using (var s = Surface.FromExample(Example.Patch, 12, 8))
+        {
+            var r = GridGenerator.Generate(s, Small());
+            Throws<ArgumentNullException>(() => PendingAbi2.TrimAndAnchor(null, r.Nodes, r.Cells, c), "null surface");
+            Throws<ArgumentException>(() => PendingAbi2.TrimAndAnchor(s, r.Nodes, r.Cells.Take(5).ToArray(), c), "cells not 4-wide");
+            var t = Throws<AbiFeatureMissingException>(() => PendingAbi2.TrimAndAnchor(s, r.Nodes, r.Cells, c), "trim a real grid");
+            True(t.Message.StartsWith("trimming needs springgrid ABI 2", StringComparison.Ordinal), t.Message);
+        }
+    }
 }

@@ -1,65 +1,78 @@
 // Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
 using System;
-using System.Linq;
 using Grasshopper.Kernel;
+using Grasshopper.Kernel.Parameters;
 using Rhino.Geometry;
+using SpringGrid.Grasshopper.Core;
+using SpringGrid.Grasshopper.Geometry;
 using SpringGrid.Native;
 
 namespace SpringGrid.Grasshopper.Components
 {
-    /// <summary>Quality indexes of any triangle/quad mesh (not only SpringGrid's).</summary>
-    public sealed class GridQualityComponent : GH_Component
+    /// <summary>Quality indexes of any triangle/quad mesh (not only SpringGrid's), with a false-colour mesh.</summary>
+    public sealed class GridQualityComponent : SpringGridComponentBase
     {
         public GridQualityComponent()
-            : base("Grid Quality", "GQ", "Shape regularity q per cell and fluency delta per vertex of a grid", "SpringGrid", "Grid") { }
+            : base("Grid Quality", "GQ", "Shape regularity q per cell and fluency delta per vertex of any triangle/quad grid, with a false-colour mesh",
+                PluginInfo.SubAnalysis, "grid_quality") { }
 
-        // Never change once released.
-        public override Guid ComponentGuid => new Guid("7d3e5c20-1b4a-4f6e-9c8d-2e5f7a9b0c22");
+        public override Guid ComponentGuid => new Guid(PluginInfo.GridQualityId);
+        public override GH_Exposure Exposure => GH_Exposure.primary;
 
         protected override void RegisterInputParams(GH_InputParamManager p)
         {
             p.AddMeshParameter("Grid", "G", "Grid as a mesh of triangles and quads", GH_ParamAccess.item);
+            p.AddIntegerParameter("Colour by", "C", "0 colours cells by q, 1 vertices by delta", GH_ParamAccess.item, Rules.ColourBy.Default);
+            p.AddIntervalParameter("Range", "R", "Values mapped from red (bad) to blue (good); empty for the values' own range", GH_ParamAccess.item);
+            p[2].Optional = true;
+            var by = (Param_Integer)p[1];
+            by.AddNamedValue("q per cell", 0);
+            by.AddNamedValue("delta per vertex", 1);
         }
 
         protected override void RegisterOutputParams(GH_OutputParamManager p)
         {
-            p.AddNumberParameter("q", "q", "Shape regularity of each cell, in [0, 1]", GH_ParamAccess.list);
+            p.AddNumberParameter("q", "q", "Shape regularity of each cell, in [0, 1] (Eq. 23)", GH_ParamAccess.list);
             p.AddNumberParameter("delta", "d", "Fluency index of each vertex, degrees (NaN: none)", GH_ParamAccess.list);
             p.AddNumberParameter("q mean", "qm", "Mean q", GH_ParamAccess.item);
+            p.AddNumberParameter("q std", "qs", "Standard deviation of q (Eq. 24)", GH_ParamAccess.item);
             p.AddNumberParameter("delta mean", "dm", "Mean delta, degrees", GH_ParamAccess.item);
+            p.AddNumberParameter("delta max", "dx", "Largest delta, degrees", GH_ParamAccess.item);
+            p.AddIntegerParameter("Singular", "Sg", "Interior vertices of irregular valence", GH_ParamAccess.item);
+            p.AddMeshParameter("Colours", "M", "The grid in false colour", GH_ParamAccess.item);
         }
 
         protected override void SolveInstance(IGH_DataAccess da)
         {
             Mesh mesh = null;
-            if (!da.GetData(0, ref mesh) || mesh == null) return;
-            var nodes = new double[3 * mesh.Vertices.Count];
-            for (int i = 0; i < mesh.Vertices.Count; i++)
-            {
-                var v = mesh.Vertices.Point3dAt(i);
-                nodes[3 * i] = v.X; nodes[3 * i + 1] = v.Y; nodes[3 * i + 2] = v.Z;
-            }
-            var cells = new int[4 * mesh.Faces.Count];
-            for (int f = 0; f < mesh.Faces.Count; f++)
-            {
-                var face = mesh.Faces[f];
-                cells[4 * f] = face.A; cells[4 * f + 1] = face.B; cells[4 * f + 2] = face.C;
-                cells[4 * f + 3] = face.IsQuad ? face.D : -1;
-            }
-            QualityResult q;
-            try
-            {
-                q = Quality.Evaluate(nodes, cells);
-            }
-            catch (SpringGridException e)
-            {
-                AddRuntimeMessage(e.IsInputError ? GH_RuntimeMessageLevel.Warning : GH_RuntimeMessageLevel.Error, e.NativeMessage);
-                return;
-            }
-            da.SetDataList(0, q.CellQ.ToList());
-            da.SetDataList(1, q.VertexDelta.ToList());
+            if (!da.GetData(0, ref mesh)) return;
+            int by = Rules.ColourBy.Default;
+            da.GetData(1, ref by);
+            Interval range = Interval.Unset;
+            bool hasRange = da.GetData(2, ref range) && range.IsValid;
+            var findings = new Findings();
+            Rules.ColourBy.Check(by, findings);
+            if (mesh == null || !mesh.IsValid || mesh.Faces.Count == 0) findings.Error("The grid is not a valid mesh with faces");
+            if (Report(findings)) return;
+
+            double[] nodes;
+            int[] cells;
+            MeshArrays.ToGridArrays(mesh, out nodes, out cells);
+            var q = Run(() => Quality.Evaluate(nodes, cells));
+            if (q == null) return;
+            var colourBy = (ColourBy)by;
+            var coloured = Run(() => FalseColour.Build(nodes, cells, colourBy == ColourBy.Q ? q.CellQ : q.VertexDelta, colourBy,
+                hasRange ? range.Min : double.NaN, hasRange ? range.Max : double.NaN));
+            if (coloured == null) return;
+
+            da.SetDataList(0, q.CellQ);
+            da.SetDataList(1, q.VertexDelta);
             da.SetData(2, q.Summary.QMean);
-            da.SetData(3, q.Summary.DeltaMean);
+            da.SetData(3, q.Summary.QStd);
+            da.SetData(4, q.Summary.DeltaMean);
+            da.SetData(5, q.Summary.DeltaMax);
+            da.SetData(6, (int)q.Summary.SingularVertices);
+            da.SetData(7, MeshArrays.FromColoured(coloured));
         }
     }
 }

@@ -1,79 +1,153 @@
 // Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
 using System;
-using System.Linq;
+using System.Collections.Generic;
 using Grasshopper.Kernel;
+using Grasshopper.Kernel.Parameters;
+using Rhino.Geometry;
+using SpringGrid.Grasshopper.Core;
 using SpringGrid.Grasshopper.Geometry;
 using SpringGrid.Native;
 
 namespace SpringGrid.Grasshopper.Components
 {
-    /// <summary>The whole pipeline: surface mesh in, relaxed grid and its quality out.</summary>
+    /// <summary>The whole pipeline: a four-sided surface in, the relaxed grid and its quality out.</summary>
     public sealed class SpringGridComponent : SpringGridComponentBase
     {
         public SpringGridComponent()
-            : base("SpringGrid", "SGrid", "Generates a regular, fluent grid on a four-sided free-form surface (spring net-like method).") { }
+            : base("Spring Grid", "SGrid",
+                "A regular, fluent grid on a four-sided free-form surface by the spring net-like method "
+                + "(LSCM, initial grid, relaxation, node connection, quality). Esc cancels.",
+                PluginInfo.SubGrid, "spring_grid") { }
 
-        // Never change once released.
-        public override Guid ComponentGuid => new Guid("0f6b1a52-8d2e-4f0a-b8f5-3a7c9e2d4b11");
+        public override Guid ComponentGuid => new Guid(PluginInfo.SpringGridId);
+        public override GH_Exposure Exposure => GH_Exposure.primary;
 
-        protected override void RegisterMoreInputs(GH_InputParamManager p)
+        private const int InSurface = 0, InN = 1, InM = 2, InEdge = 3, InPattern = 4, InSizeControl = 5,
+            InAnchors = 6, InTrims = 7, InRelax = 8;
+
+        protected override void RegisterInputParams(GH_InputParamManager p)
         {
-            p.AddIntegerParameter("Lines", "N", "Interior lines (1-5000); ignored when Edge length is given", GH_ParamAccess.item, 20);
-            p.AddIntegerParameter("Polylines", "M", "Interior polylines (1-5000); ignored when Edge length is given", GH_ParamAccess.item, 20);
-            p.AddNumberParameter("Edge length", "L", "Target mean edge length, model units (optional)", GH_ParamAccess.item);
-            p.AddIntegerParameter("Pattern", "P", "1 M1 quads, 2 M2 diagrid, 3 M3 triangles, 4 M4 alternating triangles", GH_ParamAccess.item, 4);
-            p.AddBooleanParameter("Size control", "SC", "Grade the cells with the surface (paper section 6)", GH_ParamAccess.item, false);
-            p[3].Optional = true; // Edge length (index 0 is the surface)
+            p.AddBrepParameter("Surface", "S", "A four-sided surface or one-face Brep", GH_ParamAccess.item);
+            p.AddIntegerParameter("Lines", "N", "Interior lines n (1-5000); ignored when Edge length is given", GH_ParamAccess.item, Rules.Lines.Default);
+            p.AddIntegerParameter("Polylines", "M", "Interior polylines m (1-5000); ignored when Edge length is given", GH_ParamAccess.item, Rules.Polylines.Default);
+            p.AddNumberParameter("Edge length", "L", "Target mean edge length, model units (optional; replaces N and M)", GH_ParamAccess.item);
+            p.AddIntegerParameter("Pattern", "P", "1 M1 quads, 2 M2 diagrid, 3 M3 triangles, 4 M4 alternating triangles", GH_ParamAccess.item, Rules.Pattern.Default);
+            p.AddBooleanParameter("Size control", "SC", "Grade the cells with the surface (paper section 6)", GH_ParamAccess.item, Rules.SizeControl);
+            p.AddPointParameter("Anchors", "A", "Points to hold grid nodes at (needs springgrid ABI 2)", GH_ParamAccess.list);
+            p.AddBooleanParameter("Use trims", "T", "Follow the Brep's own trims (needs springgrid ABI 2); false grids the untrimmed surface", GH_ParamAccess.item, true);
+            RegisterRelaxInputs(p);
+            p[InEdge].Optional = true;
+            p[InAnchors].Optional = true;
+            var pattern = (Param_Integer)p[InPattern];
+            pattern.AddNamedValue("M1 quads", 1);
+            pattern.AddNamedValue("M2 diagrid", 2);
+            pattern.AddNamedValue("M3 triangles", 3);
+            pattern.AddNamedValue("M4 alternating triangles", 4);
         }
 
         protected override void RegisterOutputParams(GH_OutputParamManager p)
         {
-            p.AddMeshParameter("Grid", "G", "The grid as a mesh (triangles and quads)", GH_ParamAccess.item);
-            p.AddNumberParameter("q", "q", "Shape regularity q of each cell, in [0, 1]", GH_ParamAccess.list);
+            p.AddPointParameter("Nodes", "N", "Grid nodes on the exact surface", GH_ParamAccess.list);
+            p.AddLineParameter("Edges", "E", "Grid edges (members)", GH_ParamAccess.list);
+            p.AddMeshParameter("Faces", "F", "The grid as a mesh of triangles and quads", GH_ParamAccess.item);
+            p.AddNumberParameter("q", "q", "Shape regularity q of each cell, in [0, 1] (Eq. 23)", GH_ParamAccess.list);
+            p.AddNumberParameter("Fluency", "d", "Fluency index delta of each node, degrees (NaN: boundary or singular)", GH_ParamAccess.list);
             p.AddNumberParameter("q mean", "qm", "Mean q (larger is more regular)", GH_ParamAccess.item);
-            p.AddNumberParameter("delta mean", "dm", "Mean fluency index delta, degrees (smaller is more fluent)", GH_ParamAccess.item);
-            p.AddIntegerParameter("Singular", "Sg", "Singular interior vertices", GH_ParamAccess.item);
+            p.AddNumberParameter("q min", "qn", "Smallest q", GH_ParamAccess.item);
+            p.AddNumberParameter("delta mean", "dm", "Mean delta, degrees (smaller is more fluent)", GH_ParamAccess.item);
+            p.AddNumberParameter("delta max", "dx", "Largest delta, degrees", GH_ParamAccess.item);
+            p.AddIntegerParameter("Singular", "Sg", "Interior nodes of irregular valence", GH_ParamAccess.item);
+            p.AddIntegerParameter("Iterations", "It", "Relaxation steps taken", GH_ParamAccess.item);
         }
 
         protected override void SolveInstance(IGH_DataAccess da)
         {
-            int n = 20, m = 20, pattern = 4;
-            double edgeLength = 0;
-            bool sizeControl = false;
-            if (!da.GetData(1, ref n) || !da.GetData(2, ref m)) return;
-            bool byLength = da.GetData(3, ref edgeLength);
-            if (!da.GetData(4, ref pattern) || !da.GetData(5, ref sizeControl)) return;
-            if (pattern < 1 || pattern > 4)
+            Brep brep = null;
+            if (!da.GetData(InSurface, ref brep)) return;
+            var input = new SpringGridInputs();
+            da.GetData(InN, ref input.N);
+            da.GetData(InM, ref input.M);
+            double edge = 0;
+            if (da.GetData(InEdge, ref edge)) input.EdgeLength = edge;
+            da.GetData(InPattern, ref input.Pattern);
+            da.GetData(InSizeControl, ref input.SizeControl);
+            var anchors = new List<Point3d>();
+            da.GetDataList(InAnchors, anchors);
+            bool useTrims = true;
+            da.GetData(InTrims, ref useTrims);
+            var relax = ReadRelaxInputs(da, InRelax);
+            input.Relax.Kg = relax.Kg; input.Relax.Kf = relax.Kf; input.Relax.Kv = relax.Kv;
+            input.Relax.Drag = relax.Drag; input.Relax.KFair = relax.KFair; input.Relax.MaxIterations = relax.MaxIterations;
+
+            var findings = input.Check(countsGiven: Params.Input[InN].SourceCount > 0 || Params.Input[InM].SourceCount > 0);
+            double tol = ModelTolerance;
+            var surface = BrepInput.Read(brep, tol, findings);
+            if (Report(findings) || surface == null) return;
+
+            // Trims and anchors go to the one ABI 2 entry point (PendingAbi2). It is checked before
+            // the untrimmed grid is generated, so a missing ABI fails at once, with the inputs checked.
+            var constraints = new GridConstraints { FirstIsOuter = true };
+            if (useTrims) constraints.Loops.AddRange(surface.TrimLoops);
+            else if (surface.IsTrimmed) AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "Use trims is off: the grid covers the untrimmed surface");
+            if (anchors.Count > 0) constraints.Anchors = MeshArrays.FromPoints(anchors);
+            if (!constraints.IsEmpty && Run(() => { PendingAbi2.EnsureAvailable(constraints); return constraints; }) == null) return;
+
+            double gridEdge = input.ByEdgeLength ? input.EdgeLength : SurfaceMeshing.GridEdgeFromCounts(surface.Area, input.N, input.M);
+            var spacing = SurfaceMeshing.For(gridEdge, surface.Area, tol);
+            if (spacing.Coarsened)
+                AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "The surface mesh was coarsened to about " + (int)spacing.EstimatedTriangles + " triangles");
+            var mesh = surface.Mesh(spacing, untrimmed: true);
+            if (mesh == null)
             {
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "Pattern must be 1, 2, 3 or 4.");
+                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "Rhino could not mesh the surface");
                 return;
             }
+            double[] xyz;
+            int[] triangles;
+            MeshArrays.ToSurfaceArrays(mesh, out xyz, out triangles);
 
-            using (var surface = ReadSurface(da))
+            var result = Run(() =>
             {
-                if (surface == null) return;
-                var options = GenerateOptions.Default();
-                options.N = n;
-                options.M = m;
-                if (byLength)
+                using (var s = Native.Surface.FromMesh(xyz, triangles))
                 {
-                    options.Size = SizeMode.EdgeLength;
-                    options.EdgeLength = edgeLength;
+                    var options = GenerateOptions.Default();
+                    input.ApplyTo(options);
+                    return GridGenerator.Generate(s, options, KeepGoing);
                 }
-                options.Pattern = (Pattern)pattern;
-                options.SizeControl = sizeControl;
+            });
+            if (result == null) return;
+            if (!result.Report.Relaxation.Converged)
+                AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "The relaxation stopped at its step limit before converging; raise Max iterations");
 
-                var result = Run(() => GridGenerator.Generate(surface, options, KeepGoing));
-                if (result == null) return;
-                if (!result.Report.Relaxation.Converged)
-                    AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "The relaxation stopped at its step limit before converging.");
-
-                da.SetData(0, MeshArrays.FromGrid(result.Nodes, result.Cells));
-                da.SetDataList(1, result.CellQ.ToList());
-                da.SetData(2, result.Summary.QMean);
-                da.SetData(3, result.Summary.DeltaMean);
-                da.SetData(4, (int)result.Summary.SingularVertices);
+            // The kernel's nodes lie on the surface mesh; pull them onto the exact surface and
+            // evaluate the quality of what is output.
+            surface.PullToSurface(result.Nodes);
+            var quality = Run(() => Quality.Evaluate(result.Nodes, result.Cells));
+            if (quality == null) return;
+            if (!constraints.IsEmpty)
+            {
+                // ABI 2: trim by the loops and hold the anchors (never reached with ABI 1: EnsureAvailable threw).
+                var trimmed = Run(() =>
+                {
+                    using (var s = Native.Surface.FromMesh(xyz, triangles))
+                        return PendingAbi2.TrimAndAnchor(s, result.Nodes, result.Cells, constraints, null, KeepGoing);
+                });
+                if (trimmed == null) return;
+                result = trimmed;
+                quality = new QualityResult { CellQ = trimmed.CellQ, VertexDelta = trimmed.VertexDelta, Summary = trimmed.Summary };
             }
+
+            da.SetDataList(0, MeshArrays.Points(result.Nodes));
+            da.SetDataList(1, MeshArrays.Lines(result.Nodes, GridTopology.Edges(result.Cells, result.NodeCount)));
+            da.SetData(2, MeshArrays.FromGrid(result.Nodes, result.Cells));
+            da.SetDataList(3, quality.CellQ);
+            da.SetDataList(4, quality.VertexDelta);
+            da.SetData(5, quality.Summary.QMean);
+            da.SetData(6, quality.Summary.QMin);
+            da.SetData(7, quality.Summary.DeltaMean);
+            da.SetData(8, quality.Summary.DeltaMax);
+            da.SetData(9, (int)quality.Summary.SingularVertices);
+            da.SetData(10, (int)result.Report.Relaxation.Iterations);
         }
     }
 }

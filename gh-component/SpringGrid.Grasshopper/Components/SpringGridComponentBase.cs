@@ -1,72 +1,123 @@
 // Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
-// What every SpringGrid component shares: the surface input and turning binding errors into
-// runtime messages. Components stay thin: guard returns, one binding call, outputs.
+// What every SpringGrid component shares: the tab, icons, Core findings and binding exceptions
+// as runtime messages, Esc to cancel, the coefficient inputs. Components stay thin: guard
+// returns, Rhino types to arrays, one binding call, arrays to Rhino types.
 using System;
+using System.Drawing;
 using Grasshopper.Kernel;
-using Rhino.Geometry;
-using SpringGrid.Grasshopper.Geometry;
+using SpringGrid.Grasshopper.Core;
 using SpringGrid.Native;
 
 namespace SpringGrid.Grasshopper.Components
 {
     public abstract class SpringGridComponentBase : GH_Component
     {
-        protected const int SurfaceInput = 0;
+        private readonly string iconName;
 
-        protected SpringGridComponentBase(string name, string nickname, string description)
-            : base(name, nickname, description, "SpringGrid", "Grid") { }
-
-        protected override void RegisterInputParams(GH_InputParamManager p)
+        protected SpringGridComponentBase(string name, string nickname, string description, string subcategory, string iconName)
+            : base(name, nickname, description, PluginInfo.Category, subcategory)
         {
-            p.AddMeshParameter("Surface", "S", "The four-sided free-form surface as a mesh", GH_ParamAccess.item);
-            RegisterMoreInputs(p);
+            this.iconName = iconName;
         }
 
-        protected abstract void RegisterMoreInputs(GH_InputParamManager p);
+        protected override Bitmap Icon => Icons.Load(iconName);
 
-        /// <summary>Reads the surface input into a native surface, or reports why not and returns null.</summary>
-        protected Native.Surface ReadSurface(IGH_DataAccess da)
+        /// <summary>Shows every finding; true if there was an Error (the caller returns).</summary>
+        internal bool Report(Findings findings)
         {
-            Mesh mesh = null;
-            if (!da.GetData(SurfaceInput, ref mesh) || mesh == null) return null;
-            if (!mesh.IsValid)
+            foreach (var m in findings.Messages) AddRuntimeMessage(ToGh(m.Level), m.Text);
+            return findings.HasErrors;
+        }
+
+        internal void Report(Core.Message m) { AddRuntimeMessage(ToGh(m.Level), m.Text); }
+
+        internal static GH_RuntimeMessageLevel ToGh(Level level)
+        {
+            switch (level)
             {
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "The surface mesh is not valid.");
-                return null;
+                case Level.Remark: return GH_RuntimeMessageLevel.Remark;
+                case Level.Warning: return GH_RuntimeMessageLevel.Warning;
+                default: return GH_RuntimeMessageLevel.Error;
             }
-            double[] xyz;
-            int[] triangles;
-            MeshArrays.ToArrays(mesh, out xyz, out triangles);
-            return Run(() => Native.Surface.FromMesh(xyz, triangles));
         }
 
-        /// <summary>Runs a binding call; a SpringGridException becomes a runtime message (input errors as
-        /// warnings of what to fix, cancellation as a remark, anything else as an error).</summary>
+        /// <summary>Runs a binding call; any exception becomes one runtime message (Core.RuntimeMessages)
+        /// and null is returned.</summary>
         protected T Run<T>(Func<T> call) where T : class
         {
             try
             {
                 return call();
             }
-            catch (SpringGridException e) when (e.Status == Status.Cancelled)
+            catch (Exception e) when (e is SpringGridException || e is AbiFeatureMissingException || e is ArgumentException
+                || e is InvalidOperationException || e is DllNotFoundException)
             {
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "Cancelled.");
+                Report(RuntimeMessages.FromException(e));
+                return null;
             }
-            catch (SpringGridException e)
-            {
-                AddRuntimeMessage(e.IsInputError ? GH_RuntimeMessageLevel.Warning : GH_RuntimeMessageLevel.Error, e.NativeMessage);
-            }
-            catch (Exception e) when (e is ArgumentException || e is InvalidOperationException || e is DllNotFoundException)
-            {
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, e.Message);
-            }
-            return null;
         }
 
-        /// <summary>Progress callback: Esc in Rhino cancels the run.</summary>
+        /// <summary>Progress callback of every long call: Esc cancels (the call then throws
+        /// SpringGridException Cancelled, shown as the Warning "cancelled").</summary>
         protected static bool KeepGoing(Stage stage, long iteration, double residual)
         {
             return !GH_Document.IsEscapeKeyDown();
+        }
+
+        protected static double ModelTolerance
+        {
+            get
+            {
+                var doc = Rhino.RhinoDoc.ActiveDoc;
+                return doc != null ? doc.ModelAbsoluteTolerance : 0.001;
+            }
+        }
+
+        // ---- the spring coefficient inputs shared by Spring Grid and Relax Grid
+
+        internal void RegisterRelaxInputs(GH_InputParamManager p)
+        {
+            AddNumber(p, "k_g", "kg", "Grid-edge springs, N/m (Eq. 3); paper 260-300", Rules.Kg);
+            AddNumber(p, "k_f", "kf", "Face-edge springs, N/m (Eq. 5); paper 260-300", Rules.Kf);
+            AddNumber(p, "k_v", "kv", "Visual springs on quad diagonals, N/m (Eq. 6); paper 260-300", Rules.Kv);
+            AddNumber(p, "Drag", "D", "Drag coefficient k_ve, kg/s (Eq. 12); paper 25-30", Rules.Drag);
+            AddNumber(p, "k_fair", "kF", "Fairness springs along grid lines, N/m; 0 turns them off", Rules.KFair);
+            int i = p.AddIntegerParameter("Max iterations", "It", "Most Verlet steps of the relaxation (1-100000)", GH_ParamAccess.item, Rules.RelaxationSteps.Default);
+            p[i].Optional = true;
+        }
+
+        /// <summary>Reads the inputs registered by <see cref="RegisterRelaxInputs"/> starting at <paramref name="first"/>.</summary>
+        internal static RelaxInputs ReadRelaxInputs(IGH_DataAccess da, int first)
+        {
+            var r = new RelaxInputs();
+            da.GetData(first, ref r.Kg);
+            da.GetData(first + 1, ref r.Kf);
+            da.GetData(first + 2, ref r.Kv);
+            da.GetData(first + 3, ref r.Drag);
+            da.GetData(first + 4, ref r.KFair);
+            da.GetData(first + 5, ref r.MaxIterations);
+            return r;
+        }
+
+        internal const int RelaxInputCount = 6;
+
+        internal static void AddNumber(GH_InputParamManager p, string name, string nick, string description, NumberRule rule)
+        {
+            int i = p.AddNumberParameter(name, nick, description + " (default " + NumberRule.Fmt(rule.Default) + ")", GH_ParamAccess.item, rule.Default);
+            p[i].Optional = true;
+        }
+    }
+
+    /// <summary>The 24x24 PNG icons embedded by the csproj (Icons/*.png, made by Icons/make_icons.py).</summary>
+    internal static class Icons
+    {
+        internal static Bitmap Load(string name)
+        {
+            using (var s = typeof(Icons).Assembly.GetManifestResourceStream("SpringGrid.Grasshopper.Icons." + name + ".png"))
+            {
+                if (s == null) return null;
+                using (var b = new Bitmap(s)) return new Bitmap(b); // GDI+ needs the stream alive: copy
+            }
         }
     }
 }

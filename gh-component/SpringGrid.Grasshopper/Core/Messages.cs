@@ -1,0 +1,82 @@
+// Plain C# (no RhinoCommon): compiled and tested under Mono by gh-component/tests/run.sh.
+// What a component shows for a finding or a failed binding call. The components map Level to
+// GH_RuntimeMessageLevel one to one.
+using System;
+using System.Collections.Generic;
+using SpringGrid.Native;
+
+namespace SpringGrid.Grasshopper.Core
+{
+    /// <summary>Mirrors GH_RuntimeMessageLevel's Remark, Warning and Error.</summary>
+    internal enum Level { Remark, Warning, Error }
+
+    internal sealed class Message
+    {
+        public readonly Level Level;
+        public readonly string Text;
+
+        public Message(Level level, string text)
+        {
+            Level = level;
+            Text = text;
+        }
+
+        public override string ToString() { return Level + ": " + Text; }
+    }
+
+    /// <summary>The findings of checking a component's inputs; any Error means "do not solve".</summary>
+    internal sealed class Findings
+    {
+        public readonly List<Message> Messages = new List<Message>();
+
+        public bool HasErrors
+        {
+            get { return Messages.Exists(m => m.Level == Level.Error); }
+        }
+
+        public void Error(string text) { Messages.Add(new Message(Level.Error, text)); }
+        public void Warning(string text) { Messages.Add(new Message(Level.Warning, text)); }
+        public void Remark(string text) { Messages.Add(new Message(Level.Remark, text)); }
+    }
+
+    internal static class RuntimeMessages
+    {
+        /// <summary>The text a cancelled solve shows (a Warning, so the user sees the outputs are empty).</summary>
+        public const string Cancelled = "cancelled";
+
+        /// <summary>The runtime message for an exception thrown by a binding call: a status code
+        /// becomes its native text plus the status name; cancellation a Warning "cancelled"; a
+        /// springgrid bug says to report it; a missing ABI feature, a library that cannot be loaded
+        /// and bad arguments are Errors with their own text.</summary>
+        public static Message FromException(Exception e)
+        {
+            if (e == null) throw new ArgumentNullException("e");
+            var sg = e as SpringGridException;
+            if (sg != null)
+            {
+                switch (sg.Status)
+                {
+                    case Status.Cancelled:
+                        return new Message(Level.Warning, Cancelled);
+                    case Status.Panic:
+                        return new Message(Level.Error, "springgrid bug (" + sg.StatusName + " in " + sg.Function
+                            + "), please report it with this text: " + sg.NativeMessage);
+                    case Status.Failed:
+                        return new Message(Level.Error, "the computation failed: " + Text(sg) + " (" + sg.StatusName + ")");
+                    default:
+                        return new Message(Level.Error, Text(sg) + " (" + sg.StatusName + ")");
+                }
+            }
+            if (e is AbiFeatureMissingException) return new Message(Level.Error, e.Message);
+            if (e is DllNotFoundException || e is InvalidOperationException)
+                return new Message(Level.Error, e.Message);
+            if (e is ArgumentException) return new Message(Level.Error, "invalid input: " + e.Message);
+            return new Message(Level.Error, e.GetType().Name + ": " + e.Message);
+        }
+
+        private static string Text(SpringGridException e)
+        {
+            return string.IsNullOrEmpty(e.NativeMessage) ? e.Function + " failed" : e.NativeMessage;
+        }
+    }
+}
