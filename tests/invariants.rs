@@ -7,6 +7,13 @@ use springgrid::{GridResult, SurfaceMesh};
 /// boundary nodes on their own side, corners on the corners, no flipped cell against the
 /// surface normal, and one valence inside.
 pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
+    check_trimmed(mesh, r);
+    assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");
+}
+
+/// [`check`] without the valence condition: a trimmed grid's cut corners leave irregular
+/// vertices next to the trim.
+pub fn check_trimmed(mesh: &SurfaceMesh, r: &GridResult) {
     r.grid.check_invariants().unwrap();
     let l = r.quality.edge_length_mean.unwrap();
     let tol = tolerance::ON_SURFACE_RELATIVE * l;
@@ -41,7 +48,6 @@ pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
         );
     }
     assert_eq!(flipped_cells(mesh, &index, &r.grid), 0, "flipped cells");
-    assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");
 }
 
 /// Cells whose normal points against the surface's (a fold or an overlap): for a quad, either

@@ -1,8 +1,10 @@
 //! Integration tests on the paper's cases, built as one binary (parry's `tests/lib.rs`).
 
+mod anchors;
 mod invariants;
 mod patch;
 mod pipeline_errors;
 mod ring;
 mod stages;
+mod trims;
 mod waist;

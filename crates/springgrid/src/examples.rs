@@ -8,6 +8,7 @@ use springgrid_connect::{ConnectOptions, Pattern, connect};
 use springgrid_geometry::{DVec3, Grid, NodeMatrix, SurfaceMesh};
 
 use crate::inputs::Trim;
+use springgrid_filter::TrimKind;
 
 /// A built-in example surface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -53,40 +54,57 @@ impl Example {
         }
     }
 
-    /// The example's trim curves on its base surface (none for the untrimmed examples).
-    pub fn trims(self) -> Vec<Trim> {
+    /// The example's trim loops in its own `(u, v)` parameters (none for the untrimmed
+    /// examples), each a closed polygon of `(u, v)` points with its kind.
+    pub fn trim_uv(self) -> Vec<(TrimKind, Vec<(f64, f64)>)> {
         use std::f64::consts::TAU;
-        let base = self.base();
-        // A closed curve (u(φ), v(φ)) in the parameter square, sampled on the exact surface.
-        let curve = |count: usize, f: &dyn Fn(f64) -> (f64, f64)| -> Vec<DVec3> {
+        let curve = |count: usize, f: &dyn Fn(f64) -> (f64, f64)| -> Vec<(f64, f64)> {
             (0..count)
-                .map(|k| {
-                    let (u, v) = f(TAU * k as f64 / count as f64);
-                    base.point(u, v)
-                })
+                .map(|k| f(TAU * k as f64 / count as f64))
                 .collect()
         };
         match self {
-            Example::PatchHole => vec![Trim::hole(curve(120, &|a| {
-                (0.56 + 0.115 * a.cos(), 0.47 + 0.15 * a.sin())
-            }))],
-            Example::PatchOutline => vec![Trim::outline(curve(240, &|a| {
-                let r = 1.0 + 0.13 * (3.0 * a).cos() + 0.05 * (5.0 * a + 0.7).sin();
-                (0.5 + 0.40 * r * a.cos(), 0.5 + 0.38 * r * a.sin())
-            }))],
+            Example::PatchHole => vec![(
+                TrimKind::Hole,
+                curve(120, &|a| (0.56 + 0.115 * a.cos(), 0.47 + 0.15 * a.sin())),
+            )],
+            Example::PatchOutline => vec![(
+                TrimKind::Outline,
+                curve(240, &|a| {
+                    let r = 1.0 + 0.13 * (3.0 * a).cos() + 0.05 * (5.0 * a + 0.7).sin();
+                    (0.5 + 0.40 * r * a.cos(), 0.5 + 0.38 * r * a.sin())
+                }),
+            )],
             Example::SunValleyTrimmed => vec![
-                Trim::hole(curve(160, &|a| {
-                    (0.25 + 0.075 * a.cos(), 0.58 + 0.2 * a.sin())
-                })),
-                Trim::hole(curve(160, &|a| {
-                    (
-                        0.75 + 0.06 * a.cos() + 0.01 * (2.0 * a).sin(),
-                        0.5 + 0.24 * a.sin(),
-                    )
-                })),
+                (
+                    TrimKind::Hole,
+                    curve(160, &|a| (0.25 + 0.075 * a.cos(), 0.58 + 0.2 * a.sin())),
+                ),
+                (
+                    TrimKind::Hole,
+                    curve(160, &|a| {
+                        (
+                            0.75 + 0.06 * a.cos() + 0.01 * (2.0 * a).sin(),
+                            0.5 + 0.24 * a.sin(),
+                        )
+                    }),
+                ),
             ],
             _ => Vec::new(),
         }
+    }
+
+    /// The example's trim curves on its base surface: [`Example::trim_uv`] mapped by
+    /// [`Example::point`].
+    pub fn trims(self) -> Vec<Trim> {
+        let base = self.base();
+        self.trim_uv()
+            .into_iter()
+            .map(|(kind, uv)| Trim {
+                points: uv.into_iter().map(|(u, v)| base.point(u, v)).collect(),
+                kind,
+            })
+            .collect()
     }
 
     /// The example's command-line name.

@@ -43,6 +43,26 @@ impl Trim {
         }
         Polyline::new(p)
     }
+
+    /// The closed loop laid onto the surface mesh: every segment split into pieces of at most
+    /// `spacing` and each point moved to its closest surface point, so that a node held on
+    /// the trim is also on the surface (a chord between two surface points is not).
+    pub fn draped_polyline(&self, surface: &SurfaceIndex, spacing: f64) -> Polyline {
+        let closed = self.closed_polyline();
+        let pts = closed.points();
+        let mut out = Vec::with_capacity(pts.len() * 2);
+        let mut hint = None;
+        for w in pts.windows(2) {
+            let pieces = ((w[0].distance(w[1]) / spacing).ceil() as usize).max(1);
+            for k in 0..pieces {
+                let sp = surface.closest_point(w[0].lerp(w[1], k as f64 / pieces as f64), hint);
+                hint = Some(sp.triangle);
+                out.push(sp.point);
+            }
+        }
+        out.push(out[0]);
+        Polyline::new(out)
+    }
 }
 
 /// A point the nearest grid node (or a named node) is held on by a point constraint (Eq. 11).

@@ -13,7 +13,7 @@ use springgrid_relax::{
 };
 
 use crate::error::GridError;
-use crate::inputs::{Anchor, GridInputs, Trim};
+use crate::inputs::{Anchor, GridInputs};
 use crate::layout::{Layout, patch_layout, resolve_topology, ring_layout};
 use crate::options::{GridOptions, GridSize, Topology};
 
@@ -211,7 +211,13 @@ pub fn generate_with(
             .map(|&o| matrix_node[o as usize])
             .collect();
         let base = curves.len() as u32;
-        curves.extend(inputs.trims.iter().map(Trim::closed_polyline));
+        let spacing = 0.25 * mesh.mean_edge();
+        curves.extend(
+            inputs
+                .trims
+                .iter()
+                .map(|t| t.draped_polyline(&surface, spacing)),
+        );
         trim_node = f.trim_node.iter().map(|t| t.map(|k| base + k)).collect();
         grid = f.grid;
     }

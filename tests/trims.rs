@@ -1,0 +1,222 @@
+//! Internal and external boundaries (paper 7.3, 7.4) and the trimmed Sun Valley (Fig. 33):
+//! the grid generated on the untrimmed surface, filtered by Eqs. (18-19), relaxed with its new
+//! boundary on the trim curves.
+
+use springgrid::{
+    Example, GridInputs, GridOptions, GridResult, GridSize, Pattern, SurfaceMesh, Topology,
+    TrimKind, generate_with,
+};
+
+use crate::invariants;
+
+fn run(ex: Example, pattern: Pattern) -> (SurfaceMesh, GridResult) {
+    let mesh = ex.default_mesh();
+    let (nu, nv) = ex.default_resolution();
+    let mut options = GridOptions::DEFAULT
+        .with_size(GridSize::EdgeLength(ex.default_edge_length()))
+        .with_pattern(pattern);
+    if !ex.is_ring() {
+        options = options.with_corners(springgrid::CornerSpec::Vertices(Example::corner_vertices(
+            nu, nv,
+        )));
+    }
+    let inputs = GridInputs {
+        trims: ex.trims(),
+        ..GridInputs::default()
+    };
+    let r = generate_with(&mesh, &inputs, &options, &mut |_, _, _| true).unwrap();
+    (mesh, r)
+}
+
+/// The example's own `(u, v)` of a surface point, through the mesh vertex grid.
+fn param_of(ex: Example, mesh: &SurfaceMesh, p: springgrid::DVec3) -> (f64, f64) {
+    let index = springgrid::geometry::SurfaceIndex::new(mesh);
+    let sp = index.closest_point_exact(p);
+    let (nu, nv) = ex.default_resolution();
+    let ring = ex.is_ring();
+    let w = if ring { nu } else { nu + 1 };
+    let tri = mesh.triangles()[sp.triangle as usize];
+    let uv = tri.map(|v| {
+        (
+            (v as usize % w) as f64 / nu as f64,
+            (v as usize / w) as f64 / nv as f64,
+        )
+    });
+    let mut u = [uv[0].0, uv[1].0, uv[2].0];
+    if ring {
+        for x in &mut u[1..] {
+            *x -= (*x - uv[0].0).round();
+        }
+    }
+    let b = sp.barycentric;
+    let uu = u[0] * b[0] + u[1] * b[1] + u[2] * b[2];
+    let vv = uv[0].1 * b[0] + uv[1].1 * b[1] + uv[2].1 * b[2];
+    (if ring { uu.rem_euclid(1.0) } else { uu }, vv)
+}
+
+/// Even-odd point in polygon, with a ring's period of 1 in `u`.
+fn inside(poly: &[(f64, f64)], (u, v): (f64, f64), ring: bool) -> bool {
+    let shifts: &[f64] = if ring { &[-1.0, 0.0, 1.0] } else { &[0.0] };
+    shifts.iter().any(|s| {
+        let u = u + s;
+        let mut c = false;
+        for k in 0..poly.len() {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            if (a.1 > v) != (b.1 > v) && u < a.0 + (v - a.1) / (b.1 - a.1) * (b.0 - a.0) {
+                c = !c;
+            }
+        }
+        c
+    })
+}
+
+/// Shrinks (`f < 1`) or grows a polygon about its centroid.
+fn scaled(poly: &[(f64, f64)], f: f64) -> Vec<(f64, f64)> {
+    let n = poly.len() as f64;
+    let c = poly
+        .iter()
+        .fold((0.0, 0.0), |s, p| (s.0 + p.0 / n, s.1 + p.1 / n));
+    poly.iter()
+        .map(|p| (c.0 + f * (p.0 - c.0), c.1 + f * (p.1 - c.1)))
+        .collect()
+}
+
+/// What every trimmed grid must satisfy: the invariants, every node on the trimmed surface,
+/// every node on a created boundary held on its trim curve, and min q along the trims (the
+/// issue's 0.5 for triangles; quads, whose cut cells are Eq. 18's corner triangles, are
+/// reported in the README against 0.45).
+fn check_trimmed(ex: Example, mesh: &SurfaceMesh, r: &GridResult) {
+    let min_q = if r.resolved.pattern.is_triangular() { 0.5 } else { 0.45 };
+    invariants::check_trimmed(mesh, r);
+    let trims = ex.trim_uv();
+    let base_curves = r.curves.len() - trims.len();
+    for (i, p) in r.grid.nodes.iter().enumerate() {
+        let uv = param_of(ex, mesh, *p);
+        for (kind, poly) in &trims {
+            // 2% of the loop's size either side of it counts as on the trim.
+            match kind {
+                TrimKind::Hole => assert!(
+                    !inside(&scaled(poly, 0.98), uv, ex.is_ring()),
+                    "node {i} in a hole"
+                ),
+                TrimKind::Outline => assert!(
+                    inside(&scaled(poly, 1.02), uv, ex.is_ring()),
+                    "node {i} outside"
+                ),
+            }
+        }
+    }
+    let on_trim: Vec<bool> = r
+        .constraints
+        .node_curve
+        .iter()
+        .map(|c| c.is_some_and(|c| c as usize >= base_curves))
+        .collect();
+    assert!(on_trim.iter().filter(|&&t| t).count() > 20);
+    let trim_min_q = r
+        .grid
+        .cells
+        .iter()
+        .zip(&r.quality.cell_q)
+        .filter(|(c, _)| c.nodes().iter().any(|&v| on_trim[v as usize]))
+        .map(|(_, &q)| q)
+        .fold(f64::INFINITY, f64::min);
+    assert!(trim_min_q >= min_q, "min q along the trims {trim_min_q}");
+}
+
+#[test]
+fn trimmed_sun_valley_meets_table_3() {
+    let ex = Example::SunValleyTrimmed;
+    let (mesh, r) = run(ex, Pattern::M4);
+    assert_eq!(r.resolved.topology, Topology::Ring);
+    check_trimmed(ex, &mesh, &r);
+    let q = &r.quality;
+    assert!(q.q_mean.unwrap() >= 0.987, "{q}");
+    // Against the untrimmed mapping grid at the same mean edge length (paper: 5.24 / 3.69).
+    let l = q.edge_length_mean.unwrap();
+    let mapping = [Pattern::M3, Pattern::M4]
+        .map(|p| {
+            let g = Example::SunValley.mapping_grid(p, r.resolved.n, l);
+            springgrid::quality::evaluate(&g).delta_mean.unwrap()
+        })
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    let delta = q.delta_mean.unwrap();
+    assert!(delta <= 1.42 * mapping, "δ {delta} vs mapping {mapping}");
+}
+
+#[test]
+fn patch_with_a_hole() {
+    for pattern in [Pattern::M4, Pattern::M1] {
+        let ex = Example::PatchHole;
+        let (mesh, r) = run(ex, pattern);
+        check_trimmed(ex, &mesh, &r);
+        assert!(r.quality.q_mean.unwrap() > 0.98, "{pattern}: {}", r.quality);
+    }
+}
+
+#[test]
+fn patch_cut_to_a_free_outline() {
+    for pattern in [Pattern::M4, Pattern::M1] {
+        let ex = Example::PatchOutline;
+        let (mesh, r) = run(ex, pattern);
+        check_trimmed(ex, &mesh, &r);
+        assert!(r.quality.q_mean.unwrap() > 0.98, "{pattern}: {}", r.quality);
+        // Nothing of the patch's own boundary is left: every boundary node is on the outline.
+        assert!(
+            r.constraints
+                .node_curve
+                .iter()
+                .all(|c| c.is_none_or(|c| c == 4))
+        );
+    }
+}
+
+#[test]
+fn bad_trims_are_refused_with_their_reason() {
+    let ex = Example::Patch;
+    let mesh = ex.mesh(30, 20);
+    let o = GridOptions::DEFAULT.with_size(GridSize::Counts { n: 8, m: 6 });
+    let trim = |pts: Vec<(f64, f64, f64)>| GridInputs {
+        trims: vec![springgrid::Trim::hole(
+            pts.into_iter()
+                .map(|(u, v, dz)| ex.point(u, v) + springgrid::DVec3::new(0.0, 0.0, dz))
+                .collect(),
+        )],
+        ..GridInputs::default()
+    };
+    let err = |i: &GridInputs| {
+        generate_with(&mesh, i, &o, &mut |_, _, _| true)
+            .unwrap_err()
+            .to_string()
+    };
+    let off = trim(vec![(0.4, 0.4, 0.0), (0.6, 0.4, 9.0), (0.5, 0.6, 0.0)]);
+    assert!(err(&off).contains("leaves the surface"), "{}", err(&off));
+    let eight = trim(vec![
+        (0.3, 0.3, 0.0),
+        (0.7, 0.7, 0.0),
+        (0.7, 0.3, 0.0),
+        (0.3, 0.7, 0.0),
+    ]);
+    assert!(err(&eight).contains("cross"), "{}", err(&eight));
+    let two = trim(vec![(0.3, 0.3, 0.0), (0.7, 0.7, 0.0)]);
+    assert!(err(&two).contains("at least 3"), "{}", err(&two));
+    let everything = trim(vec![
+        (-0.1, -0.1, 0.0),
+        (1.1, -0.1, 0.0),
+        (1.1, 1.1, 0.0),
+        (-0.1, 1.1, 0.0),
+    ]);
+    let e = generate_with(
+        &mesh,
+        &GridInputs {
+            tolerance: Some(50.0),
+            ..everything
+        },
+        &o,
+        &mut |_, _, _| true,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("removed"), "{e}");
+}
