@@ -2,6 +2,7 @@
 
 mod anchors;
 mod invariants;
+mod many_sided;
 mod patch;
 mod pipeline_errors;
 mod ring;

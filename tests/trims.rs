@@ -86,7 +86,11 @@ fn scaled(poly: &[(f64, f64)], f: f64) -> Vec<(f64, f64)> {
 /// issue's 0.5 for triangles; quads, whose cut cells are Eq. 18's corner triangles, are
 /// reported in the README against 0.45).
 fn check_trimmed(ex: Example, mesh: &SurfaceMesh, r: &GridResult) {
-    let min_q = if r.resolved.pattern.is_triangular() { 0.5 } else { 0.45 };
+    let min_q = if r.resolved.pattern.is_triangular() {
+        0.5
+    } else {
+        0.45
+    };
     invariants::check_trimmed(mesh, r);
     let trims = ex.trim_uv();
     let base_curves = r.curves.len() - trims.len();

@@ -382,6 +382,11 @@ impl From<CornerSpec> for sg_corners {
                 given: true,
                 vertices: v,
             },
+            // Not expressible in this struct; no default of the library is grouped.
+            CornerSpec::Grouped { .. } => Self {
+                given: false,
+                vertices: [0; 4],
+            },
         }
     }
 }

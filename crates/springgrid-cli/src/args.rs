@@ -124,6 +124,12 @@ pub struct GenerateArgs {
     /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
     #[arg(long, default_value = "auto")]
     pub corners: String,
+    /// Group the boundary curves into four sides (paper 7.2): four counts of consecutive
+    /// curves, optionally `@k` for the curve vertex that is corner 0 (curves are numbered in
+    /// boundary order from the loop's first vertex), e.g. `2,1,2,2` or `1,2,2,2@1`. Points
+    /// inside merged sides hold their nearest boundary node. Overrides --corners.
+    #[arg(long)]
+    pub sides: Option<String>,
     /// Grid size control (paper section 6, Eqs. 15-17): cells grade with the surface.
     #[arg(long)]
     pub size_control: bool,

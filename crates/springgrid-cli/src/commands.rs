@@ -48,6 +48,28 @@ fn parse_corners(s: &str) -> Result<CornerSpec, String> {
     }
 }
 
+fn parse_sides(s: &str) -> Result<CornerSpec, String> {
+    let (counts, first) = match s.split_once('@') {
+        Some((c, f)) => (
+            c,
+            f.trim()
+                .parse::<u32>()
+                .map_err(|_| format!("--sides: '{f}' after @ is not a curve number"))?,
+        ),
+        None => (s, 0),
+    };
+    let v: Result<Vec<u32>, _> = counts.split(',').map(|t| t.trim().parse::<u32>()).collect();
+    match v {
+        Ok(v) if v.len() == 4 => Ok(CornerSpec::Grouped {
+            counts: [v[0], v[1], v[2], v[3]],
+            first,
+        }),
+        _ => Err(format!(
+            "--sides takes four curve counts a,b,c,d (optionally @first), not '{s}'"
+        )),
+    }
+}
+
 fn coefficients(s: &SpringArgs) -> SpringCoefficients {
     SpringCoefficients {
         k_g: s.k_g,
@@ -94,9 +116,10 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         (_, _, Some(l)) => GridSize::EdgeLength(l),
         _ => GridSize::EdgeLength(default_l),
     };
-    let corners = match (parse_corners(&a.corners)?, example_corners) {
-        (CornerSpec::Auto, Some(c)) => c,
-        (c, _) => c,
+    let corners = match (parse_corners(&a.corners)?, example_corners, &a.sides) {
+        (_, _, Some(sides)) => parse_sides(sides)?,
+        (CornerSpec::Auto, Some(c), None) => c,
+        (c, _, None) => c,
     };
     let mut options = GridOptions::DEFAULT
         .with_size(size)

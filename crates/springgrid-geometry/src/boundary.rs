@@ -4,6 +4,7 @@
 use std::fmt;
 
 use crate::surface_mesh::SurfaceMesh;
+use crate::tolerance;
 
 /// How the four corners of a patch are chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -14,6 +15,16 @@ pub enum CornerSpec {
     Auto,
     /// Four boundary vertex indices, in any order.
     Vertices([u32; 4]),
+    /// A grouping of the boundary curves into four sides (paper 7.2, Figs. 22-26): the
+    /// boundary's curve vertices (see [`curve_vertices`]) cut it into curves, numbered in
+    /// loop order from the loop's start; side `k` takes `counts[k]` consecutive curves, and
+    /// corner 0 is curve vertex `first`. The counts must add up to the number of curves.
+    Grouped {
+        /// Curves per side, each at least 1.
+        counts: [u32; 4],
+        /// The curve vertex that is corner 0.
+        first: u32,
+    },
 }
 
 /// What is wrong with the requested sides.
@@ -27,6 +38,12 @@ pub enum SidesError {
     RepeatedCorner { vertex: u32 },
     /// The boundary loop is too short to make four sides.
     TooFewBoundaryVertices { found: usize },
+    /// A side grouping that does not give four sides of the boundary's curves.
+    BadGrouping {
+        curves: usize,
+        counts: [u32; 4],
+        first: u32,
+    },
 }
 
 impl fmt::Display for SidesError {
@@ -55,6 +72,17 @@ impl fmt::Display for SidesError {
                 f,
                 "the boundary loop has only {found} vertices: four sides need at least 4 (refine the mesh)"
             ),
+            Self::BadGrouping {
+                curves,
+                counts,
+                first,
+            } => write!(
+                f,
+                "the side grouping {}+{}+{}+{} from curve {first} does not make four sides of the \
+                 boundary's {curves} curves: give four counts, each at least 1, adding up to {curves}, \
+                 and a first curve below {curves}",
+                counts[0], counts[1], counts[2], counts[3]
+            ),
         }
     }
 }
@@ -72,6 +100,9 @@ pub struct PatchSides {
     pub corners: [u32; 4],
     /// The four sides, each a chain of vertex indices from corner `k` to corner `k+1`.
     pub sides: [Vec<u32>; 4],
+    /// Curve vertices inside a side (where merged boundary curves meet, paper 7.2): the grid
+    /// holds its nearest boundary node on each by a point constraint.
+    pub merged: Vec<u32>,
 }
 
 impl PatchSides {
@@ -110,6 +141,29 @@ impl PatchSides {
                 at
             }
             CornerSpec::Auto => detect_corners(mesh, lp),
+            CornerSpec::Grouped { counts, first } => {
+                let curves = curve_vertices(mesh);
+                let total: u64 = counts.iter().map(|&c| u64::from(c)).sum();
+                if curves.len() < 4
+                    || counts.contains(&0)
+                    || total != curves.len() as u64
+                    || first as usize >= curves.len()
+                {
+                    return Err(SidesError::BadGrouping {
+                        curves: curves.len(),
+                        counts,
+                        first,
+                    });
+                }
+                let mut k = first as usize;
+                let mut at = Vec::with_capacity(4);
+                for &c in &counts {
+                    let v = curves[k % curves.len()];
+                    at.push(lp.iter().position(|&w| w == v).unwrap_or(0));
+                    k += c as usize;
+                }
+                at
+            }
         };
         if at.len() != 4 {
             at.truncate(4);
@@ -128,7 +182,15 @@ impl PatchSides {
             }
             side
         });
-        Ok(Self { corners, sides })
+        let merged = curve_vertices(mesh)
+            .into_iter()
+            .filter(|v| !corners.contains(v))
+            .collect();
+        Ok(Self {
+            corners,
+            sides,
+            merged,
+        })
     }
 
     /// Side `k` oriented so that opposite sides run the same way: sides 0 and 1 as stored,
@@ -140,6 +202,24 @@ impl PatchSides {
         }
         s
     }
+}
+
+/// The curve vertices of a single-loop boundary, in loop order from its start: where the
+/// boundary turns by more than [`tolerance::CURVE_VERTEX_TURN`] (a kink between two
+/// boundary curves, or a corner).
+pub fn curve_vertices(mesh: &SurfaceMesh) -> Vec<u32> {
+    let sums = mesh.angle_sums();
+    mesh.boundary_loops()
+        .first()
+        .map(|lp| {
+            lp.iter()
+                .copied()
+                .filter(|&v| {
+                    (sums[v as usize] - std::f64::consts::PI).abs() > tolerance::CURVE_VERTEX_TURN
+                })
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// Indices into `lp` of the four sharpest corners, in loop order.
@@ -218,6 +298,72 @@ mod tests {
                 .map(|_| &s.corners[0])
                 .and(Some(&s.corners[3]))
         );
+    }
+
+    /// A rectangle whose bottom side has a kink at vertex 3 (pushed down) and whose top side
+    /// has one at vertex 31: six boundary curves.
+    fn kinked(nx: usize, ny: usize) -> SurfaceMesh {
+        let m = rect(nx, ny);
+        let mut p = m.positions().to_vec();
+        for i in 0..=nx {
+            let tent = 1.0 - (i as f64 - 3.0).abs() / 3.0;
+            p[i].y -= 1.5 * tent;
+            let top = ny * (nx + 1) + i;
+            p[top].y += 1.2 * (1.0 - (i as f64 - 3.0).abs() / 3.0);
+        }
+        SurfaceMesh::new(p, m.triangles().to_vec()).unwrap()
+    }
+
+    #[test]
+    fn merged_sides_and_groupings() {
+        let m = kinked(6, 4);
+        assert_eq!(curve_vertices(&m), vec![0, 3, 6, 34, 31, 28]);
+        // Auto corners are the four right angles; the kinks are merged vertices.
+        let s = PatchSides::new(&m, CornerSpec::Auto).unwrap();
+        let mut c = s.corners;
+        c.sort_unstable();
+        assert_eq!(c, [0, 6, 28, 34]);
+        let mut merged = s.merged.clone();
+        merged.sort_unstable();
+        assert_eq!(merged, vec![3, 31]);
+        // Grouping 2 + 1 + 2 + 1 from curve 0: the same sides.
+        let g = PatchSides::new(
+            &m,
+            CornerSpec::Grouped {
+                counts: [2, 1, 2, 1],
+                first: 0,
+            },
+        )
+        .unwrap();
+        assert_eq!(g.corners, [0, 6, 34, 28]);
+        // 1 + 2 + 1 + 2 from curve 0 puts corners on the kinks instead.
+        let g = PatchSides::new(
+            &m,
+            CornerSpec::Grouped {
+                counts: [1, 2, 1, 2],
+                first: 0,
+            },
+        )
+        .unwrap();
+        assert_eq!(g.corners, [0, 3, 34, 31]);
+        let mut merged = g.merged.clone();
+        merged.sort_unstable();
+        assert_eq!(merged, vec![6, 28]);
+        for bad in [([2, 1, 2, 2], 0), ([2, 1, 3, 0], 0), ([2, 1, 2, 1], 6)] {
+            let err = PatchSides::new(
+                &m,
+                CornerSpec::Grouped {
+                    counts: bad.0,
+                    first: bad.1,
+                },
+            )
+            .unwrap_err();
+            assert!(
+                matches!(err, SidesError::BadGrouping { curves: 6, .. }),
+                "{err}"
+            );
+            assert!(err.to_string().contains("adding up to 6"));
+        }
     }
 
     #[test]

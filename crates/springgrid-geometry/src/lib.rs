@@ -14,7 +14,7 @@ mod surface_mesh;
 pub mod tolerance;
 
 pub use annulus_map::{AnnulusMap, unwrap_near};
-pub use boundary::{CornerSpec, PatchSides, SidesError};
+pub use boundary::{CornerSpec, PatchSides, SidesError, curve_vertices};
 pub use closest_point::{SurfaceIndex, SurfacePoint, closest_on_triangle};
 pub use glam::{DVec2, DVec3};
 pub use grid::{Cell, Edge, Grid, NodeMatrix};

@@ -19,3 +19,7 @@ pub const BARYCENTRIC_SLACK: f64 = 1e-9;
 /// Signed-area threshold below which a parameter-plane triangle counts as flipped
 /// (relative to the mean parameter-triangle area).
 pub const FLIP_AREA_RELATIVE: f64 = 1e-12;
+
+/// Turning angle (radians) beyond which a boundary vertex is a curve vertex: a kink where two
+/// boundary curves meet (15°).
+pub const CURVE_VERTEX_TURN: f64 = 15.0 * std::f64::consts::PI / 180.0;

@@ -32,17 +32,21 @@ pub enum Example {
     /// `sunvalley` trimmed by two closed curves, two openings in the funnel wall (paper
     /// Fig. 33): `sunvalley-trimmed`.
     SunValleyTrimmed,
+    /// A roof over a plan with seven boundary curves (paper 7.2, Fig. 22): the patch's four
+    /// corners plus kinks in three of its sides (`seven-sided`).
+    SevenSided,
 }
 
 impl Example {
     /// All examples.
-    pub const ALL: [Example; 6] = [
+    pub const ALL: [Example; 7] = [
         Example::Patch,
         Example::Waist,
         Example::SunValley,
         Example::PatchHole,
         Example::PatchOutline,
         Example::SunValleyTrimmed,
+        Example::SevenSided,
     ];
 
     /// The untrimmed surface the example is gridded on.
@@ -116,6 +120,7 @@ impl Example {
             Example::PatchHole => "patch-hole",
             Example::PatchOutline => "patch-outline",
             Example::SunValleyTrimmed => "sunvalley-trimmed",
+            Example::SevenSided => "seven-sided",
         }
     }
 
@@ -134,6 +139,9 @@ impl Example {
             Example::PatchHole => "the patch with an elliptic hole of about 14 x 12 m",
             Example::PatchOutline => "the patch cut to a free lobed outline inside it",
             Example::SunValleyTrimmed => "the Sun Valley funnel with two openings in its wall",
+            Example::SevenSided => {
+                "a 60 x 40 m roof whose plan has seven boundary curves: kinks in three sides"
+            }
         }
     }
 
@@ -143,7 +151,7 @@ impl Example {
             Example::Patch => 1.2,
             Example::Waist => 1.0,
             Example::SunValley | Example::SunValleyTrimmed => 2.5,
-            Example::PatchHole | Example::PatchOutline => 1.2,
+            Example::PatchHole | Example::PatchOutline | Example::SevenSided => 1.2,
         }
     }
 
@@ -157,6 +165,23 @@ impl Example {
                 let y = 20.0 * t + 1.8 * (PI * u).sin();
                 let z = 9.0 * (1.0 - 0.75 * s * s) * (1.0 - 0.55 * t * t) + 2.5 * s * t
                     - 1.0 * (PI * u).sin() * t;
+                DVec3::new(x, y, z)
+            }
+            Example::SevenSided => {
+                // Kinks at u = 0.5 on the bottom side, u = 0.6 on the top, v = 0.5 on the left:
+                // each tent is zero at the corners, so they stay put.
+                let tent = |x: f64, at: f64| {
+                    if x <= at {
+                        x / at
+                    } else {
+                        (1.0 - x) / (1.0 - at)
+                    }
+                };
+                let (s, t) = (2.0 * u - 1.0, 2.0 * v - 1.0);
+                let x = 30.0 * s - 6.0 * tent(v, 0.5) * (1.0 - u);
+                let y = 20.0 * t - 7.0 * tent(u, 0.5) * (1.0 - v) + 6.0 * tent(u, 0.6) * v;
+                let (a, b) = (x / 30.0, y / 20.0);
+                let z = 9.0 * (1.0 - 0.75 * a * a) * (1.0 - 0.55 * b * b) + 2.5 * a * b;
                 DVec3::new(x, y, z)
             }
             Example::Waist => {
@@ -255,7 +280,7 @@ impl Example {
     /// The default mesh resolution `(nu, nv)`.
     pub fn default_resolution(self) -> (usize, usize) {
         match self.base() {
-            Example::Patch => (90, 60),
+            Example::Patch | Example::SevenSided => (90, 60),
             Example::Waist => (100, 40),
             _ => (160, 40),
         }
@@ -334,7 +359,7 @@ mod tests {
 
     #[test]
     fn meshes_are_valid_single_patches() {
-        for e in [Example::Patch, Example::Waist] {
+        for e in [Example::Patch, Example::Waist, Example::SevenSided] {
             let m = e.mesh(20, 12);
             assert_eq!(m.boundary_loops().len(), 1);
             assert_eq!(m.triangles().len(), 2 * 20 * 12);
@@ -355,6 +380,13 @@ mod tests {
         let w = bottom.iter().map(|p| p.x).fold(f64::MIN, f64::max)
             - bottom.iter().map(|p| p.x).fold(f64::MAX, f64::min);
         assert!((w - 30.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn seven_sided_has_seven_boundary_curves() {
+        let (nu, nv) = Example::SevenSided.default_resolution();
+        let m = Example::SevenSided.mesh(nu, nv);
+        assert_eq!(springgrid_geometry::curve_vertices(&m).len(), 7);
     }
 
     #[test]

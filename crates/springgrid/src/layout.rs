@@ -24,6 +24,8 @@ pub(crate) struct Layout {
     pub sides: [Option<u32>; 4],
     /// Whether the four matrix corners are held on their points.
     pub fixed_corners: bool,
+    /// Points inside merged sides (paper 7.2): each holds its nearest boundary node.
+    pub side_points: Vec<springgrid_geometry::DVec3>,
     pub resolved: Resolved,
     /// Per mesh vertex, its parameter-plane point (patch: LSCM; ring: `(θ, ρ)` scaled to the
     /// ring's mean circumference), and the period of the first coordinate for a ring.
@@ -173,6 +175,11 @@ pub(crate) fn patch_layout(
         curves: initial.sides.to_vec(),
         sides: [Some(0), Some(1), Some(2), Some(3)],
         fixed_corners: true,
+        side_points: sides
+            .merged
+            .iter()
+            .map(|&v| mesh.positions()[v as usize])
+            .collect(),
         resolved: Resolved {
             topology: Topology::Patch,
             n,
@@ -282,6 +289,7 @@ pub(crate) fn ring_layout(
         curves: ring.loops.to_vec(),
         sides: [Some(0), None, Some(1), None],
         fixed_corners: false,
+        side_points: Vec::new(),
         resolved: Resolved {
             topology: Topology::Ring,
             n,

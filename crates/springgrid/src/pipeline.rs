@@ -140,6 +140,7 @@ pub fn generate_with(
         mut curves,
         sides,
         fixed_corners,
+        side_points,
         resolved,
         plane,
         distortion,
@@ -153,6 +154,7 @@ pub fn generate_with(
         matrix: &initial,
         sides,
         fixed_corners,
+        side_points: &side_points,
     };
     let mut constraints = boundary.constraints(&all, &curves);
     anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors);
@@ -324,6 +326,8 @@ struct MatrixBoundary<'a> {
     /// Curve of row 0, the last column, the last row, column 0.
     sides: [Option<u32>; 4],
     fixed_corners: bool,
+    /// Vertices inside merged sides, each holding its nearest boundary node.
+    side_points: &'a [DVec3],
 }
 
 impl MatrixBoundary<'_> {
@@ -352,6 +356,28 @@ impl MatrixBoundary<'_> {
                 points.push(PointConstraint {
                     node: i as u32,
                     target: self.matrix.at(r as usize, c as usize),
+                });
+            }
+        }
+        // Paper 7.2: "point constraint springs that only work on the boundary vertices of
+        // the grid are set at the vertices of each merged boundary curve".
+        for &p in self.side_points {
+            let nearest = (0..matrix_node.len())
+                .filter(|&i| node_curve[i].is_some() && points.iter().all(|q| q.node as usize != i))
+                .min_by(|&i, &j| {
+                    let d = |k: usize| {
+                        self.matrix.positions[self
+                            .matrix
+                            .index(matrix_node[k].0 as usize, matrix_node[k].1 as usize)
+                            as usize]
+                            .distance_squared(p)
+                    };
+                    d(i).total_cmp(&d(j))
+                });
+            if let Some(i) = nearest {
+                points.push(PointConstraint {
+                    node: i as u32,
+                    target: p,
                 });
             }
         }
