@@ -139,6 +139,11 @@
 #define SG_TOPOLOGY_RING 2
 
 /**
+ * Three boundary curves (paper 7.2): a patch with its longest side split at the middle.
+ */
+#define SG_TOPOLOGY_THREE_SIDED 3
+
+/**
  * Initial lines: straight segments in the parameter plane, as in the paper.
  */
 #define SG_LINES_STRAIGHT 0

@@ -7,5 +7,6 @@ mod patch;
 mod pipeline_errors;
 mod ring;
 mod stages;
+mod three_sided;
 mod trims;
 mod waist;

@@ -48,6 +48,8 @@ pub const SG_TOPOLOGY_AUTO: u32 = 0;
 pub const SG_TOPOLOGY_PATCH: u32 = 1;
 /// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
 pub const SG_TOPOLOGY_RING: u32 = 2;
+/// Three boundary curves (paper 7.2): a patch with its longest side split at the middle.
+pub const SG_TOPOLOGY_THREE_SIDED: u32 = 3;
 
 /// Initial lines: straight segments in the parameter plane, as in the paper.
 pub const SG_LINES_STRAIGHT: u32 = 0;
@@ -269,8 +271,10 @@ fn topology_from(v: u32) -> Result<Topology> {
         SG_TOPOLOGY_AUTO => Ok(Topology::Auto),
         SG_TOPOLOGY_PATCH => Ok(Topology::Patch),
         SG_TOPOLOGY_RING => Ok(Topology::Ring),
+        SG_TOPOLOGY_THREE_SIDED => Ok(Topology::ThreeSided),
         v => Err(Error::invalid(format!(
-            "topology {v} is not SG_TOPOLOGY_AUTO (0), SG_TOPOLOGY_PATCH (1) or SG_TOPOLOGY_RING (2)"
+            "topology {v} is not SG_TOPOLOGY_AUTO (0), SG_TOPOLOGY_PATCH (1), SG_TOPOLOGY_RING (2) \
+             or SG_TOPOLOGY_THREE_SIDED (3)"
         ))),
     }
 }
@@ -280,6 +284,7 @@ pub(crate) fn topology_to(t: Topology) -> u32 {
         Topology::Auto => SG_TOPOLOGY_AUTO,
         Topology::Patch => SG_TOPOLOGY_PATCH,
         Topology::Ring => SG_TOPOLOGY_RING,
+        Topology::ThreeSided => SG_TOPOLOGY_THREE_SIDED,
     }
 }
 

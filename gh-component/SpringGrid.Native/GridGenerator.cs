@@ -2,30 +2,76 @@ using System;
 
 namespace SpringGrid.Native
 {
-    /// <summary>The whole spring net-like pipeline (sg_generate).</summary>
+    /// <summary>The whole spring net-like pipeline (sg_generate, and sg_generate_with for trims and anchors).</summary>
     public static class GridGenerator
     {
-        /// <summary>Runs LSCM, initial grid, node adjustment, connection, relaxation and quality on
-        /// the four-sided patch <paramref name="surface"/>. <paramref name="options"/> null means the
-        /// defaults. <paramref name="progress"/> (stage, iteration, residual), called on this thread
-        /// at each stage start (iteration 0) and after each relaxation step, returns false to cancel:
-        /// the call then throws SpringGridException with <see cref="Status.Cancelled"/>. An exception
-        /// thrown by <paramref name="progress"/> cancels the run and is rethrown here unchanged.
-        /// Other failures: SpringGridException with the library's message.</summary>
+        /// <summary>Runs parameterization, initial grid, node adjustment, connection, relaxation and
+        /// quality on <paramref name="surface"/>: a four-sided patch or a ring (two boundary loops),
+        /// as <see cref="GenerateOptions.Topology"/> says (by default from the boundary loops).
+        /// <paramref name="options"/> null means the defaults. <paramref name="progress"/> (stage,
+        /// iteration, residual), called on this thread at each stage start (iteration 0) and after
+        /// each relaxation step, returns false to cancel: the call then throws SpringGridException
+        /// with <see cref="Status.Cancelled"/>. An exception thrown by <paramref name="progress"/>
+        /// cancels the run and is rethrown here unchanged. Other failures: SpringGridException with
+        /// the library's message.</summary>
         public static GridResult Generate(Surface surface, GenerateOptions options = null,
             Func<Stage, long, double, bool> progress = null)
         {
             if (surface == null) throw new ArgumentNullException("surface");
             var native = (options ?? GenerateOptions.Default()).ToNative();
+            var h = surface.Handle;
+            return Run(progress, "sg_generate", (ProgressFn fn, out GridResultHandle r) =>
+                NativeMethods.sg_generate(h, ref native, fn, IntPtr.Zero, out r));
+        }
+
+        /// <summary><see cref="Generate(Surface, GenerateOptions, Func{Stage, long, double, bool})"/> with
+        /// trim loops and anchors (sg_generate_with, ABI 2; paper 7.3, 7.4 and 4.1.3): the grid is
+        /// generated on the untrimmed <paramref name="surface"/>, filtered against the trims (stage
+        /// <see cref="Stage.Filtering"/>, between Connection and Relaxation) and relaxed with the new
+        /// boundary nodes held on their loops and each anchor holding its node. Null
+        /// <paramref name="inputs"/> is plain sg_generate (empty inputs give the same grid through sg_generate_with). Besides Generate's errors:
+        /// ArgumentNullException / ArgumentException for null or ragged arrays (see
+        /// <see cref="GridInputs"/>), SpringGridException InvalidArgument for NaN or infinite points,
+        /// a loop of fewer than 3 points, an unknown kind or a bad tolerance, and InvalidGeometry for
+        /// a trim off the surface, crossing loops, an anchor too far from the surface or trims that
+        /// leave no cell.</summary>
+        public static GridResult Generate(Surface surface, GenerateOptions options, GridInputs inputs,
+            Func<Stage, long, double, bool> progress = null)
+        {
+            if (surface == null) throw new ArgumentNullException("surface");
+            if (inputs == null) return Generate(surface, options, progress);
+            return Generate(surface, options, inputs.Flatten(), progress);
+        }
+
+        internal static GridResult Generate(Surface surface, GenerateOptions options, FlatGridInputs inputs,
+            Func<Stage, long, double, bool> progress)
+        {
+            if (surface == null) throw new ArgumentNullException("surface");
+            var native = (options ?? GenerateOptions.Default()).ToNative();
+            var h = surface.Handle;
+            return Run(progress, "sg_generate_with", (ProgressFn fn, out GridResultHandle r) =>
+            {
+                using (var pins = new Pins())
+                {
+                    var i = inputs.Pin(pins);
+                    return NativeMethods.sg_generate_with(h, ref native, ref i, fn, IntPtr.Zero, out r);
+                }
+            });
+        }
+
+        private delegate Status GenerateCall(ProgressFn progress, out GridResultHandle result);
+
+        private static GridResult Run(Func<Stage, long, double, bool> progress, string function, GenerateCall call)
+        {
             var bridge = ProgressBridge.Create(progress);
             var progressFn = bridge == null ? null : bridge.Fn;
             GridResultHandle h;
-            var status = NativeMethods.sg_generate(surface.Handle, ref native, progressFn, IntPtr.Zero, out h);
+            var status = call(progressFn, out h);
             GC.KeepAlive(progressFn); // native code held the delegate's thunk until here
             using (h)
             {
                 if (bridge != null) bridge.RethrowIfFailed();
-                Interop.Check(status, "sg_generate");
+                Interop.Check(status, function);
                 return Read(h);
             }
         }
@@ -111,32 +157,53 @@ namespace SpringGrid.Native
         }
     }
 
-    /// <summary>Spring-net relaxation of a grid on a surface (sg_relax), without curve or point constraints.</summary>
+    /// <summary>Spring-net relaxation of a grid on a surface (sg_relax), optionally with curve and
+    /// point constraints (<see cref="RelaxConstraints"/>).</summary>
     public static class Relaxation
     {
         /// <summary>Relaxes a copy of the grid (<paramref name="nodes"/>, <paramref name="cells"/> as in
         /// <see cref="Quality.Evaluate"/>, <paramref name="lines"/> 3 indices a v b per fairness line or
         /// null) on <paramref name="surface"/> and returns the relaxed nodes; the surface alone holds
-        /// the nodes. Progress and cancellation as in <see cref="GridGenerator.Generate"/>.</summary>
+        /// the nodes. Progress and cancellation as in <see cref="GridGenerator.Generate(Surface, GenerateOptions, Func{Stage, long, double, bool})"/>.</summary>
         public static double[] Relax(Surface surface, double[] nodes, int[] cells, int[] lines = null,
             RelaxOptions options = null, Func<Stage, long, double, bool> progress = null)
         {
             RelaxReport report;
-            return Relax(surface, nodes, cells, lines, options, progress, out report);
+            return Relax(surface, nodes, cells, lines, null, options, progress, out report);
         }
 
         public static double[] Relax(Surface surface, double[] nodes, int[] cells, int[] lines,
             RelaxOptions options, Func<Stage, long, double, bool> progress, out RelaxReport report)
         {
+            return Relax(surface, nodes, cells, lines, null, options, progress, out report);
+        }
+
+        /// <summary>As above, with <paramref name="constraints"/> (null for none): nodes held on
+        /// polylines (Eq. 10) and at points (Eq. 11), strictly unless the options say otherwise.
+        /// Constraints that do not fit the grid (a node_curve of the wrong length, an unknown curve,
+        /// a curve of fewer than 2 points, a node out of range, NaN points) are a SpringGridException
+        /// InvalidArgument with the library's message.</summary>
+        public static double[] Relax(Surface surface, double[] nodes, int[] cells, int[] lines, RelaxConstraints constraints,
+            RelaxOptions options, Func<Stage, long, double, bool> progress, out RelaxReport report)
+        {
             if (surface == null) throw new ArgumentNullException("surface");
             var native = (options ?? RelaxOptions.Default()).ToNative();
+            var flat = constraints == null ? null : constraints.Flatten();
             using (var g = Grid.Create(nodes, cells, lines))
             {
                 var bridge = ProgressBridge.Create(progress);
                 var progressFn = bridge == null ? null : bridge.Fn;
                 GridHandle outGrid;
                 SgRelaxReport rep;
-                var status = NativeMethods.sg_relax(surface.Handle, g, IntPtr.Zero, ref native, progressFn, IntPtr.Zero, out outGrid, out rep);
+                Status status;
+                if (flat == null)
+                    status = NativeMethods.sg_relax(surface.Handle, g, IntPtr.Zero, ref native, progressFn, IntPtr.Zero, out outGrid, out rep);
+                else
+                    using (var pins = new Pins())
+                    {
+                        var c = flat.Pin(pins);
+                        status = NativeMethods.sg_relax_constrained(surface.Handle, g, ref c, ref native, progressFn, IntPtr.Zero, out outGrid, out rep);
+                    }
                 GC.KeepAlive(progressFn);
                 using (outGrid)
                 {

@@ -34,4 +34,10 @@ namespace SpringGrid.Native
         public GridResultHandle() : base(true) { }
         protected override bool ReleaseHandle() { NativeMethods.sg_grid_result_free(handle); return true; }
     }
+
+    internal sealed class FilterResultHandle : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public FilterResultHandle() : base(true) { }
+        protected override bool ReleaseHandle() { NativeMethods.sg_filter_result_free(handle); return true; }
+    }
 }

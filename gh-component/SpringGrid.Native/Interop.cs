@@ -1,6 +1,7 @@
 // Helpers shared by the managed API: status to exception, the two-call array pattern, the
 // progress-callback bridge and index conversion.
 using System;
+using System.Collections.Generic;
 using System.Runtime.ExceptionServices;
 using System.Runtime.InteropServices;
 using System.Text;
@@ -115,6 +116,28 @@ namespace SpringGrid.Native
         internal void RethrowIfFailed()
         {
             if (error != null) error.Throw();
+        }
+    }
+
+    /// <summary>Managed arrays pinned for one native call whose struct argument points at them
+    /// (sg_grid_inputs, sg_constraints): <c>using (var pins = new Pins()) { s.field = pins.Of(array); call(); }</c>.
+    /// The GC cannot move a pinned array; Dispose unpins all. Null or empty arrays give NULL.</summary>
+    internal sealed class Pins : IDisposable
+    {
+        private readonly List<GCHandle> handles = new List<GCHandle>();
+
+        internal IntPtr Of(Array array)
+        {
+            if (array == null || array.Length == 0) return IntPtr.Zero;
+            var h = GCHandle.Alloc(array, GCHandleType.Pinned);
+            handles.Add(h);
+            return h.AddrOfPinnedObject();
+        }
+
+        public void Dispose()
+        {
+            foreach (var h in handles) h.Free();
+            handles.Clear();
         }
     }
 }

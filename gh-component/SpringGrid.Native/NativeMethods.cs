@@ -1,11 +1,13 @@
-// P/Invoke declarations of libspringgrid's C ABI (include/springgrid.h, ABI version 1).
+// P/Invoke declarations of libspringgrid's C ABI (include/springgrid.h, ABI version 2).
 //
 // Layout rules, checked against the C compiler's offsetof by tests/BindingTests.cs:
 // - size_t is UIntPtr (pointer-sized on every platform Rhino runs on);
 // - C `bool` is a `byte` field (0/1): every struct stays blittable, so the `*_default()`
 //   functions can return it by value and no marshalling copy is made; the managed option
 //   classes (Options.cs) convert to and from `bool`;
-// - fixed C arrays (`uint32_t vertices[4]`) are spelled out as separate fields, for the same reason.
+// - fixed C arrays (`uint32_t vertices[4]`) are spelled out as separate fields, for the same reason;
+// - pointer fields (sg_grid_inputs, sg_constraints) are IntPtr to arrays pinned by Pins (Interop.cs)
+//   for the duration of the call (no unsafe code: mcs runs with -unsafe-).
 // - handles are SafeHandle subclasses (Handles.cs): the marshaller adds a reference for the
 //   duration of each call, so a handle cannot be freed while native code uses it.
 using System;
@@ -57,6 +59,17 @@ namespace SpringGrid.Native
     }
 
     [StructLayout(LayoutKind.Sequential)]
+    internal struct SgFilterOptions
+    {
+        public double remove_at_most;
+        public double keep_above;
+        public double triangle_keep_above;
+        public byte remove_ears;
+        public double ear_keep_above;
+        public byte cut_corners;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
     internal struct SgGenerateOptions
     {
         public uint size;
@@ -73,6 +86,39 @@ namespace SpringGrid.Native
         public SgLscmOptions lscm;
         public SgRelaxOptions node_adjustment;
         public SgRelaxOptions relaxation;
+        // ABI 2
+        public uint topology;
+        public double ring_grid_edge;
+        public SgFilterOptions filter;
+    }
+
+    /// <summary>sg_grid_inputs (ABI 2): every pointer is a pinned managed array or IntPtr.Zero.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    internal struct SgGridInputs
+    {
+        public IntPtr trim_points;       // const double *, 3 per point
+        public UIntPtr trim_point_count;
+        public IntPtr trim_loop_sizes;   // const uint32_t *
+        public IntPtr trim_kinds;        // const uint32_t *, NULL = all holes
+        public UIntPtr trim_loop_count;
+        public IntPtr anchor_points;     // const double *, 3 per anchor
+        public IntPtr anchor_nodes;      // const uint32_t *, row col per anchor, NULL = nearest
+        public UIntPtr anchor_count;
+        public double tolerance;
+    }
+
+    /// <summary>sg_constraints of sg_relax: every pointer is a pinned managed array or IntPtr.Zero.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    internal struct SgConstraints
+    {
+        public IntPtr curve_points;        // const double *, x y z
+        public IntPtr curve_point_counts;  // const size_t *
+        public UIntPtr curve_count;
+        public IntPtr node_curve;          // const uint32_t *, per node
+        public UIntPtr node_curve_count;
+        public IntPtr point_nodes;         // const uint32_t *
+        public IntPtr point_targets;       // const double *, x y z
+        public UIntPtr point_count;
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -105,6 +151,7 @@ namespace SpringGrid.Native
         public SgRelaxReport node_adjustment;
         public SgRelaxReport relaxation;
         public double lscm_angle_distortion;
+        public uint topology; // ABI 2
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -134,6 +181,8 @@ namespace SpringGrid.Native
         [DllImport(Lib, CallingConvention = Cc)] internal static extern SgRelaxOptions sg_relax_options_default();
         [DllImport(Lib, CallingConvention = Cc)] internal static extern SgLscmOptions sg_lscm_options_default();
         [DllImport(Lib, CallingConvention = Cc)] internal static extern SgSpringCoefficients sg_spring_coefficients_default();
+        [DllImport(Lib, CallingConvention = Cc)] internal static extern SgFilterOptions sg_filter_options_default();
+        [DllImport(Lib, CallingConvention = Cc)] internal static extern SgGridInputs sg_grid_inputs_default();
 
         // surface
         [DllImport(Lib, CallingConvention = Cc)]
@@ -190,15 +239,36 @@ namespace SpringGrid.Native
         internal static extern Status sg_quality_vertex_delta(QualityHandle q, double[] buf, UIntPtr len, out UIntPtr needed);
         [DllImport(Lib, CallingConvention = Cc)] internal static extern void sg_quality_free(IntPtr q);
 
-        // relaxation (without constraints: NULL constraints means the surface alone holds the nodes)
+        // relaxation: with constraints, or NULL (IntPtr.Zero) for the surface alone
         [DllImport(Lib, CallingConvention = Cc)]
         internal static extern Status sg_relax(SurfaceHandle s, GridHandle g, IntPtr constraints, ref SgRelaxOptions options,
             ProgressFn progress, IntPtr userData, out GridHandle outGrid, out SgRelaxReport report);
+        [DllImport(Lib, CallingConvention = Cc, EntryPoint = "sg_relax")]
+        internal static extern Status sg_relax_constrained(SurfaceHandle s, GridHandle g, ref SgConstraints constraints,
+            ref SgRelaxOptions options, ProgressFn progress, IntPtr userData, out GridHandle outGrid, out SgRelaxReport report);
+
+        // filtering (ABI 2)
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_filter(GridHandle g, double[] nodeUv, UIntPtr nodeCount, double[] loopPoints,
+            UIntPtr loopPointCount, uint[] loopSizes, uint[] loopKinds, UIntPtr loopCount, double period,
+            ref SgFilterOptions options, out FilterResultHandle result);
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_filter_result_grid(FilterResultHandle r, out GridHandle grid);
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_filter_result_node_origin(FilterResultHandle r, uint[] buf, UIntPtr len, out UIntPtr needed);
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_filter_result_trim_loops(FilterResultHandle r, uint[] buf, UIntPtr len, out UIntPtr needed);
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_filter_result_ratios(FilterResultHandle r, double[] buf, UIntPtr len, out UIntPtr needed);
+        [DllImport(Lib, CallingConvention = Cc)] internal static extern void sg_filter_result_free(IntPtr r);
 
         // pipeline
         [DllImport(Lib, CallingConvention = Cc)]
         internal static extern Status sg_generate(SurfaceHandle s, ref SgGenerateOptions options, ProgressFn progress,
             IntPtr userData, out GridResultHandle result);
+        [DllImport(Lib, CallingConvention = Cc)]
+        internal static extern Status sg_generate_with(SurfaceHandle s, ref SgGenerateOptions options, ref SgGridInputs inputs,
+            ProgressFn progress, IntPtr userData, out GridResultHandle result);
         [DllImport(Lib, CallingConvention = Cc)] internal static extern UIntPtr sg_grid_result_node_count(GridResultHandle r);
         [DllImport(Lib, CallingConvention = Cc)] internal static extern UIntPtr sg_grid_result_cell_count(GridResultHandle r);
         [DllImport(Lib, CallingConvention = Cc)]

@@ -5,7 +5,13 @@ using System;
 namespace SpringGrid.Native
 {
     /// <summary>Pipeline stages reported to the progress callback (SG_STAGE_*).</summary>
-    public enum Stage : uint { Parameterization = 0, InitialGrid = 1, NodeAdjustment = 2, Connection = 3, Relaxation = 4, Quality = 5 }
+    /// <remarks>The numbers are the C constants, not the order in time: <see cref="Filtering"/> (ABI 2,
+    /// only with trims) comes between <see cref="Connection"/> and <see cref="Relaxation"/>.</remarks>
+    public enum Stage : uint
+    {
+        Parameterization = 0, InitialGrid = 1, NodeAdjustment = 2, Connection = 3, Relaxation = 4, Quality = 5,
+        Filtering = 6,
+    }
 
     /// <summary>Cell patterns (SG_PATTERN_M1..M4).</summary>
     public enum Pattern : uint { M1 = 1, M2 = 2, M3 = 3, M4 = 4 }
@@ -18,7 +24,57 @@ namespace SpringGrid.Native
 
     public enum InitialLines : uint { Straight = 0, Blended = 1 }
 
-    public enum Example : uint { Patch = 0, Waist = 1 }
+    /// <summary>The built-in example surfaces (SG_EXAMPLE_*). SunValley is a ring (ABI 2): its
+    /// <see cref="ExampleInfo.Corners"/> are all -1.</summary>
+    public enum Example : uint { Patch = 0, Waist = 1, SunValley = 2 }
+
+    /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: one boundary loop is a
+    /// patch, two a ring.</summary>
+    public enum Topology : uint { Auto = 0, Patch = 1, Ring = 2 }
+
+    /// <summary>What a trim loop does (SG_TRIM_*, ABI 2): a hole removes the grid inside it
+    /// (paper 7.3), an outline keeps only the grid inside it (paper 7.4).</summary>
+    public enum TrimKind : uint { Hole = 0, Outline = 1 }
+
+    /// <summary>Thresholds of the grid filter (sg_filter_options, paper Eqs. 18-19): S_in / S_out of
+    /// a cell against the trimmed region. The library checks the values (InvalidArgument).</summary>
+    public sealed class FilterOptions
+    {
+        /// <summary>A quad with S_in / S_out at most this is removed (Eq. 18). Default 1/3.</summary>
+        public double RemoveAtMost;
+        /// <summary>A quad above this is kept whole; in between, its best corner triangle stays (Eq. 18). Default 3.</summary>
+        public double KeepAbove;
+        /// <summary>A triangle above this is kept (Eq. 19). Default 1.</summary>
+        public double TriangleKeepAbove;
+        /// <summary>Remove ears left on a created boundary. Default true.</summary>
+        public bool RemoveEars;
+        /// <summary>An ear whose own ratio is at least this stays. Default infinity (all go).</summary>
+        public double EarKeepAbove;
+        /// <summary>Cut convex two-triangle corners of the created boundary. Default true.</summary>
+        public bool CutCorners;
+
+        /// <summary>The library's defaults (sg_filter_options_default).</summary>
+        public static FilterOptions Default()
+        {
+            Library.EnsureLoaded();
+            return new FilterOptions(NativeMethods.sg_filter_options_default());
+        }
+
+        internal FilterOptions(SgFilterOptions o)
+        {
+            RemoveAtMost = o.remove_at_most; KeepAbove = o.keep_above; TriangleKeepAbove = o.triangle_keep_above;
+            RemoveEars = o.remove_ears != 0; EarKeepAbove = o.ear_keep_above; CutCorners = o.cut_corners != 0;
+        }
+
+        internal SgFilterOptions ToNative()
+        {
+            return new SgFilterOptions
+            {
+                remove_at_most = RemoveAtMost, keep_above = KeepAbove, triangle_keep_above = TriangleKeepAbove,
+                remove_ears = RelaxOptions.B(RemoveEars), ear_keep_above = EarKeepAbove, cut_corners = RelaxOptions.B(CutCorners),
+            };
+        }
+    }
 
     /// <summary>Spring coefficients (paper section 4.3), N/m; drag kg/s. See sg_spring_coefficients.</summary>
     public sealed class SpringCoefficients
@@ -105,6 +161,13 @@ namespace SpringGrid.Native
         public int[] LscmPins;
         public RelaxOptions NodeAdjustment;
         public RelaxOptions Relaxation;
+        /// <summary>Patch, ring or from the number of boundary loops (the default). ABI 2.</summary>
+        public Topology Topology;
+        /// <summary>Factor on k_g for rings, finite and non-negative (default 0.05): a weak
+        /// uniform-length pull that lets the cells grade with the ring's circumference. ABI 2.</summary>
+        public double RingGridEdge;
+        /// <summary>Filtering against the trims of <see cref="GridInputs"/>. ABI 2.</summary>
+        public FilterOptions Filter;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -124,6 +187,9 @@ namespace SpringGrid.Native
             LscmPins = o.lscm.pins_given != 0 ? new[] { (int)o.lscm.pin0, (int)o.lscm.pin1 } : null;
             NodeAdjustment = new RelaxOptions(o.node_adjustment);
             Relaxation = new RelaxOptions(o.relaxation);
+            Topology = (Topology)o.topology;
+            RingGridEdge = o.ring_grid_edge;
+            Filter = new FilterOptions(o.filter);
         }
 
         internal SgGenerateOptions ToNative()
@@ -132,6 +198,7 @@ namespace SpringGrid.Native
             if (M < 0) throw new ArgumentOutOfRangeException("M", "must not be negative");
             if (NodeAdjustment == null) throw new ArgumentNullException("NodeAdjustment");
             if (Relaxation == null) throw new ArgumentNullException("Relaxation");
+            if (Filter == null) throw new ArgumentNullException("Filter");
             return new SgGenerateOptions
             {
                 size = (uint)Size,
@@ -144,6 +211,9 @@ namespace SpringGrid.Native
                 lscm = Lscm.NativeOptions(LscmPins),
                 node_adjustment = NodeAdjustment.ToNative(),
                 relaxation = Relaxation.ToNative(),
+                topology = (uint)Topology,
+                ring_grid_edge = RingGridEdge,
+                filter = Filter.ToNative(),
             };
         }
     }

@@ -55,8 +55,11 @@ namespace SpringGrid.Native
         public Phase Phase;
         public Pattern Pattern;
         public RelaxReport NodeAdjustment, Relaxation;
-        /// <summary>Largest angle distortion of the parameterization, radians.</summary>
+        /// <summary>Largest angle distortion of the LSCM parameterization, radians; NaN for a ring
+        /// (which uses its cylinder map, not LSCM).</summary>
         public double LscmAngleDistortion;
+        /// <summary>Patch or Ring: what the surface was gridded as (never Auto). ABI 2.</summary>
+        public Topology Topology;
 
         internal GenerateReport(SgGenerateReport r)
         {
@@ -64,6 +67,7 @@ namespace SpringGrid.Native
             LinePair = (LinePair)r.line_pair; Phase = (Phase)r.phase; Pattern = (Pattern)r.pattern;
             NodeAdjustment = new RelaxReport(r.node_adjustment); Relaxation = new RelaxReport(r.relaxation);
             LscmAngleDistortion = r.lscm_angle_distortion;
+            Topology = (Topology)r.topology;
         }
     }
 
@@ -94,6 +98,28 @@ namespace SpringGrid.Native
         public double[] VertexDelta;
         public QualitySummary Summary;
         public GenerateReport Report;
+
+        public int NodeCount { get { return Nodes.Length / 3; } }
+        public int CellCount { get { return Cells.Length / 4; } }
+    }
+
+    /// <summary>What <see cref="Filtering"/>.Filter
+    /// produced, copied into managed arrays.</summary>
+    public sealed class FilterResult
+    {
+        /// <summary>The kept nodes, 3 doubles each (unmoved: a subset of the input's).</summary>
+        public double[] Nodes;
+        /// <summary>The kept cells, 4 indices into <see cref="Nodes"/> each, -1 as a triangle's 4th.</summary>
+        public int[] Cells;
+        /// <summary>The input's grid lines a v b whose nodes all stay, renumbered.</summary>
+        public int[] Lines;
+        /// <summary>Per kept node, its index in the input grid.</summary>
+        public int[] NodeOrigin;
+        /// <summary>Per kept node, the trim loop it lies on (a boundary edge the filtering created),
+        /// or -1: the nodes to hold on their loops when relaxing the result.</summary>
+        public int[] TrimLoop;
+        /// <summary>Per input cell, S_in / S_out (Eq. 18); infinity for a cell wholly inside.</summary>
+        public double[] Ratios;
 
         public int NodeCount { get { return Nodes.Length / 3; } }
         public int CellCount { get { return Cells.Length / 4; } }

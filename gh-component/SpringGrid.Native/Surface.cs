@@ -8,7 +8,7 @@ namespace SpringGrid.Native
         public int DefaultNu, DefaultNv;
         /// <summary>Default target edge length, model units (about 2,000 grid nodes).</summary>
         public double DefaultEdgeLength;
-        /// <summary>The four corner vertices, counter-clockwise from (u, v) = (0, 0).</summary>
+        /// <summary>The four corner vertices, counter-clockwise from (u, v) = (0, 0); all -1 for a ring (SunValley).</summary>
         public int[] Corners;
     }
 

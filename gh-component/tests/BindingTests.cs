@@ -156,14 +156,15 @@ internal static class BindingTests
         var want = Environment.GetEnvironmentVariable("SPRINGGRID_EXPECTED_VERSION");
         if (!string.IsNullOrEmpty(want)) Equal(want, Library.Version, "version");
         Equal(Library.ExpectedAbiVersion, Library.AbiVersion, "ABI version");
-        Equal(1u, Library.ExpectedAbiVersion, "binding's ABI version");
+        Equal(2u, Library.ExpectedAbiVersion, "binding's ABI version");
     }
 
     private static void TestAbiMismatchIsAClearError()
     {
-        var e = Throws<InvalidOperationException>(() => Library.CheckAbi(2), "ABI 2");
-        True(e.Message.Contains("ABI version 2") && e.Message.Contains("ABI version 1"), e.Message);
-        Library.CheckAbi(1);
+        var e = Throws<InvalidOperationException>(() => Library.CheckAbi(1), "ABI 1");
+        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 2"), e.Message);
+        Throws<InvalidOperationException>(() => Library.CheckAbi(3), "ABI 3");
+        Library.CheckAbi(2);
     }
 
     private static void TestStatusNames()
@@ -187,6 +188,9 @@ internal static class BindingTests
             { "sg_relax_options", typeof(SgRelaxOptions) }, { "sg_generate_options", typeof(SgGenerateOptions) },
             { "sg_quality_summary", typeof(SgQualitySummary) }, { "sg_relax_report", typeof(SgRelaxReport) },
             { "sg_generate_report", typeof(SgGenerateReport) }, { "sg_example_info", typeof(SgExampleInfo) },
+            // ABI 2
+            { "sg_filter_options", typeof(SgFilterOptions) }, { "sg_grid_inputs", typeof(SgGridInputs) },
+            { "sg_constraints", typeof(SgConstraints) },
         };
         // C arrays are spelled out as fields; the array's offset is its first element's.
         var rename = new Dictionary<string, string>
@@ -194,6 +198,7 @@ internal static class BindingTests
             { "sg_corners.vertices", "v0" }, { "sg_lscm_options.pins", "pin0" }, { "sg_example_info.corners", "c0" },
         };
         int checkedLines = 0;
+        var seen = new HashSet<string>();
         foreach (var line in File.ReadAllLines(path))
         {
             var p = line.Split(' ');
@@ -208,8 +213,10 @@ internal static class BindingTests
                 Equal(want, Marshal.OffsetOf(t, f).ToInt64(), "offsetof(" + p[0] + ", " + p[1] + ")");
             }
             checkedLines++;
+            seen.Add(p[0]);
         }
-        True(checkedLines > 40, "layout file too short");
+        True(checkedLines >= 82, "layout file too short: " + checkedLines + " lines");
+        True(seen.SetEquals(types.Keys), "layout.c checks every mirrored struct");
     }
 
     private static void TestDefaultsMirrorTheHeader()
@@ -227,6 +234,26 @@ internal static class BindingTests
         Equal(27.0, o.Relaxation.Coefficients.Drag, "drag"); Equal(0.8, o.Relaxation.Coefficients.Fg, "f_g");
         Equal(1e-4, o.Relaxation.Tolerance, "tolerance");
         True(o.Relaxation.StrictSurface && o.Relaxation.StrictCurves && o.Relaxation.StrictPoints, "strict");
+        // ABI 2
+        Equal(Topology.Auto, o.Topology, "topology");
+        Equal(0.05, o.RingGridEdge, "ring grid edge");
+        var f = FilterOptions.Default();
+        foreach (var fo in new[] { f, o.Filter })
+        {
+            Equal(1.0 / 3.0, fo.RemoveAtMost, "remove at most"); Equal(3.0, fo.KeepAbove, "keep above");
+            Equal(1.0, fo.TriangleKeepAbove, "triangle keep above");
+            True(fo.RemoveEars && fo.CutCorners && double.IsPositiveInfinity(fo.EarKeepAbove), "ears and corners");
+        }
+        var gi = NativeMethods.sg_grid_inputs_default();
+        var mine = new GridInputs();
+        True(mine.IsEmpty && gi.trim_loop_count == UIntPtr.Zero && gi.anchor_count == UIntPtr.Zero
+            && gi.trim_points == IntPtr.Zero && gi.anchor_nodes == IntPtr.Zero, "no inputs");
+        Equal(gi.tolerance, mine.Tolerance, "GridInputs tolerance = sg_grid_inputs_default's");
+        // Options survive the round trip to the C struct.
+        o.Topology = Topology.Ring; o.RingGridEdge = 0.25; o.Filter.KeepAbove = 4; o.Filter.RemoveEars = false;
+        var n = o.ToNative();
+        True(n.topology == 2 && n.ring_grid_edge == 0.25 && n.filter.keep_above == 4 && n.filter.remove_ears == 0
+            && n.filter.cut_corners == 1, "to native");
     }
 
     // ---- surface
@@ -294,6 +321,12 @@ internal static class BindingTests
             True(new HashSet<int>(info.Corners).SetEquals(s.PatchCorners()), "and the detected ones");
         }
         Fails(Status.InvalidArgument, null, () => Surface.GetExampleInfo((Example)9), "unknown example");
+        // The ring has no corners.
+        var ring = Surface.GetExampleInfo(Example.SunValley, 40, 10);
+        SameInts(new[] { -1, -1, -1, -1 }, ring.Corners, "ring corners");
+        True(ring.DefaultEdgeLength > 0, "ring edge length");
+        using (var s = Surface.FromExample(Example.SunValley, 40, 10))
+            Equal(2, s.BoundaryLoopCount, "ring boundary loops");
     }
 
     private static void TestLastErrorIsPerThread()
@@ -489,8 +522,24 @@ internal static class BindingTests
             if (t < 10 || t > 13) holed.AddRange(tris.Skip(3 * t).Take(3)); // drop 2 quads of the middle row
         using (var holedSurface = Surface.FromMesh(xyz, holed.ToArray()))
         {
+            // ABI 2: two boundary loops are a ring by default; asked for a patch, it is not one.
             Equal(2, holedSurface.BoundaryLoopCount, "boundary loops");
-            Fails(Status.InvalidGeometry, "2 boundary loops", () => GridGenerator.Generate(holedSurface), "two boundary loops");
+            var patch = Small();
+            patch.Topology = Topology.Patch;
+            Fails(Status.InvalidGeometry, "the surface has 2", () => GridGenerator.Generate(holedSurface, patch), "two boundary loops as a patch");
+            var badTopology = Small();
+            badTopology.Topology = (Topology)7;
+            Fails(Status.InvalidArgument, null, () => GridGenerator.Generate(holedSurface, badTopology), "unknown topology");
+        }
+        // Three boundary loops are neither a patch nor a ring.
+        SquareMesh(6, 6, 0, out xyz, out tris);
+        var twoHoles = new List<int>();
+        for (int t = 0; t < tris.Length / 3; t++)
+            if (t != 14 && t != 15 && t != 56 && t != 57) twoHoles.AddRange(tris.Skip(3 * t).Take(3));
+        using (var three = Surface.FromMesh(xyz, twoHoles.ToArray()))
+        {
+            Equal(3, three.BoundaryLoopCount, "boundary loops");
+            Fails(Status.InvalidGeometry, "3 boundary loops", () => GridGenerator.Generate(three, Small()), "three boundary loops");
         }
     }
 
@@ -518,6 +567,8 @@ internal static class BindingTests
                 return true;
             });
             True(r.NodeCount == 8 * 7, "result with a callback");
+            Equal(Topology.Patch, r.Report.Topology, "a patch's topology");
+            True(!double.IsNaN(r.Report.LscmAngleDistortion), "a patch's LSCM distortion");
         }
         SameInts(new[] { 0, 1, 2, 3, 4, 5 }, stages.Select(x => (int)x).ToArray(), "stages");
         True(iterationsGrow, "iterations count up from 1 in a stage");
@@ -665,40 +716,355 @@ internal static class BindingTests
             Throws<CallbackBoom>(() => Relaxation.Relax(s, r.Nodes, r.Cells, null, o, (st, it, res) => { throw new CallbackBoom("x"); }), "relax callback exception");
         }
     }
-    // ---- the pending ABI 2 entry point (PendingAbi2.cs): real argument checks, then an honest failure
 
-    private static void TestTrimAndAnchorNeedAbi2()
+    // ---- ABI 2: rings
+
+    private static void TestSunValleyRing()
     {
-        True(!PendingAbi2.IsAvailable, "ABI 2 entry point available with an ABI 1 binding");
-        var square = new double[] { 0, 0, 0, 10, 0, 0, 10, 10, 0, 0, 10, 0 };
-        var c = new GridConstraints { FirstIsOuter = true };
-        True(c.IsEmpty, "new constraints are empty");
-        c.Loops.Add(square);
-        var e = Throws<AbiFeatureMissingException>(() => PendingAbi2.EnsureAvailable(c), "one loop");
-        True(e.Message.StartsWith("trimming needs springgrid ABI 2", StringComparison.Ordinal), e.Message);
-        True(e.Message.Contains("1 trim loop"), e.Message);
-        Equal(2u, e.RequiredAbi, "required ABI"); Equal(1u, e.LoadedAbi, "loaded ABI");
-        True(e is NotSupportedException, "a NotSupportedException");
-
-        var anchors = new GridConstraints { Anchors = new double[] { 1, 2, 3 } };
-        True(Throws<AbiFeatureMissingException>(() => PendingAbi2.EnsureAvailable(anchors), "anchors").Message.Contains("1 anchor"), "anchor count in message");
-
-        // Bad input is reported as such, before the ABI.
-        var twoPoints = new GridConstraints();
-        twoPoints.Loops.Add(new double[] { 0, 0, 0, 1, 0, 0 });
-        True(Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(twoPoints), "2-point loop").Message.Contains("at least 3"), "loop size message");
-        var nan = new GridConstraints { Anchors = new[] { 0, double.NaN, 0 } };
-        True(Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(nan), "NaN anchor").Message.Contains("NaN"), "NaN message");
-        Throws<ArgumentException>(() => PendingAbi2.EnsureAvailable(new GridConstraints { Anchors = new double[] { 1, 2 } }), "anchors not x y z");
-        Throws<ArgumentNullException>(() => PendingAbi2.EnsureAvailable(null), "null constraints");
-
-        using (var s = Surface.FromExample(Example.Patch, 12, 8))
+        using (var s = Surface.FromExample(Example.SunValley, 80, 20))
         {
-            var r = GridGenerator.Generate(s, Small());
-            Throws<ArgumentNullException>(() => PendingAbi2.TrimAndAnchor(null, r.Nodes, r.Cells, c), "null surface");
-            Throws<ArgumentException>(() => PendingAbi2.TrimAndAnchor(s, r.Nodes, r.Cells.Take(5).ToArray(), c), "cells not 4-wide");
-            var t = Throws<AbiFeatureMissingException>(() => PendingAbi2.TrimAndAnchor(s, r.Nodes, r.Cells, c), "trim a real grid");
-            True(t.Message.StartsWith("trimming needs springgrid ABI 2", StringComparison.Ordinal), t.Message);
+            Equal(2, s.BoundaryLoopCount, "two boundary loops");
+            var o = GenerateOptions.Default();
+            o.Size = SizeMode.EdgeLength;
+            o.EdgeLength = 5.0;
+            var r = GridGenerator.Generate(s, o);
+            Equal(Topology.Ring, r.Report.Topology, "topology");
+            True(r.Summary.QMean > 0.98, "q mean " + r.Summary.QMean);
+            Equal(0L, r.Summary.SingularVertices, "singular vertices");
+            True(double.IsNaN(r.Report.LscmAngleDistortion), "no LSCM on a ring: NaN distortion, got " + r.Report.LscmAngleDistortion);
+            // Asking for the ring explicitly gives the same grid, bit for bit.
+            o.Topology = Topology.Ring;
+            BitsEqual(r.Nodes, GridGenerator.Generate(s, o).Nodes, "topology ring = auto");
+            o.Topology = Topology.Patch;
+            Fails(Status.InvalidGeometry, null, () => GridGenerator.Generate(s, o), "a ring as a patch");
+            o.Topology = Topology.Auto;
+            o.RingGridEdge = -1;
+            Fails(Status.InvalidArgument, "ring_grid_edge", () => GridGenerator.Generate(s, o), "negative ring_grid_edge");
+        }
+    }
+
+    // ---- ABI 2: trims and anchors through sg_generate_with
+
+    private const double HoleX = 6.0, HoleY = 4.0, HoleR = 2.0;
+
+    /// <summary>The plate z of tests/c's square_mesh(24, 16) scaled by 1/2: 12 x 8.</summary>
+    private static double PlateZ(double x, double y) { return 0.05 * Math.Sin(0.7 * 2 * x) * Math.Cos(0.5 * 2 * y); }
+
+    private static Surface Plate()
+    {
+        double[] xyz; int[] tris;
+        SquareMesh(24, 16, 0.05, out xyz, out tris);
+        for (int k = 0; k < xyz.Length; k += 3) { xyz[k] *= 0.5; xyz[k + 1] *= 0.5; }
+        return Surface.FromMesh(xyz, tris);
+    }
+
+    private static double[] Circle(int k = 48)
+    {
+        var c = new double[3 * k];
+        for (int i = 0; i < k; i++)
+        {
+            double a = 2.0 * 3.14159265358979 * i / k;
+            double x = HoleX + HoleR * Math.Cos(a), y = HoleY + HoleR * Math.Sin(a);
+            c[3 * i] = x; c[3 * i + 1] = y; c[3 * i + 2] = PlateZ(x, y);
+        }
+        return c;
+    }
+
+    private static readonly double[] AnchorPoint = { 2.02, 2.03, 0.05 * Math.Sin(0.7 * 4.04) * Math.Cos(0.5 * 4.06) };
+
+    private static GridInputs HoleAndAnchor()
+    {
+        return new GridInputs().AddTrim(Circle(), TrimKind.Hole).AddAnchor((double[])AnchorPoint.Clone());
+    }
+
+    private static GenerateOptions PlateOptions()
+    {
+        var o = GenerateOptions.Default();
+        o.Size = SizeMode.EdgeLength;
+        o.EdgeLength = 0.5;
+        return o;
+    }
+
+    private static void TestPlateWithAHoleAndAnAnchor()
+    {
+        using (var s = Plate())
+        {
+            var stages = new List<Stage>();
+            var r = GridGenerator.Generate(s, PlateOptions(), HoleAndAnchor(), (st, it, res) =>
+            {
+                if (stages.Count == 0 || stages[stages.Count - 1] != st) stages.Add(st);
+                return true;
+            });
+            int inside = 0, anchored = 0;
+            for (int i = 0; i < r.NodeCount; i++)
+            {
+                double dx = r.Nodes[3 * i] - HoleX, dy = r.Nodes[3 * i + 1] - HoleY;
+                if (Math.Sqrt(dx * dx + dy * dy) < HoleR - 0.01) inside++;
+                double ax = r.Nodes[3 * i] - AnchorPoint[0], ay = r.Nodes[3 * i + 1] - AnchorPoint[1];
+                if (Math.Sqrt(ax * ax + ay * ay) < 1e-3) anchored++;
+            }
+            Equal(0, inside, "nodes inside the hole");
+            Equal(1, anchored, "nodes on the anchor");
+            True(r.Summary.QMin > 0.3 && r.Summary.QMean > 0.95, "q min " + r.Summary.QMin + ", q mean " + r.Summary.QMean);
+            Equal(r.NodeCount, r.VertexDelta.Length, "delta per node");
+            Equal(r.CellCount, r.CellQ.Length, "q per cell");
+            // Filtering comes between connection and relaxation in time.
+            SameInts(new[] { 0, 1, 2, 3, 6, 4, 5 }, stages.Select(x => (int)x).ToArray(), "stages with a trim");
+
+            // Empty inputs are sg_generate's grid (through sg_generate_with), null is sg_generate itself.
+            var plain = GridGenerator.Generate(s, PlateOptions());
+            BitsEqual(plain.Nodes, GridGenerator.Generate(s, PlateOptions(), new GridInputs()).Nodes, "empty inputs");
+            BitsEqual(plain.Nodes, GridGenerator.Generate(s, PlateOptions(), (GridInputs)null).Nodes, "null inputs");
+            True(plain.NodeCount > r.NodeCount, "the hole removed nodes");
+
+            // An outline keeps only the grid inside it.
+            var outline = new GridInputs().AddTrim(Circle(), TrimKind.Outline);
+            var disc = GridGenerator.Generate(s, PlateOptions(), outline);
+            for (int i = 0; i < disc.NodeCount; i++)
+            {
+                double dx = disc.Nodes[3 * i] - HoleX, dy = disc.Nodes[3 * i + 1] - HoleY;
+                True(Math.Sqrt(dx * dx + dy * dy) < HoleR + 0.01, "node " + i + " outside the outline");
+            }
+            // An anchor at a named matrix node instead of the nearest one.
+            var named = new GridInputs().AddAnchor((double[])AnchorPoint.Clone(), 2, 3);
+            var rn = GridGenerator.Generate(s, PlateOptions(), named);
+            True(Enumerable.Range(0, rn.NodeCount).Any(i => Math.Abs(rn.Nodes[3 * i] - AnchorPoint[0]) < 1e-3
+                && Math.Abs(rn.Nodes[3 * i + 1] - AnchorPoint[1]) < 1e-3), "a node on the named anchor");
+        }
+    }
+
+    private static void TestCancelAtTheFilteringStage()
+    {
+        using (var s = Plate())
+        {
+            int seen = 0;
+            var after = new List<Stage>();
+            Fails(Status.Cancelled, null, () => GridGenerator.Generate(s, PlateOptions(), HoleAndAnchor(), (st, it, res) =>
+            {
+                if (seen > 0) after.Add(st);
+                if (st != Stage.Filtering) return true;
+                seen++;
+                return false;
+            }), "cancel at filtering");
+            Equal(1, seen, "filtering callbacks");
+            Equal(0, after.Count, "callbacks after the cancel");
+            // A throwing callback at the filtering stage is rethrown as itself.
+            Throws<CallbackBoom>(() => GridGenerator.Generate(s, PlateOptions(), HoleAndAnchor(), (st, it, res) =>
+            {
+                if (st == Stage.Filtering) throw new CallbackBoom("filtering");
+                return true;
+            }), "throw at filtering");
+        }
+    }
+
+    private static void TestGridInputErrors()
+    {
+        using (var s = Plate())
+        {
+            var o = PlateOptions();
+            Action<string, Status, string, Action<GridInputs>> bad = (what, status, text, change) =>
+            {
+                var i = HoleAndAnchor();
+                change(i);
+                Fails(status, text, () => GridGenerator.Generate(s, o, i), what);
+            };
+            bad("NaN trim point", Status.InvalidArgument, "NaN", i => i.Trims[0].Points[4] = double.NaN);
+            bad("infinite trim point", Status.InvalidArgument, null, i => i.Trims[0].Points[4] = double.PositiveInfinity);
+            bad("NaN anchor", Status.InvalidArgument, "NaN", i => i.Anchors[0].Point[1] = double.NaN);
+            bad("2-point loop", Status.InvalidArgument, "at least 3", i => i.AddTrim(new double[] { 1, 1, 0, 2, 1, 0 }));
+            bad("unknown kind", Status.InvalidArgument, "kind 7", i => i.Trims[0].Kind = (TrimKind)7);
+            bad("trim off the surface", Status.InvalidGeometry, "leaves the surface", i => i.Trims[0].Points[4] += 5.0);
+            bad("figure eight", Status.InvalidGeometry, "cross", i =>
+            {
+                i.Trims[0].Points = new double[] { 4, 2, 0, 8, 6, 0, 8, 2, 0, 4, 6, 0 };
+                i.Tolerance = 1.0;
+            });
+            bad("anchor far from the surface", Status.InvalidGeometry, "from the surface", i => i.Anchors[0].Point = new double[] { 2, 2, 40 });
+            bad("negative tolerance", Status.InvalidArgument, "tolerance", i => i.Tolerance = -1.0);
+            bad("NaN tolerance", Status.InvalidArgument, "tolerance", i => i.Tolerance = double.NaN);
+            bad("a hole over everything", Status.InvalidGeometry, "cells were removed", i =>
+            {
+                i.Trims[0].Points = new double[] { -1, -1, 0, 13, -1, 0, 13, 9, 0, -1, 9, 0 };
+                i.Tolerance = 10.0;
+            });
+            Fails(Status.InvalidArgument, "tolerance", () => GridGenerator.Generate(s, o, new GridInputs { Tolerance = -1 }), "bad tolerance, no trims");
+
+            // Loop sizes that do not add up cannot be built from GridInputs; the flat arrays can.
+            var flat = HoleAndAnchor().Flatten();
+            flat.LoopSizes[0] -= 1;
+            Fails(Status.InvalidArgument, "add up", () => GridGenerator.Generate(s, o, flat, null), "sizes not adding up");
+
+            // Managed argument errors, before any native call.
+            Throws<ArgumentNullException>(() => GridGenerator.Generate(s, o, new GridInputs().AddTrim(null)), "null loop");
+            Throws<ArgumentNullException>(() => GridGenerator.Generate(s, o, new GridInputs().AddAnchor(null)), "null anchor");
+            Throws<ArgumentException>(() => GridGenerator.Generate(s, o, new GridInputs().AddTrim(new double[] { 1, 2, 3, 4 })), "loop not x y z");
+            Throws<ArgumentException>(() => GridGenerator.Generate(s, o, new GridInputs().AddAnchor(new double[] { 1, 2 })), "anchor not x y z");
+            Throws<ArgumentNullException>(() => GridGenerator.Generate(null, o, HoleAndAnchor()), "null surface");
+            // The library stays usable, and the same surface gives the same trimmed grid.
+            True(GridGenerator.Generate(s, o, HoleAndAnchor()).NodeCount > 0, "generate after errors");
+        }
+    }
+
+    // ---- ABI 2: the filter on its own
+
+    /// <summary>tests/c's test_rings_trims_anchors: 4 x 4 unit quads (nodes row by row, uv = xy).</summary>
+    private static void QuadGrid(out double[] nodes, out int[] cells, out double[] uv)
+    {
+        nodes = new double[3 * 25];
+        uv = new double[2 * 25];
+        for (int j = 0; j < 5; j++)
+            for (int i = 0; i < 5; i++)
+            {
+                int v = 5 * j + i;
+                nodes[3 * v] = i; nodes[3 * v + 1] = j;
+                uv[2 * v] = i; uv[2 * v + 1] = j;
+            }
+        var c = new List<int>();
+        for (int j = 0; j < 4; j++)
+            for (int i = 0; i < 4; i++)
+            {
+                int a = 5 * j + i;
+                c.AddRange(new[] { a, a + 1, a + 6, a + 5 });
+            }
+        cells = c.ToArray();
+    }
+
+    /// <summary>A hole over [0.9, 3.1]²: the middle four cells wholly, the rest by a 0.1-wide strip.</summary>
+    private static readonly double[] SquareHoleUv = { 0.9, 0.9, 3.1, 0.9, 3.1, 3.1, 0.9, 3.1 };
+
+    private static void TestFilterAQuadGridWithASquareHole()
+    {
+        double[] nodes, uv; int[] cells;
+        QuadGrid(out nodes, out cells, out uv);
+        var r = Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(SquareHoleUv) });
+        Equal(12, r.CellCount, "cells kept");
+        Equal(24, r.NodeCount, "nodes kept");
+        Equal(24, r.NodeOrigin.Length, "node origins");
+        Equal(0, r.NodeOrigin[0], "origin of node 0");
+        Equal(13, r.NodeOrigin[12], "node 12, the centre, is gone");
+        for (int i = 0; i < r.NodeCount; i++)
+            for (int k = 0; k < 3; k++)
+                Equal(nodes[3 * r.NodeOrigin[i] + k], r.Nodes[3 * i + k], "kept node " + i + " is its origin");
+        Equal(24, r.TrimLoop.Length, "trim loop per node");
+        Equal(8, r.TrimLoop.Count(l => l == 0), "nodes on the trim");
+        True(r.TrimLoop.All(l => l == 0 || l == -1), "trim loops 0 or -1");
+        Equal(-1, r.TrimLoop[0], "node 0 is on no trim");
+        Equal(16, r.Ratios.Length, "a ratio per input cell");
+        True(Math.Abs(r.Ratios[0] - 99.0) < 1e-9, "corner cell ratio " + r.Ratios[0]);
+        Equal(0.0, r.Ratios[5], "a cell wholly in the hole");
+        True(r.Cells.All(c => c >= -1 && c < 24), "cells index the kept nodes");
+        Equal(0, r.Lines.Length, "no lines in, none out");
+        // The filtered grid is a valid grid.
+        Equal(12L, Quality.Evaluate(r.Nodes, r.Cells).Summary.QuadCount, "12 quads");
+
+        // Outline: only the middle.
+        var inner = Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(SquareHoleUv, TrimKind.Outline) });
+        Equal(4, inner.CellCount, "cells inside the outline");
+        // Lines are carried over.
+        var lines = new[] { 0, 1, 2, 5, 6, 7, 11, 12, 13 };
+        var withLines = Filtering.Filter(nodes, cells, lines, uv, new[] { new TrimLoop(SquareHoleUv) });
+        True(withLines.Lines.Length > 0 && withLines.Lines.Length < lines.Length, "lines through the removed centre go: " + withLines.Lines.Length / 3);
+        // No loops keeps everything.
+        Equal(16, Filtering.Filter(nodes, cells, null, uv, new TrimLoop[0]).CellCount, "no loops");
+        // A periodic plane: the same hole shifted by one period gives the same result.
+        var shifted = (double[])SquareHoleUv.Clone();
+        for (int k = 0; k < shifted.Length; k += 2) shifted[k] += 10.0;
+        Equal(12, Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(shifted) }, 10.0).CellCount, "hole one period away");
+    }
+
+    private static void TestFilterErrors()
+    {
+        double[] nodes, uv; int[] cells;
+        QuadGrid(out nodes, out cells, out uv);
+        var hole = new[] { new TrimLoop(SquareHoleUv) };
+        Fails(Status.InvalidArgument, "node_count", () => Filtering.Filter(nodes, cells, null, uv.Take(48).ToArray(), hole), "24 uv for 25 nodes");
+        Fails(Status.InvalidArgument, "period", () => Filtering.Filter(nodes, cells, null, uv, hole, -2.0), "negative period");
+        Fails(Status.InvalidArgument, null, () => Filtering.Filter(nodes, cells, null, uv, hole, double.NaN), "NaN period");
+        Fails(Status.InvalidArgument, "kind 7", () => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(SquareHoleUv, (TrimKind)7) }), "unknown kind");
+        var nanUv = (double[])uv.Clone();
+        nanUv[7] = double.NaN;
+        Fails(Status.InvalidArgument, null, () => Filtering.Filter(nodes, cells, null, nanUv, hole), "NaN uv");
+        Fails(Status.InvalidArgument, "at least 3", () => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(new[] { 0.5, 0.5, 2.5, 2.5 }) }), "2-point loop");
+        var cross = new[] { 0.9, 0.9, 3.1, 3.1, 3.1, 0.9, 0.9, 3.1 };
+        Fails(Status.InvalidGeometry, null, () => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(cross) }), "crossing loop");
+        Fails(Status.InvalidGeometry, null, () => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(new[] { -1.0, -1, 5, -1, 5, 5, -1, 5 }) }), "a hole over everything");
+        var fo = FilterOptions.Default();
+        fo.KeepAbove = 0.1;
+        Fails(Status.InvalidArgument, null, () => Filtering.Filter(nodes, cells, null, uv, hole, 0, fo), "keep_above below remove_at_most");
+        Throws<ArgumentNullException>(() => Filtering.Filter(nodes, cells, null, null, hole), "null uv");
+        Throws<ArgumentNullException>(() => Filtering.Filter(nodes, cells, null, uv, null), "null loops");
+        Throws<ArgumentNullException>(() => Filtering.Filter(null, cells, null, uv, hole), "null nodes");
+        Throws<ArgumentNullException>(() => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(null) }), "null loop points");
+        Throws<ArgumentException>(() => Filtering.Filter(nodes, cells, null, uv.Take(49).ToArray(), hole), "uv not u v");
+        Throws<ArgumentException>(() => Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(new[] { 1.0, 2, 3 }) }), "loop not u v");
+        Fails(Status.InvalidArgument, null, () => Filtering.Filter(nodes, cells.Take(60).Concat(new[] { 0, 1, 2, 99 }).ToArray(), null, uv, hole), "cell out of range");
+    }
+
+    // ---- relaxation with curve and point constraints (sg_constraints)
+
+    private static void TestRelaxTheFilteredGridWithItsTrimNodesOnTheLoop()
+    {
+        // The flat 4 x 4 plate; its grid filtered by the square hole; relaxed with the 8 trim
+        // nodes held on the hole's loop (as a closed polyline) and node 0 at a point.
+        double[] xyz; int[] tris;
+        SquareMesh(4, 4, 0, out xyz, out tris);
+        double[] nodes, uv; int[] cells;
+        QuadGrid(out nodes, out cells, out uv);
+        var f = Filtering.Filter(nodes, cells, null, uv, new[] { new TrimLoop(SquareHoleUv) });
+        var loop3d = new double[12];
+        for (int k = 0; k < 4; k++) { loop3d[3 * k] = SquareHoleUv[2 * k]; loop3d[3 * k + 1] = SquareHoleUv[2 * k + 1]; }
+        var c = new RelaxConstraints { NodeCurve = f.TrimLoop };
+        Equal(0, c.AddClosedCurve(loop3d), "curve index");
+        Equal(15, c.Curves[0].Length, "closed: the first point repeated");
+        var target = new double[] { 0.1, 0.05, 0 };
+        c.HoldNode(0, target);
+        var o = RelaxOptions.Default();
+        o.MaxIterations = 200;
+        using (var s = Surface.FromMesh(xyz, tris))
+        {
+            RelaxReport report;
+            var relaxed = Relaxation.Relax(s, f.Nodes, f.Cells, f.Lines, c, o, null, out report);
+            Equal(f.Nodes.Length, relaxed.Length, "node count kept");
+            for (int i = 0; i < f.NodeCount; i++)
+            {
+                if (f.TrimLoop[i] != 0) continue;
+                double x = relaxed[3 * i], y = relaxed[3 * i + 1];
+                // On the square's boundary: within [0.9, 3.1]² and on one of its sides.
+                double side = Math.Min(Math.Min(Math.Abs(x - 0.9), Math.Abs(x - 3.1)), Math.Min(Math.Abs(y - 0.9), Math.Abs(y - 3.1)));
+                True(side < 1e-9 && x > 0.9 - 1e-9 && x < 3.1 + 1e-9 && y > 0.9 - 1e-9 && y < 3.1 + 1e-9,
+                    "trim node " + i + " at (" + x + ", " + y + ") is off the loop");
+            }
+            for (int k = 0; k < 3; k++) True(Math.Abs(relaxed[k] - target[k]) < 1e-9, "node 0 held at its point");
+            // Without the constraints the trim nodes move off the loop's lines.
+            var free = Relaxation.Relax(s, f.Nodes, f.Cells, null, o, null, out report);
+            True(Enumerable.Range(0, f.NodeCount).Any(i => f.TrimLoop[i] == 0 && Math.Abs(free[3 * i] - relaxed[3 * i]) + Math.Abs(free[3 * i + 1] - relaxed[3 * i + 1]) > 1e-3),
+                "the constraints made a difference");
+
+            // Constraints that do not fit the grid: the library's messages.
+            var shortNodeCurve = new RelaxConstraints { NodeCurve = f.TrimLoop.Take(5).ToArray() };
+            shortNodeCurve.AddClosedCurve(loop3d);
+            Fails(Status.InvalidArgument, "for 5 nodes", () => Relaxation.Relax(s, f.Nodes, f.Cells, null, shortNodeCurve, o, null, out report), "node_curve too short");
+            var unknownCurve = new RelaxConstraints { NodeCurve = f.TrimLoop.Select(l => l == 0 ? 3 : -1).ToArray() };
+            unknownCurve.AddClosedCurve(loop3d);
+            Fails(Status.InvalidArgument, null, () => Relaxation.Relax(s, f.Nodes, f.Cells, null, unknownCurve, o, null, out report), "unknown curve");
+            var onePoint = new RelaxConstraints();
+            onePoint.AddCurve(new double[] { 1, 1, 0 });
+            onePoint.NodeCurve = Enumerable.Repeat(-1, f.NodeCount).ToArray();
+            onePoint.NodeCurve[1] = 0;
+            Fails(Status.InvalidArgument, null, () => Relaxation.Relax(s, f.Nodes, f.Cells, null, onePoint, o, null, out report), "1-point curve");
+            var farNode = new RelaxConstraints();
+            farNode.HoldNode(500, target);
+            Fails(Status.InvalidArgument, null, () => Relaxation.Relax(s, f.Nodes, f.Cells, null, farNode, o, null, out report), "point node out of range");
+            var nanTarget = new RelaxConstraints();
+            nanTarget.HoldNode(0, new[] { 0, double.NaN, 0 });
+            Fails(Status.InvalidArgument, "not finite", () => Relaxation.Relax(s, f.Nodes, f.Cells, null, nanTarget, o, null, out report), "NaN target");
+            Throws<ArgumentException>(() => new RelaxConstraints().HoldNode(0, new double[] { 1, 2 }), "target not x y z");
+            Throws<ArgumentException>(() => new RelaxConstraints().AddCurve(new double[] { 1, 2 }), "curve not x y z");
+            // Empty constraints are no constraints: the same nodes as without, bit for bit.
+            BitsEqual(free, Relaxation.Relax(s, f.Nodes, f.Cells, null, new RelaxConstraints(), o, null, out report), "empty constraints");
+            // Cancellation and a throwing callback, through the constrained call.
+            Fails(Status.Cancelled, null, () => Relaxation.Relax(s, f.Nodes, f.Cells, null, c, o, (st, it, res) => false, out report), "cancel");
+            Throws<CallbackBoom>(() => Relaxation.Relax(s, f.Nodes, f.Cells, null, c, o, (st, it, res) => { throw new CallbackBoom("x"); }, out report), "boom");
         }
     }
 }

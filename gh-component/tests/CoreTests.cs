@@ -138,6 +138,7 @@ internal static class CoreTests
         Equal(o.M, (long)Rules.Polylines.Default, "m");
         Equal(o.Pattern, (Pattern)Rules.Pattern.Default, "pattern");
         Equal(o.SizeControl, Rules.SizeControl, "size control");
+        Equal(o.Topology, (Topology)Rules.Topology.Default, "topology");
         var c = o.Relaxation.Coefficients;
         Equal(c.Kg, Rules.Kg.Default, "k_g"); Equal(c.Kf, Rules.Kf.Default, "k_f"); Equal(c.Kv, Rules.Kv.Default, "k_v");
         Equal(c.Drag, Rules.Drag.Default, "drag"); Equal(c.KFair, Rules.KFair.Default, "k_fair");
@@ -172,6 +173,7 @@ internal static class CoreTests
         True(!Rules.Pattern.Check(0, p) && !Rules.Pattern.Check(5, p) && Rules.Pattern.Check(1, p), "patterns 1-4");
         True(!Rules.RelaxationSteps.Check(0, p), "0 steps");
         True(!Rules.ColourBy.Check(2, p) && Rules.ColourBy.Check(1, p), "colour by 0/1");
+        True(Rules.Topology.Check(0, p) && Rules.Topology.Check(2, p) && !Rules.Topology.Check(3, p) && !Rules.Topology.Check(-1, p), "topology 0-2");
     }
 
     private static void TestSpringGridInputsCheck()
@@ -185,6 +187,8 @@ internal static class CoreTests
         i.Pattern = 7;
         f = i.Check(false);
         True(Has(f, Level.Error, "Drag must be a finite number") && Has(f, Level.Error, "Pattern must be from 1 to 4"), string.Join("; ", f.Messages));
+        i = new SpringGridInputs { Topology = 3 };
+        True(Has(i.Check(false), Level.Error, "Topology must be from 0 to 2"), "topology 3");
     }
 
     private static void TestInputsDriveTheLibrary()
@@ -208,6 +212,20 @@ internal static class CoreTests
         Equal(SizeMode.EdgeLength, eo.Size, "edge length mode");
         using (var s = Surface.FromExample(Example.Patch, 24, 16)) r = GridGenerator.Generate(s, eo);
         Near(6.0, r.Summary.EdgeLengthMean, 1.5, "mean edge length near the target");
+
+        // Topology: 2 grids the Sun Valley ring, 1 (patch) rejects it with the library's text.
+        var ring = new SpringGridInputs { EdgeLength = 8.0, Topology = 2 };
+        var ro = GenerateOptions.Default();
+        ring.ApplyTo(ro);
+        Equal(Topology.Ring, ro.Topology, "topology ring");
+        using (var s = Surface.FromExample(Example.SunValley, 40, 10))
+        {
+            r = GridGenerator.Generate(s, ro);
+            Equal(Topology.Ring, r.Report.Topology, "ring reported");
+            ro.Topology = Topology.Patch;
+            var m = RuntimeMessages.FromException(Throws<SpringGridException>(() => GridGenerator.Generate(s, ro), "ring as patch"));
+            True(m.Level == Level.Error && m.Text.Contains("boundary loop") && m.Text.EndsWith("(SG_INVALID_GEOMETRY)"), m.Text);
+        }
     }
 
     private static void TestPins()
@@ -249,8 +267,8 @@ internal static class CoreTests
         True(failed.Level == Level.Error && failed.Text.StartsWith("the computation failed: diverged"), failed.Text);
         var panic = RuntimeMessages.FromException(new SpringGridException("sg_lscm", Status.Panic, "SG_PANIC", "index out of bounds"));
         True(panic.Text.Contains("please report") && panic.Text.Contains("sg_lscm") && panic.Text.Contains("index out of bounds"), panic.Text);
-        var abi = RuntimeMessages.FromException(new AbiFeatureMissingException("1 trim loop(s)", 2, 1));
-        True(abi.Level == Level.Error && abi.Text.StartsWith("trimming needs springgrid ABI 2"), abi.Text);
+        var abi = RuntimeMessages.FromException(new InvalidOperationException("libspringgrid has ABI version 1 but SpringGrid.Native was built for ABI version 2"));
+        True(abi.Level == Level.Error && abi.Text.StartsWith("libspringgrid has ABI version 1"), abi.Text);
         var arg = RuntimeMessages.FromException(new ArgumentException("cells needs 4 indices per cell"));
         True(arg.Level == Level.Error && arg.Text.StartsWith("invalid input: cells needs"), arg.Text);
         Throws<ArgumentNullException>(() => RuntimeMessages.FromException(null), "null");
@@ -531,6 +549,134 @@ internal static class CoreTests
             var m = System.Text.RegularExpressions.Regex.Match(File.ReadAllText(f), "PluginInfo\\.Sub\\w+, \"(\\w+)\"\\)");
             True(m.Success, Path.GetFileName(f) + " names its icon");
             True(File.Exists(Path.Combine(dir, m.Groups[1].Value + ".png")), Path.GetFileName(f) + ": icon " + m.Groups[1].Value);
+        }
+    }
+
+    // ---- trims and anchors (Core/Trims.cs), against the real library
+
+    /// <summary>A flat 12 x 8 plate, 0.5-unit triangles (a trimmed face's untrimmed surface).</summary>
+    private static Surface Plate(out double[] xyz, out int[] tris)
+    {
+        QuadLattice(24, 16, out xyz, out tris);
+        var t = new List<int>();
+        for (int c = 0; c < tris.Length; c += 4) t.AddRange(new[] { tris[c], tris[c + 1], tris[c + 2], tris[c], tris[c + 2], tris[c + 3] });
+        tris = t.ToArray();
+        for (int k = 0; k < xyz.Length; k++) xyz[k] *= 0.5;
+        return Surface.FromMesh(xyz, tris);
+    }
+
+    private static double[] CircleXyz(double cx, double cy, double r, int k)
+    {
+        var c = new double[3 * k];
+        for (int i = 0; i < k; i++)
+        {
+            double a = 2 * Math.PI * i / k;
+            c[3 * i] = cx + r * Math.Cos(a); c[3 * i + 1] = cy + r * Math.Sin(a);
+        }
+        return c;
+    }
+
+    private static void TestFaceLoopsBecomeGridInputs()
+    {
+        var edge = new FaceLoop { IsOuter = true, AlongSurfaceEdges = true, Xyz = new double[] { 0, 0, 0, 12, 0, 0, 12, 8, 0, 0, 8, 0 } };
+        var hole = new FaceLoop { Xyz = CircleXyz(6, 4, 2, 48) };
+        var f = new Findings();
+        var g = Trims.ForGenerate(new[] { edge, hole }, new double[] { 2.02, 2.03, 0 }, f);
+        True(!f.HasErrors && g != null, string.Join("; ", f.Messages));
+        Equal(1, g.Trims.Count, "the outer loop along the surface's edges trims nothing");
+        Equal(TrimKind.Hole, g.Trims[0].Kind, "inner loop = hole");
+        Equal(1, g.Anchors.Count, "anchor");
+        True(g.Anchors[0].Row == -1 && g.Anchors[0].Column == -1, "nearest node");
+        // A real outer trim is an outline.
+        var cut = new FaceLoop { IsOuter = true, Xyz = new double[] { 1, 1, 0, 11, 1, 0, 11, 7, 0, 1, 7, 0 } };
+        var o = Trims.ForGenerate(new[] { cut, hole }, null, new Findings());
+        Equal(TrimKind.Outline, o.Trims[0].Kind, "outer = outline");
+        Equal(0, o.Anchors.Count, "no anchors");
+        True(Trims.ForGenerate(null, null, new Findings()).IsEmpty, "nothing: empty inputs");
+        // Errors.
+        var bad = new Findings();
+        True(Trims.ForGenerate(new[] { cut, cut }, null, bad) == null && Has(bad, Level.Error, "2 outer loops"), "two outer loops");
+        bad = new Findings();
+        True(Trims.ForGenerate(null, new double[] { 1, 2 }, bad) == null && Has(bad, Level.Error, "x y z"), "ragged anchors");
+        bad = new Findings();
+        True(Trims.ForGenerate(null, new[] { 1, double.NaN, 0 }, bad) == null && Has(bad, Level.Error, "Anchor 0"), "NaN anchor");
+
+        // What the component then runs: the hole, the outline and the anchor hold in the result.
+        double[] xyz; int[] tris;
+        using (var s = Plate(out xyz, out tris))
+        {
+            var opts = GenerateOptions.Default();
+            new SpringGridInputs { EdgeLength = 0.5 }.ApplyTo(opts);
+            var r = GridGenerator.Generate(s, opts, g);
+            int inside = 0, anchored = 0;
+            for (int i = 0; i < r.NodeCount; i++)
+            {
+                double dx = r.Nodes[3 * i] - 6, dy = r.Nodes[3 * i + 1] - 4;
+                if (Math.Sqrt(dx * dx + dy * dy) < 1.99) inside++;
+                if (Math.Abs(r.Nodes[3 * i] - 2.02) < 1e-3 && Math.Abs(r.Nodes[3 * i + 1] - 2.03) < 1e-3) anchored++;
+            }
+            Equal(0, inside, "no node in the hole");
+            Equal(1, anchored, "one node on the anchor");
+            var ro = GridGenerator.Generate(s, opts, o);
+            for (int i = 0; i < ro.NodeCount; i++)
+                True(ro.Nodes[3 * i] > 0.99 && ro.Nodes[3 * i] < 11.01 && ro.Nodes[3 * i + 1] > 0.99 && ro.Nodes[3 * i + 1] < 7.01, "node " + i + " inside the outline");
+            // A hole off the surface: the library's message as an Error.
+            var far = Trims.ForGenerate(new[] { new FaceLoop { Xyz = CircleXyz(6, 4, 2, 48).Select((v, k) => k % 3 == 2 ? 30.0 : v).ToArray() } }, null, new Findings());
+            var m = RuntimeMessages.FromException(Throws<SpringGridException>(() => GridGenerator.Generate(s, opts, far), "trim off the surface"));
+            True(m.Level == Level.Error && m.Text.Contains("leaves the surface") && m.Text.EndsWith("(SG_INVALID_GEOMETRY)"), m.Text);
+        }
+    }
+
+    private static void TestTrimGridPlaneAndRelaxation()
+    {
+        var uv = new double[] { 0, 1, 2, 3 };
+        var loops = new[] { new TrimLoop(new double[] { 0.1, 0.2, 0.3, 0.4, 0.5, 0.6 }, TrimKind.Outline) };
+        var f = new Findings();
+        var open = Trims.Plane(uv, loops, false, false, 0, 0, f);
+        True(!f.HasErrors && open.Period == 0 && !open.Swapped, "open surface: no period");
+        True(open.NodeUv.SequenceEqual(uv) && !ReferenceEquals(open.NodeUv, uv), "copied as is");
+        Equal(TrimKind.Outline, open.Loops[0].Kind, "kind kept");
+        var u = Trims.Plane(uv, loops, true, false, 6.28, 0, f);
+        True(u.Period == 6.28 && !u.Swapped && u.NodeUv.SequenceEqual(uv), "closed in u");
+        var v = Trims.Plane(uv, loops, false, true, 0, 4.0, f);
+        True(v.Period == 4.0 && v.Swapped && v.NodeUv.SequenceEqual(new double[] { 1, 0, 3, 2 }), "closed in v: swapped");
+        True(v.Loops[0].Points.SequenceEqual(new[] { 0.2, 0.1, 0.4, 0.3, 0.6, 0.5 }), "loops swapped too");
+        True(!f.HasErrors, string.Join("; ", f.Messages));
+        var torus = new Findings();
+        True(Trims.Plane(uv, loops, true, true, 1, 1, torus) == null && Has(torus, Level.Error, "both directions"), "torus");
+        var noPeriod = new Findings();
+        True(Trims.Plane(uv, loops, true, false, 0, 0, noPeriod) == null && noPeriod.HasErrors, "closed without a period");
+
+        // The whole Trim Grid path on a 4 x 4 quad lattice in its own plane (uv = xy): filter by a
+        // square hole, then relax with the trim nodes held on the hole as a curve.
+        double[] nodes; int[] cells;
+        QuadLattice(4, 4, out nodes, out cells);
+        var nodeUv = new double[2 * 25];
+        for (int i = 0; i < 25; i++) { nodeUv[2 * i] = nodes[3 * i]; nodeUv[2 * i + 1] = nodes[3 * i + 1]; }
+        var hole = new[] { 0.9, 0.9, 3.1, 0.9, 3.1, 3.1, 0.9, 3.1 };
+        var plane = Trims.Plane(nodeUv, new[] { new TrimLoop(hole) }, false, false, 0, 0, new Findings());
+        var filtered = Filtering.Filter(nodes, cells, null, plane.NodeUv, plane.Loops, plane.Period);
+        Equal(12, filtered.CellCount, "cells kept");
+        var holeXyz = new[] { 0.9, 0.9, 0, 3.1, 0.9, 0, 3.1, 3.1, 0, 0.9, 3.1, 0 };
+        var c = Trims.OnLoops(filtered, new[] { holeXyz });
+        Equal(1, c.Curves.Count, "one curve");
+        True(c.NodeCurve.SequenceEqual(filtered.TrimLoop), "node curves = trim loops");
+        Throws<ArgumentException>(() => Trims.OnLoops(filtered, new double[0][]), "fewer loops than the filter's");
+        double[] xyz; int[] tris;
+        QuadLattice(4, 4, out xyz, out tris);
+        var t = new List<int>();
+        for (int k = 0; k < tris.Length; k += 4) t.AddRange(new[] { tris[k], tris[k + 1], tris[k + 2], tris[k], tris[k + 2], tris[k + 3] });
+        using (var s = Surface.FromMesh(xyz, t.ToArray()))
+        {
+            RelaxReport report;
+            var relaxed = Relaxation.Relax(s, filtered.Nodes, filtered.Cells, filtered.Lines, c, RelaxOptions.Default(), null, out report);
+            for (int i = 0; i < filtered.NodeCount; i++)
+            {
+                if (filtered.TrimLoop[i] < 0) continue;
+                double x = relaxed[3 * i], y = relaxed[3 * i + 1];
+                double side = Math.Min(Math.Min(Math.Abs(x - 0.9), Math.Abs(x - 3.1)), Math.Min(Math.Abs(y - 0.9), Math.Abs(y - 3.1)));
+                True(side < 1e-9, "trim node " + i + " on the hole");
+            }
         }
     }
 }

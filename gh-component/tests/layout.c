@@ -21,13 +21,25 @@ int main(void) {
     OFF(sg_generate_options, line_pair); OFF(sg_generate_options, pattern); OFF(sg_generate_options, phase);
     OFF(sg_generate_options, rho); OFF(sg_generate_options, lines); OFF(sg_generate_options, size_control);
     OFF(sg_generate_options, lscm); OFF(sg_generate_options, node_adjustment); OFF(sg_generate_options, relaxation);
+    /* ABI 2 */
+    OFF(sg_generate_options, topology); OFF(sg_generate_options, ring_grid_edge); OFF(sg_generate_options, filter);
+    SIZE(sg_filter_options); OFF(sg_filter_options, remove_at_most); OFF(sg_filter_options, keep_above);
+    OFF(sg_filter_options, triangle_keep_above); OFF(sg_filter_options, remove_ears);
+    OFF(sg_filter_options, ear_keep_above); OFF(sg_filter_options, cut_corners);
+    SIZE(sg_grid_inputs); OFF(sg_grid_inputs, trim_points); OFF(sg_grid_inputs, trim_point_count);
+    OFF(sg_grid_inputs, trim_loop_sizes); OFF(sg_grid_inputs, trim_kinds); OFF(sg_grid_inputs, trim_loop_count);
+    OFF(sg_grid_inputs, anchor_points); OFF(sg_grid_inputs, anchor_nodes); OFF(sg_grid_inputs, anchor_count);
+    OFF(sg_grid_inputs, tolerance);
+    SIZE(sg_constraints); OFF(sg_constraints, curve_points); OFF(sg_constraints, curve_point_counts);
+    OFF(sg_constraints, curve_count); OFF(sg_constraints, node_curve); OFF(sg_constraints, node_curve_count);
+    OFF(sg_constraints, point_nodes); OFF(sg_constraints, point_targets); OFF(sg_constraints, point_count);
     SIZE(sg_quality_summary); OFF(sg_quality_summary, q_mean); OFF(sg_quality_summary, interior_vertices);
     OFF(sg_quality_summary, delta_mean); OFF(sg_quality_summary, edge_count); OFF(sg_quality_summary, edge_length_max);
     SIZE(sg_relax_report); OFF(sg_relax_report, residual); OFF(sg_relax_report, converged);
     OFF(sg_relax_report, mass); OFF(sg_relax_report, time_step);
     SIZE(sg_generate_report); OFF(sg_generate_report, line_pair); OFF(sg_generate_report, pattern);
     OFF(sg_generate_report, node_adjustment); OFF(sg_generate_report, relaxation);
-    OFF(sg_generate_report, lscm_angle_distortion);
+    OFF(sg_generate_report, lscm_angle_distortion); OFF(sg_generate_report, topology);
     SIZE(sg_example_info); OFF(sg_example_info, default_edge_length); OFF(sg_example_info, corners);
     return 0;
 }

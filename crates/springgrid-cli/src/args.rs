@@ -52,6 +52,7 @@ pub enum TopologyArg {
     Auto,
     Patch,
     Ring,
+    ThreeSided,
 }
 
 impl From<TopologyArg> for springgrid::Topology {
@@ -60,6 +61,7 @@ impl From<TopologyArg> for springgrid::Topology {
             TopologyArg::Auto => springgrid::Topology::Auto,
             TopologyArg::Patch => springgrid::Topology::Patch,
             TopologyArg::Ring => springgrid::Topology::Ring,
+            TopologyArg::ThreeSided => springgrid::Topology::ThreeSided,
         }
     }
 }
@@ -87,7 +89,8 @@ pub struct GenerateArgs {
     /// patch-outline, sunvalley-trimmed (the last three bring their own trims).
     #[arg(long, default_value = "patch", value_parser = parse_example)]
     pub example: Example,
-    /// Patch or ring; auto takes one boundary loop as a patch and two as a ring.
+    /// Patch, ring or three-sided; auto takes two boundary loops as a ring, one with three
+    /// corners as three-sided, else a patch.
     #[arg(long, value_enum, default_value = "auto")]
     pub topology: TopologyArg,
     /// Holes to cut: closed polylines on the untrimmed surface, as OBJ `l` elements or JSON

@@ -96,16 +96,12 @@ fn load(
             let l = (mesh.area() / (2000.0 * 3f64.sqrt() / 2.0)).sqrt();
             Ok((mesh, path.display().to_string(), l, None))
         }
-        None => {
-            let (nu, nv) = example.default_resolution();
-            let corners = CornerSpec::Vertices(Example::corner_vertices(nu, nv));
-            Ok((
-                example.default_mesh(),
-                format!("example:{}", example.name()),
-                example.default_edge_length(),
-                Some(corners),
-            ))
-        }
+        None => Ok((
+            example.default_mesh(),
+            format!("example:{}", example.name()),
+            example.default_edge_length(),
+            example.default_corners().map(CornerSpec::Vertices),
+        )),
     }
 }
 
@@ -248,7 +244,6 @@ struct Row {
 fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
     let ex = a.example;
     let mesh = ex.default_mesh();
-    let (nu, nv) = ex.default_resolution();
     let l = a.edge_length.unwrap_or(ex.default_edge_length());
     fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let mut rows = Vec::new();
@@ -256,7 +251,10 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
         let options = GridOptions::DEFAULT
             .with_size(GridSize::EdgeLength(l))
             .with_pattern(pattern)
-            .with_corners(CornerSpec::Vertices(Example::corner_vertices(nu, nv)));
+            .with_corners(
+                ex.default_corners()
+                    .map_or(CornerSpec::Auto, CornerSpec::Vertices),
+            );
         if !quiet {
             eprintln!("{} {pattern} ...", ex.name());
         }

@@ -184,14 +184,14 @@ mod tests {
 
     #[test]
     fn anchors_from_json_and_obj() {
-        let p = tmp("a.json", r#"[[1,2,3], {"point": [4,5,6], "node": [2, 7]}]"#);
+        let p = tmp("anchors.json", r#"[[1,2,3], {"point": [4,5,6], "node": [2, 7]}]"#);
         let a = read_anchors(&p).unwrap();
         assert_eq!(a[0].node, None);
         assert_eq!(a[1].node, Some((2, 7)));
         assert_eq!(a[1].point, DVec3::new(4.0, 5.0, 6.0));
-        let p = tmp("a.obj", "v 1 2 3\nv 4 5 6\np 2\n");
+        let p = tmp("anchors.obj", "v 1 2 3\nv 4 5 6\np 2\n");
         assert_eq!(read_anchors(&p).unwrap().len(), 1);
-        let bad = tmp("b.json", r#"[{"node": [1, 2]}]"#);
+        let bad = tmp("anchor-bad.json", r#"[{"node": [1, 2]}]"#);
         assert!(read_anchors(&bad).unwrap_err().contains("\"point\""));
     }
 }

@@ -5,9 +5,11 @@
 mod initial_grid;
 mod point_location;
 mod ring_grid;
+mod triangle_lattice;
 
 pub use initial_grid::{
     InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
 };
 pub use point_location::{Location, PlanarLocator};
 pub use ring_grid::{RingGrid, RingGridOptions, RowSpacing, ring_grid};
+pub use triangle_lattice::{TriangleLattice, triangle_lattice};

@@ -37,7 +37,7 @@ impl fmt::Display for RelaxError {
 impl std::error::Error for RelaxError {}
 
 /// How a relaxation run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct RelaxReport {
     /// Verlet steps taken.
     pub iterations: usize,

@@ -35,11 +35,14 @@ pub enum Example {
     /// A roof over a plan with seven boundary curves (paper 7.2, Fig. 22): the patch's four
     /// corners plus kinks in three of its sides (`seven-sided`).
     SevenSided,
+    /// A dome over a triangular plan of about 60 m x 50 m (paper 7.2, Fig. 20): three
+    /// boundary curves (`three-sided`). Its `(u, v)` are barycentric, `u + v <= 1`.
+    ThreeSided,
 }
 
 impl Example {
     /// All examples.
-    pub const ALL: [Example; 7] = [
+    pub const ALL: [Example; 8] = [
         Example::Patch,
         Example::Waist,
         Example::SunValley,
@@ -47,6 +50,7 @@ impl Example {
         Example::PatchOutline,
         Example::SunValleyTrimmed,
         Example::SevenSided,
+        Example::ThreeSided,
     ];
 
     /// The untrimmed surface the example is gridded on.
@@ -121,6 +125,7 @@ impl Example {
             Example::PatchOutline => "patch-outline",
             Example::SunValleyTrimmed => "sunvalley-trimmed",
             Example::SevenSided => "seven-sided",
+            Example::ThreeSided => "three-sided",
         }
     }
 
@@ -142,6 +147,7 @@ impl Example {
             Example::SevenSided => {
                 "a 60 x 40 m roof whose plan has seven boundary curves: kinks in three sides"
             }
+            Example::ThreeSided => "a dome over a triangular plan, three boundary curves",
         }
     }
 
@@ -152,6 +158,7 @@ impl Example {
             Example::Waist => 1.0,
             Example::SunValley | Example::SunValleyTrimmed => 2.5,
             Example::PatchHole | Example::PatchOutline | Example::SevenSided => 1.2,
+            Example::ThreeSided => 1.5,
         }
     }
 
@@ -165,6 +172,14 @@ impl Example {
                 let y = 20.0 * t + 1.8 * (PI * u).sin();
                 let z = 9.0 * (1.0 - 0.75 * s * s) * (1.0 - 0.55 * t * t) + 2.5 * s * t
                     - 1.0 * (PI * u).sin() * t;
+                DVec3::new(x, y, z)
+            }
+            Example::ThreeSided => {
+                let (a, b, c) = ((-28.0, -18.0), (32.0, -22.0), (-4.0, 30.0));
+                let w = 1.0 - u - v;
+                let x = a.0 * w + b.0 * u + c.0 * v;
+                let y = a.1 * w + b.1 * u + c.1 * v;
+                let z = 11.0 - 0.006 * x * x - 0.008 * (y - 2.0) * (y - 2.0) + 0.04 * x;
                 DVec3::new(x, y, z)
             }
             Example::SevenSided => {
@@ -215,6 +230,9 @@ impl Example {
     pub fn mesh(self, nu: usize, nv: usize) -> SurfaceMesh {
         if self.is_ring() {
             return self.ring_mesh(nu.max(3), nv.max(1));
+        }
+        if self == Example::ThreeSided {
+            return self.triangle_mesh(nu.max(2));
         }
         let nu = nu.max(1);
         let nv = nv.max(1);
@@ -271,6 +289,29 @@ impl Example {
         SurfaceMesh::new(positions, triangles).expect("built-in example surfaces are valid meshes")
     }
 
+    /// A triangular domain meshed `n` per side, `n²` triangles; vertex `(i, j)` (`i + j <= n`)
+    /// sits at `(u, v) = (i / n, j / n)`.
+    fn triangle_mesh(self, n: usize) -> SurfaceMesh {
+        let mut index = vec![vec![0u32; n + 1]; n + 1];
+        let mut positions = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n - j {
+                index[i][j] = positions.len() as u32;
+                positions.push(self.point(i as f64 / n as f64, j as f64 / n as f64));
+            }
+        }
+        let mut triangles = Vec::with_capacity(n * n);
+        for j in 0..n {
+            for i in 0..n - j {
+                triangles.push([index[i][j], index[i + 1][j], index[i][j + 1]]);
+                if i + j + 1 < n {
+                    triangles.push([index[i + 1][j], index[i + 1][j + 1], index[i][j + 1]]);
+                }
+            }
+        }
+        SurfaceMesh::new(positions, triangles).expect("built-in example surfaces are valid meshes")
+    }
+
     /// The default surface mesh: about 10,000 triangles.
     pub fn default_mesh(self) -> SurfaceMesh {
         let (nu, nv) = self.default_resolution();
@@ -281,9 +322,20 @@ impl Example {
     pub fn default_resolution(self) -> (usize, usize) {
         match self.base() {
             Example::Patch | Example::SevenSided => (90, 60),
+            Example::ThreeSided => (90, 90),
             Example::Waist => (100, 40),
             _ => (160, 40),
         }
+    }
+
+    /// The corners of [`Example::default_mesh`] for the four-sided examples (`None` for the
+    /// ring and the three-sided dome, whose layout finds its own).
+    pub fn default_corners(self) -> Option<[u32; 4]> {
+        if self.is_ring() || self == Example::ThreeSided {
+            return None;
+        }
+        let (nu, nv) = self.default_resolution();
+        Some(Self::corner_vertices(nu, nv))
     }
 
     /// The four corner vertices of [`Example::mesh`]`(nu, nv)`, counter-clockwise from

@@ -3,7 +3,9 @@
 //! columns are held on.
 
 use springgrid_connect::{DiagonalPhase, Pattern};
-use springgrid_geometry::{DVec2, NodeMatrix, PatchSides, Polyline, SurfaceIndex, SurfaceMesh};
+use springgrid_geometry::{
+    CornerSpec, DVec2, NodeMatrix, PatchSides, Polyline, SurfaceIndex, SurfaceMesh, curve_vertices,
+};
 use springgrid_initial::{
     InitialGridOptions, LinePair, RingGridOptions, RowSpacing, initial_grid, ring_grid,
 };
@@ -81,12 +83,19 @@ impl Plane {
 pub(crate) fn resolve_topology(
     mesh: &SurfaceMesh,
     topology: Topology,
+    corners: CornerSpec,
 ) -> Result<Topology, GridError> {
     let loops = mesh.boundary_loops().len();
     match (topology, loops) {
         (Topology::Auto, 2) => Ok(Topology::Ring),
-        (Topology::Auto, 1) => Ok(Topology::Patch),
-        (Topology::Ring, 2) | (Topology::Patch, 1) => Ok(topology),
+        (Topology::Auto, 1) => Ok(
+            if corners == CornerSpec::Auto && curve_vertices(mesh).len() == 3 {
+                Topology::ThreeSided
+            } else {
+                Topology::Patch
+            },
+        ),
+        (Topology::Ring, 2) | (Topology::Patch | Topology::ThreeSided, 1) => Ok(topology),
         (Topology::Auto, n) => Err(GridError::InvalidInput(format!(
             "the surface has {n} boundary loops: springgrid grids a patch (one loop) or a ring \
              (two); trim holes with trim curves on the untrimmed surface instead"
@@ -99,13 +108,71 @@ pub(crate) fn resolve_topology(
     }
 }
 
-/// The four-sided patch: LSCM, then the initial grid of section 5.1.
+/// The corners of a three-sided surface as a patch: its three curve vertices and the middle
+/// (by length) of its longest side.
+fn three_sided_corners(mesh: &SurfaceMesh) -> Result<CornerSpec, GridError> {
+    let c = curve_vertices(mesh);
+    if c.len() != 3 {
+        return Err(GridError::InvalidInput(format!(
+            "a three-sided surface has three corners (boundary turns over 15°), this one has {}: \
+             grid it as a patch, with corners if need be",
+            c.len()
+        )));
+    }
+    let lp = &mesh.boundary_loops()[0];
+    let at = |v: u32| lp.iter().position(|&w| w == v).unwrap_or(0);
+    let p = |v: u32| mesh.positions()[v as usize];
+    let mut best: Option<(f64, u32, usize)> = None;
+    for k in 0..3 {
+        let (s, e) = (at(c[k]), at(c[(k + 1) % 3]));
+        let chain: Vec<u32> = (0..lp.len())
+            .map(|i| lp[(s + i) % lp.len()])
+            .take((e + lp.len() - s) % lp.len() + 1)
+            .collect();
+        let len: f64 = chain.windows(2).map(|w| p(w[0]).distance(p(w[1]))).sum();
+        if chain.len() < 3 {
+            continue;
+        }
+        // The chain vertex nearest half its length.
+        let mut run = 0.0;
+        let mut mid = (f64::INFINITY, chain[1]);
+        for w in chain.windows(2) {
+            run += p(w[0]).distance(p(w[1]));
+            let d = (run - 0.5 * len).abs();
+            if d < mid.0 && w[1] != chain[chain.len() - 1] {
+                mid = (d, w[1]);
+            }
+        }
+        if best.is_none_or(|b| len > b.0) {
+            best = Some((len, mid.1, k));
+        }
+    }
+    let (_, mid, k) = best.ok_or_else(|| {
+        GridError::InvalidInput("the three-sided surface's sides are too short to split".into())
+    })?;
+    // Corners in loop order: the side k runs from c[k] to c[k+1]; mid sits between them.
+    Ok(CornerSpec::Vertices([
+        c[k],
+        mid,
+        c[(k + 1) % 3],
+        c[(k + 2) % 3],
+    ]))
+}
+
+/// The four-sided patch: LSCM, then the initial grid of section 5.1. A three-sided surface
+/// is the patch with its longest side split at its middle.
 pub(crate) fn patch_layout(
     mesh: &SurfaceMesh,
     options: &GridOptions,
+    topology: Topology,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<Layout, GridError> {
-    let sides = PatchSides::new(mesh, options.corners)?;
+    let corners = if topology == Topology::ThreeSided {
+        three_sided_corners(mesh)?
+    } else {
+        options.corners
+    };
+    let sides = PatchSides::new(mesh, corners)?;
     crate::pipeline::go(progress, Stage::Parameterization)?;
     let param = lscm(mesh, &options.lscm)?;
     let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
@@ -181,7 +248,7 @@ pub(crate) fn patch_layout(
             .map(|&v| mesh.positions()[v as usize])
             .collect(),
         resolved: Resolved {
-            topology: Topology::Patch,
+            topology,
             n,
             m,
             line_pair,

@@ -27,13 +27,18 @@ pub enum GridSize {
 /// The surface's topology, which decides how the initial grid is laid out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Topology {
-    /// From the mesh: one boundary loop is a patch, two are a ring.
+    /// From the mesh: one boundary loop is a patch (three-sided when it has exactly three
+    /// curve vertices and the corners are automatic), two are a ring.
     #[default]
     Auto,
     /// A four-sided patch (paper 5.1), its boundary cut at four corners.
     Patch,
     /// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
     Ring,
+    /// A surface with three boundary curves (paper 7.2, Figs. 20-21): gridded as a patch
+    /// whose fourth corner is the middle of its longest side (a straight, 180° corner), so
+    /// no side collapses and no cells cluster at a degenerate corner.
+    ThreeSided,
 }
 
 impl Topology {
@@ -43,6 +48,7 @@ impl Topology {
             Topology::Auto => "auto",
             Topology::Patch => "patch",
             Topology::Ring => "ring",
+            Topology::ThreeSided => "three-sided",
         }
     }
 }
@@ -50,10 +56,15 @@ impl Topology {
 impl std::str::FromStr for Topology {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        [Topology::Auto, Topology::Patch, Topology::Ring]
-            .into_iter()
-            .find(|t| t.name() == s)
-            .ok_or_else(|| format!("unknown topology '{s}': choose auto, patch or ring"))
+        [
+            Topology::Auto,
+            Topology::Patch,
+            Topology::Ring,
+            Topology::ThreeSided,
+        ]
+        .into_iter()
+        .find(|t| t.name() == s)
+        .ok_or_else(|| format!("unknown topology '{s}': choose auto, patch, ring or three-sided"))
     }
 }
 

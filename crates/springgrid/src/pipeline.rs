@@ -90,7 +90,8 @@ pub struct GridResult {
     /// The constraints of the final relaxation: per node its curve (into `curves`), and the
     /// point constraints (corners, anchors).
     pub constraints: Constraints,
-    /// How node adjustment ended.
+    /// How node adjustment ended (all zero when the layout needs none: a three-sided
+    /// triangle lattice).
     pub node_adjustment: RelaxReport,
     /// How the final relaxation ended.
     pub relaxation: RelaxReport,
@@ -127,12 +128,22 @@ pub fn generate_with(
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<GridResult, GridError> {
     validate_options(options)?;
-    let topology = resolve_topology(mesh, options.topology)?;
+    let topology = resolve_topology(mesh, options.topology, options.corners)?;
     let surface = SurfaceIndex::new(mesh);
     let anchors = inputs.validated_anchors(mesh, &surface)?;
     let layout = match topology {
         Topology::Ring => ring_layout(mesh, options, progress)?,
-        _ => patch_layout(mesh, options, progress)?,
+        Topology::ThreeSided if options.pattern.is_triangular() => {
+            if !inputs.trims.is_empty() {
+                return Err(GridError::InvalidInput(
+                    "trims on a three-sided surface's triangle lattice are not supported yet: \
+                     grid it with a quad pattern, or trim a four-sided base surface"
+                        .into(),
+                ));
+            }
+            return three_sided_lattice(mesh, &surface, &anchors, options, progress);
+        }
+        t => patch_layout(mesh, options, t, progress)?,
     };
     let trims = inputs.plane_trims(mesh, &surface, &layout.plane)?;
     let Layout {
@@ -275,6 +286,110 @@ pub fn generate_with(
         node_adjustment,
         relaxation,
         lscm_angle_distortion: distortion,
+    })
+}
+
+/// A three-sided surface in a triangle pattern: the triangular lattice (paper 7.2 done
+/// without a degenerate corner), relaxed once with its own cells; no node adjustment, since
+/// the lattice is already the connected grid.
+fn three_sided_lattice(
+    mesh: &SurfaceMesh,
+    surface: &SurfaceIndex,
+    anchors: &[Anchor],
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<GridResult, GridError> {
+    let corners = springgrid_geometry::curve_vertices(mesh);
+    let corners: [u32; 3] = corners.try_into().map_err(|c: Vec<u32>| {
+        GridError::InvalidInput(format!(
+            "a three-sided surface has three corners (boundary turns over 15°), this one has {}",
+            c.len()
+        ))
+    })?;
+    go(progress, Stage::Parameterization)?;
+    let param = springgrid_lscm::lscm(mesh, &options.lscm)?;
+    let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
+    go(progress, Stage::InitialGrid)?;
+    let p = |v: u32| mesh.positions()[v as usize];
+    let perimeter: f64 = {
+        let lp = &mesh.boundary_loops()[0];
+        (0..lp.len())
+            .map(|k| p(lp[k]).distance(p(lp[(k + 1) % lp.len()])))
+            .sum()
+    };
+    let n = match options.size {
+        GridSize::Counts { n, .. } => n + 1,
+        GridSize::EdgeLength(l) => ((perimeter / 3.0 / l).round() as usize).max(2),
+    };
+    let lattice = springgrid_initial::triangle_lattice(mesh, &param.uv, corners, n)?;
+    go(progress, Stage::NodeAdjustment)?;
+    go(progress, Stage::Connection)?;
+    go(progress, Stage::Relaxation)?;
+    let mut grid = lattice.grid.clone();
+    let curves = lattice.sides.to_vec();
+    let mut constraints = Constraints {
+        curves: curves.clone(),
+        node_curve: lattice.node_side.clone(),
+        points: lattice
+            .corners
+            .iter()
+            .map(|&c| PointConstraint {
+                node: c,
+                target: grid.nodes[c as usize],
+            })
+            .collect(),
+    };
+    // Row j, column i, as a node matrix would name them.
+    let lattice_node: Vec<(u32, u32)> = lattice.lattice.iter().map(|&(i, j)| (j, i)).collect();
+    anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors);
+    let net = SpringNet::new(&grid).with_lines(lattice.lines.clone());
+    let mut cancelled = false;
+    let relaxation = relax(
+        &mut grid,
+        &net,
+        surface,
+        &constraints,
+        &options.relaxation,
+        &mut |it, r| {
+            let go_on = progress(Stage::Relaxation, it, r);
+            cancelled |= !go_on;
+            go_on
+        },
+    )?;
+    if cancelled {
+        return Err(GridError::Cancelled);
+    }
+    go(progress, Stage::Quality)?;
+    let quality = evaluate(&grid);
+    let rows = n + 1;
+    let mut initial = NodeMatrix {
+        rows,
+        cols: rows,
+        periodic: false,
+        positions: vec![DVec3::ZERO; rows * rows],
+    };
+    for (k, &(i, j)) in lattice.lattice.iter().enumerate() {
+        initial.positions[j as usize * rows + i as usize] = lattice.grid.nodes[k];
+    }
+    Ok(GridResult {
+        grid,
+        quality,
+        lines: lattice.lines,
+        matrix_node: lattice_node,
+        resolved: Resolved {
+            topology: Topology::ThreeSided,
+            n,
+            m: n,
+            line_pair: LinePair::First,
+            phase: DiagonalPhase::Rising,
+            pattern: options.pattern,
+        },
+        initial,
+        curves,
+        constraints,
+        node_adjustment: RelaxReport::default(),
+        relaxation,
+        lscm_angle_distortion: Some(distortion),
     })
 }
 

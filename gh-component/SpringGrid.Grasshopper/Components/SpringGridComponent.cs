@@ -10,31 +10,33 @@ using SpringGrid.Native;
 
 namespace SpringGrid.Grasshopper.Components
 {
-    /// <summary>The whole pipeline: a four-sided surface in, the relaxed grid and its quality out.</summary>
+    /// <summary>The whole pipeline: a four-sided patch or a ring in (trimmed or not, with anchors),
+    /// the relaxed grid and its quality out.</summary>
     public sealed class SpringGridComponent : SpringGridComponentBase
     {
         public SpringGridComponent()
             : base("Spring Grid", "SGrid",
-                "A regular, fluent grid on a four-sided free-form surface by the spring net-like method "
-                + "(LSCM, initial grid, relaxation, node connection, quality). Esc cancels.",
+                "A regular, fluent grid on a four-sided free-form surface or a ring by the spring net-like method "
+                + "(parameterization, initial grid, relaxation, node connection, filtering by the trims, quality). Esc cancels.",
                 PluginInfo.SubGrid, "spring_grid") { }
 
         public override Guid ComponentGuid => new Guid(PluginInfo.SpringGridId);
         public override GH_Exposure Exposure => GH_Exposure.primary;
 
         private const int InSurface = 0, InN = 1, InM = 2, InEdge = 3, InPattern = 4, InSizeControl = 5,
-            InAnchors = 6, InTrims = 7, InRelax = 8;
+            InAnchors = 6, InTrims = 7, InTopology = 8, InRelax = 9;
 
         protected override void RegisterInputParams(GH_InputParamManager p)
         {
-            p.AddBrepParameter("Surface", "S", "A four-sided surface or one-face Brep", GH_ParamAccess.item);
+            p.AddBrepParameter("Surface", "S", "A four-sided surface, a ring (closed in one direction) or a one-face Brep; its trims are followed", GH_ParamAccess.item);
             p.AddIntegerParameter("Lines", "N", "Interior lines n (1-5000); ignored when Edge length is given", GH_ParamAccess.item, Rules.Lines.Default);
             p.AddIntegerParameter("Polylines", "M", "Interior polylines m (1-5000); ignored when Edge length is given", GH_ParamAccess.item, Rules.Polylines.Default);
             p.AddNumberParameter("Edge length", "L", "Target mean edge length, model units (optional; replaces N and M)", GH_ParamAccess.item);
             p.AddIntegerParameter("Pattern", "P", "1 M1 quads, 2 M2 diagrid, 3 M3 triangles, 4 M4 alternating triangles", GH_ParamAccess.item, Rules.Pattern.Default);
             p.AddBooleanParameter("Size control", "SC", "Grade the cells with the surface (paper section 6)", GH_ParamAccess.item, Rules.SizeControl);
-            p.AddPointParameter("Anchors", "A", "Points to hold grid nodes at (needs springgrid ABI 2)", GH_ParamAccess.list);
-            p.AddBooleanParameter("Use trims", "T", "Follow the Brep's own trims (needs springgrid ABI 2); false grids the untrimmed surface", GH_ParamAccess.item, true);
+            p.AddPointParameter("Anchors", "A", "Points on the surface to hold the nearest grid nodes at", GH_ParamAccess.list);
+            p.AddBooleanParameter("Use trims", "T", "Follow the Brep's own trims (holes removed, an outer trim kept inside); false grids the untrimmed surface", GH_ParamAccess.item, true);
+            p.AddIntegerParameter("Topology", "Tp", "0 auto (one boundary loop a patch, two a ring), 1 four-sided patch, 2 ring", GH_ParamAccess.item, Rules.Topology.Default);
             RegisterRelaxInputs(p);
             p[InEdge].Optional = true;
             p[InAnchors].Optional = true;
@@ -43,6 +45,10 @@ namespace SpringGrid.Grasshopper.Components
             pattern.AddNamedValue("M2 diagrid", 2);
             pattern.AddNamedValue("M3 triangles", 3);
             pattern.AddNamedValue("M4 alternating triangles", 4);
+            var topology = (Param_Integer)p[InTopology];
+            topology.AddNamedValue("Auto", 0);
+            topology.AddNamedValue("Patch", 1);
+            topology.AddNamedValue("Ring", 2);
         }
 
         protected override void RegisterOutputParams(GH_OutputParamManager p)
@@ -75,6 +81,7 @@ namespace SpringGrid.Grasshopper.Components
             da.GetDataList(InAnchors, anchors);
             bool useTrims = true;
             da.GetData(InTrims, ref useTrims);
+            da.GetData(InTopology, ref input.Topology);
             var relax = ReadRelaxInputs(da, InRelax);
             input.Relax.Kg = relax.Kg; input.Relax.Kf = relax.Kf; input.Relax.Kv = relax.Kv;
             input.Relax.Drag = relax.Drag; input.Relax.KFair = relax.KFair; input.Relax.MaxIterations = relax.MaxIterations;
@@ -84,13 +91,12 @@ namespace SpringGrid.Grasshopper.Components
             var surface = BrepInput.Read(brep, tol, findings);
             if (Report(findings) || surface == null) return;
 
-            // Trims and anchors go to the one ABI 2 entry point (PendingAbi2). It is checked before
-            // the untrimmed grid is generated, so a missing ABI fails at once, with the inputs checked.
-            var constraints = new GridConstraints { FirstIsOuter = true };
-            if (useTrims) constraints.Loops.AddRange(surface.TrimLoops);
-            else if (surface.IsTrimmed) AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "Use trims is off: the grid covers the untrimmed surface");
-            if (anchors.Count > 0) constraints.Anchors = MeshArrays.FromPoints(anchors);
-            if (!constraints.IsEmpty && Run(() => { PendingAbi2.EnsureAvailable(constraints); return constraints; }) == null) return;
+            // Trims and anchors (sg_generate_with): the grid is made on the untrimmed surface, filtered
+            // by the loops and relaxed with its new boundary on them and the anchors held.
+            if (!useTrims && surface.IsTrimmed) AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "Use trims is off: the grid covers the untrimmed surface");
+            var inputFindings = new Findings();
+            var gridInputs = Trims.ForGenerate(useTrims ? surface.TrimLoops : null, anchors.Count > 0 ? MeshArrays.FromPoints(anchors) : null, inputFindings);
+            if (Report(inputFindings) || gridInputs == null) return;
 
             double gridEdge = input.ByEdgeLength ? input.EdgeLength : SurfaceMeshing.GridEdgeFromCounts(surface.Area, input.N, input.M);
             var spacing = SurfaceMeshing.For(gridEdge, surface.Area, tol);
@@ -112,7 +118,7 @@ namespace SpringGrid.Grasshopper.Components
                 {
                     var options = GenerateOptions.Default();
                     input.ApplyTo(options);
-                    return GridGenerator.Generate(s, options, KeepGoing);
+                    return GridGenerator.Generate(s, options, gridInputs, KeepGoing);
                 }
             });
             if (result == null) return;
@@ -124,18 +130,6 @@ namespace SpringGrid.Grasshopper.Components
             surface.PullToSurface(result.Nodes);
             var quality = Run(() => Quality.Evaluate(result.Nodes, result.Cells));
             if (quality == null) return;
-            if (!constraints.IsEmpty)
-            {
-                // ABI 2: trim by the loops and hold the anchors (never reached with ABI 1: EnsureAvailable threw).
-                var trimmed = Run(() =>
-                {
-                    using (var s = Native.Surface.FromMesh(xyz, triangles))
-                        return PendingAbi2.TrimAndAnchor(s, result.Nodes, result.Cells, constraints, null, KeepGoing);
-                });
-                if (trimmed == null) return;
-                result = trimmed;
-                quality = new QualityResult { CellQ = trimmed.CellQ, VertexDelta = trimmed.VertexDelta, Summary = trimmed.Summary };
-            }
 
             da.SetDataList(0, MeshArrays.Points(result.Nodes));
             da.SetDataList(1, MeshArrays.Lines(result.Nodes, GridTopology.Edges(result.Cells, result.NodeCount)));

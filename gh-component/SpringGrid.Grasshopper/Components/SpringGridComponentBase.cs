@@ -49,7 +49,7 @@ namespace SpringGrid.Grasshopper.Components
             {
                 return call();
             }
-            catch (Exception e) when (e is SpringGridException || e is AbiFeatureMissingException || e is ArgumentException
+            catch (Exception e) when (e is SpringGridException || e is ArgumentException
                 || e is InvalidOperationException || e is DllNotFoundException)
             {
                 Report(RuntimeMessages.FromException(e));

@@ -9,50 +9,61 @@ using SpringGrid.Native;
 
 namespace SpringGrid.Grasshopper.Components
 {
-    /// <summary>Filters a grid by closed curves. Needs springgrid ABI 2: with ABI 1 it checks its
-    /// inputs, converts them, and reports "trimming needs springgrid ABI 2" (no fake output).</summary>
+    /// <summary>Filters an existing grid by closed curves (sg_filter, paper 7.3-7.4, Eqs. 18-19) in the
+    /// surface's (u, v) parameters, and optionally relaxes the result with the nodes of the new
+    /// boundary held on their curves (sg_relax with curve constraints).</summary>
     public sealed class TrimGridComponent : SpringGridComponentBase
     {
         public TrimGridComponent()
-            : base("Trim Grid", "Trim", "Keeps the part of a grid inside a closed boundary curve and outside hole curves (needs springgrid ABI 2)",
+            : base("Trim Grid", "Trim",
+                "Keeps the part of a grid inside a closed boundary curve and outside hole curves (paper Eqs. 18-19), "
+                + "then relaxes it with the new boundary on the curves. Esc cancels.",
                 PluginInfo.SubGrid, "trim_grid") { }
 
         public override Guid ComponentGuid => new Guid(PluginInfo.TrimGridId);
         public override GH_Exposure Exposure => GH_Exposure.secondary;
 
+        private const int InGrid = 0, InSurface = 1, InBoundary = 2, InHoles = 3, InRelax = 4;
+
         protected override void RegisterInputParams(GH_InputParamManager p)
         {
-            p.AddMeshParameter("Grid", "G", "The grid as a mesh of triangles and quads", GH_ParamAccess.item);
-            p.AddBrepParameter("Surface", "S", "The surface the grid lies on", GH_ParamAccess.item);
-            p.AddCurveParameter("Boundary", "B", "Closed outer boundary curve (optional)", GH_ParamAccess.item);
-            p.AddCurveParameter("Holes", "H", "Closed hole curves (optional)", GH_ParamAccess.list);
-            p[2].Optional = true;
-            p[3].Optional = true;
+            p.AddMeshParameter("Grid", "G", "The grid as a mesh of triangles and quads (consistently oriented)", GH_ParamAccess.item);
+            p.AddBrepParameter("Surface", "S", "The surface the grid lies on (its untrimmed surface gives the (u, v) plane)", GH_ParamAccess.item);
+            p.AddCurveParameter("Boundary", "B", "Closed outer boundary curve on the surface (optional)", GH_ParamAccess.item);
+            p.AddCurveParameter("Holes", "H", "Closed hole curves on the surface (optional)", GH_ParamAccess.list);
+            p.AddBooleanParameter("Relax", "R", "Relax the trimmed grid with its new boundary nodes held on the curves", GH_ParamAccess.item, true);
+            p[InBoundary].Optional = true;
+            p[InHoles].Optional = true;
+            p[InRelax].Optional = true;
         }
 
         protected override void RegisterOutputParams(GH_OutputParamManager p)
         {
             p.AddMeshParameter("Grid", "G", "The trimmed grid", GH_ParamAccess.item);
-            p.AddIntegerParameter("Kept", "K", "Indices of the input cells kept", GH_ParamAccess.list);
+            p.AddIntegerParameter("Origin", "O", "Per node of the trimmed grid, its index in the input grid", GH_ParamAccess.list);
+            p.AddIntegerParameter("On trim", "T", "Per node, the curve it was put on (0 the boundary if given, then the holes), -1 for none", GH_ParamAccess.list);
+            p.AddNumberParameter("Ratio", "Rt", "Per input cell, S_in / S_out in the (u, v) plane (Eq. 18)", GH_ParamAccess.list);
         }
 
         protected override void SolveInstance(IGH_DataAccess da)
         {
             Mesh grid = null;
             Brep brep = null;
-            if (!da.GetData(0, ref grid) || !da.GetData(1, ref brep)) return;
+            if (!da.GetData(InGrid, ref grid) || !da.GetData(InSurface, ref brep)) return;
             Curve boundary = null;
-            bool hasBoundary = da.GetData(2, ref boundary) && boundary != null;
+            bool hasBoundary = da.GetData(InBoundary, ref boundary) && boundary != null;
             var holes = new List<Curve>();
-            da.GetDataList(3, holes);
+            da.GetDataList(InHoles, holes);
+            bool relax = true;
+            da.GetData(InRelax, ref relax);
             var findings = new Findings();
             if (grid == null || !grid.IsValid || grid.Faces.Count == 0) findings.Error("The grid is not a valid mesh with faces");
             if (!hasBoundary && holes.Count == 0) findings.Error("Give a boundary curve, hole curves or both");
             double tol = ModelTolerance;
-            var constraints = new GridConstraints { FirstIsOuter = hasBoundary };
             var curves = new List<Curve>();
             if (hasBoundary) curves.Add(boundary);
             curves.AddRange(holes);
+            var loopsXyz = new List<double[]>();
             for (int i = 0; i < curves.Count && !findings.HasErrors; i++)
             {
                 var c = curves[i];
@@ -60,7 +71,7 @@ namespace SpringGrid.Grasshopper.Components
                 Polyline pl;
                 var pc = c.ToPolyline(tol, Rhino.RhinoMath.ToRadians(2.0), 0, 0);
                 if (pc == null || !pc.TryGetPolyline(out pl)) { findings.Error("Curve " + i + " could not be turned into a polyline"); break; }
-                try { constraints.Loops.Add(Loops.Closed(MeshArrays.FromPoints(pl), tol, 10 * tol)); }
+                try { loopsXyz.Add(Loops.Closed(MeshArrays.FromPoints(pl), tol, 10 * tol)); }
                 catch (ArgumentException e) { findings.Error("Curve " + i + ": " + e.Message); }
             }
             var surface = findings.HasErrors ? null : BrepInput.Read(brep, tol, findings);
@@ -69,23 +80,63 @@ namespace SpringGrid.Grasshopper.Components
             double[] nodes;
             int[] cells;
             MeshArrays.ToGridArrays(grid, out nodes, out cells);
-            var mesh = surface.Mesh(SurfaceMeshing.For(Math.Sqrt(surface.Area / Math.Max(1, cells.Length / 4)), surface.Area, tol), untrimmed: true);
-            if (mesh == null)
+            int[] lines = null;
+            if (relax)
             {
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "Rhino could not mesh the surface");
+                try { lines = GridTopology.Lines(cells, nodes.Length / 3); }
+                catch (ArgumentException e) { Report(RuntimeMessages.FromException(e)); return; }
+            }
+
+            // The filter's plane: the surface's own (u, v), a closed direction as the periodic u.
+            var nodeUv = surface.Parameters(nodes);
+            var loopsUv = new List<TrimLoop>();
+            for (int i = 0; i < loopsXyz.Count && nodeUv != null; i++)
+            {
+                var uv = surface.Parameters(loopsXyz[i]);
+                if (uv == null) { nodeUv = null; break; }
+                loopsUv.Add(new TrimLoop(uv, hasBoundary && i == 0 ? TrimKind.Outline : TrimKind.Hole));
+            }
+            if (nodeUv == null)
+            {
+                AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "Rhino found no closest point on the surface for a grid node or curve point");
                 return;
             }
-            double[] xyz;
-            int[] triangles;
-            MeshArrays.ToSurfaceArrays(mesh, out xyz, out triangles);
-            // The one ABI 2 entry point; with ABI 1 it reports "trimming needs springgrid ABI 2".
-            var trimmed = Run(() =>
+            double periodU, periodV;
+            bool closedU = surface.IsClosed(0, out periodU), closedV = surface.IsClosed(1, out periodV);
+            var planeFindings = new Findings();
+            var plane = Trims.Plane(nodeUv, loopsUv, closedU, closedV, periodU, periodV, planeFindings);
+            if (Report(planeFindings) || plane == null) return;
+
+            var filtered = Run(() => Filtering.Filter(nodes, cells, lines, plane.NodeUv, plane.Loops, plane.Period));
+            if (filtered == null) return;
+            var outNodes = filtered.Nodes;
+            if (relax)
             {
-                using (var s = Native.Surface.FromMesh(xyz, triangles))
-                    return PendingAbi2.TrimAndAnchor(s, nodes, cells, constraints, null, KeepGoing);
-            });
-            if (trimmed == null) return;
-            da.SetData(0, MeshArrays.FromGrid(trimmed.Nodes, trimmed.Cells));
+                double meanEdge = Math.Sqrt(surface.Area / Math.Max(1, cells.Length / 4));
+                var mesh = surface.Mesh(SurfaceMeshing.For(meanEdge, surface.Area, tol), untrimmed: true);
+                if (mesh == null)
+                {
+                    AddRuntimeMessage(GH_RuntimeMessageLevel.Error, "Rhino could not mesh the surface");
+                    return;
+                }
+                double[] xyz;
+                int[] triangles;
+                MeshArrays.ToSurfaceArrays(mesh, out xyz, out triangles);
+                RelaxReport report = null;
+                outNodes = Run(() =>
+                {
+                    using (var s = Native.Surface.FromMesh(xyz, triangles))
+                        return Relaxation.Relax(s, filtered.Nodes, filtered.Cells, filtered.Lines, Trims.OnLoops(filtered, loopsXyz),
+                            RelaxOptions.Default(), KeepGoing, out report);
+                });
+                if (outNodes == null) return;
+                if (!report.Converged) AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "The relaxation stopped at its step limit before converging");
+                surface.PullToSurface(outNodes);
+            }
+            da.SetData(0, MeshArrays.FromGrid(outNodes, filtered.Cells));
+            da.SetDataList(1, filtered.NodeOrigin);
+            da.SetDataList(2, filtered.TrimLoop);
+            da.SetDataList(3, filtered.Ratios);
         }
     }
 }

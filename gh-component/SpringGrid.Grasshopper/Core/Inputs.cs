@@ -79,6 +79,8 @@ namespace SpringGrid.Grasshopper.Core
         public static readonly NumberRule EdgeLength = new NumberRule("Edge length", double.NaN, 0, double.PositiveInfinity, minExclusive: true);
         public static readonly IntRule Pattern = new IntRule("Pattern", 4, 1, 4);
         public const bool SizeControl = false;
+        /// <summary>0 auto (one boundary loop a patch, two a ring), 1 patch, 2 ring (SG_TOPOLOGY_*).</summary>
+        public static readonly IntRule Topology = new IntRule("Topology", 0, 0, 2);
 
         public static readonly NumberRule Kg = new NumberRule("k_g (grid springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
         public static readonly NumberRule Kf = new NumberRule("k_f (face springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
@@ -122,6 +124,7 @@ namespace SpringGrid.Grasshopper.Core
         public double EdgeLength = double.NaN;
         public int Pattern = Rules.Pattern.Default;
         public bool SizeControl = Rules.SizeControl;
+        public int Topology = Rules.Topology.Default;
         public readonly RelaxInputs Relax = new RelaxInputs();
 
         public bool ByEdgeLength
@@ -141,6 +144,7 @@ namespace SpringGrid.Grasshopper.Core
                 if (countsGiven) f.Remark("Edge length is given: n and m are ignored");
             }
             Rules.Pattern.Check(Pattern, f);
+            Rules.Topology.Check(Topology, f);
             Relax.Check(f);
             return f;
         }
@@ -158,6 +162,7 @@ namespace SpringGrid.Grasshopper.Core
             else o.Size = SizeMode.Counts;
             o.Pattern = (Native.Pattern)Pattern;
             o.SizeControl = SizeControl;
+            o.Topology = (Native.Topology)Topology;
             Relax.ApplyTo(o.Relaxation);
         }
     }

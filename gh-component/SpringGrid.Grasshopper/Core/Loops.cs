@@ -1,7 +1,7 @@
 // Plain C# (no RhinoCommon): compiled and tested under Mono by gh-component/tests/run.sh.
 // Trim curves as the kernel wants them: closed polylines as flat x y z arrays, the closing
 // point not repeated, no zero-length segments. Rhino hands over a polyline's points with the
-// first repeated at the end (Geometry/BrepLoops.cs); this is the clean-up in between.
+// first repeated at the end (Geometry/BrepInput.cs); this is the clean-up in between.
 using System;
 using System.Collections.Generic;
 

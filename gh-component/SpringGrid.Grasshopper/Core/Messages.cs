@@ -46,8 +46,8 @@ namespace SpringGrid.Grasshopper.Core
 
         /// <summary>The runtime message for an exception thrown by a binding call: a status code
         /// becomes its native text plus the status name; cancellation a Warning "cancelled"; a
-        /// springgrid bug says to report it; a missing ABI feature, a library that cannot be loaded
-        /// and bad arguments are Errors with their own text.</summary>
+        /// springgrid bug says to report it; a library that cannot be loaded and bad arguments are
+        /// Errors with their own text.</summary>
         public static Message FromException(Exception e)
         {
             if (e == null) throw new ArgumentNullException("e");
@@ -67,7 +67,6 @@ namespace SpringGrid.Grasshopper.Core
                         return new Message(Level.Error, Text(sg) + " (" + sg.StatusName + ")");
                 }
             }
-            if (e is AbiFeatureMissingException) return new Message(Level.Error, e.Message);
             if (e is DllNotFoundException || e is InvalidOperationException)
                 return new Message(Level.Error, e.Message);
             if (e is ArgumentException) return new Message(Level.Error, "invalid input: " + e.Message);

@@ -15,8 +15,9 @@ namespace SpringGrid.Grasshopper.Geometry
         public BrepFace Face;
         /// <summary>True unless the face is its whole untrimmed surface.</summary>
         public bool IsTrimmed;
-        /// <summary>The face's loops as closed polylines, outer first (empty for an untrimmed face).</summary>
-        public readonly List<double[]> TrimLoops = new List<double[]>();
+        /// <summary>The face's loops as closed polylines, outer first (empty for an untrimmed face);
+        /// Core/Trims.ForGenerate turns them into the binding's GridInputs.</summary>
+        public readonly List<FaceLoop> TrimLoops = new List<FaceLoop>();
         public double Area;
 
         /// <summary>Reads <paramref name="brep"/>; null (with an Error in <paramref name="f"/>) unless it has exactly one face.</summary>
@@ -42,7 +43,7 @@ namespace SpringGrid.Grasshopper.Geometry
             }
             if (r.IsTrimmed)
             {
-                // Outer loop first, then the holes, as PendingAbi2's GridConstraints wants them.
+                // Outer loop first, then the holes.
                 var outer = new List<BrepLoop>();
                 var inner = new List<BrepLoop>();
                 foreach (var loop in r.Face.Loops)
@@ -59,7 +60,15 @@ namespace SpringGrid.Grasshopper.Geometry
                         f.Error("Trim loop " + loop.LoopIndex + " could not be turned into a polyline");
                         return null;
                     }
-                    try { r.TrimLoops.Add(Loops.Closed(xyz, tolerance, 10 * tolerance)); }
+                    try
+                    {
+                        r.TrimLoops.Add(new FaceLoop
+                        {
+                            Xyz = Loops.Closed(xyz, tolerance, 10 * tolerance),
+                            IsOuter = loop.LoopType == BrepLoopType.Outer,
+                            AlongSurfaceEdges = AlongSurfaceEdges(loop),
+                        });
+                    }
                     catch (ArgumentException e)
                     {
                         f.Error("Trim loop " + loop.LoopIndex + ": " + e.Message);
@@ -68,6 +77,40 @@ namespace SpringGrid.Grasshopper.Geometry
                 }
             }
             return r;
+        }
+
+        /// <summary>Every trim of <paramref name="loop"/> lies on a side of the untrimmed surface (or its
+        /// seam or a collapsed side): the loop is the surface's own boundary and trims nothing.</summary>
+        private static bool AlongSurfaceEdges(BrepLoop loop)
+        {
+            foreach (var t in loop.Trims)
+            {
+                var iso = t.IsoStatus;
+                if (iso != IsoStatus.North && iso != IsoStatus.South && iso != IsoStatus.East && iso != IsoStatus.West) return false;
+            }
+            return true;
+        }
+
+        /// <summary>The surface parameters (u v per point) of the closest points of <paramref name="xyz"/>
+        /// (3 doubles per point) on the untrimmed surface; null if Rhino finds no closest point.</summary>
+        public double[] Parameters(double[] xyz)
+        {
+            var uv = new double[2 * (xyz.Length / 3)];
+            for (int i = 0; i < xyz.Length / 3; i++)
+            {
+                double u, v;
+                if (!Face.ClosestPoint(new Point3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), out u, out v)) return null;
+                uv[2 * i] = u; uv[2 * i + 1] = v;
+            }
+            return uv;
+        }
+
+        /// <summary>Whether the surface closes on itself in u (<paramref name="direction"/> 0) or v (1),
+        /// and that direction's domain length (the period of its parameter).</summary>
+        public bool IsClosed(int direction, out double period)
+        {
+            period = Face.Domain(direction).Length;
+            return Face.IsClosed(direction);
         }
 
         private static double[] LoopPolyline(BrepLoop loop, double tolerance)

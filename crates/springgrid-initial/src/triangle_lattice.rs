@@ -1,0 +1,286 @@
+//! The initial grid of a three-sided surface for triangle patterns (paper 7.2, Figs. 20-21,
+//! done another way): a triangular lattice of `N` divisions per side, whose three families of
+//! lines run parallel to the three sides. Every interior node has six triangles and every
+//! corner one, so nothing clusters at a corner (the paper's degenerate-edge grids do) and no
+//! polylines need recombining.
+//!
+//! The sides are divided into `N` equal arc lengths; interior nodes sit where a discrete
+//! harmonic map of the lattice (each node the mean of its six neighbours) puts them in the
+//! LSCM plane, and are mapped back to 3D barycentrically.
+
+use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
+
+use crate::InitialGridError;
+use crate::point_location::PlanarLocator;
+
+/// A triangular lattice on a three-sided surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TriangleLattice {
+    /// The lattice triangles over its nodes, counter-clockwise like the mesh.
+    pub grid: Grid,
+    /// Per node, its lattice coordinates `(i, j)` (`i + j <= N`): `i` counts along side 0
+    /// from corner 0, `j` along side 2 backwards from corner 0.
+    pub lattice: Vec<(u32, u32)>,
+    /// The three sides as 3D polylines, side `k` from corner `k` to corner `k + 1`.
+    pub sides: [Polyline; 3],
+    /// Per node, the side it lies on (a corner: the side it starts), or `None` inside.
+    pub node_side: Vec<Option<u32>>,
+    /// The three corner nodes.
+    pub corners: [u32; 3],
+    /// Lattice lines through interior nodes: triples `a v b` along each of the three
+    /// directions, for the fairness springs.
+    pub lines: Vec<[u32; 3]>,
+}
+
+/// Builds the lattice with `n` divisions per side on `mesh` (parameterized by `uv`) whose
+/// boundary is cut at `corners` (three boundary vertices in loop order).
+///
+/// # Runtime
+/// `O(F)` to index the plane, `O(N⁴)` worst case for the harmonic smoothing (`N²` nodes,
+/// up to `4 N²` sweeps with early exit), `O(N²)` located points.
+///
+/// # Errors
+/// [`InitialGridError::TooFewLines`] for `n < 2`; [`InitialGridError::UvCountMismatch`].
+pub fn triangle_lattice(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+) -> Result<TriangleLattice, InitialGridError> {
+    if n < 2 {
+        return Err(InitialGridError::TooFewLines { n, m: n });
+    }
+    if uv.len() != mesh.positions().len() {
+        return Err(InitialGridError::UvCountMismatch {
+            uv: uv.len(),
+            vertices: mesh.positions().len(),
+        });
+    }
+    let lp = &mesh.boundary_loops()[0];
+    let at = |v: u32| lp.iter().position(|&w| w == v).unwrap_or(0);
+    let chain = |k: usize| -> Vec<u32> {
+        let (s, e) = (at(corners[k]), at(corners[(k + 1) % 3]));
+        (0..=(e + lp.len() - s) % lp.len())
+            .map(|i| lp[(s + i) % lp.len()])
+            .collect()
+    };
+    let side_xyz: [Polyline; 3] = std::array::from_fn(|k| {
+        Polyline::new(
+            chain(k)
+                .iter()
+                .map(|&v| mesh.positions()[v as usize])
+                .collect(),
+        )
+    });
+    let side_uv: [Vec<DVec2>; 3] =
+        std::array::from_fn(|k| chain(k).iter().map(|&v| uv[v as usize]).collect());
+    // `n + 1` points per side, 3D and plane.
+    let divide = |k: usize| -> Vec<(DVec3, DVec2)> {
+        let s = &side_xyz[k];
+        (0..=n)
+            .map(|i| {
+                let (seg, t) = s.locate_length(s.length() * i as f64 / n as f64);
+                let p = s.points();
+                (
+                    p[seg].lerp(p[seg + 1], t),
+                    side_uv[k][seg].lerp(side_uv[k][seg + 1], t),
+                )
+            })
+            .collect()
+    };
+    let d = [divide(0), divide(1), divide(2)];
+
+    // Lattice (i, j) with i + j <= n: corner 0 at (0, 0), corner 1 at (n, 0), corner 2 at
+    // (0, n). Side 0 is j = 0 (i up), side 1 is i + j = n (j up), side 2 is i = 0 (j down).
+    let mut id = vec![vec![u32::MAX; n + 1]; n + 1];
+    let mut lattice = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n - j {
+            id[i][j] = lattice.len() as u32;
+            lattice.push((i as u32, j as u32));
+        }
+    }
+    let count = lattice.len();
+    let mut q = vec![DVec2::ZERO; count];
+    let mut xyz = vec![DVec3::ZERO; count];
+    let mut fixed = vec![false; count];
+    let mut node_side = vec![None; count];
+    let mut set = |i: usize, j: usize, side: u32, (p, u): (DVec3, DVec2)| {
+        let v = id[i][j] as usize;
+        q[v] = u;
+        xyz[v] = p;
+        fixed[v] = true;
+        node_side[v].get_or_insert(side);
+    };
+    for t in 0..=n {
+        set(t, 0, 0, d[0][t]);
+        set(n - t, t, 1, d[1][t]);
+        set(0, n - t, 2, d[2][t]);
+    }
+    // Start inside from the corners' barycentric blend, then harmonic sweeps.
+    let (c0, c1, c2) = (
+        q[id[0][0] as usize],
+        q[id[n][0] as usize],
+        q[id[0][n] as usize],
+    );
+    for (v, &(i, j)) in lattice.iter().enumerate() {
+        if !fixed[v] {
+            let (a, b) = (i as f64 / n as f64, j as f64 / n as f64);
+            q[v] = c0 * (1.0 - a - b) + c1 * a + c2 * b;
+        }
+    }
+    let neighbours = |i: usize, j: usize| -> [(usize, usize); 6] {
+        [
+            (i + 1, j),
+            (i - 1, j),
+            (i, j + 1),
+            (i, j - 1),
+            (i + 1, j - 1),
+            (i - 1, j + 1),
+        ]
+    };
+    let scale = (c1 - c0).length().max((c2 - c0).length());
+    for _ in 0..4 * n * n {
+        let mut moved: f64 = 0.0;
+        for (v, &(i, j)) in lattice.iter().enumerate() {
+            if fixed[v] {
+                continue;
+            }
+            let (i, j) = (i as usize, j as usize);
+            let mean = neighbours(i, j)
+                .iter()
+                .map(|&(a, b)| q[id[a][b] as usize])
+                .sum::<DVec2>()
+                / 6.0;
+            moved = moved.max(mean.distance(q[v]));
+            q[v] = mean;
+        }
+        if moved < 1e-9 * scale {
+            break;
+        }
+    }
+    let locator = PlanarLocator::new(uv, mesh.triangles());
+    for v in 0..count {
+        if !fixed[v] {
+            let loc = locator.locate(q[v]);
+            let tri = mesh.triangles()[loc.triangle as usize];
+            let w = loc.barycentric;
+            xyz[v] = mesh.positions()[tri[0] as usize] * w[0]
+                + mesh.positions()[tri[1] as usize] * w[1]
+                + mesh.positions()[tri[2] as usize] * w[2];
+        }
+    }
+    // Cells, oriented like the plane map (which LSCM keeps counter-clockwise).
+    let mut cells = Vec::with_capacity(n * n);
+    let ccw = |a: u32, b: u32, c: u32| {
+        let (a, b, c) = (q[a as usize], q[b as usize], q[c as usize]);
+        (b - a).perp_dot(c - a) > 0.0
+    };
+    let flip = !ccw(id[0][0], id[1][0], id[0][1]);
+    let mut push = |a: u32, b: u32, c: u32| {
+        cells.push(if flip {
+            Cell::Tri([a, c, b])
+        } else {
+            Cell::Tri([a, b, c])
+        });
+    };
+    for j in 0..n {
+        for i in 0..n - j {
+            push(id[i][j], id[i + 1][j], id[i][j + 1]);
+            if i + j + 1 < n {
+                push(id[i + 1][j], id[i + 1][j + 1], id[i][j + 1]);
+            }
+        }
+    }
+    let mut lines = Vec::new();
+    for (v, &(i, j)) in lattice.iter().enumerate() {
+        let (i, j) = (i as usize, j as usize);
+        if node_side[v].is_some() {
+            continue;
+        }
+        let v = v as u32;
+        lines.push([id[i - 1][j], v, id[i + 1][j]]);
+        lines.push([id[i][j - 1], v, id[i][j + 1]]);
+        lines.push([id[i + 1][j - 1], v, id[i - 1][j + 1]]);
+    }
+    Ok(TriangleLattice {
+        grid: Grid { nodes: xyz, cells },
+        lattice,
+        sides: side_xyz,
+        node_side,
+        corners: [id[0][0], id[n][0], id[0][n]],
+        lines,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A flat equilateral triangle of side 10 meshed 12 per side, parameterized by x, y.
+    fn triangle() -> (SurfaceMesh, Vec<DVec2>, [u32; 3]) {
+        let n = 12usize;
+        let (a, b, c) = (
+            DVec2::new(0.0, 0.0),
+            DVec2::new(10.0, 0.0),
+            DVec2::new(5.0, 5.0 * 3f64.sqrt()),
+        );
+        let mut idx = vec![vec![0u32; n + 1]; n + 1];
+        let mut p = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n - j {
+                idx[i][j] = p.len() as u32;
+                let q = a + (b - a) * (i as f64 / n as f64) + (c - a) * (j as f64 / n as f64);
+                p.push(DVec3::new(q.x, q.y, 0.0));
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..n {
+            for i in 0..n - j {
+                t.push([idx[i][j], idx[i + 1][j], idx[i][j + 1]]);
+                if i + j + 1 < n {
+                    t.push([idx[i + 1][j], idx[i + 1][j + 1], idx[i][j + 1]]);
+                }
+            }
+        }
+        let uv = p.iter().map(|q| q.truncate()).collect();
+        let mesh = SurfaceMesh::new(p, t).unwrap();
+        (mesh, uv, [idx[0][0], idx[n][0], idx[0][n]])
+    }
+
+    #[test]
+    fn an_equilateral_triangle_gives_the_equilateral_lattice() {
+        let (mesh, uv, corners) = triangle();
+        let l = triangle_lattice(&mesh, &uv, corners, 5).unwrap();
+        assert_eq!(l.grid.nodes.len(), 21);
+        assert_eq!(l.grid.cells.len(), 25);
+        l.grid.check_invariants().unwrap();
+        // Every edge is 2 long: the lattice is exactly equilateral.
+        for (a, b) in l.grid.edges() {
+            let d = l.grid.nodes[a as usize].distance(l.grid.nodes[b as usize]);
+            assert!((d - 2.0).abs() < 1e-6, "{a}-{b}: {d}");
+        }
+        // Counter-clockwise like the mesh (+z).
+        for c in &l.grid.cells {
+            let v = c.nodes();
+            let [a, b, c] = [v[0], v[1], v[2]].map(|i| l.grid.nodes[i as usize]);
+            assert!((b - a).cross(c - a).z > 0.0);
+        }
+        assert_eq!(l.node_side.iter().filter(|s| s.is_some()).count(), 15);
+        // Three lines through each of the 6 interior nodes.
+        assert_eq!(l.lines.len(), 18);
+        assert_eq!(
+            l.grid.nodes[l.corners[1] as usize],
+            DVec3::new(10.0, 0.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn too_few_divisions() {
+        let (mesh, uv, corners) = triangle();
+        assert!(matches!(
+            triangle_lattice(&mesh, &uv, corners, 1),
+            Err(InitialGridError::TooFewLines { .. })
+        ));
+    }
+}
