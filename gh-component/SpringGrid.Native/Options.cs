@@ -28,9 +28,9 @@ namespace SpringGrid.Native
     /// <see cref="ExampleInfo.Corners"/> are all -1.</summary>
     public enum Example : uint { Patch = 0, Waist = 1, SunValley = 2 }
 
-    /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: one boundary loop is a
-    /// patch, two a ring.</summary>
-    public enum Topology : uint { Auto = 0, Patch = 1, Ring = 2 }
+    /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: two boundary loops are a
+    /// ring, one loop with three corners is three-sided, else a patch.</summary>
+    public enum Topology : uint { Auto = 0, Patch = 1, Ring = 2, ThreeSided = 3 }
 
     /// <summary>What a trim loop does (SG_TRIM_*, ABI 2): a hole removes the grid inside it
     /// (paper 7.3), an outline keeps only the grid inside it (paper 7.4).</summary>

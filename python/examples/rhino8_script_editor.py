@@ -2,9 +2,12 @@
 # r: springgrid
 """Rhino 8 script editor: generate a springgrid grid and add it to the active document.
 
-Pick a mesh when asked (or press Enter for the built-in patch). The native library is found
-next to the springgrid package, through SPRINGGRID_LIB, or on the system path. Outside Rhino
-the RhinoCommon imports fail quietly and `main()` prints the result instead.
+Pick a mesh when asked (or press Enter for the built-in patch): a four-sided patch (one
+boundary loop) or a ring (two). Then, optionally, closed curves on it as trims (holes, or
+outlines that keep only the grid inside) and points that anchor the nearest node. The native
+library is found next to the springgrid package, through SPRINGGRID_LIB, or on the system
+path. Outside Rhino the RhinoCommon imports fail quietly and `main()` grids the built-in patch
+and prints the result instead.
 """
 
 import springgrid
@@ -32,6 +35,43 @@ def pick_surface():
             triangles = [(f.A, f.B, f.C) for f in m.Faces]
             return springgrid.Surface.from_mesh(positions, triangles)
     return springgrid.Surface.example("patch")
+
+
+TRIM_POINTS = 64  # polygon points per trim curve
+
+
+def pick_trims():
+    """Closed curves as Trims (all holes or all outlines); [] if none or outside Rhino."""
+    if not IN_RHINO:
+        return []
+    rc, refs = Rhino.Input.RhinoGet.GetMultipleObjects(
+        "Closed trim curves on the mesh (Enter for none)", True,
+        Rhino.DocObjects.ObjectType.Curve)
+    if rc != Rhino.Commands.Result.Success or not refs:
+        return []
+    rc, outline = Rhino.Input.RhinoGet.GetBool("The curves are", True, "Holes", "Outlines", False)
+    kind = "outline" if rc == Rhino.Commands.Result.Success and outline else "hole"
+    trims = []
+    for ref in refs:
+        curve = ref.Curve()
+        if curve is None or not curve.IsClosed:
+            print("springgrid: skipped a curve that is not closed")
+            continue
+        ts = curve.DivideByCount(TRIM_POINTS, True) or []
+        points = [curve.PointAt(t) for t in ts]
+        trims.append(springgrid.Trim([(p.X, p.Y, p.Z) for p in points], kind=kind))
+    return trims
+
+
+def pick_anchors():
+    """Points that each hold the nearest grid node; [] if none or outside Rhino."""
+    if not IN_RHINO:
+        return []
+    rc, refs = Rhino.Input.RhinoGet.GetMultipleObjects(
+        "Anchor points (Enter for none)", True, Rhino.DocObjects.ObjectType.Point)
+    if rc != Rhino.Commands.Result.Success or not refs:
+        return []
+    return [(p.X, p.Y, p.Z) for p in (ref.Point().Location for ref in refs)]
 
 
 def layer(name, colour):
@@ -72,10 +112,12 @@ def add_to_document(result):
 
 def main():
     with pick_surface() as surface:
-        result = springgrid.generate(surface, edge_length=springgrid.example_info().default_edge_length)
+        result = springgrid.generate(
+            surface, edge_length=springgrid.example_info().default_edge_length,
+            trims=pick_trims(), anchors=pick_anchors())
     q = result.quality
-    print(f"springgrid: {q.node_count} nodes, {q.cell_count} cells, mean q {q.q_mean:.4f}, "
-          f"mean delta {q.delta_mean:.2f} deg")
+    print(f"springgrid: a {result.report.topology}, {q.node_count} nodes, {q.cell_count} cells, "
+          f"mean q {q.q_mean:.4f}, mean delta {q.delta_mean:.2f} deg")
     if IN_RHINO:
         add_to_document(result)
     return result

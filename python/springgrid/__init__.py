@@ -4,6 +4,9 @@ grid-shell roofs, over libspringgrid's C ABI (ctypes; numpy and rhino3dm optiona
     with springgrid.Surface.example("patch") as s:
         r = springgrid.generate(s, edge_length=2.4)
     print(r.quality.q_mean, r.quality.delta_mean)
+
+Rings (two boundary loops) are gridded as rings; `generate(..., trims=[Trim(points, "hole")],
+anchors=[point])` trims the grid and holds nodes at points.
 """
 
 from ._lib import ABI_VERSION, NO_NODE, LibraryNotFound
@@ -22,6 +25,8 @@ from .errors import (
     status_name,
 )
 from .grid import Grid, InitialGrid, connect, evaluate, initial_grid
+from .filtering import FilterResult, filter_grid
+from .inputs import Anchor, Trim
 from .options import defaults, options_defaults
 from .pipeline import GridResult, generate, relax
 from .quality import Quality, RelaxReport, Report
@@ -50,6 +55,7 @@ __all__ = [
     "InvalidArgument", "InvalidGeometry", "BufferTooSmall", "Cancelled", "Failed", "Panic",
     "ClosedError", "last_error_message", "status_name", "Surface", "Parameterization",
     "ExampleInfo", "example_info", "flatten", "angle_distortion", "InitialGrid", "initial_grid",
-    "Grid", "connect", "evaluate", "GridResult", "generate", "relax", "Quality", "Report",
+    "Grid", "connect", "evaluate", "GridResult", "generate", "relax", "Trim", "Anchor",
+    "FilterResult", "filter_grid", "Quality", "Report",
     "RelaxReport", "defaults", "options_defaults", "library_version", "abi_version", "library_path",
 ]

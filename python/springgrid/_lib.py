@@ -26,7 +26,7 @@ from ctypes import (
 )
 
 #: The header's `SG_ABI_VERSION`: the layouts below are those of this version.
-ABI_VERSION = 1
+ABI_VERSION = 2
 #: `SG_NO_NODE` (`UINT32_MAX`): a triangle's fourth cell entry, "no curve".
 NO_NODE = 0xFFFFFFFF
 #: `SG_EXAMPLE_MAX_RESOLUTION`.
@@ -54,8 +54,11 @@ STAGES = {
     3: "connection",
     4: "relaxation",
     5: "quality",
+    6: "filtering",  # ABI 2: after connection, before relaxation
 }
-EXAMPLES = {"patch": 0, "waist": 1}
+EXAMPLES = {"patch": 0, "waist": 1, "sunvalley": 2}
+TOPOLOGIES = {"auto": 0, "patch": 1, "ring": 2, "three-sided": 3}
+TRIM_KINDS = {"hole": 0, "outline": 1}
 
 
 class LibraryNotFound(OSError):
@@ -67,6 +70,31 @@ class LibraryNotFound(OSError):
 
 class sg_connect_options(Structure):
     _fields_ = [("pattern", c_uint32), ("phase", c_uint32)]
+
+
+class sg_filter_options(Structure):
+    _fields_ = [
+        ("remove_at_most", c_double),
+        ("keep_above", c_double),
+        ("triangle_keep_above", c_double),
+        ("remove_ears", c_bool),
+        ("ear_keep_above", c_double),
+        ("cut_corners", c_bool),
+    ]
+
+
+class sg_grid_inputs(Structure):
+    _fields_ = [
+        ("trim_points", POINTER(c_double)),
+        ("trim_point_count", c_size_t),
+        ("trim_loop_sizes", POINTER(c_uint32)),
+        ("trim_kinds", POINTER(c_uint32)),
+        ("trim_loop_count", c_size_t),
+        ("anchor_points", POINTER(c_double)),
+        ("anchor_nodes", POINTER(c_uint32)),
+        ("anchor_count", c_size_t),
+        ("tolerance", c_double),
+    ]
 
 
 class sg_corners(Structure):
@@ -122,6 +150,9 @@ class sg_generate_options(Structure):
         ("lscm", sg_lscm_options),
         ("node_adjustment", sg_relax_options),
         ("relaxation", sg_relax_options),
+        ("topology", c_uint32),  # ABI 2
+        ("ring_grid_edge", c_double),
+        ("filter", sg_filter_options),
     ]
 
 
@@ -173,6 +204,7 @@ class sg_generate_report(Structure):
         ("node_adjustment", sg_relax_report),
         ("relaxation", sg_relax_report),
         ("lscm_angle_distortion", c_double),
+        ("topology", c_uint32),  # ABI 2
     ]
 
 
@@ -230,6 +262,8 @@ PROTOTYPES = {
     "sg_initial_grid_options_default": (sg_initial_grid_options, []),
     "sg_connect_options_default": (sg_connect_options, []),
     "sg_generate_options_default": (sg_generate_options, []),
+    "sg_filter_options_default": (sg_filter_options, []),
+    "sg_grid_inputs_default": (sg_grid_inputs, []),
     # surface
     "sg_surface_new": (_S, [_PD, c_size_t, _PU, c_size_t, POINTER(_H)]),
     "sg_example_surface": (_S, [c_uint32, c_size_t, c_size_t, POINTER(_H)]),
@@ -297,6 +331,17 @@ PROTOTYPES = {
         _S,
         [_H, POINTER(sg_generate_options), sg_progress_fn, c_void_p, POINTER(_H)],
     ),
+    "sg_generate_with": (
+        _S,
+        [
+            _H,
+            POINTER(sg_generate_options),
+            POINTER(sg_grid_inputs),
+            sg_progress_fn,
+            c_void_p,
+            POINTER(_H),
+        ],
+    ),
     "sg_grid_result_node_count": (c_size_t, [_H]),
     "sg_grid_result_cell_count": (c_size_t, [_H]),
     "sg_grid_result_nodes": (_S, [_H, _PD, c_size_t, _PZ]),
@@ -308,6 +353,28 @@ PROTOTYPES = {
     "sg_grid_result_get_report": (_S, [_H, POINTER(sg_generate_report)]),
     "sg_grid_result_grid": (_S, [_H, POINTER(_H)]),
     "sg_grid_result_free": (None, [_H]),
+    # filtering (ABI 2)
+    "sg_filter": (
+        _S,
+        [
+            _H,
+            _PD,
+            c_size_t,
+            _PD,
+            c_size_t,
+            _PU,
+            _PU,
+            c_size_t,
+            c_double,
+            POINTER(sg_filter_options),
+            POINTER(_H),
+        ],
+    ),
+    "sg_filter_result_grid": (_S, [_H, POINTER(_H)]),
+    "sg_filter_result_node_origin": (_S, [_H, _PU, c_size_t, _PZ]),
+    "sg_filter_result_trim_loops": (_S, [_H, _PU, c_size_t, _PZ]),
+    "sg_filter_result_ratios": (_S, [_H, _PD, c_size_t, _PZ]),
+    "sg_filter_result_free": (None, [_H]),
 }
 
 

@@ -11,6 +11,10 @@ from .errors import invalid
 
 COEFFICIENTS = ("k_g", "k_f", "k_v", "k_s", "k_c", "k_p", "drag", "f_g", "k_fair")
 _RELAX_SCALARS = ("tolerance", "mass", "time_step")
+#: The fields of `sg_filter_options` (paper Eqs. 18-19), keywords of `generate` and `filter_grid`.
+FILTER = ("remove_at_most", "keep_above", "triangle_keep_above", "remove_ears", "ear_keep_above",
+          "cut_corners")
+_FILTER_BOOLS = ("remove_ears", "cut_corners")
 
 
 def struct_dict(s):
@@ -22,6 +26,8 @@ def struct_dict(s):
             v = struct_dict(v)
         elif isinstance(v, ctypes.Array):
             v = list(v)
+        elif isinstance(v, ctypes._Pointer):  # the defaults' arrays are all NULL
+            v = None if not v else v
         out[name] = v
     return out
 
@@ -40,6 +46,8 @@ def options_defaults():
         "initial_grid": struct_dict(lib.sg_initial_grid_options_default()),
         "connect": struct_dict(lib.sg_connect_options_default()),
         "generate": struct_dict(lib.sg_generate_options_default()),
+        "filter": struct_dict(lib.sg_filter_options_default()),
+        "grid_inputs": struct_dict(lib.sg_grid_inputs_default()),
     }
 
 
@@ -54,6 +62,26 @@ def relax_kwargs(r):
     )
     d.update({k: getattr(r, k) for k in _RELAX_SCALARS})
     return d
+
+
+def filter_kwargs(f):
+    """Keyword defaults of the filter from a `sg_filter_options`."""
+    return {k: getattr(f, k) for k in FILTER}
+
+
+def fill_filter(f, kw):
+    """Sets the fields of `sg_filter_options` `f` from the keywords (`FILTER`)."""
+    for k in FILTER:
+        if k in _FILTER_BOOLS:
+            setattr(f, k, bool(kw[k]))
+        else:
+            setattr(f, k, float(kw[k]))
+
+
+def filter_struct(kw):
+    f = _lib.lib().sg_filter_options_default()
+    fill_filter(f, kw)
+    return f
 
 
 def generate_kwargs():
@@ -72,13 +100,19 @@ def generate_kwargs():
         "rho": g.rho,
         "lscm_pins": None,
         "node_adjustment_iterations": g.node_adjustment.max_iterations,
+        "topology": _name(_lib.TOPOLOGIES, g.topology),
+        "ring_grid_edge": g.ring_grid_edge,
     }
     d.update(relax_kwargs(g.relaxation))
+    d.update(filter_kwargs(g.filter))
+    d.update(trims=None, anchors=None,
+             input_tolerance=_lib.lib().sg_grid_inputs_default().tolerance)
     return d
 
 
 def defaults(of="generate"):
-    """The library's defaults as keyword arguments: of `generate` (the default) or of "relax".
+    """The library's defaults as keyword arguments: of `generate` (the default), of "relax" or
+    of "filter" (`filter_grid`'s thresholds).
 
     The raw options structs are `options_defaults()`.
     """
@@ -86,7 +120,9 @@ def defaults(of="generate"):
         return generate_kwargs()
     if of == "relax":
         return relax_kwargs(_lib.lib().sg_relax_options_default())
-    raise invalid(f"defaults of 'generate' or 'relax', not {of!r}")
+    if of == "filter":
+        return filter_kwargs(_lib.lib().sg_filter_options_default())
+    raise invalid(f"defaults of 'generate', 'relax' or 'filter', not {of!r}")
 
 
 def enum(table, value, what):
@@ -166,6 +202,9 @@ def generate_struct(kw):
     g.lines = enum(_lib.LINES, kw["lines"], "lines")
     g.size_control = bool(kw["size_control"])
     g.lscm = lscm_struct(kw["lscm_pins"])
+    g.topology = enum(_lib.TOPOLOGIES, kw["topology"], "topology")
+    g.ring_grid_edge = float(kw["ring_grid_edge"])
+    fill_filter(g.filter, kw)
     base = relax_kwargs(g.relaxation)
     fill_relax(g.relaxation, base, kw)
     # The coefficients and strictness apply to both relaxations; node adjustment keeps its

@@ -1,4 +1,4 @@
-"""The whole method (`sg_generate` -> `sg_grid_result`) and relaxation (`sg_relax`)."""
+"""The whole method (`sg_generate_with` -> `sg_grid_result`) and relaxation (`sg_relax`)."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ from ._handle import Handle, out_handle
 from ._progress import Progress
 from .errors import check, invalid
 from .grid import Grid
+from .inputs import GridInputs
 from .options import generate_kwargs, relax_kwargs, relax_struct
 from .options import generate_struct as _generate_struct
 from .quality import Quality, RelaxReport, Report
@@ -69,33 +70,56 @@ class GridResult(Handle):
 
 
 def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
-             phase, rho, lscm_pins, node_adjustment_iterations, k_g, k_f, k_v, k_s, k_c, k_p,
-             drag, f_g, k_fair, strict_surface, strict_curves, strict_points, max_iterations,
-             tolerance, mass, time_step, progress=None):
-    """Runs the whole method on a four-sided patch (`sg_generate`); returns a GridResult.
+             phase, rho, lscm_pins, node_adjustment_iterations, topology, ring_grid_edge, k_g,
+             k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
+             strict_points, max_iterations, tolerance, mass, time_step, remove_at_most,
+             keep_above, triangle_keep_above, remove_ears, ear_keep_above, cut_corners, trims,
+             anchors, input_tolerance, progress=None):
+    """Runs the whole method on a four-sided patch or a ring (`sg_generate_with`); returns a
+    GridResult.
 
-    Every keyword's default is the library's (`springgrid.defaults()["generate"]`, read from
-    `sg_generate_options_default()` at import). Size: `n` lines x `m` polylines, or a target
-    mean `edge_length` (model units) when given. `pattern` "m1".."m4"; `line_pair`
-    "auto"/"first"/"second"; `phase` "auto"/"rising"/"falling"; `lines` "blended"/"straight";
-    `corners` four boundary vertex indices or None (detected); `lscm_pins` two vertex indices
-    or None. The spring coefficients, strictness, `tolerance`, `mass` and `time_step` apply to
-    both relaxations; `max_iterations` is the final relaxation's step limit and
-    `node_adjustment_iterations` the first's.
+    Every keyword's default is the library's (`springgrid.defaults()`, read from
+    `sg_generate_options_default()` and `sg_grid_inputs_default()` at import). Size: `n`
+    lines x `m` polylines, or a target mean `edge_length` (model units) when given.
+    `pattern` "m1".."m4"; `line_pair` "auto"/"first"/"second"; `phase`
+    "auto"/"rising"/"falling"; `lines` "blended"/"straight"; `corners` four boundary vertex
+    indices or None (detected); `lscm_pins` two vertex indices or None. `topology` "auto"
+    (one boundary loop is a patch, two a ring), "patch", "ring" or "three-sided"; `ring_grid_edge` the factor
+    on `k_g` of a ring's uniform-length pull. The spring coefficients, strictness,
+    `tolerance`, `mass` and `time_step` apply to both relaxations; `max_iterations` is the
+    final relaxation's step limit and `node_adjustment_iterations` the first's.
+
+    `trims`: Trim loops on the untrimmed surface (a bare list of points is a hole). The grid
+    is generated untrimmed, filtered (stage "filtering", Eqs. 18-19, thresholds
+    `remove_at_most`, `keep_above`, `triangle_keep_above`, `remove_ears`, `ear_keep_above`,
+    `cut_corners`) and relaxed with its new boundary held on the loops. `anchors`: points (or
+    Anchor with a `node=(row, col)`), each holding a node. `input_tolerance`: how far a trim
+    point or an anchor may be from the surface, model units; 0 means twice the mesh's mean
+    edge length.
 
     `progress(stage_name, iteration, residual)` is called at each stage start and after
     each relaxation step; returning False cancels (Cancelled). An exception raised in it (also
     KeyboardInterrupt) cancels the run and is re-raised here.
 
-    Raises InvalidArgument (options), InvalidGeometry (surface), Failed (diverged), Cancelled.
+    Raises InvalidArgument (options, NaN or miscounted inputs), InvalidGeometry (the surface,
+    a trim off the surface or crossing, an anchor too far, trims that leave no cell), Failed
+    (diverged), Cancelled.
     """
     kw = dict(locals())
-    del kw["surface"], kw["progress"]
+    for k in ("surface", "progress", "trims", "anchors", "input_tolerance"):
+        del kw[k]
     o = _generate_struct(kw)
+    inputs = GridInputs(trims, anchors, input_tolerance)
+    return _run(surface, o, inputs, progress)
+
+
+def _run(surface, options, inputs, progress):
+    """`sg_generate_with` with a filled options struct and GridInputs."""
     cb = Progress(progress)
     out = out_handle()
     with cb:
-        status = _lib.lib().sg_generate(surface._p, byref(o), cb.c_fn, None, byref(out))
+        status = _lib.lib().sg_generate_with(surface._p, byref(options), byref(inputs.struct),
+                                             cb.c_fn, None, byref(out))
     if status == _lib.OK and (cb.interrupted or cb.exception is not None):  # drop it, no leak
         _lib.lib().sg_grid_result_free(out)
     cb.finish(status)

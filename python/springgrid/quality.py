@@ -69,7 +69,9 @@ class RelaxReport:
 class Report:
     """What `generate` settled on and how both relaxations ended (`sg_generate_report`).
 
-    `iterations` and `residual` are those of the final relaxation.
+    `iterations` and `residual` are those of the final relaxation. `topology` is what the
+    surface was gridded as, "patch", "ring" or "three-sided"; `lscm_angle_distortion` (radians) is NaN for a
+    ring, which uses its cylinder map rather than LSCM.
     """
 
     n: int
@@ -80,6 +82,7 @@ class Report:
     node_adjustment: RelaxReport
     relaxation: RelaxReport
     lscm_angle_distortion: float
+    topology: str
 
     @property
     def iterations(self):
@@ -98,4 +101,5 @@ class Report:
         name = lambda t, v: next((k for k, x in t.items() if x == v), str(v))  # noqa: E731
         return cls(r.n, r.m, name(_lib.LINE_PAIRS, r.line_pair), name(_lib.PHASES, r.phase),
                    name(_lib.PATTERNS, r.pattern), RelaxReport._from(r.node_adjustment),
-                   RelaxReport._from(r.relaxation), r.lscm_angle_distortion)
+                   RelaxReport._from(r.relaxation), r.lscm_angle_distortion,
+                   name(_lib.TOPOLOGIES, r.topology))

@@ -30,7 +30,8 @@ def _resolution(v, what):
 
 
 def example_info(name="patch", nu=None, nv=None):
-    """`sg_example_get_info` of the built-in example `name` ("patch" or "waist")."""
+    """`sg_example_get_info` of the built-in example `name` ("patch", "waist" or the ring
+    "sunvalley", whose corners are all NO_NODE)."""
     info = _lib.sg_example_info()
     check(_lib.lib().sg_example_get_info(
         enum(_lib.EXAMPLES, name, "example"), _resolution(nu, "nu"), _resolution(nv, "nv"),
@@ -40,7 +41,8 @@ def example_info(name="patch", nu=None, nv=None):
 
 
 class Surface(Handle):
-    """A validated triangle mesh of a four-sided patch (`sg_surface`).
+    """A validated triangle mesh (`sg_surface`): a four-sided patch (one boundary loop) or a
+    ring (two).
 
     Use as a context manager or call `close()` to free it now; results made from it stay
     valid after it is closed.
@@ -66,8 +68,8 @@ class Surface(Handle):
 
     @classmethod
     def example(cls, name="patch", nu=None, nv=None):
-        """A built-in example ("patch" or "waist") meshed into `2 nu nv` triangles (None: the
-        example's default resolution)."""
+        """A built-in example ("patch", "waist" or the Sun Valley ring "sunvalley") meshed into
+        `2 nu nv` triangles (None: the example's default resolution)."""
         out = out_handle()
         check(_lib.lib().sg_example_surface(
             enum(_lib.EXAMPLES, name, "example"), _resolution(nu, "nu"), _resolution(nv, "nv"),

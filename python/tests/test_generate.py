@@ -23,6 +23,12 @@ def test_keyword_defaults_are_the_librarys():
     assert sig["max_iterations"].default == g.relaxation.max_iterations
     assert sig["node_adjustment_iterations"].default == g.node_adjustment.max_iterations
     assert sig["tolerance"].default == g.relaxation.tolerance
+    assert sig["topology"].default == "auto" and _lib.TOPOLOGIES["auto"] == g.topology
+    assert sig["ring_grid_edge"].default == g.ring_grid_edge
+    assert sig["keep_above"].default == g.filter.keep_above
+    assert sig["remove_ears"].default is g.filter.remove_ears
+    assert sig["trims"].default is None and sig["anchors"].default is None
+    assert sig["input_tolerance"].default == lib.sg_grid_inputs_default().tolerance
     assert sg.defaults() == {k: p.default for k, p in sig.items()
                                          if k not in ("surface", "progress")}
     r = inspect.signature(sg.relax).parameters
@@ -74,6 +80,8 @@ def test_options_are_passed(patch):
     dict(rho=0.5), dict(rho=0.0), dict(n=0), dict(m=6000), dict(edge_length=-1.0),
     dict(edge_length=math.nan), dict(k_g=-1.0), dict(drag=math.inf),
     dict(corners=[0, 0, 1, 2]), dict(lscm_pins=(1, 1)), dict(tolerance=-1.0),
+    dict(ring_grid_edge=-1.0), dict(ring_grid_edge=math.nan), dict(keep_above=0.1),
+    dict(input_tolerance=-1.0),
 ])
 def test_bad_option_values_are_invalid_argument(patch, kw):
     with pytest.raises(sg.InvalidArgument) as e:
@@ -82,27 +90,11 @@ def test_bad_option_values_are_invalid_argument(patch, kw):
 
 
 @pytest.mark.parametrize("kw", [dict(pattern="m5"), dict(phase="up"), dict(line_pair="third"),
-                                dict(lines="wavy"), dict(corners=[1, 2, 3]), dict(n=-1)])
+                                dict(lines="wavy"), dict(corners=[1, 2, 3]), dict(n=-1),
+                                dict(topology="torus")])
 def test_bad_option_names_are_invalid_argument(patch, kw):
     with pytest.raises(sg.InvalidArgument):
         sg.generate(patch, **kw)
-
-
-def test_not_a_patch():
-    # a strip with a hole has two boundary loops
-    pos = [(x, y, 0.0) for y in range(4) for x in range(4)]
-    idx = lambda x, y: 4 * y + x  # noqa: E731
-    tri = []
-    for y in range(3):
-        for x in range(3):
-            if (x, y) == (1, 1):
-                continue
-            a, b, c, d = idx(x, y), idx(x + 1, y), idx(x + 1, y + 1), idx(x, y + 1)
-            tri += [(a, b, c), (a, c, d)]
-    with sg.Surface.from_mesh(pos, tri) as s:
-        assert s.boundary_loop_count == 2
-        with pytest.raises(sg.InvalidGeometry):
-            sg.generate(s, n=3, m=3)
 
 
 def test_progress_sees_every_stage(patch):

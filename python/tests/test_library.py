@@ -11,7 +11,7 @@ from springgrid import _lib
 
 def test_versions():
     assert sg.library_version().count(".") == 2
-    assert sg.abi_version() == sg.ABI_VERSION == 1
+    assert sg.abi_version() == sg.ABI_VERSION == 2
 
 
 def test_status_names():
@@ -84,7 +84,7 @@ def test_search_finds_the_env_file():
     if not path:
         pytest.skip("SPRINGGRID_LIB not set")
     lib = _lib.load(env={"SPRINGGRID_LIB": path}, package_dir="/nonexistent")
-    assert lib.sg_abi_version() == 1
+    assert lib.sg_abi_version() == _lib.ABI_VERSION
 
 
 def test_search_prefers_the_package_dir(tmp_path):

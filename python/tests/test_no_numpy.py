@@ -42,3 +42,17 @@ def test_plain_inputs(no_numpy):
         assert s.vertex_count == 16
     q = sg.evaluate([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)], [[0, 1, 2, 3]])
     assert q.quad_count == 1
+
+
+def test_plain_trims_and_filter(no_numpy):
+    nodes = [(i, j, 0.0) for j in range(5) for i in range(5)]
+    cells = [[5 * j + i, 5 * j + i + 1, 5 * j + i + 6, 5 * j + i + 5]
+             for j in range(4) for i in range(4)]
+    hole = sg.Trim([(0.9, 0.9), (3.1, 0.9), (3.1, 3.1), (0.9, 3.1)])
+    with sg.Grid.from_arrays(nodes, cells) as g:
+        with sg.filter_grid(g, [p[:2] for p in nodes], [hole]) as fr:
+            assert isinstance(fr.ratios, list) and isinstance(fr.ratios[0], float)
+            assert isinstance(fr.node_origin, list) and len(fr.node_origin) == 24
+    with sg.Surface.example("sunvalley", 40, 10) as s:
+        r = sg.generate(s, n=12, m=3)
+    assert r.report.topology == "ring" and isinstance(r.nodes, list)

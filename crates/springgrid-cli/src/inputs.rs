@@ -184,7 +184,10 @@ mod tests {
 
     #[test]
     fn anchors_from_json_and_obj() {
-        let p = tmp("anchors.json", r#"[[1,2,3], {"point": [4,5,6], "node": [2, 7]}]"#);
+        let p = tmp(
+            "anchors.json",
+            r#"[[1,2,3], {"point": [4,5,6], "node": [2, 7]}]"#,
+        );
         let a = read_anchors(&p).unwrap();
         assert_eq!(a[0].node, None);
         assert_eq!(a[1].node, Some((2, 7)));
