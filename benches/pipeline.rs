@@ -1,5 +1,6 @@
-//! Benchmarks of LSCM, relaxation and the whole pipeline at three sizes, and of the
-//! closest-point query against its brute-force baseline. Run with `cargo bench -p springgrid`.
+//! Benchmarks of LSCM, relaxation and the whole pipeline at three sizes, of section 7's cases
+//! (ring, trims, three-sided) against their untrimmed surfaces, and of the closest-point query
+//! against its brute-force baseline. Run with `cargo bench -p springgrid`.
 //! Results and how to read them: benches/README.md.
 
 use std::hint::black_box;
@@ -8,7 +9,10 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use springgrid::geometry::{SurfaceIndex, closest_on_triangle};
 use springgrid::relaxation::{Constraints, SpringNet, relax};
-use springgrid::{CornerSpec, Example, GridOptions, GridSize, RelaxOptions, generate, lscm};
+use springgrid::{
+    CornerSpec, Example, GridInputs, GridOptions, GridSize, RelaxOptions, generate, generate_with,
+    lscm,
+};
 
 /// (label, mesh resolution nu x nv, target edge length): about 500, 2,000 and 10,000 nodes
 /// on about 2,500, 12,000 and 50,000 triangles.
@@ -84,6 +88,35 @@ fn bench_pipeline(c: &mut Criterion) {
     g.finish();
 }
 
+/// Section 7's cases against the untrimmed grid of the same surface, in the same run: the ratio
+/// trimmed / untrimmed is the cost of filtering and of the trim constraints.
+fn bench_complex_boundaries(c: &mut Criterion) {
+    let mut g = c.benchmark_group("complex boundaries");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    for ex in [
+        Example::SunValley,
+        Example::SunValleyTrimmed,
+        Example::Patch,
+        Example::PatchHole,
+        Example::ThreeSided,
+    ] {
+        let mesh = ex.default_mesh();
+        let mut opts =
+            GridOptions::DEFAULT.with_size(GridSize::EdgeLength(ex.default_edge_length()));
+        if let Some(c) = ex.default_corners() {
+            opts = opts.with_corners(CornerSpec::Vertices(c));
+        }
+        let inputs = GridInputs {
+            trims: ex.trims(),
+            ..GridInputs::default()
+        };
+        g.bench_function(BenchmarkId::from_parameter(ex.name()), |b| {
+            b.iter(|| generate_with(black_box(&mesh), &inputs, &opts, &mut |_, _, _| true).unwrap())
+        });
+    }
+    g.finish();
+}
+
 /// The warm-started closest point against the cold hierarchy search and brute force, on the
 /// 50k-triangle mesh: the ratio is what the relaxation's surface projection saves.
 fn bench_closest_point(c: &mut Criterion) {
@@ -141,6 +174,7 @@ criterion_group!(
     bench_lscm,
     bench_relaxation,
     bench_pipeline,
+    bench_complex_boundaries,
     bench_closest_point
 );
 criterion_main!(benches);

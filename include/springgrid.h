@@ -205,6 +205,17 @@
 #define SG_EXAMPLE_SUNVALLEY 2
 
 /**
+ * A roof with seven boundary curves (paper 7.2, Fig. 22; ABI 2).
+ */
+#define SG_EXAMPLE_SEVEN_SIDED 3
+
+/**
+ * A dome over a triangular plan: three boundary curves (paper 7.2, Fig. 20; ABI 2). `nv` is
+ * ignored: the mesh has `nu` divisions per side; its corners are `SG_NO_NODE`.
+ */
+#define SG_EXAMPLE_THREE_SIDED 4
+
+/**
  * Largest `nu` or `nv` of `sg_example_surface`.
  */
 #define SG_EXAMPLE_MAX_RESOLUTION 2000
@@ -514,6 +525,24 @@ typedef struct {
 } sg_relax_options;
 
 /**
+ * Boundary curves grouped into four sides (paper 7.2, Figs. 22-26). The boundary is split into
+ * curves where it turns by more than 15 degrees, numbered in boundary-loop order from the
+ * loop's first vertex; side `k` takes `counts[k]` consecutive curves and corner 0 is curve
+ * vertex `first`. The counts must add up to the number of curves; each curve vertex inside a
+ * merged side holds its nearest boundary node by a point constraint.
+ */
+typedef struct {
+  /**
+   * Curves per side, each at least 1; all 0 means no grouping.
+   */
+  uint32_t counts[4];
+  /**
+   * The curve vertex that is corner 0.
+   */
+  uint32_t first;
+} sg_side_grouping;
+
+/**
  * Options of the whole pipeline (`sg_generate`).
  */
 typedef struct {
@@ -590,6 +619,11 @@ typedef struct {
    * (ABI 2.)
    */
   sg_filter_options filter;
+  /**
+   * A grouping of the boundary curves into four sides (paper 7.2); when its counts are not
+   * all 0 it replaces `corners`. Default: unused (all 0). (ABI 2.)
+   */
+  sg_side_grouping sides;
 } sg_generate_options;
 
 /**
@@ -1436,8 +1470,9 @@ sg_status sg_surface_new(const double *positions,
                          sg_surface **out);
 
 /**
- * Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST` or the ring
- * `SG_EXAMPLE_SUNVALLEY`) meshed into `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
+ * Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST`, the ring
+ * `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`) meshed into
+ * `2 nu nv` triangles (the three-sided one: `nu²`); `nu` or `nv` of 0 takes the example's default resolution. The caller
  * frees `*out` with `sg_surface_free`.
  *
  * Returns `SG_NULL_POINTER` for a NULL `out`; `SG_INVALID_ARGUMENT` for an unknown example

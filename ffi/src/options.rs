@@ -207,6 +207,23 @@ pub struct sg_generate_options {
     /// Filtering against trim loops (`sg_generate_with`). Default: the paper's thresholds.
     /// (ABI 2.)
     pub filter: sg_filter_options,
+    /// A grouping of the boundary curves into four sides (paper 7.2); when its counts are not
+    /// all 0 it replaces `corners`. Default: unused (all 0). (ABI 2.)
+    pub sides: sg_side_grouping,
+}
+
+/// Boundary curves grouped into four sides (paper 7.2, Figs. 22-26). The boundary is split into
+/// curves where it turns by more than 15 degrees, numbered in boundary-loop order from the
+/// loop's first vertex; side `k` takes `counts[k]` consecutive curves and corner 0 is curve
+/// vertex `first`. The counts must add up to the number of curves; each curve vertex inside a
+/// merged side holds its nearest boundary node by a point constraint.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct sg_side_grouping {
+    /// Curves per side, each at least 1; all 0 means no grouping.
+    pub counts: [u32; 4],
+    /// The curve vertex that is corner 0.
+    pub first: u32,
 }
 
 /// Thresholds of the grid filter (paper Eqs. 18-19): `S_in / S_out` of a cell against the
@@ -516,12 +533,20 @@ impl sg_generate_options {
                 self.ring_grid_edge
             )));
         }
+        let corners = if self.sides.counts == [0; 4] {
+            self.corners.into()
+        } else {
+            CornerSpec::Grouped {
+                counts: self.sides.counts,
+                first: self.sides.first,
+            }
+        };
         Ok(GridOptions {
             topology: topology_from(self.topology)?,
             ring_grid_edge: self.ring_grid_edge,
             filter: self.filter.to_rust()?,
             size,
-            corners: self.corners.into(),
+            corners,
             line_pair: line_pair_from(self.line_pair, true)?,
             pattern: pattern_from(self.pattern)?,
             phase: phase_from(self.phase, true)?,
@@ -562,6 +587,10 @@ impl sg_generate_options {
             topology: topology_to(o.topology),
             ring_grid_edge: o.ring_grid_edge,
             filter: o.filter.into(),
+            sides: match o.corners {
+                CornerSpec::Grouped { counts, first } => sg_side_grouping { counts, first },
+                _ => sg_side_grouping::default(),
+            },
         }
     }
 }

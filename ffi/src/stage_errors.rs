@@ -21,9 +21,9 @@ impl From<SurfaceError> for Error {
 impl From<SidesError> for Error {
     fn from(e: SidesError) -> Self {
         let status = match e {
-            SidesError::CornerNotOnBoundary { .. } | SidesError::RepeatedCorner { .. } => {
-                SG_INVALID_ARGUMENT
-            }
+            SidesError::CornerNotOnBoundary { .. }
+            | SidesError::RepeatedCorner { .. }
+            | SidesError::BadGrouping { .. } => SG_INVALID_ARGUMENT,
             _ => SG_INVALID_GEOMETRY,
         };
         Error::new(status, format!("invalid boundary sides: {e}"))

@@ -16,6 +16,11 @@ pub const SG_EXAMPLE_PATCH: u32 = 0;
 pub const SG_EXAMPLE_WAIST: u32 = 1;
 /// The Sun Valley funnel of the paper's section 9.1: a ring (two boundary loops; ABI 2).
 pub const SG_EXAMPLE_SUNVALLEY: u32 = 2;
+/// A roof with seven boundary curves (paper 7.2, Fig. 22; ABI 2).
+pub const SG_EXAMPLE_SEVEN_SIDED: u32 = 3;
+/// A dome over a triangular plan: three boundary curves (paper 7.2, Fig. 20; ABI 2). `nv` is
+/// ignored: the mesh has `nu` divisions per side; its corners are `SG_NO_NODE`.
+pub const SG_EXAMPLE_THREE_SIDED: u32 = 4;
 
 /// Largest `nu` or `nv` of `sg_example_surface`.
 pub const SG_EXAMPLE_MAX_RESOLUTION: usize = 2000;
@@ -62,8 +67,11 @@ pub(crate) fn example_from(v: u32) -> Result<Example> {
         SG_EXAMPLE_PATCH => Ok(Example::Patch),
         SG_EXAMPLE_WAIST => Ok(Example::Waist),
         SG_EXAMPLE_SUNVALLEY => Ok(Example::SunValley),
+        SG_EXAMPLE_SEVEN_SIDED => Ok(Example::SevenSided),
+        SG_EXAMPLE_THREE_SIDED => Ok(Example::ThreeSided),
         _ => Err(Error::invalid(format!(
-            "example {v} is not SG_EXAMPLE_PATCH (0), SG_EXAMPLE_WAIST (1) or SG_EXAMPLE_SUNVALLEY (2)"
+            "example {v} is not SG_EXAMPLE_PATCH (0), SG_EXAMPLE_WAIST (1), SG_EXAMPLE_SUNVALLEY (2), \
+             SG_EXAMPLE_SEVEN_SIDED (3) or SG_EXAMPLE_THREE_SIDED (4)"
         ))),
     }
 }
@@ -114,8 +122,9 @@ pub extern "C" fn sg_surface_new(
     })
 }
 
-/// Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST` or the ring
-/// `SG_EXAMPLE_SUNVALLEY`) meshed into `2 nu nv` triangles; `nu` or `nv` of 0 takes the example's default resolution. The caller
+/// Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST`, the ring
+/// `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`) meshed into
+/// `2 nu nv` triangles (the three-sided one: `nu²`); `nu` or `nv` of 0 takes the example's default resolution. The caller
 /// frees `*out` with `sg_surface_free`.
 ///
 /// Returns `SG_NULL_POINTER` for a NULL `out`; `SG_INVALID_ARGUMENT` for an unknown example
@@ -156,7 +165,7 @@ pub extern "C" fn sg_example_get_info(
             default_nu,
             default_nv,
             default_edge_length: example.default_edge_length(),
-            corners: if example.is_ring() {
+            corners: if example.is_ring() || example == Example::ThreeSided {
                 [crate::grid::SG_NO_NODE; 4]
             } else {
                 Example::corner_vertices(nu, nv)

@@ -90,6 +90,15 @@ namespace SpringGrid.Native
         public uint topology;
         public double ring_grid_edge;
         public SgFilterOptions filter;
+        public SgSideGrouping sides;
+    }
+
+    /// <summary>sg_side_grouping (ABI 2): boundary curves per side, all 0 for none.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    internal struct SgSideGrouping
+    {
+        public uint c0, c1, c2, c3;
+        public uint first;
     }
 
     /// <summary>sg_grid_inputs (ABI 2): every pointer is a pinned managed array or IntPtr.Zero.</summary>

@@ -26,7 +26,7 @@ namespace SpringGrid.Native
 
     /// <summary>The built-in example surfaces (SG_EXAMPLE_*). SunValley is a ring (ABI 2): its
     /// <see cref="ExampleInfo.Corners"/> are all -1.</summary>
-    public enum Example : uint { Patch = 0, Waist = 1, SunValley = 2 }
+    public enum Example : uint { Patch = 0, Waist = 1, SunValley = 2, SevenSided = 3, ThreeSided = 4 }
 
     /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: two boundary loops are a
     /// ring, one loop with three corners is three-sided, else a patch.</summary>
@@ -168,6 +168,11 @@ namespace SpringGrid.Native
         public double RingGridEdge;
         /// <summary>Filtering against the trims of <see cref="GridInputs"/>. ABI 2.</summary>
         public FilterOptions Filter;
+        /// <summary>Boundary curves per side (four counts, paper 7.2), or null to use
+        /// <see cref="Corners"/>; replaces the corners when set. ABI 2.</summary>
+        public int[] SideCounts;
+        /// <summary>The curve vertex that is corner 0 when <see cref="SideCounts"/> is set.</summary>
+        public int FirstCurve;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -190,6 +195,9 @@ namespace SpringGrid.Native
             Topology = (Topology)o.topology;
             RingGridEdge = o.ring_grid_edge;
             Filter = new FilterOptions(o.filter);
+            bool grouped = o.sides.c0 != 0 || o.sides.c1 != 0 || o.sides.c2 != 0 || o.sides.c3 != 0;
+            SideCounts = grouped ? new[] { (int)o.sides.c0, (int)o.sides.c1, (int)o.sides.c2, (int)o.sides.c3 } : null;
+            FirstCurve = (int)o.sides.first;
         }
 
         internal SgGenerateOptions ToNative()
@@ -199,6 +207,11 @@ namespace SpringGrid.Native
             if (NodeAdjustment == null) throw new ArgumentNullException("NodeAdjustment");
             if (Relaxation == null) throw new ArgumentNullException("Relaxation");
             if (Filter == null) throw new ArgumentNullException("Filter");
+            if (SideCounts != null && SideCounts.Length != 4)
+                throw new ArgumentException("SideCounts needs four counts, one per side", "SideCounts");
+            if (SideCounts != null && Array.Exists(SideCounts, c => c < 1))
+                throw new ArgumentOutOfRangeException("SideCounts", "each side needs at least one curve");
+            if (FirstCurve < 0) throw new ArgumentOutOfRangeException("FirstCurve", "must not be negative");
             return new SgGenerateOptions
             {
                 size = (uint)Size,
@@ -214,6 +227,13 @@ namespace SpringGrid.Native
                 topology = (uint)Topology,
                 ring_grid_edge = RingGridEdge,
                 filter = Filter.ToNative(),
+                sides = SideCounts == null
+                    ? new SgSideGrouping { first = (uint)FirstCurve }
+                    : new SgSideGrouping
+                    {
+                        c0 = (uint)SideCounts[0], c1 = (uint)SideCounts[1],
+                        c2 = (uint)SideCounts[2], c3 = (uint)SideCounts[3], first = (uint)FirstCurve,
+                    },
             };
         }
     }

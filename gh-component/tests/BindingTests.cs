@@ -190,12 +190,13 @@ internal static class BindingTests
             { "sg_generate_report", typeof(SgGenerateReport) }, { "sg_example_info", typeof(SgExampleInfo) },
             // ABI 2
             { "sg_filter_options", typeof(SgFilterOptions) }, { "sg_grid_inputs", typeof(SgGridInputs) },
-            { "sg_constraints", typeof(SgConstraints) },
+            { "sg_constraints", typeof(SgConstraints) }, { "sg_side_grouping", typeof(SgSideGrouping) },
         };
         // C arrays are spelled out as fields; the array's offset is its first element's.
         var rename = new Dictionary<string, string>
         {
             { "sg_corners.vertices", "v0" }, { "sg_lscm_options.pins", "pin0" }, { "sg_example_info.corners", "c0" },
+            { "sg_side_grouping.counts", "c0" },
         };
         int checkedLines = 0;
         var seen = new HashSet<string>();
@@ -714,6 +715,36 @@ internal static class BindingTests
             }), "cancel relax");
             Equal(1, calls, "relax callback calls");
             Throws<CallbackBoom>(() => Relaxation.Relax(s, r.Nodes, r.Cells, null, o, (st, it, res) => { throw new CallbackBoom("x"); }), "relax callback exception");
+        }
+    }
+
+    // ---- ABI 2: side groupings and three-sided surfaces
+
+    private static void TestSideGroupingAndThreeSided()
+    {
+        using (var s = Surface.FromExample(Example.SevenSided, 0, 0))
+        {
+            var o = GenerateOptions.Default();
+            Equal(null, o.SideCounts, "no grouping by default");
+            o.Size = SizeMode.EdgeLength;
+            o.EdgeLength = 3.0;
+            o.SideCounts = new[] { 2, 1, 2, 2 };
+            var r = GridGenerator.Generate(s, o);
+            True(r.Summary.QMean > 0.97, "q mean " + r.Summary.QMean);
+            o.SideCounts = new[] { 2, 1, 2, 3 };
+            Fails(Status.InvalidArgument, "adding up to 7", () => GridGenerator.Generate(s, o), "a grouping of 8 on 7 curves");
+            o.SideCounts = new[] { 2, 1, 2 };
+            Throws<ArgumentException>(() => GridGenerator.Generate(s, o), "three counts");
+        }
+        using (var s = Surface.FromExample(Example.ThreeSided, 40, 0))
+        {
+            var o = GenerateOptions.Default();
+            o.Size = SizeMode.EdgeLength;
+            o.EdgeLength = 3.0;
+            var r = GridGenerator.Generate(s, o);
+            Equal(Topology.ThreeSided, r.Report.Topology, "three-sided by detection");
+            True(r.Summary.QMean > 0.98, "q mean " + r.Summary.QMean);
+            Equal(0L, r.Summary.SingularVertices, "singular vertices");
         }
     }
 

@@ -23,6 +23,8 @@ int main(void) {
     OFF(sg_generate_options, lscm); OFF(sg_generate_options, node_adjustment); OFF(sg_generate_options, relaxation);
     /* ABI 2 */
     OFF(sg_generate_options, topology); OFF(sg_generate_options, ring_grid_edge); OFF(sg_generate_options, filter);
+    OFF(sg_generate_options, sides);
+    SIZE(sg_side_grouping); OFF(sg_side_grouping, counts); OFF(sg_side_grouping, first);
     SIZE(sg_filter_options); OFF(sg_filter_options, remove_at_most); OFF(sg_filter_options, keep_above);
     OFF(sg_filter_options, triangle_keep_above); OFF(sg_filter_options, remove_ears);
     OFF(sg_filter_options, ear_keep_above); OFF(sg_filter_options, cut_corners);

@@ -56,7 +56,7 @@ STAGES = {
     5: "quality",
     6: "filtering",  # ABI 2: after connection, before relaxation
 }
-EXAMPLES = {"patch": 0, "waist": 1, "sunvalley": 2}
+EXAMPLES = {"patch": 0, "waist": 1, "sunvalley": 2, "seven-sided": 3, "three-sided": 4}
 TOPOLOGIES = {"auto": 0, "patch": 1, "ring": 2, "three-sided": 3}
 TRIM_KINDS = {"hole": 0, "outline": 1}
 
@@ -80,6 +80,13 @@ class sg_filter_options(Structure):
         ("remove_ears", c_bool),
         ("ear_keep_above", c_double),
         ("cut_corners", c_bool),
+    ]
+
+
+class sg_side_grouping(Structure):
+    _fields_ = [
+        ("counts", c_uint32 * 4),
+        ("first", c_uint32),
     ]
 
 
@@ -153,6 +160,7 @@ class sg_generate_options(Structure):
         ("topology", c_uint32),  # ABI 2
         ("ring_grid_edge", c_double),
         ("filter", sg_filter_options),
+        ("sides", sg_side_grouping),
     ]
 
 

@@ -102,6 +102,7 @@ def generate_kwargs():
         "node_adjustment_iterations": g.node_adjustment.max_iterations,
         "topology": _name(_lib.TOPOLOGIES, g.topology),
         "ring_grid_edge": g.ring_grid_edge,
+        "sides": None,
     }
     d.update(relax_kwargs(g.relaxation))
     d.update(filter_kwargs(g.filter))
@@ -204,6 +205,14 @@ def generate_struct(kw):
     g.lscm = lscm_struct(kw["lscm_pins"])
     g.topology = enum(_lib.TOPOLOGIES, kw["topology"], "topology")
     g.ring_grid_edge = float(kw["ring_grid_edge"])
+    sides = kw["sides"]
+    if sides is not None:
+        counts, first = (sides, 0) if len(sides) == 4 else sides
+        if len(counts) != 4:
+            raise invalid(f"sides: four curve counts (or (counts, first)), not {sides!r}")
+        for k, c in enumerate(counts):
+            g.sides.counts[k] = _count(c, "sides")
+        g.sides.first = _count(first, "sides first")
     fill_filter(g.filter, kw)
     base = relax_kwargs(g.relaxation)
     fill_relax(g.relaxation, base, kw)

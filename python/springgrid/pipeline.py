@@ -70,7 +70,7 @@ class GridResult(Handle):
 
 
 def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
-             phase, rho, lscm_pins, node_adjustment_iterations, topology, ring_grid_edge, k_g,
+             phase, rho, lscm_pins, node_adjustment_iterations, topology, ring_grid_edge, sides, k_g,
              k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
              strict_points, max_iterations, tolerance, mass, time_step, remove_at_most,
              keep_above, triangle_keep_above, remove_ears, ear_keep_above, cut_corners, trims,
@@ -85,7 +85,9 @@ def generate(surface, *, pattern, n, m, edge_length, corners, size_control, line
     "auto"/"rising"/"falling"; `lines` "blended"/"straight"; `corners` four boundary vertex
     indices or None (detected); `lscm_pins` two vertex indices or None. `topology` "auto"
     (one boundary loop is a patch, two a ring), "patch", "ring" or "three-sided"; `ring_grid_edge` the factor
-    on `k_g` of a ring's uniform-length pull. The spring coefficients, strictness,
+    on `k_g` of a ring's uniform-length pull. `sides` groups the boundary curves into four
+    sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. The spring
+    coefficients, strictness,
     `tolerance`, `mass` and `time_step` apply to both relaxations; `max_iterations` is the
     final relaxation's step limit and `node_adjustment_iterations` the first's.
 

@@ -68,7 +68,7 @@ class Surface(Handle):
 
     @classmethod
     def example(cls, name="patch", nu=None, nv=None):
-        """A built-in example ("patch", "waist" or the Sun Valley ring "sunvalley") meshed into
+        """A built-in example ("patch", "waist", the Sun Valley ring "sunvalley", "seven-sided" or "three-sided") meshed into
         `2 nu nv` triangles (None: the example's default resolution)."""
         out = out_handle()
         check(_lib.lib().sg_example_surface(

@@ -62,6 +62,21 @@ def test_sunvalley_is_a_ring():
     assert r.quality.q_mean > 0.98 and r.quality.singular_vertices == 0
 
 
+def test_side_grouping_and_three_sided():
+    with sg.Surface.example("seven-sided") as s:
+        r = sg.generate(s, edge_length=3.0, sides=(2, 1, 2, 2))
+        assert r.quality.q_mean > 0.97
+        assert sg.generate(s, edge_length=3.0, sides=((2, 1, 2, 2), 0)).quality.q_mean == r.quality.q_mean
+        with pytest.raises(sg.InvalidArgument, match="adding up to 7"):
+            sg.generate(s, edge_length=3.0, sides=(2, 1, 2, 3))
+        with pytest.raises(sg.InvalidArgument, match="four curve counts"):
+            sg.generate(s, edge_length=3.0, sides=((2, 1, 2), 0))
+    with sg.Surface.example("three-sided", 40) as s:
+        r = sg.generate(s, edge_length=3.0)
+    assert r.report.topology == "three-sided"
+    assert r.quality.q_mean > 0.98 and r.quality.singular_vertices == 0
+
+
 def test_a_patch_reports_patch(result):
     assert result.report.topology == "patch"
     assert 0 <= result.report.lscm_angle_distortion < 1

@@ -1045,6 +1045,39 @@ static void test_rings_trims_anchors(void) {
     CHECK(r == UNTOUCHED && error_contains("ring_grid_edge"));
     sg_surface_free(s);
 
+    /* Seven boundary curves grouped into four sides; three-sided by detection. */
+    EXPECT(sg_example_surface(SG_EXAMPLE_SEVEN_SIDED, 0, 0, &s), SG_OK);
+    o = sg_generate_options_default();
+    CHECK(o.sides.counts[0] == 0 && o.sides.first == 0);
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 3.0;
+    o.sides.counts[0] = 2;
+    o.sides.counts[1] = 1;
+    o.sides.counts[2] = 2;
+    o.sides.counts[3] = 2;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    EXPECT(sg_grid_result_get_summary(r, &q), SG_OK);
+    CHECK(q.q_mean > 0.97);
+    sg_grid_result_free(r);
+    o.sides.counts[3] = 3;
+    r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("adding up to 7"));
+    sg_surface_free(s);
+    EXPECT(sg_example_surface(SG_EXAMPLE_THREE_SIDED, 40, 0, &s), SG_OK);
+    o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 3.0;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    EXPECT(sg_grid_result_get_report(r, &rep), SG_OK);
+    EXPECT(sg_grid_result_get_summary(r, &q), SG_OK);
+    CHECK(rep.topology == SG_TOPOLOGY_THREE_SIDED && q.q_mean > 0.98 && q.singular_vertices == 0);
+    sg_example_info info;
+    EXPECT(sg_example_get_info(SG_EXAMPLE_THREE_SIDED, 0, 0, &info), SG_OK);
+    CHECK(info.corners[0] == SG_NO_NODE);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+
     /* A 12 x 8 plate with a round hole of radius 2 at (6, 4) and an anchor. */
     mesh m = square_mesh(24, 16);
     for (size_t v = 0; v < m.vertex_count; v++) {
