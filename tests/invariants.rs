@@ -70,3 +70,15 @@ pub fn flipped_cells(mesh: &SurfaceMesh, index: &SurfaceIndex, grid: &springgrid
     }
     flipped
 }
+
+/// Mean δ of the Sun Valley's plain mapping grid with `cols` nodes around and the mean edge
+/// length `l`, in the more fluent of its two triangle patterns: the paper's Table 3 reference.
+pub fn sun_valley_mapping_delta(cols: usize, l: f64) -> f64 {
+    [springgrid::Pattern::M3, springgrid::Pattern::M4]
+        .map(|p| {
+            let g = springgrid::Example::SunValley.mapping_grid(p, cols, l);
+            springgrid::quality::evaluate(&g).delta_mean.unwrap()
+        })
+        .into_iter()
+        .fold(f64::INFINITY, f64::min)
+}

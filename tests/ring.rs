@@ -31,13 +31,7 @@ fn sun_valley_triangles_meet_table_3() {
     assert_eq!(q.singular_vertices, 0);
     // The mapping grid with the same count around and the same mean edge length, in the
     // more fluent of its two triangle patterns.
-    let mapping_delta = [Pattern::M3, Pattern::M4]
-        .map(|p| {
-            let g = Example::SunValley.mapping_grid(p, r.resolved.n, l);
-            springgrid::quality::evaluate(&g).delta_mean.unwrap()
-        })
-        .into_iter()
-        .fold(f64::INFINITY, f64::min);
+    let mapping_delta = invariants::sun_valley_mapping_delta(r.resolved.n, l);
     let delta = q.delta_mean.unwrap();
     assert!(
         delta <= 1.3 * mapping_delta,

@@ -138,13 +138,7 @@ fn trimmed_sun_valley_meets_table_3() {
     assert!(q.q_mean.unwrap() >= 0.987, "{q}");
     // Against the untrimmed mapping grid at the same mean edge length (paper: 5.24 / 3.69).
     let l = q.edge_length_mean.unwrap();
-    let mapping = [Pattern::M3, Pattern::M4]
-        .map(|p| {
-            let g = Example::SunValley.mapping_grid(p, r.resolved.n, l);
-            springgrid::quality::evaluate(&g).delta_mean.unwrap()
-        })
-        .into_iter()
-        .fold(f64::INFINITY, f64::min);
+    let mapping = invariants::sun_valley_mapping_delta(r.resolved.n, l);
     let delta = q.delta_mean.unwrap();
     assert!(delta <= 1.42 * mapping, "δ {delta} vs mapping {mapping}");
 }

@@ -2,11 +2,11 @@
 //! in the surface's parameter plane.
 
 use springgrid::DVec2;
-use springgrid::filtering::{Filtered, TrimKind, TrimLoop, filter};
+use springgrid::filtering::{Filtered, TrimLoop, filter};
 
 use crate::boundary::{Error, ffi_boundary, sg_status};
-use crate::generate::{SG_TRIM_HOLE, SG_TRIM_OUTLINE};
 use crate::grid::{SG_NO_NODE, sg_grid};
+use crate::loops::split_loops;
 use crate::options::sg_filter_options;
 use crate::ptr::{self, Out};
 
@@ -78,36 +78,10 @@ pub extern "C" fn sg_filter(
                 "loop_kinds",
             )?
         };
-        let total: usize = sizes.iter().map(|&s| s as usize).sum();
-        if total != points.len() {
-            return Err(Error::invalid(format!(
-                "the loop sizes add up to {total} points, but loop_point_count is {}",
-                points.len()
-            )));
-        }
-        let mut loops = Vec::with_capacity(sizes.len());
-        let mut start = 0;
-        for (i, &size) in sizes.iter().enumerate() {
-            if size < 3 {
-                return Err(Error::invalid(format!(
-                    "loop {i} has {size} point(s): a loop needs at least 3"
-                )));
-            }
-            let kind = match kinds.get(i).copied().unwrap_or(SG_TRIM_HOLE) {
-                SG_TRIM_HOLE => TrimKind::Hole,
-                SG_TRIM_OUTLINE => TrimKind::Outline,
-                k => {
-                    return Err(Error::invalid(format!(
-                        "loop {i} has kind {k}, not SG_TRIM_HOLE (0) or SG_TRIM_OUTLINE (1)"
-                    )));
-                }
-            };
-            loops.push(TrimLoop {
-                points: points[start..start + size as usize].to_vec(),
-                kind,
-            });
-            start += size as usize;
-        }
+        let loops: Vec<TrimLoop> = split_loops(&points, sizes, kinds, "loop_point_count")?
+            .into_iter()
+            .map(|(points, kind)| TrimLoop { points, kind })
+            .collect();
         if !(period.is_finite() && period >= 0.0) {
             return Err(Error::invalid(format!(
                 "period {period} must be finite and non-negative (0 for none)"

@@ -2,11 +2,12 @@
 
 use std::ffi::c_void;
 
-use springgrid::{Anchor, DVec3, GridInputs, Stage, Trim, TrimKind, generate_with};
+use springgrid::{Anchor, DVec3, GridInputs, Stage, Trim, generate_with};
 
 use crate::boundary::{Error, Result, ffi_boundary, sg_status};
 use crate::grid::SG_NO_NODE;
 use crate::grid::{copy_cells, copy_lines, sg_grid};
+use crate::loops::split_loops;
 use crate::options::{line_pair_to, pattern_to, phase_to, sg_generate_options, topology_to};
 use crate::ptr::{self, Out};
 use crate::quality::{sg_quality, sg_quality_summary};
@@ -128,36 +129,10 @@ impl sg_grid_inputs {
                 "trim_kinds",
             )?
         };
-        let total: usize = sizes.iter().map(|&s| s as usize).sum();
-        if total != points.len() {
-            return Err(Error::invalid(format!(
-                "the trim loop sizes add up to {total} points, but trim_point_count is {}",
-                points.len()
-            )));
-        }
-        let mut trims = Vec::with_capacity(sizes.len());
-        let mut start = 0;
-        for (i, &n) in sizes.iter().enumerate() {
-            if n < 3 {
-                return Err(Error::invalid(format!(
-                    "trim loop {i} has {n} point(s): a loop needs at least 3"
-                )));
-            }
-            let kind = match kinds.get(i).copied().unwrap_or(SG_TRIM_HOLE) {
-                SG_TRIM_HOLE => TrimKind::Hole,
-                SG_TRIM_OUTLINE => TrimKind::Outline,
-                k => {
-                    return Err(Error::invalid(format!(
-                        "trim loop {i} has kind {k}, not SG_TRIM_HOLE (0) or SG_TRIM_OUTLINE (1)"
-                    )));
-                }
-            };
-            trims.push(Trim {
-                points: points[start..start + n as usize].to_vec(),
-                kind,
-            });
-            start += n as usize;
-        }
+        let trims = split_loops(&points, sizes, kinds, "trim_point_count")?
+            .into_iter()
+            .map(|(points, kind)| Trim { points, kind })
+            .collect();
         // SAFETY: forwarded contract.
         let anchor_points: Vec<DVec3> = if self.anchor_count == 0 && self.anchor_points.is_null() {
             Vec::new()

@@ -22,6 +22,7 @@ mod filter;
 mod generate;
 mod grid;
 mod initial;
+mod loops;
 mod lscm;
 mod options;
 mod ptr;

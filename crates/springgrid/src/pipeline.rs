@@ -178,22 +178,15 @@ pub fn generate_with(
             .map_err(GridError::InvalidOptions)?;
     }
     let adjustment_options = options.stage_relax_options(topology, options.node_adjustment);
-    let mut cancelled = false;
-    let node_adjustment = relax(
+    let node_adjustment = relax_stage(
+        Stage::NodeAdjustment,
         &mut quad,
         &net,
         &surface,
         &constraints,
         &adjustment_options,
-        &mut |it, r| {
-            let go_on = progress(Stage::NodeAdjustment, it, r);
-            cancelled |= !go_on;
-            go_on
-        },
+        progress,
     )?;
-    if cancelled {
-        return Err(GridError::Cancelled);
-    }
 
     go(progress, Stage::Connection)?;
     let adjusted = NodeMatrix {
@@ -256,21 +249,15 @@ pub fn generate_with(
             .map_err(GridError::InvalidOptions)?;
     }
     let relaxation_options = options.stage_relax_options(topology, options.relaxation);
-    let relaxation = relax(
+    let relaxation = relax_stage(
+        Stage::Relaxation,
         &mut grid,
         &net,
         &surface,
         &constraints,
         &relaxation_options,
-        &mut |it, r| {
-            let go_on = progress(Stage::Relaxation, it, r);
-            cancelled |= !go_on;
-            go_on
-        },
+        progress,
     )?;
-    if cancelled {
-        return Err(GridError::Cancelled);
-    }
 
     go(progress, Stage::Quality)?;
     let quality = evaluate(&grid);
@@ -343,22 +330,15 @@ fn three_sided_lattice(
     let lattice_node: Vec<(u32, u32)> = lattice.lattice.iter().map(|&(i, j)| (j, i)).collect();
     anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors);
     let net = SpringNet::new(&grid).with_lines(lattice.lines.clone());
-    let mut cancelled = false;
-    let relaxation = relax(
+    let relaxation = relax_stage(
+        Stage::Relaxation,
         &mut grid,
         &net,
         surface,
         &constraints,
         &options.relaxation,
-        &mut |it, r| {
-            let go_on = progress(Stage::Relaxation, it, r);
-            cancelled |= !go_on;
-            go_on
-        },
+        progress,
     )?;
-    if cancelled {
-        return Err(GridError::Cancelled);
-    }
     go(progress, Stage::Quality)?;
     let quality = evaluate(&grid);
     let rows = n + 1;
@@ -391,6 +371,29 @@ fn three_sided_lattice(
         relaxation,
         lscm_angle_distortion: Some(distortion),
     })
+}
+
+/// One relaxation run reported to `progress` as `stage`; cancelling it is
+/// [`GridError::Cancelled`].
+fn relax_stage(
+    stage: Stage,
+    grid: &mut Grid,
+    net: &SpringNet,
+    surface: &SurfaceIndex,
+    constraints: &Constraints,
+    options: &springgrid_relax::RelaxOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<RelaxReport, GridError> {
+    let mut cancelled = false;
+    let report = relax(grid, net, surface, constraints, options, &mut |it, r| {
+        let go_on = progress(stage, it, r);
+        cancelled |= !go_on;
+        go_on
+    })?;
+    if cancelled {
+        return Err(GridError::Cancelled);
+    }
+    Ok(report)
 }
 
 /// Holds the node nearest each anchor (or the anchor's own matrix node) on it.
