@@ -139,7 +139,8 @@
 #define SG_TOPOLOGY_RING 2
 
 /**
- * Three boundary curves (paper 7.2): a patch with its longest side split at the middle.
+ * Three boundary curves (paper 7.2): a triangular lattice (triangle patterns), three quad
+ * patches meeting at the centre (M1), or the longest side split (M2).
  */
 #define SG_TOPOLOGY_THREE_SIDED 3
 

@@ -7,13 +7,13 @@ use springgrid::{GridResult, SurfaceMesh};
 /// boundary nodes on their own side, corners on the corners, no flipped cell against the
 /// surface normal, and one valence inside.
 pub fn check(mesh: &SurfaceMesh, r: &GridResult) {
-    check_trimmed(mesh, r);
+    check_without_valence(mesh, r);
     assert_eq!(r.quality.singular_vertices, 0, "singular interior vertices");
 }
 
 /// [`check`] without the valence condition: a trimmed grid's cut corners leave irregular
-/// vertices next to the trim.
-pub fn check_trimmed(mesh: &SurfaceMesh, r: &GridResult) {
+/// vertices next to the trim, and three quad patches meet at a valence-3 centre.
+pub fn check_without_valence(mesh: &SurfaceMesh, r: &GridResult) {
     r.grid.check_invariants().unwrap();
     let l = r.quality.edge_length_mean.unwrap();
     let tol = tolerance::ON_SURFACE_RELATIVE * l;

@@ -91,7 +91,7 @@ fn check_trimmed(ex: Example, mesh: &SurfaceMesh, r: &GridResult) {
     } else {
         0.45
     };
-    invariants::check_trimmed(mesh, r);
+    invariants::check_without_valence(mesh, r);
     let trims = ex.trim_uv();
     let base_curves = r.curves.len() - trims.len();
     for (i, p) in r.grid.nodes.iter().enumerate() {

@@ -48,7 +48,8 @@ pub const SG_TOPOLOGY_AUTO: u32 = 0;
 pub const SG_TOPOLOGY_PATCH: u32 = 1;
 /// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
 pub const SG_TOPOLOGY_RING: u32 = 2;
-/// Three boundary curves (paper 7.2): a patch with its longest side split at the middle.
+/// Three boundary curves (paper 7.2): a triangular lattice (triangle patterns), three quad
+/// patches meeting at the centre (M1), or the longest side split (M2).
 pub const SG_TOPOLOGY_THREE_SIDED: u32 = 3;
 
 /// Initial lines: straight segments in the parameter plane, as in the paper.

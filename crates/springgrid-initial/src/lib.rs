@@ -5,6 +5,7 @@
 mod initial_grid;
 mod point_location;
 mod ring_grid;
+mod three_patch;
 mod triangle_lattice;
 
 pub use initial_grid::{
@@ -12,4 +13,5 @@ pub use initial_grid::{
 };
 pub use point_location::{Location, PlanarLocator};
 pub use ring_grid::{RingGrid, RingGridOptions, RowSpacing, ring_grid};
+pub use three_patch::three_patch_grid;
 pub use triangle_lattice::{TriangleLattice, triangle_lattice};

@@ -35,9 +35,9 @@ pub enum Topology {
     Patch,
     /// A ringed surface (paper 7.1): two boundary loops, a periodic node matrix.
     Ring,
-    /// A surface with three boundary curves (paper 7.2, Figs. 20-21): gridded as a patch
-    /// whose fourth corner is the middle of its longest side (a straight, 180° corner), so
-    /// no side collapses and no cells cluster at a degenerate corner.
+    /// A surface with three boundary curves (paper 7.2, Figs. 20-21), with no degenerate
+    /// corner: a triangular lattice for triangle patterns, three quad patches meeting at the
+    /// centre for M1, and for M2 a patch whose fourth corner is the middle of its longest side.
     ThreeSided,
 }
 

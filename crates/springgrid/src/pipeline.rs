@@ -133,11 +133,11 @@ pub fn generate_with(
     let anchors = inputs.validated_anchors(mesh, &surface)?;
     let layout = match topology {
         Topology::Ring => ring_layout(mesh, options, progress)?,
-        Topology::ThreeSided if options.pattern.is_triangular() => {
+        Topology::ThreeSided if options.pattern != Pattern::M2 => {
             if !inputs.trims.is_empty() {
                 return Err(GridError::InvalidInput(
-                    "trims on a three-sided surface's triangle lattice are not supported yet: \
-                     grid it with a quad pattern, or trim a four-sided base surface"
+                    "trims on a three-sided surface are not supported yet (its triangle lattice \
+                     and three-patch quads): trim a four-sided base surface, or use pattern m2"
                         .into(),
                 ));
             }
@@ -276,9 +276,9 @@ pub fn generate_with(
     })
 }
 
-/// A three-sided surface in a triangle pattern: the triangular lattice (paper 7.2 done
-/// without a degenerate corner), relaxed once with its own cells; no node adjustment, since
-/// the lattice is already the connected grid.
+/// A three-sided surface (paper 7.2 done without a degenerate corner): the triangular lattice
+/// for triangle patterns, three quad patches meeting at the centre for M1; relaxed once with
+/// its own cells, no node adjustment, since either is already the connected grid.
 fn three_sided_lattice(
     mesh: &SurfaceMesh,
     surface: &SurfaceIndex,
@@ -304,11 +304,19 @@ fn three_sided_lattice(
             .map(|k| p(lp[k]).distance(p(lp[(k + 1) % lp.len()])))
             .sum()
     };
+    let quads = !options.pattern.is_triangular();
+    // Divisions per side (the lattice) or per half side (the three patches).
+    // A patch's sides are half a side and a middle-to-centre curve, about 3/4 of that on average.
+    let per = if quads { 8.0 } else { 3.0 };
     let n = match options.size {
         GridSize::Counts { n, .. } => n + 1,
-        GridSize::EdgeLength(l) => ((perimeter / 3.0 / l).round() as usize).max(2),
+        GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
     };
-    let lattice = springgrid_initial::triangle_lattice(mesh, &param.uv, corners, n)?;
+    let lattice = if quads {
+        springgrid_initial::three_patch_grid(mesh, &param.uv, corners, n)?
+    } else {
+        springgrid_initial::triangle_lattice(mesh, &param.uv, corners, n)?
+    };
     go(progress, Stage::NodeAdjustment)?;
     go(progress, Stage::Connection)?;
     go(progress, Stage::Relaxation)?;
@@ -341,15 +349,28 @@ fn three_sided_lattice(
     )?;
     go(progress, Stage::Quality)?;
     let quality = evaluate(&grid);
-    let rows = n + 1;
+    // The initial nodes laid out by their lattice coordinates (unused slots stay at zero:
+    // a lattice is not a full matrix).
+    let rows = lattice
+        .lattice
+        .iter()
+        .map(|&(_, j)| j as usize + 1)
+        .max()
+        .unwrap_or(1);
+    let cols = lattice
+        .lattice
+        .iter()
+        .map(|&(i, _)| i as usize + 1)
+        .max()
+        .unwrap_or(1);
     let mut initial = NodeMatrix {
         rows,
-        cols: rows,
+        cols,
         periodic: false,
-        positions: vec![DVec3::ZERO; rows * rows],
+        positions: vec![DVec3::ZERO; rows * cols],
     };
     for (k, &(i, j)) in lattice.lattice.iter().enumerate() {
-        initial.positions[j as usize * rows + i as usize] = lattice.grid.nodes[k];
+        initial.positions[j as usize * cols + i as usize] = lattice.grid.nodes[k];
     }
     Ok(GridResult {
         grid,

@@ -1,0 +1,234 @@
+//! The initial quad grid of a three-sided surface (paper 7.2, Figs. 20-21, done another way):
+//! the triangle cut into three four-sided patches at its side midpoints and its centre, each
+//! patch an `N x N` Coons grid in the LSCM plane. Every corner of every patch is convex
+//! (a triangle corner, two right angles at a side's middle, a third of the turn at the
+//! centre), so no cell degenerates and none clusters at a corner: the price is one interior
+//! node of valence 3 at the centre. The paper's alternative, a corner taken as a degenerate
+//! side, crowds the cells at that corner.
+
+use std::collections::HashMap;
+
+use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
+
+use crate::point_location::PlanarLocator;
+use crate::{InitialGridError, TriangleLattice};
+
+/// Builds the three-patch quad grid with `n` cells along each half side on `mesh`
+/// (parameterized by `uv`) whose boundary is cut at `corners` (three boundary vertices in
+/// loop order). The result has the shape of a [`TriangleLattice`]: `lattice` holds
+/// `(patch * (n + 1) + i, j)` per node.
+///
+/// # Runtime
+/// `O(F)` to index the plane, `O(n²)` located points.
+///
+/// # Errors
+/// [`InitialGridError::TooFewLines`] for `n < 1`; [`InitialGridError::UvCountMismatch`].
+pub fn three_patch_grid(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+) -> Result<TriangleLattice, InitialGridError> {
+    if n < 1 {
+        return Err(InitialGridError::TooFewLines { n, m: n });
+    }
+    if uv.len() != mesh.positions().len() {
+        return Err(InitialGridError::UvCountMismatch {
+            uv: uv.len(),
+            vertices: mesh.positions().len(),
+        });
+    }
+    let lp = &mesh.boundary_loops()[0];
+    let at = |v: u32| lp.iter().position(|&w| w == v).unwrap_or(0);
+    let chain = |k: usize| -> Vec<u32> {
+        let (s, e) = (at(corners[k]), at(corners[(k + 1) % 3]));
+        (0..=(e + lp.len() - s) % lp.len())
+            .map(|i| lp[(s + i) % lp.len()])
+            .collect()
+    };
+    let sides: [Polyline; 3] = std::array::from_fn(|k| {
+        Polyline::new(
+            chain(k)
+                .iter()
+                .map(|&v| mesh.positions()[v as usize])
+                .collect(),
+        )
+    });
+    let side_uv: [Vec<DVec2>; 3] =
+        std::array::from_fn(|k| chain(k).iter().map(|&v| uv[v as usize]).collect());
+    // The point of side k at fraction f of its 3D length, in 3D and in the plane.
+    let on_side = |k: usize, f: f64| -> (DVec3, DVec2) {
+        let s = &sides[k];
+        let (seg, t) = s.locate_length(s.length() * f);
+        let p = s.points();
+        (
+            p[seg].lerp(p[seg + 1], t),
+            side_uv[k][seg].lerp(side_uv[k][seg + 1], t),
+        )
+    };
+    let locator = PlanarLocator::new(uv, mesh.triangles());
+    let lift = |q: DVec2| -> DVec3 {
+        let loc = locator.locate(q);
+        let tri = mesh.triangles()[loc.triangle as usize];
+        let w = loc.barycentric;
+        mesh.positions()[tri[0] as usize] * w[0]
+            + mesh.positions()[tri[1] as usize] * w[1]
+            + mesh.positions()[tri[2] as usize] * w[2]
+    };
+    let corner_uv = [0, 1, 2].map(|k| on_side(k, 0.0).1);
+    let mid = [0, 1, 2].map(|k| on_side(k, 0.5).1);
+    let centre = (mid[0] + mid[1] + mid[2]) / 3.0;
+
+    // Patch k at corner k: bottom along side k from the corner to its middle, left along side
+    // k - 1 backwards from the corner to that side's middle, the other two straight in the
+    // plane to the centre. Boundary nodes are exact side points; the rest Coons-blended.
+    let mut nodes: Vec<DVec3> = Vec::new();
+    let mut lattice: Vec<(u32, u32)> = Vec::new();
+    let mut node_side: Vec<Option<u32>> = Vec::new();
+    let mut plane: Vec<DVec2> = Vec::new();
+    let mut merge: HashMap<(i64, i64), u32> = HashMap::new();
+    let scale = (corner_uv[1] - corner_uv[0])
+        .length()
+        .max((corner_uv[2] - corner_uv[0]).length());
+    let key = |q: DVec2| {
+        let r = 1e-7 * scale;
+        ((q.x / r).round() as i64, (q.y / r).round() as i64)
+    };
+    let mut ids = vec![vec![vec![0u32; n + 1]; n + 1]; 3];
+    for k in 0..3 {
+        let prev = (k + 2) % 3;
+        let bottom = |s: f64| on_side(k, 0.5 * s);
+        let left = |t: f64| on_side(prev, 1.0 - 0.5 * t);
+        let (p00, p10, p01, p11) = (corner_uv[k], mid[k], mid[prev], centre);
+        let top = |s: f64| p01.lerp(p11, s);
+        let right = |t: f64| p10.lerp(p11, t);
+        for j in 0..=n {
+            for i in 0..=n {
+                let (s, t) = (i as f64 / n as f64, j as f64 / n as f64);
+                let (p, q, side) = if j == 0 {
+                    let (p, q) = bottom(s);
+                    (Some(p), q, Some(k as u32))
+                } else if i == 0 {
+                    let (p, q) = left(t);
+                    (Some(p), q, Some(prev as u32))
+                } else if i == n && j == n {
+                    (None, centre, None)
+                } else if i == n {
+                    // Shared with the next patch's top: the same arithmetic, the same point.
+                    (None, right(t), None)
+                } else if j == n {
+                    (None, top(s), None)
+                } else {
+                    let q =
+                        bottom(s).1 * (1.0 - t) + top(s) * t + left(t).1 * (1.0 - s) + right(t) * s
+                            - (p00 * (1.0 - s) * (1.0 - t)
+                                + p10 * s * (1.0 - t)
+                                + p01 * (1.0 - s) * t
+                                + p11 * s * t);
+                    (None, q, None)
+                };
+                let id = *merge.entry(key(q)).or_insert_with(|| {
+                    nodes.push(p.unwrap_or_else(|| lift(q)));
+                    plane.push(q);
+                    lattice.push(((k * (n + 1) + i) as u32, j as u32));
+                    node_side.push(side);
+                    (nodes.len() - 1) as u32
+                });
+                ids[k][i][j] = id;
+            }
+        }
+    }
+    let mut cells = Vec::with_capacity(3 * n * n);
+    let mut lines = Vec::new();
+    for id in &ids {
+        let q = |i: usize, j: usize| plane[id[i][j] as usize];
+        let flip = (q(1, 0) - q(0, 0)).perp_dot(q(0, 1) - q(0, 0)) < 0.0;
+        for j in 0..n {
+            for i in 0..n {
+                let c = [id[i][j], id[i + 1][j], id[i + 1][j + 1], id[i][j + 1]];
+                cells.push(Cell::Quad(if flip { [c[0], c[3], c[2], c[1]] } else { c }));
+            }
+        }
+        for j in 1..n {
+            for i in 1..n {
+                lines.push([id[i - 1][j], id[i][j], id[i + 1][j]]);
+                lines.push([id[i][j - 1], id[i][j], id[i][j + 1]]);
+            }
+        }
+    }
+    Ok(TriangleLattice {
+        grid: Grid { nodes, cells },
+        lattice,
+        sides,
+        node_side,
+        corners: [ids[0][0][0], ids[1][0][0], ids[2][0][0]],
+        lines,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flat_triangle_splits_into_three_patches() {
+        // An equilateral triangle of side 12 meshed 12 per side, parameterized by x, y.
+        let m = 12usize;
+        let (a, b, c) = (
+            DVec2::new(0.0, 0.0),
+            DVec2::new(12.0, 0.0),
+            DVec2::new(6.0, 6.0 * 3f64.sqrt()),
+        );
+        let mut idx = vec![vec![0u32; m + 1]; m + 1];
+        let mut p = Vec::new();
+        for j in 0..=m {
+            for i in 0..=m - j {
+                idx[i][j] = p.len() as u32;
+                let q = a + (b - a) * (i as f64 / m as f64) + (c - a) * (j as f64 / m as f64);
+                p.push(DVec3::new(q.x, q.y, 0.0));
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..m {
+            for i in 0..m - j {
+                t.push([idx[i][j], idx[i + 1][j], idx[i][j + 1]]);
+                if i + j + 1 < m {
+                    t.push([idx[i + 1][j], idx[i + 1][j + 1], idx[i][j + 1]]);
+                }
+            }
+        }
+        let uv: Vec<DVec2> = p.iter().map(|q| q.truncate()).collect();
+        let mesh = SurfaceMesh::new(p, t).unwrap();
+        let g = three_patch_grid(&mesh, &uv, [idx[0][0], idx[m][0], idx[0][m]], 3).unwrap();
+        // 3 patches of 3 x 3 quads; nodes: 3 * 16 minus the shared ones (3 curves of 4 nodes
+        // each counted twice, the centre three times): 48 - 3 * 4 - ... = 37.
+        assert_eq!(g.grid.cells.len(), 27);
+        assert_eq!(g.grid.nodes.len(), 3 * 16 - 3 * 4 + 1);
+        g.grid.check_invariants().unwrap();
+        for c in &g.grid.cells {
+            let v = c.nodes();
+            let [p0, p1, p2] = [v[0], v[1], v[2]].map(|i| g.grid.nodes[i as usize]);
+            assert!((p1 - p0).cross(p2 - p0).z > 0.0, "cells turn with the mesh");
+        }
+        // One interior node with three cells (the centre), all others four.
+        let mut count = vec![0; g.grid.nodes.len()];
+        for c in &g.grid.cells {
+            for &v in c.nodes() {
+                count[v as usize] += 1;
+            }
+        }
+        let boundary = g.grid.boundary_nodes();
+        let interior: Vec<usize> = (0..count.len())
+            .filter(|&v| !boundary[v])
+            .map(|v| count[v])
+            .collect();
+        assert_eq!(interior.iter().filter(|&&c| c == 3).count(), 1);
+        assert!(interior.iter().all(|&c| c == 3 || c == 4));
+        // The corners stay exact; 18 boundary nodes, each on its side.
+        assert_eq!(
+            g.grid.nodes[g.corners[1] as usize],
+            DVec3::new(12.0, 0.0, 0.0)
+        );
+        assert_eq!(g.node_side.iter().filter(|s| s.is_some()).count(), 18);
+    }
+}
