@@ -91,34 +91,39 @@ impl Polyline {
         (best.0, best.1)
     }
 
+    /// Whether the polyline is closed: its last point is its first (a ring's loop, a trim).
+    pub fn is_closed(&self) -> bool {
+        self.points.len() > 2 && self.points[0] == self.points[self.points.len() - 1]
+    }
+
     /// The closest point to `p` found by walking segment by segment from the one at arc
-    /// length `hint`, while the distance decreases. Returns the point and its arc length.
+    /// length `hint`, while the distance decreases; a closed polyline is walked round its
+    /// joint. Returns the point and its arc length.
     /// Cost: the number of segments walked, typically one or two per relaxation step.
     pub fn closest_point_near(&self, p: DVec3, hint: f64) -> (DVec3, f64) {
         let (mut seg, _) = self.locate_length(hint);
+        let segments = self.points.len() - 1;
+        let closed = self.is_closed();
         let eval = |seg: usize| {
             let (q, t) = closest_on_segment(p, self.points[seg], self.points[seg + 1]);
             (q, t, q.distance_squared(p))
         };
         let mut cur = eval(seg);
-        loop {
-            let mut moved = false;
-            if cur.1 >= 1.0 && seg + 2 < self.points.len() {
-                let nxt = eval(seg + 1);
-                if nxt.2 < cur.2 {
-                    seg += 1;
-                    cur = nxt;
-                    moved = true;
-                }
-            } else if cur.1 <= 0.0 && seg > 0 {
-                let prv = eval(seg - 1);
-                if prv.2 < cur.2 {
-                    seg -= 1;
-                    cur = prv;
-                    moved = true;
-                }
-            }
-            if !moved {
+        // At most once round the loop.
+        for _ in 0..segments {
+            let next = if cur.1 >= 1.0 && (seg + 1 < segments || closed) {
+                Some((seg + 1) % segments)
+            } else if cur.1 <= 0.0 && (seg > 0 || closed) {
+                Some((seg + segments - 1) % segments)
+            } else {
+                None
+            };
+            let Some(n) = next else { break };
+            let cand = eval(n);
+            if cand.2 < cur.2 {
+                seg = n;
+                cur = cand;
+            } else {
                 break;
             }
         }
@@ -148,6 +153,30 @@ pub fn divide_segment_2d(a: DVec2, b: DVec2, count: usize) -> Vec<DVec2> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_walk_goes_round_a_closed_loop() {
+        // A unit square loop from (0,0) round to (0,0); a point just below the start, on the
+        // last side's far end, is reached from a hint on the first side.
+        let sq = Polyline::new(vec![
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::Y,
+            DVec3::ZERO,
+        ]);
+        assert!(sq.is_closed());
+        let (q, s) = sq.closest_point_near(DVec3::new(-0.1, 0.3, 0.0), 0.2);
+        assert!(q.distance(DVec3::new(0.0, 0.3, 0.0)) < 1e-12, "{q}");
+        assert!((s - 3.7).abs() < 1e-12, "{s}");
+        let open = Polyline::new(vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0)]);
+        assert!(!open.is_closed());
+        let (q, _) = open.closest_point_near(DVec3::new(0.3, -0.1, 0.0), 1.5);
+        assert!(q.distance(DVec3::new(0.3, 0.0, 0.0)) < 1e-12, "{q}");
+        // An open polyline's ends do not join.
+        let (q, s) = open.closest_point_near(DVec3::new(-0.5, -0.1, 0.0), 0.2);
+        assert_eq!((q, s), (DVec3::ZERO, 0.0));
+    }
 
     #[test]
     fn lengths_and_division() {
