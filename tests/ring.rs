@@ -94,3 +94,22 @@ fn a_ring_asked_for_as_a_patch_is_refused() {
     .unwrap_err();
     assert!(err.to_string().contains("boundary loop"), "{err}");
 }
+
+#[test]
+fn nodes_slide_round_the_loops_joint_without_sticking() {
+    // M3 shears the rows round the ring, so loop nodes cross the loops' joint (their first and
+    // last point): none may stick there on top of another.
+    let (mesh, r) = sun_valley(Pattern::M3);
+    invariants::check(&mesh, &r);
+    let l = r.quality.edge_length_mean.unwrap();
+    let on_loops: Vec<usize> = (0..r.grid.nodes.len())
+        .filter(|&i| r.constraints.node_curve[i].is_some())
+        .collect();
+    for (k, &a) in on_loops.iter().enumerate() {
+        for &b in &on_loops[..k] {
+            let d = r.grid.nodes[a].distance(r.grid.nodes[b]);
+            assert!(d > 0.3 * l, "loop nodes {a} and {b} are {d} apart");
+        }
+    }
+    assert!(r.quality.q_min.unwrap() > 0.5, "{}", r.quality);
+}
