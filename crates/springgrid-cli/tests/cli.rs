@@ -295,3 +295,82 @@ fn ring_obj() -> String {
     }
     s
 }
+
+#[test]
+fn trims_outlines_anchors_and_sides_from_files() {
+    let dir = temp_dir("trims");
+    // A 24 x 24 plate, z = 0.05 x y sampled on a unit grid.
+    let plate = write(&dir, "plate.obj", &square_obj(24, ""));
+    // A square hole in the middle, as OBJ polylines; an anchor as JSON.
+    let z = |x: f64, y: f64| 0.05 * x * y;
+    let hole = [(9.0, 9.0), (15.0, 9.0), (15.0, 15.0), (9.0, 15.0)]
+        .iter()
+        .map(|&(x, y)| format!("v {x} {y} {}\n", z(x, y)))
+        .collect::<String>()
+        + "l 1 2 3 4 1\n";
+    let trims = write(&dir, "hole.obj", &hole);
+    let anchors = write(
+        &dir,
+        "anchors.json",
+        &format!("[[4.3, 5.1, {}]]", z(4.3, 5.1)),
+    );
+    let out = dir.join("out");
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&plate)
+        .args(["--edge-length", "1.0", "--trims"])
+        .arg(&trims)
+        .arg("--anchors")
+        .arg(&anchors)
+        .arg("--out")
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
+    let nodes = json["nodes"].as_array().unwrap();
+    let inside = nodes.iter().filter(|p| {
+        let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+        x > 9.1 && x < 14.9 && y > 9.1 && y < 14.9
+    });
+    assert_eq!(inside.count(), 0, "no node in the hole");
+    // The anchor is projected onto the (piecewise flat) mesh first, so within its chord error.
+    let on_anchor = nodes.iter().any(|p| {
+        (p[0].as_f64().unwrap() - 4.3).abs() < 0.02 && (p[1].as_f64().unwrap() - 5.1).abs() < 0.02
+    });
+    assert!(on_anchor, "a node on the anchor");
+    // The same hole as an outline keeps only the inside.
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&plate)
+        .args(["--edge-length", "1.0", "--outline"])
+        .arg(&trims)
+        .arg("--out")
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
+    assert!(json["nodes"].as_array().unwrap().iter().all(|p| {
+        let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+        (8.9..=15.1).contains(&x) && (8.9..=15.1).contains(&y)
+    }));
+    // Side groupings: the plate has four curves, so 1,1,1,1 works and 2,1,1,1 does not.
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&plate)
+        .args(["--sides", "1,1,1,1@1", "--n", "6", "--m", "6", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&plate)
+        .args(["--sides", "2,1,1,1", "--out"])
+        .arg(&out));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("adding up to 4"), "{}", text(&o));
+    let o = run(bin()
+        .args(["generate", "-q", "--sides", "1,2"])
+        .arg("--out")
+        .arg(&out));
+    assert!(!o.status.success());
+    assert!(text(&o).contains("--sides"), "{}", text(&o));
+}
