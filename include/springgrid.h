@@ -607,7 +607,9 @@ typedef struct {
    */
   sg_relax_options relaxation;
   /**
-   * `SG_TOPOLOGY_AUTO` (the default), `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`. (ABI 2.)
+   * `SG_TOPOLOGY_AUTO` (the default: two boundary loops are a ring, one loop with three
+   * corners three-sided, else a patch), `SG_TOPOLOGY_PATCH`, `SG_TOPOLOGY_RING` or
+   * `SG_TOPOLOGY_THREE_SIDED`. (ABI 2.)
    */
   uint32_t topology;
   /**
@@ -799,7 +801,8 @@ typedef struct {
    */
   double lscm_angle_distortion;
   /**
-   * `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`: what the surface was gridded as. (ABI 2.)
+   * `SG_TOPOLOGY_PATCH`, `SG_TOPOLOGY_RING` or `SG_TOPOLOGY_THREE_SIDED`: what the surface was
+   * gridded as. (ABI 2.)
    */
   uint32_t topology;
 } sg_generate_report;
@@ -964,8 +967,10 @@ sg_status sg_connect(const double *positions,
  * cleaned up. The grid's lines and matrix nodes are carried over. On success `*out` receives
  * a result the caller frees with `sg_filter_result_free`.
  *
- * Returns `SG_NULL_POINTER` for a NULL `grid`, `node_uv`, `loop_points`, `loop_sizes` (with
- * loops) or `out`; `SG_INVALID_ARGUMENT` for counts that do not match, NaN or infinite
+ * No loops (`loop_count` and `loop_point_count` 0, the arrays NULL) keeps every cell.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `grid`, `node_uv` or `out`, or a NULL `loop_points` or
+ * `loop_sizes` with a non-zero count; `SG_INVALID_ARGUMENT` for counts that do not match, NaN or infinite
  * values, a loop of fewer than 3 points, an unknown kind, a negative or non-finite period,
  * or bad options; `SG_INVALID_GEOMETRY` for loops that cross themselves or each other, or
  * that leave no cell. On error `*out` is not touched.

@@ -101,3 +101,37 @@ fn an_anchor_far_from_the_surface_is_refused() {
     let e = generate_with(&mesh, &inputs, &GridOptions::DEFAULT, &mut |_, _, _| true).unwrap_err();
     assert!(e.to_string().contains("not finite"), "{e}");
 }
+
+#[test]
+fn anchors_on_missing_or_shared_nodes_are_refused() {
+    let ex = Example::Patch;
+    let mesh = ex.mesh(30, 20);
+    let options = GridOptions::DEFAULT.with_size(GridSize::Counts { n: 6, m: 4 });
+    let err = |anchors: Vec<Anchor>| {
+        let inputs = GridInputs {
+            anchors,
+            ..GridInputs::default()
+        };
+        match generate_with(&mesh, &inputs, &options, &mut |_, _, _| true) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("accepted"),
+        }
+    };
+    let p = ex.point(0.5, 0.5);
+    let e = err(vec![Anchor {
+        point: p,
+        node: Some((99, 99)),
+    }]);
+    assert!(e.contains("does not have"), "{e}");
+    let e = err(vec![
+        Anchor {
+            point: p,
+            node: None,
+        },
+        Anchor {
+            point: p + DVec3::new(0.01, 0.0, 0.0),
+            node: None,
+        },
+    ]);
+    assert!(e.contains("both hold node"), "{e}");
+}

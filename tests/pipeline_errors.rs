@@ -49,3 +49,15 @@ fn cancel_at_the_first_stage() {
     let err = generate(&mesh, &GridOptions::DEFAULT, &mut |_, _, _| false).unwrap_err();
     assert_eq!(err, GridError::Cancelled);
 }
+
+#[test]
+fn an_edge_length_too_small_for_the_surface_is_refused_before_allocating() {
+    for ex in [Example::Patch, Example::SunValley, Example::ThreeSided] {
+        let mesh = ex.mesh(20, 10);
+        let options = GridOptions::DEFAULT.with_size(GridSize::EdgeLength(1e-6));
+        match generate(&mesh, &options, &mut |_, _, _| true) {
+            Err(e) => assert!(e.to_string().contains("at most 5000"), "{}: {e}", ex.name()),
+            Ok(_) => panic!("{} accepted a 1 µm edge length", ex.name()),
+        }
+    }
+}

@@ -3,7 +3,7 @@
 //! meeting at the centre: no degenerate corner, so no cells cluster at one and no polylines
 //! need recombining.
 
-use springgrid::{Example, GridOptions, GridSize, Pattern, Topology, generate};
+use springgrid::{DVec3, Example, GridOptions, GridSize, Pattern, SurfaceMesh, Topology, generate};
 
 use crate::invariants;
 
@@ -80,4 +80,43 @@ fn the_diagrid_splits_the_longest_side_and_stays_valid() {
     // Four fixed corners: the three corners and the middle of the longest side.
     assert_eq!(r.constraints.points.len(), 4);
     assert!(r.quality.q_mean.unwrap() > 0.9, "{}", r.quality);
+}
+
+#[test]
+fn a_four_sided_patch_with_one_obtuse_corner_stays_a_patch() {
+    // A flat quad with corners (0,0), (20,0), (20,10) and a 170° corner at (10, 10.9): three
+    // curve vertices (turns over 15°), but a fourth corner, so not three-sided.
+    let (nx, ny) = (20usize, 10usize);
+    let corner = |u: f64, v: f64| {
+        let bottom = DVec3::new(20.0 * u, 0.0, 0.0);
+        let top = if u < 0.5 {
+            DVec3::new(0.0, 10.0, 0.0).lerp(DVec3::new(10.0, 10.9, 0.0), 2.0 * u)
+        } else {
+            DVec3::new(10.0, 10.9, 0.0).lerp(DVec3::new(20.0, 10.0, 0.0), 2.0 * u - 1.0)
+        };
+        bottom.lerp(top, v)
+    };
+    let mut p = Vec::new();
+    for j in 0..=ny {
+        for i in 0..=nx {
+            p.push(corner(i as f64 / nx as f64, j as f64 / ny as f64));
+        }
+    }
+    let w = (nx + 1) as u32;
+    let mut t = Vec::new();
+    for j in 0..ny as u32 {
+        for i in 0..nx as u32 {
+            let a = j * w + i;
+            t.push([a, a + 1, a + w + 1]);
+            t.push([a, a + w + 1, a + w]);
+        }
+    }
+    let mesh = SurfaceMesh::new(p, t).unwrap();
+    let r = generate(
+        &mesh,
+        &GridOptions::DEFAULT.with_size(GridSize::Counts { n: 8, m: 4 }),
+        &mut |_, _, _| true,
+    )
+    .unwrap();
+    assert_eq!(r.resolved.topology, Topology::Patch);
 }

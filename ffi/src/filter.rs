@@ -31,8 +31,10 @@ pub struct sg_filter_result {
 /// cleaned up. The grid's lines and matrix nodes are carried over. On success `*out` receives
 /// a result the caller frees with `sg_filter_result_free`.
 ///
-/// Returns `SG_NULL_POINTER` for a NULL `grid`, `node_uv`, `loop_points`, `loop_sizes` (with
-/// loops) or `out`; `SG_INVALID_ARGUMENT` for counts that do not match, NaN or infinite
+/// No loops (`loop_count` and `loop_point_count` 0, the arrays NULL) keeps every cell.
+///
+/// Returns `SG_NULL_POINTER` for a NULL `grid`, `node_uv` or `out`, or a NULL `loop_points` or
+/// `loop_sizes` with a non-zero count; `SG_INVALID_ARGUMENT` for counts that do not match, NaN or infinite
 /// values, a loop of fewer than 3 points, an unknown kind, a negative or non-finite period,
 /// or bad options; `SG_INVALID_GEOMETRY` for loops that cross themselves or each other, or
 /// that leave no cell. On error `*out` is not touched.
@@ -65,11 +67,12 @@ pub extern "C" fn sg_filter(
         let flat = unsafe { ptr::required(node_uv, n, "node_uv")? };
         let uv = plane_points(flat, "node_uv")?;
         let n = ptr::times(loop_point_count, 2, "loop_points")?;
-        // SAFETY: `2 * loop_point_count` doubles at `loop_points` by the caller's contract.
-        let flat = unsafe { ptr::required(loop_points, n, "loop_points")? };
+        // SAFETY: NULL with 0, or `2 * loop_point_count` doubles at `loop_points`, by the
+        // caller's contract.
+        let flat = unsafe { ptr::optional(loop_points, n, "loop_points")? };
         let points = plane_points(flat, "loop_points")?;
-        // SAFETY: `loop_count` sizes at `loop_sizes` by the caller's contract.
-        let sizes = unsafe { ptr::required(loop_sizes, loop_count, "loop_sizes")? };
+        // SAFETY: NULL with 0, or `loop_count` sizes at `loop_sizes`, by the caller's contract.
+        let sizes = unsafe { ptr::optional(loop_sizes, loop_count, "loop_sizes")? };
         // SAFETY: NULL, or `loop_count` kinds at `loop_kinds`, by the caller's contract.
         let kinds = unsafe {
             ptr::optional(

@@ -39,7 +39,8 @@ pub struct sg_generate_report {
     /// Largest angle distortion of the LSCM parameterization, radians; NaN for a ring (which
     /// uses its cylinder map, not LSCM).
     pub lscm_angle_distortion: f64,
-    /// `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`: what the surface was gridded as. (ABI 2.)
+    /// `SG_TOPOLOGY_PATCH`, `SG_TOPOLOGY_RING` or `SG_TOPOLOGY_THREE_SIDED`: what the surface was
+    /// gridded as. (ABI 2.)
     pub topology: u32,
 }
 

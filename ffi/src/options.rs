@@ -200,7 +200,9 @@ pub struct sg_generate_options {
     pub node_adjustment: sg_relax_options,
     /// Relaxation of the connected grid. Default: the relaxation defaults (300 steps).
     pub relaxation: sg_relax_options,
-    /// `SG_TOPOLOGY_AUTO` (the default), `SG_TOPOLOGY_PATCH` or `SG_TOPOLOGY_RING`. (ABI 2.)
+    /// `SG_TOPOLOGY_AUTO` (the default: two boundary loops are a ring, one loop with three
+    /// corners three-sided, else a patch), `SG_TOPOLOGY_PATCH`, `SG_TOPOLOGY_RING` or
+    /// `SG_TOPOLOGY_THREE_SIDED`. (ABI 2.)
     pub topology: u32,
     /// Factor on `k_g` for rings, finite and non-negative: a weak uniform-length pull lets the
     /// cells grade with the ring's circumference. Default 0.05. (ABI 2.)

@@ -1252,7 +1252,15 @@ static void test_rings_trims_anchors(void) {
     CHECK(needed == 16 && fabs(ratios[0] - 99.0) < 1e-9 && ratios[5] == 0.0);
     sg_grid_free(kept);
     sg_filter_result_free(fr);
+    /* No loops keeps everything. */
+    EXPECT(sg_filter(g, uv, 25, NULL, 0, NULL, NULL, 0, 0.0, NULL, &fr), SG_OK);
+    EXPECT(sg_filter_result_grid(fr, &kept), SG_OK);
+    CHECK(sg_grid_cell_count(kept) == 16 && sg_grid_node_count(kept) == 25);
+    sg_grid_free(kept);
+    sg_filter_result_free(fr);
     fr = UNTOUCHED;
+    EXPECT(sg_filter(g, uv, 25, NULL, 4, four, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
+    EXPECT(sg_filter(g, uv, 25, hole, 4, NULL, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
     EXPECT(sg_filter(NULL, uv, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
     EXPECT(sg_filter(g, NULL, 25, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_NULL_POINTER);
     EXPECT(sg_filter(g, uv, 24, hole, 4, four, NULL, 1, 0.0, NULL, &fr), SG_INVALID_ARGUMENT);

@@ -10,6 +10,14 @@ use springgrid_geometry::{Cell, DVec2};
 
 use crate::cleanup::{EdgeCounts, edge_key};
 
+/// How much worse than the corner's two triangles a cut may be predicted and still be made: the
+/// prediction (boundary nodes moved onto the trim, nothing relaxed) undersells the cut, whose
+/// one triangle the relaxation evens out more easily than two sheared ones. Measured on the
+/// `sunvalley-trimmed`, `patch-hole` and `patch-outline` examples: 0 leaves a 0.47 triangle
+/// on the trimmed Sun Valley, 0.1 makes a 0.26 one on the outline, 0.05 keeps all three
+/// above 0.5 along their trims.
+const CUT_MARGIN: f64 = 0.05;
+
 /// The corner cuts made: `(kept cell, removed cell, new triangle)` in input indices.
 pub(crate) type Cut = (usize, usize, [u32; 3]);
 
@@ -95,7 +103,7 @@ pub(crate) fn cut_corners(
             // against the cut's one.
             let (v_on, x1_on, x2_on) = (project(p(v)), project(p(x1)), project(p(x2)));
             let kept = shape_quality(v_on, x1_on, p(b)).min(shape_quality(v_on, p(b), x2_on));
-            if shape_quality(x1_on, p(b), x2_on) <= kept {
+            if shape_quality(x1_on, p(b), x2_on) <= kept - CUT_MARGIN {
                 continue;
             }
             shapes[c1] = Some(Cell::Tri([x1, b, x2]));

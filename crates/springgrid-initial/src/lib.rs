@@ -12,6 +12,6 @@ pub use initial_grid::{
     InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
 };
 pub use point_location::{Location, PlanarLocator};
-pub use ring_grid::{RingGrid, RingGridOptions, RowSpacing, ring_grid};
+pub use ring_grid::{LoopDivision, RingGrid, RingGridOptions, RowSpacing, ring_grid};
 pub use three_patch::three_patch_grid;
 pub use triangle_lattice::{TriangleLattice, triangle_lattice};

@@ -24,6 +24,18 @@ pub enum RowSpacing {
     ArcLength,
 }
 
+/// How the two loops are divided into `n` segments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum LoopDivision {
+    /// Equal steps of the cylinder map's angle θ on both loops: every line is straight up the
+    /// cylinder, so cells start near-square however off-centre the loops are.
+    #[default]
+    Conformal,
+    /// Equal 3D arc lengths on each loop, as the paper divides them: on an off-centre ring
+    /// the lines slant in the cylinder map and the initial cells shear.
+    ArcLength,
+}
+
 /// Options of [`ring_grid`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RingGridOptions {
@@ -33,6 +45,8 @@ pub struct RingGridOptions {
     pub m: usize,
     /// Row spacing along the lines. Default: [`RowSpacing::Conformal`].
     pub spacing: RowSpacing,
+    /// Division of the loops. Default: [`LoopDivision::Conformal`].
+    pub division: LoopDivision,
     /// Sampling factor `ρ` of Eq. (14) for [`RowSpacing::ArcLength`]. Default: 0.1.
     pub rho: f64,
 }
@@ -43,6 +57,7 @@ impl RingGridOptions {
         n: 48,
         m: 12,
         spacing: RowSpacing::Conformal,
+        division: LoopDivision::Conformal,
         rho: 0.1,
     };
 
@@ -50,6 +65,12 @@ impl RingGridOptions {
     pub const fn with_counts(mut self, n: usize, m: usize) -> Self {
         self.n = n;
         self.m = m;
+        self
+    }
+
+    /// Sets the loop division.
+    pub const fn with_division(mut self, division: LoopDivision) -> Self {
+        self.division = division;
         self
     }
 
@@ -91,7 +112,13 @@ pub fn ring_grid(
     map: &AnnulusMap,
     options: &RingGridOptions,
 ) -> Result<RingGrid, InitialGridError> {
-    let RingGridOptions { n, m, spacing, rho } = *options;
+    let RingGridOptions {
+        n,
+        m,
+        spacing,
+        division,
+        rho,
+    } = *options;
     if n < 3 || m == 0 {
         return Err(InitialGridError::TooFewLines { n, m });
     }
@@ -109,8 +136,10 @@ pub fn ring_grid(
     let loops = mesh.boundary_loops();
     let inner = LoopCurve::new(mesh, map, &loops[map.inner_loop], None);
     let outer = LoopCurve::new(mesh, map, &loops[map.outer_loop], Some(inner.angle[0]));
-    let a = inner.divide(n);
-    let b = outer.divide(n);
+    let (a, b) = match division {
+        LoopDivision::Conformal => (inner.divide_angle(n), outer.divide_angle(n)),
+        LoopDivision::ArcLength => (inner.divide(n), outer.divide(n)),
+    };
 
     // The cylinder plane (θ, ρ): every triangle unwrapped on its own, then copied one period
     // either side so that any θ in [0, P) falls inside a copy.
@@ -259,6 +288,30 @@ impl LoopCurve {
         }
     }
 
+    /// `n` points dividing the closed loop into equal steps of its angle from its start (which
+    /// decreases by one period round the loop), each with its angle.
+    fn divide_angle(&self, n: usize) -> Vec<(DVec3, f64)> {
+        let (start, pts) = (self.angle[0], self.xyz.points());
+        let period = start - self.angle[self.angle.len() - 1];
+        let mut seg = 0;
+        (0..n)
+            .map(|i| {
+                let want = start - period * i as f64 / n as f64;
+                // The angle decreases along the loop; walk on to the segment holding `want`.
+                while seg + 2 < pts.len() && self.angle[seg + 1] > want {
+                    seg += 1;
+                }
+                let (a0, a1) = (self.angle[seg], self.angle[seg + 1]);
+                let t = if a0 > a1 {
+                    ((a0 - want) / (a0 - a1)).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (pts[seg].lerp(pts[seg + 1], t), a0 + (a1 - a0) * t)
+            })
+            .collect()
+    }
+
     /// `n` points dividing the closed loop into equal 3D arc lengths from its start, each with
     /// its angle.
     fn divide(&self, n: usize) -> Vec<(DVec3, f64)> {
@@ -356,6 +409,67 @@ mod tests {
             assert!((radius(&conformal, r) - 2.0 * 3f64.powf(r as f64 / 4.0)).abs() < 0.03);
             assert!((radius(&arc, r) - (2.0 + r as f64)).abs() < 0.03);
         }
+    }
+
+    /// A flat annulus between a unit circle centred at `(c, 0)` and the circle of radius 5.
+    fn off_centre(c: f64) -> SurfaceMesh {
+        let (nt, nr) = (96usize, 24usize);
+        let mut p = Vec::new();
+        for j in 0..=nr {
+            let f = j as f64 / nr as f64;
+            for i in 0..nt {
+                let a = TAU * i as f64 / nt as f64;
+                let inner = DVec3::new(c + a.cos(), a.sin(), 0.0);
+                let outer = DVec3::new(5.0 * a.cos(), 5.0 * a.sin(), 0.0);
+                p.push(inner.lerp(outer, f));
+            }
+        }
+        let n = nt as u32;
+        let mut t = Vec::new();
+        for j in 0..nr as u32 {
+            for i in 0..n {
+                let (a, b) = (j * n + i, j * n + (i + 1) % n);
+                let (c, d) = ((j + 1) * n + (i + 1) % n, (j + 1) * n + i);
+                t.push([a, c, b]);
+                t.push([a, d, c]);
+            }
+        }
+        SurfaceMesh::new(p, t).unwrap()
+    }
+
+    #[test]
+    fn conformal_division_keeps_lines_straight_up_an_off_centre_ring() {
+        let mesh = off_centre(2.5);
+        let map = annulus_map(&mesh).unwrap();
+        let o = RingGridOptions::DEFAULT.with_counts(24, 6);
+        let quality = |g: &RingGrid| {
+            let grid = g.nodes.quad_grid();
+            grid.cells
+                .iter()
+                .map(|c| {
+                    let v = c.nodes();
+                    let p: Vec<DVec3> = v.iter().map(|&i| grid.nodes[i as usize]).collect();
+                    // The smallest corner sine: 1 for rectangles, 0 for a flat corner.
+                    (0..4)
+                        .map(|k| {
+                            let (a, b) = (p[(k + 1) % 4] - p[k], p[(k + 3) % 4] - p[k]);
+                            a.cross(b).length() / (a.length() * b.length())
+                        })
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let conformal = ring_grid(&mesh, &map, &o).unwrap();
+        let arc = ring_grid(&mesh, &map, &o.with_division(LoopDivision::ArcLength)).unwrap();
+        conformal.nodes.quad_grid().check_invariants().unwrap();
+        // Conformal cells keep near-right corners; arc-length ones shear.
+        assert!(quality(&conformal) > 0.9, "{}", quality(&conformal));
+        assert!(
+            quality(&arc) < quality(&conformal) - 0.1,
+            "{} {}",
+            quality(&arc),
+            quality(&conformal)
+        );
     }
 
     #[test]

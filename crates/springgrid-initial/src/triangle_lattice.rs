@@ -4,9 +4,9 @@
 //! corner one, so nothing clusters at a corner (the paper's degenerate-edge grids do) and no
 //! polylines need recombining.
 //!
-//! The sides are divided into `N` equal arc lengths; interior nodes sit where a discrete
-//! harmonic map of the lattice (each node the mean of its six neighbours) puts them in the
-//! LSCM plane, and are mapped back to 3D barycentrically.
+//! The sides are divided into `N` equal arc lengths; interior nodes sit where a transfinite
+//! blend of the three sides puts them in the LSCM plane (explicit, `O(N²)`), and are mapped
+//! back to 3D barycentrically; the relaxation that follows evens them out.
 
 use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
 
@@ -36,8 +36,7 @@ pub struct TriangleLattice {
 /// boundary is cut at `corners` (three boundary vertices in loop order).
 ///
 /// # Runtime
-/// `O(F)` to index the plane, `O(N⁴)` worst case for the harmonic smoothing (`N²` nodes,
-/// up to `4 N²` sweeps with early exit), `O(N²)` located points.
+/// `O(F)` to index the plane, then `O(N²)` blended and located points.
 ///
 /// # Errors
 /// [`InitialGridError::TooFewLines`] for `n < 2`; [`InitialGridError::UvCountMismatch`].
@@ -117,47 +116,36 @@ pub fn triangle_lattice(
         set(n - t, t, 1, d[1][t]);
         set(0, n - t, 2, d[2][t]);
     }
-    // Start inside from the corners' barycentric blend, then harmonic sweeps.
-    let (c0, c1, c2) = (
+    // Inside, a transfinite blend of the three sides: the corners' barycentric interpolation
+    // plus each side's bow from its chord, weighted to vanish on the other two sides.
+    // Side k runs from corner k to k + 1; node (i, j) has barycentric (1 - a - b, a, b).
+    let corner = [
         q[id[0][0] as usize],
         q[id[n][0] as usize],
         q[id[0][n] as usize],
-    );
-    for (v, &(i, j)) in lattice.iter().enumerate() {
-        if !fixed[v] {
-            let (a, b) = (i as f64 / n as f64, j as f64 / n as f64);
-            q[v] = c0 * (1.0 - a - b) + c1 * a + c2 * b;
-        }
-    }
-    let neighbours = |i: usize, j: usize| -> [(usize, usize); 6] {
-        [
-            (i + 1, j),
-            (i - 1, j),
-            (i, j + 1),
-            (i, j - 1),
-            (i + 1, j - 1),
-            (i - 1, j + 1),
-        ]
+    ];
+    let side_at = |k: usize, t: f64| -> DVec2 {
+        let s = &side_xyz[k];
+        let (seg, f) = s.locate_length(s.length() * t.clamp(0.0, 1.0));
+        side_uv[k][seg].lerp(side_uv[k][seg + 1], f)
     };
-    let scale = (c1 - c0).length().max((c2 - c0).length());
-    for _ in 0..4 * n * n {
-        let mut moved: f64 = 0.0;
-        for (v, &(i, j)) in lattice.iter().enumerate() {
-            if fixed[v] {
+    for (v, &(i, j)) in lattice.iter().enumerate() {
+        if fixed[v] {
+            continue;
+        }
+        let (a, b) = (i as f64 / n as f64, j as f64 / n as f64);
+        let w = [1.0 - a - b, a, b];
+        let mut p = corner[0] * w[0] + corner[1] * w[1] + corner[2] * w[2];
+        for k in 0..3 {
+            let (wk, wk1) = (w[k], w[(k + 1) % 3]);
+            if wk + wk1 <= 0.0 {
                 continue;
             }
-            let (i, j) = (i as usize, j as usize);
-            let mean = neighbours(i, j)
-                .iter()
-                .map(|&(a, b)| q[id[a][b] as usize])
-                .sum::<DVec2>()
-                / 6.0;
-            moved = moved.max(mean.distance(q[v]));
-            q[v] = mean;
+            let t = wk1 / (wk + wk1);
+            let bow = side_at(k, t) - corner[k].lerp(corner[(k + 1) % 3], t);
+            p += bow * (1.0 - w[(k + 2) % 3]);
         }
-        if moved < 1e-9 * scale {
-            break;
-        }
+        q[v] = p;
     }
     let locator = PlanarLocator::new(uv, mesh.triangles());
     for v in 0..count {

@@ -39,6 +39,18 @@ pub fn annulus_map(mesh: &SurfaceMesh) -> Result<AnnulusMap, LscmError> {
     if loops.len() != 2 {
         return Err(LscmError::NotARing { loops: loops.len() });
     }
+    // An annulus has Euler characteristic V - E + F = 0; two loops on a handle do not.
+    let mut edges: Vec<(u32, u32)> = mesh
+        .triangles()
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
+    let euler = mesh.positions().len() as i64 - edges.len() as i64 + mesh.triangles().len() as i64;
+    if euler != 0 {
+        return Err(LscmError::NotAnAnnulus { euler });
+    }
     let length = |l: &[u32]| -> f64 {
         (0..l.len())
             .map(|k| {
@@ -69,7 +81,10 @@ pub fn annulus_map(mesh: &SurfaceMesh) -> Result<AnnulusMap, LscmError> {
     let radial = solve_laplace(mesh, &frames, &fixed, &vec![DVec3::ZERO; tris.len()], None)?.0;
 
     // The cut and, per triangle corner, whether it sits on the cut's far side (`+P`).
-    let far = cut_sides(mesh, &loops[inner_loop], &loops[outer_loop]);
+    let far =
+        cut_sides(mesh, &loops[inner_loop], &loops[outer_loop]).ok_or(LscmError::SolverFailed {
+            detail: "no edge path joins the ring's two loops".into(),
+        })?;
 
     // θ: least squares against g = n × ∇ρ per triangle, θ_corner = θ_v + P far_corner.
     // Normal equations: L θ = b_g - P b_h; θ = x_g - P x_h; then P minimises the energy.
@@ -232,7 +247,7 @@ fn solve_laplace(
 
 /// Cuts the ring along a shortest edge path from `inner` to `outer` and returns, per triangle
 /// corner, whether the corner is a cut vertex seen from the cut's far side.
-fn cut_sides(mesh: &SurfaceMesh, inner: &[u32], outer: &[u32]) -> Vec<[bool; 3]> {
+fn cut_sides(mesh: &SurfaceMesh, inner: &[u32], outer: &[u32]) -> Option<Vec<[bool; 3]>> {
     let v_count = mesh.positions().len();
     let tris = mesh.triangles();
     let mut on_boundary = vec![0u8; v_count];
@@ -279,6 +294,9 @@ fn cut_sides(mesh: &SurfaceMesh, inner: &[u32], outer: &[u32]) -> Vec<[bool; 3]>
         }
     }
     // A valid two-loop mesh is connected, so the outer loop is always reached.
+    if end == u32::MAX {
+        return None;
+    }
     let mut path = vec![end];
     while parent[*path.last().unwrap() as usize] != u32::MAX {
         path.push(parent[*path.last().unwrap() as usize]);
@@ -337,7 +355,7 @@ fn cut_sides(mesh: &SurfaceMesh, inner: &[u32], outer: &[u32]) -> Vec<[bool; 3]>
         }
     }
     debug_assert!(path.iter().all(|&v| on_path[v as usize]));
-    far
+    Some(far)
 }
 
 /// The vertex other than `w` on the edge two triangles share through `w`, if they share one.

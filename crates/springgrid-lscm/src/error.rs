@@ -28,6 +28,8 @@ pub enum LscmError {
     FlippedTriangles { count: usize, first: usize },
     /// The ring map needs a mesh with exactly two boundary loops.
     NotARing { loops: usize },
+    /// Two boundary loops, but not an annulus (a handle or more: Euler characteristic not 0).
+    NotAnAnnulus { euler: i64 },
 }
 
 impl fmt::Display for LscmError {
@@ -77,6 +79,11 @@ impl fmt::Display for LscmError {
                 f,
                 "a ringed surface has exactly two boundary loops, this mesh has {loops}: \
                  give a ring (annulus) mesh, or grid it as a patch"
+            ),
+            Self::NotAnAnnulus { euler } => write!(
+                f,
+                "the surface has two boundary loops but Euler characteristic {euler}, not 0: it is \
+                 not an annulus (it has a handle); cut it into simpler pieces"
             ),
         }
     }

@@ -347,9 +347,12 @@ impl Example {
 
     /// The plain mapping grid: `rows x cols` nodes at uniform steps of `v` (rows) and `u`
     /// (columns), on the exact surface, no relaxation. For a ring the columns close around
-    /// (`u = c / cols`, periodic matrix).
+    /// (`u = c / cols`, periodic matrix). `rows` is at least 2 and `cols` at least 2 (3 for a
+    /// ring); smaller values are raised to that.
     pub fn mapping_nodes(self, rows: usize, cols: usize) -> NodeMatrix {
         let ring = self.is_ring();
+        let rows = rows.max(2);
+        let cols = cols.max(if ring { 3 } else { 2 });
         let du = if ring { cols } else { cols - 1 } as f64;
         let mut positions = Vec::with_capacity(rows * cols);
         for r in 0..rows {
@@ -369,8 +372,10 @@ impl Example {
 impl Example {
     /// The plain mapping grid in `pattern` with `cols` nodes across (around, for a ring) and
     /// the number of rows whose connected grid's mean edge length is nearest `mean_edge`:
-    /// the comparison "at the same mean edge length" of the paper's Table 3.
+    /// the comparison "at the same mean edge length" of the paper's Table 3. `cols` is raised
+    /// to at least 3.
     pub fn mapping_grid(self, pattern: Pattern, cols: usize, mean_edge: f64) -> Grid {
+        let cols = cols.max(3);
         let grid = |rows: usize| {
             connect(
                 &self.mapping_nodes(rows, cols),

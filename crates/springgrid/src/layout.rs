@@ -7,7 +7,8 @@ use springgrid_geometry::{
     CornerSpec, DVec2, NodeMatrix, PatchSides, Polyline, SurfaceIndex, SurfaceMesh, curve_vertices,
 };
 use springgrid_initial::{
-    InitialGridOptions, LinePair, RingGridOptions, RowSpacing, initial_grid, ring_grid,
+    InitialGridOptions, LinePair, LoopDivision, RingGridOptions, RowSpacing, initial_grid,
+    ring_grid,
 };
 use springgrid_lscm::{annulus_map, lscm};
 
@@ -88,13 +89,11 @@ pub(crate) fn resolve_topology(
     let loops = mesh.boundary_loops().len();
     match (topology, loops) {
         (Topology::Auto, 2) => Ok(Topology::Ring),
-        (Topology::Auto, 1) => Ok(
-            if corners == CornerSpec::Auto && curve_vertices(mesh).len() == 3 {
-                Topology::ThreeSided
-            } else {
-                Topology::Patch
-            },
-        ),
+        (Topology::Auto, 1) => Ok(if corners == CornerSpec::Auto && looks_three_sided(mesh) {
+            Topology::ThreeSided
+        } else {
+            Topology::Patch
+        }),
         (Topology::Ring, 2) | (Topology::Patch | Topology::ThreeSided, 1) => Ok(topology),
         (Topology::Auto, n) => Err(GridError::InvalidInput(format!(
             "the surface has {n} boundary loops: springgrid grids a patch (one loop) or a ring \
@@ -107,6 +106,25 @@ pub(crate) fn resolve_topology(
         ))),
     }
 }
+
+/// Three curve vertices and nothing near a fourth corner: the fourth-sharpest boundary turn is
+/// under [`THREE_SIDED_FOURTH_TURN`], so a four-sided patch with one obtuse corner (a turn of
+/// 10°, say, below the 15° of a curve vertex) stays a patch.
+fn looks_three_sided(mesh: &SurfaceMesh) -> bool {
+    if curve_vertices(mesh).len() != 3 {
+        return false;
+    }
+    let sums = mesh.angle_sums();
+    let mut turns: Vec<f64> = mesh.boundary_loops()[0]
+        .iter()
+        .map(|&v| (sums[v as usize] - std::f64::consts::PI).abs())
+        .collect();
+    turns.sort_by(|a, b| b.total_cmp(a));
+    turns.get(3).is_none_or(|&t| t < THREE_SIDED_FOURTH_TURN)
+}
+
+/// The largest fourth-sharpest boundary turn (radians) of a surface taken as three-sided (5°).
+const THREE_SIDED_FOURTH_TURN: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// The corners of a three-sided surface as a patch: its three curve vertices and the middle
 /// (by length) of its longest side.
@@ -229,6 +247,7 @@ pub(crate) fn patch_layout(
         }
         _ => m_ideal.round().max(1.0) as usize,
     };
+    check_counts(n, m, options.size)?;
     let init_opts = InitialGridOptions {
         n,
         m,
@@ -310,11 +329,17 @@ pub(crate) fn ring_layout(
                 n,
                 m,
                 spacing: RowSpacing::Conformal,
+                division: LoopDivision::Conformal,
                 rho: options.rho,
             },
         )
     };
     let (n, m, ring) = match options.size {
+        GridSize::Counts { n, .. } if n < 3 => {
+            return Err(GridError::InvalidOptions(format!(
+                "n = {n}: a ring needs at least 3 nodes around"
+            )));
+        }
         GridSize::Counts { n, m } => (n, m, build(n, m)?),
         GridSize::EdgeLength(l) => {
             // Start from the mean loop length, then rescale by the mean edge the relaxed
@@ -331,6 +356,7 @@ pub(crate) fn ring_layout(
                 Pattern::M3 | Pattern::M4 => 2.0 / (1.0 + 3f64.sqrt() / 2.0),
             };
             let mut n = even(((mean_circumference / along).round() as usize).max(3));
+            check_counts(n, m_for(n), options.size)?;
             let mut ring = build(n, m_for(n))?;
             for _ in 0..3 {
                 let mean = ring.nodes.quad_grid().mean_edge_length() * relaxed_per_matrix_edge;
@@ -339,6 +365,7 @@ pub(crate) fn ring_layout(
                     break;
                 }
                 n = next;
+                check_counts(n, m_for(n), options.size)?;
                 ring = build(n, m_for(n))?;
             }
             (n, m_for(n), ring)
@@ -371,6 +398,23 @@ pub(crate) fn ring_layout(
         },
         distortion: None,
     })
+}
+
+/// The most lines, polylines or nodes around a size request may give (as for explicit counts).
+pub(crate) const MAX_COUNT: usize = 5000;
+
+/// Refuses counts an edge length gave beyond [`MAX_COUNT`], before anything is allocated.
+pub(crate) fn check_counts(n: usize, m: usize, size: GridSize) -> Result<(), GridError> {
+    if n > MAX_COUNT || m > MAX_COUNT {
+        let what = match size {
+            GridSize::EdgeLength(l) => format!("the edge length {l}"),
+            GridSize::Counts { .. } => "the counts".to_string(),
+        };
+        return Err(GridError::InvalidOptions(format!(
+            "{what} would give n = {n}, m = {m}: each must be at most {MAX_COUNT}; choose a larger edge length"
+        )));
+    }
+    Ok(())
 }
 
 /// `(n, m)` for a size request: `n` from the row sides, `m` (unrounded) from the column sides.

@@ -56,9 +56,10 @@ impl Stage {
 pub struct Resolved {
     /// Patch or ring.
     pub topology: Topology,
-    /// Interior lines `n` (a ring: nodes around).
+    /// Interior lines `n` (a ring: nodes around; three-sided: divisions per side of the
+    /// triangle lattice, or per half side of the three quad patches).
     pub n: usize,
-    /// Interior polylines `m` (a ring: interior rings).
+    /// Interior polylines `m` (a ring: interior rings; three-sided: equal to `n`).
     pub m: usize,
     /// The divided pair of sides.
     pub line_pair: LinePair,
@@ -82,7 +83,8 @@ pub struct GridResult {
     /// The settled counts and choices.
     pub resolved: Resolved,
     /// The initial node matrix (before node adjustment): `(m + 2) x (n + 2)`, or `(m + 2) x n`
-    /// and periodic for a ring.
+    /// and periodic for a ring. A three-sided surface's lattice or patches are laid out by
+    /// their lattice coordinates, with the unused slots at the origin.
     pub initial: NodeMatrix,
     /// The curves boundary nodes are held on: a patch's four sides `[row 0, last column, last
     /// row, column 0]`, a ring's loops `[inner, outer]`, then any trim curves.
@@ -135,7 +137,7 @@ pub fn generate_with(
         Topology::Ring => ring_layout(mesh, options, progress)?,
         Topology::ThreeSided if options.pattern != Pattern::M2 => {
             if !inputs.trims.is_empty() {
-                return Err(GridError::InvalidInput(
+                return Err(GridError::InvalidOptions(
                     "trims on a three-sided surface are not supported yet (its triangle lattice \
                      and three-patch quads): trim a four-sided base surface, or use pattern m2"
                         .into(),
@@ -168,7 +170,7 @@ pub fn generate_with(
         side_points: &side_points,
     };
     let mut constraints = boundary.constraints(&all, &curves);
-    anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors);
+    anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors)?;
     let mut net = SpringNet::new(&quad).with_lines(quad_lines);
     if options.size_control {
         let c = &options.node_adjustment.coefficients;
@@ -237,7 +239,7 @@ pub fn generate_with(
             constraints.node_curve[i] = *t;
         }
     }
-    anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors);
+    anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
     let mut net = SpringNet::new(&grid).with_lines(lines.clone());
     if options.size_control {
         let c = &options.relaxation.coefficients;
@@ -312,6 +314,7 @@ fn three_sided_lattice(
         GridSize::Counts { n, .. } => n + 1,
         GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
     };
+    crate::layout::check_counts(n, n, options.size)?;
     let lattice = if quads {
         springgrid_initial::three_patch_grid(mesh, &param.uv, corners, n)?
     } else {
@@ -336,7 +339,7 @@ fn three_sided_lattice(
     };
     // Row j, column i, as a node matrix would name them.
     let lattice_node: Vec<(u32, u32)> = lattice.lattice.iter().map(|&(i, j)| (j, i)).collect();
-    anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors);
+    anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors)?;
     let net = SpringNet::new(&grid).with_lines(lattice.lines.clone());
     let relaxation = relax_stage(
         Stage::Relaxation,
@@ -417,33 +420,49 @@ fn relax_stage(
     Ok(report)
 }
 
-/// Holds the node nearest each anchor (or the anchor's own matrix node) on it.
+/// Holds the node nearest each anchor (or the anchor's own matrix node) on it; an anchor
+/// replaces a corner's or merged vertex's point constraint on the same node.
+///
+/// # Errors
+/// [`GridError::InvalidInput`] for a named node the grid does not have (outside the matrix,
+/// left out by the M2 diagrid, or removed by the trims) and for two anchors on one node.
 fn anchor_nodes(
     constraints: &mut Constraints,
     nodes: &[DVec3],
     matrix_node: &[(u32, u32)],
     anchors: &[Anchor],
-) {
-    for a in anchors {
+) -> Result<(), GridError> {
+    let mut held: Vec<(u32, usize)> = Vec::with_capacity(anchors.len());
+    for (k, a) in anchors.iter().enumerate() {
         let node = match a.node {
-            Some(rc) => matrix_node.iter().position(|&x| x == rc),
-            None => None,
-        }
-        .unwrap_or_else(|| {
-            (0..nodes.len())
+            Some(rc) => matrix_node.iter().position(|&x| x == rc).ok_or_else(|| {
+                GridError::InvalidInput(format!(
+                    "anchor {k} names node (row {}, column {}), which this grid does not have \
+                     (outside the node matrix, left out by the pattern, or trimmed away)",
+                    rc.0, rc.1
+                ))
+            })?,
+            None => (0..nodes.len())
                 .min_by(|&i, &j| {
                     nodes[i]
                         .distance_squared(a.point)
                         .total_cmp(&nodes[j].distance_squared(a.point))
                 })
-                .unwrap_or(0)
-        }) as u32;
+                .unwrap_or(0),
+        } as u32;
+        if let Some(&(_, other)) = held.iter().find(|h| h.0 == node) {
+            return Err(GridError::InvalidInput(format!(
+                "anchors {other} and {k} both hold node {node}: keep anchors at least a cell apart"
+            )));
+        }
+        held.push((node, k));
         constraints.points.retain(|p| p.node != node);
         constraints.points.push(PointConstraint {
             node,
             target: a.point,
         });
     }
+    Ok(())
 }
 
 fn validate_options(o: &GridOptions) -> Result<(), GridError> {
