@@ -173,7 +173,7 @@ internal static class CoreTests
         True(!Rules.Pattern.Check(0, p) && !Rules.Pattern.Check(5, p) && Rules.Pattern.Check(1, p), "patterns 1-4");
         True(!Rules.RelaxationSteps.Check(0, p), "0 steps");
         True(!Rules.ColourBy.Check(2, p) && Rules.ColourBy.Check(1, p), "colour by 0/1");
-        True(Rules.Topology.Check(0, p) && Rules.Topology.Check(2, p) && !Rules.Topology.Check(3, p) && !Rules.Topology.Check(-1, p), "topology 0-2");
+        True(Rules.Topology.Check(0, p) && Rules.Topology.Check(3, p) && !Rules.Topology.Check(4, p) && !Rules.Topology.Check(-1, p), "topology 0-3");
     }
 
     private static void TestSpringGridInputsCheck()
@@ -187,8 +187,8 @@ internal static class CoreTests
         i.Pattern = 7;
         f = i.Check(false);
         True(Has(f, Level.Error, "Drag must be a finite number") && Has(f, Level.Error, "Pattern must be from 1 to 4"), string.Join("; ", f.Messages));
-        i = new SpringGridInputs { Topology = 3 };
-        True(Has(i.Check(false), Level.Error, "Topology must be from 0 to 2"), "topology 3");
+        i = new SpringGridInputs { Topology = 4 };
+        True(Has(i.Check(false), Level.Error, "Topology must be from 0 to 3"), "topology 4");
     }
 
     private static void TestInputsDriveTheLibrary()

@@ -36,7 +36,7 @@ namespace SpringGrid.Grasshopper.Components
             p.AddBooleanParameter("Size control", "SC", "Grade the cells with the surface (paper section 6)", GH_ParamAccess.item, Rules.SizeControl);
             p.AddPointParameter("Anchors", "A", "Points on the surface to hold the nearest grid nodes at", GH_ParamAccess.list);
             p.AddBooleanParameter("Use trims", "T", "Follow the Brep's own trims (holes removed, an outer trim kept inside); false grids the untrimmed surface", GH_ParamAccess.item, true);
-            p.AddIntegerParameter("Topology", "Tp", "0 auto (one boundary loop a patch, two a ring), 1 four-sided patch, 2 ring", GH_ParamAccess.item, Rules.Topology.Default);
+            p.AddIntegerParameter("Topology", "Tp", "0 auto (two loops a ring, three corners three-sided, else a patch), 1 four-sided patch, 2 ring, 3 three-sided", GH_ParamAccess.item, Rules.Topology.Default);
             RegisterRelaxInputs(p);
             p[InEdge].Optional = true;
             p[InAnchors].Optional = true;

@@ -79,8 +79,9 @@ namespace SpringGrid.Grasshopper.Core
         public static readonly NumberRule EdgeLength = new NumberRule("Edge length", double.NaN, 0, double.PositiveInfinity, minExclusive: true);
         public static readonly IntRule Pattern = new IntRule("Pattern", 4, 1, 4);
         public const bool SizeControl = false;
-        /// <summary>0 auto (one boundary loop a patch, two a ring), 1 patch, 2 ring (SG_TOPOLOGY_*).</summary>
-        public static readonly IntRule Topology = new IntRule("Topology", 0, 0, 2);
+        /// <summary>0 auto (two boundary loops a ring, one loop with three corners three-sided, else a
+        /// patch), 1 patch, 2 ring, 3 three-sided (SG_TOPOLOGY_*).</summary>
+        public static readonly IntRule Topology = new IntRule("Topology", 0, 0, 3);
 
         public static readonly NumberRule Kg = new NumberRule("k_g (grid springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
         public static readonly NumberRule Kf = new NumberRule("k_f (face springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
