@@ -192,6 +192,17 @@ impl SurfaceMesh {
         &self.boundary_loops
     }
 
+    /// Length of boundary loop `k` of [`SurfaceMesh::boundary_loops`], closed (model units).
+    pub fn loop_length(&self, k: usize) -> f64 {
+        let l = &self.boundary_loops[k];
+        (0..l.len())
+            .map(|i| {
+                self.positions[l[i] as usize]
+                    .distance(self.positions[l[(i + 1) % l.len()] as usize])
+            })
+            .sum()
+    }
+
     /// Mean edge length of the triangles (each interior edge counted twice).
     pub fn mean_edge(&self) -> f64 {
         self.mean_edge

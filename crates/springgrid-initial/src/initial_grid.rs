@@ -8,7 +8,8 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 use springgrid_geometry::{DVec2, DVec3, NodeMatrix, PatchSides, Polyline, SurfaceMesh};
 
-use crate::point_location::PlanarLocator;
+use crate::point_location::{PlanarLocator, surface_point};
+use crate::side_curve::SideCurve;
 
 /// Which pair of opposite patch sides carries the end points of the `n` lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -160,48 +161,6 @@ pub struct InitialGrid {
     pub samples: usize,
 }
 
-/// A boundary side: its vertices' 3D points and their parameter-plane points.
-struct SideCurve {
-    xyz: Polyline,
-    uv: Vec<DVec2>,
-}
-
-impl SideCurve {
-    fn new(mesh: &SurfaceMesh, uv: &[DVec2], chain: &[u32]) -> Self {
-        let xyz = Polyline::new(
-            chain
-                .iter()
-                .map(|&v| mesh.positions()[v as usize])
-                .collect(),
-        );
-        let uv = chain.iter().map(|&v| uv[v as usize]).collect();
-        Self { xyz, uv }
-    }
-
-    /// The 3D point at arc length `s` and its parameter-plane point.
-    fn at_length(&self, s: f64) -> (DVec3, DVec2) {
-        let (seg, t) = self.xyz.locate_length(s);
-        let pts = self.xyz.points();
-        (
-            pts[seg].lerp(pts[seg + 1], t),
-            self.uv[seg].lerp(self.uv[seg + 1], t),
-        )
-    }
-
-    /// The parameter-plane point at the fraction `t` of the side's 3D length.
-    fn uv_at(&self, t: f64) -> DVec2 {
-        self.at_length(t.clamp(0.0, 1.0) * self.xyz.length()).1
-    }
-
-    /// `count + 1` points dividing the side into equal 3D arc lengths, with their plane points.
-    fn divide(&self, count: usize) -> Vec<(DVec3, DVec2)> {
-        let total = self.xyz.length();
-        (0..=count)
-            .map(|i| self.at_length(total * i as f64 / count as f64))
-            .collect()
-    }
-}
-
 /// Builds the initial grid of section 5.1 on `mesh` with parameterization `uv`.
 ///
 /// `uv` holds one parameter-plane point per mesh vertex (from LSCM). Cost: `O(F)` to index
@@ -298,12 +257,7 @@ pub fn initial_grid(
             }
             let loc = locator.locate(q);
             clamped_samples += usize::from(loc.clamped);
-            let [va, vb, vc] = mesh.triangles()[loc.triangle as usize];
-            let w = loc.barycentric;
-            let p = mesh.positions()[va as usize] * w[0]
-                + mesh.positions()[vb as usize] * w[1]
-                + mesh.positions()[vc as usize] * w[2];
-            line.push(p);
+            line.push(surface_point(mesh, loc.triangle as usize, loc.barycentric));
         }
         line.push(pb);
         samples += count - 1;

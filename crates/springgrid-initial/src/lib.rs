@@ -5,6 +5,7 @@
 mod initial_grid;
 mod point_location;
 mod ring_grid;
+mod side_curve;
 mod three_patch;
 mod triangle_lattice;
 

@@ -1,7 +1,7 @@
 //! Point location in the planar (parameter) mesh (paper ref. 38): which planar triangle holds
 //! a sample point, and its barycentric coordinates there (Fig. 14).
 
-use springgrid_geometry::{DVec2, tolerance};
+use springgrid_geometry::{DVec2, DVec3, SurfaceMesh, tolerance};
 
 /// A uniform bucket grid over the parameter-plane triangles.
 ///
@@ -176,6 +176,13 @@ impl<'a> PlanarLocator<'a> {
             clamped: true,
         }
     }
+}
+
+/// The surface point at barycentric `w` in mesh triangle `triangle`: a located plane point
+/// mapped back to 3D (paper Fig. 14).
+pub(crate) fn surface_point(mesh: &SurfaceMesh, triangle: usize, w: [f64; 3]) -> DVec3 {
+    let [a, b, c] = mesh.triangles()[triangle].map(|v| mesh.positions()[v as usize]);
+    a * w[0] + b * w[1] + c * w[2]
 }
 
 fn normalise(w: [f64; 3]) -> [f64; 3] {

@@ -11,7 +11,7 @@ use springgrid_geometry::{AnnulusMap, unwrap_near};
 use springgrid_geometry::{DVec2, DVec3, NodeMatrix, Polyline, SurfaceMesh};
 
 use crate::InitialGridError;
-use crate::point_location::PlanarLocator;
+use crate::point_location::{PlanarLocator, surface_point};
 
 /// Where the `m` interior rings sit along each line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -161,11 +161,7 @@ pub fn ring_grid(
     let surface_point = |q: DVec2| -> DVec3 {
         let q = DVec2::new(q.x.rem_euclid(period), q.y);
         let loc = locator.locate(q);
-        let tri = mesh.triangles()[loc.triangle as usize % f_count];
-        let w = loc.barycentric;
-        mesh.positions()[tri[0] as usize] * w[0]
-            + mesh.positions()[tri[1] as usize] * w[1]
-            + mesh.positions()[tri[2] as usize] * w[2]
+        surface_point(mesh, loc.triangle as usize % f_count, loc.barycentric)
     };
 
     let rows = m + 2;

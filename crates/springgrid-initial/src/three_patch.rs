@@ -8,9 +8,10 @@
 
 use std::collections::HashMap;
 
-use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
+use springgrid_geometry::{Cell, DVec2, DVec3, Grid, SurfaceMesh};
 
-use crate::point_location::PlanarLocator;
+use crate::point_location::{PlanarLocator, surface_point};
+use crate::side_curve::three_sides;
 use crate::{InitialGridError, TriangleLattice};
 
 /// Builds the three-patch quad grid with `n` cells along each half side on `mesh`
@@ -38,42 +39,13 @@ pub fn three_patch_grid(
             vertices: mesh.positions().len(),
         });
     }
-    let lp = &mesh.boundary_loops()[0];
-    let at = |v: u32| lp.iter().position(|&w| w == v).unwrap_or(0);
-    let chain = |k: usize| -> Vec<u32> {
-        let (s, e) = (at(corners[k]), at(corners[(k + 1) % 3]));
-        (0..=(e + lp.len() - s) % lp.len())
-            .map(|i| lp[(s + i) % lp.len()])
-            .collect()
-    };
-    let sides: [Polyline; 3] = std::array::from_fn(|k| {
-        Polyline::new(
-            chain(k)
-                .iter()
-                .map(|&v| mesh.positions()[v as usize])
-                .collect(),
-        )
-    });
-    let side_uv: [Vec<DVec2>; 3] =
-        std::array::from_fn(|k| chain(k).iter().map(|&v| uv[v as usize]).collect());
+    let sides = three_sides(mesh, uv, corners);
     // The point of side k at fraction f of its 3D length, in 3D and in the plane.
-    let on_side = |k: usize, f: f64| -> (DVec3, DVec2) {
-        let s = &sides[k];
-        let (seg, t) = s.locate_length(s.length() * f);
-        let p = s.points();
-        (
-            p[seg].lerp(p[seg + 1], t),
-            side_uv[k][seg].lerp(side_uv[k][seg + 1], t),
-        )
-    };
+    let on_side = |k: usize, f: f64| sides[k].at_fraction(f);
     let locator = PlanarLocator::new(uv, mesh.triangles());
     let lift = |q: DVec2| -> DVec3 {
         let loc = locator.locate(q);
-        let tri = mesh.triangles()[loc.triangle as usize];
-        let w = loc.barycentric;
-        mesh.positions()[tri[0] as usize] * w[0]
-            + mesh.positions()[tri[1] as usize] * w[1]
-            + mesh.positions()[tri[2] as usize] * w[2]
+        surface_point(mesh, loc.triangle as usize, loc.barycentric)
     };
     let corner_uv = [0, 1, 2].map(|k| on_side(k, 0.0).1);
     let mid = [0, 1, 2].map(|k| on_side(k, 0.5).1);
@@ -159,7 +131,7 @@ pub fn three_patch_grid(
     Ok(TriangleLattice {
         grid: Grid { nodes, cells },
         lattice,
-        sides,
+        sides: sides.map(|s| s.xyz),
         node_side,
         corners: [ids[0][0][0], ids[1][0][0], ids[2][0][0]],
         lines,

@@ -11,7 +11,8 @@
 use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
 
 use crate::InitialGridError;
-use crate::point_location::PlanarLocator;
+use crate::point_location::{PlanarLocator, surface_point};
+use crate::side_curve::three_sides;
 
 /// A triangular lattice on a three-sided surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,39 +56,8 @@ pub fn triangle_lattice(
             vertices: mesh.positions().len(),
         });
     }
-    let lp = &mesh.boundary_loops()[0];
-    let at = |v: u32| lp.iter().position(|&w| w == v).unwrap_or(0);
-    let chain = |k: usize| -> Vec<u32> {
-        let (s, e) = (at(corners[k]), at(corners[(k + 1) % 3]));
-        (0..=(e + lp.len() - s) % lp.len())
-            .map(|i| lp[(s + i) % lp.len()])
-            .collect()
-    };
-    let side_xyz: [Polyline; 3] = std::array::from_fn(|k| {
-        Polyline::new(
-            chain(k)
-                .iter()
-                .map(|&v| mesh.positions()[v as usize])
-                .collect(),
-        )
-    });
-    let side_uv: [Vec<DVec2>; 3] =
-        std::array::from_fn(|k| chain(k).iter().map(|&v| uv[v as usize]).collect());
-    // `n + 1` points per side, 3D and plane.
-    let divide = |k: usize| -> Vec<(DVec3, DVec2)> {
-        let s = &side_xyz[k];
-        (0..=n)
-            .map(|i| {
-                let (seg, t) = s.locate_length(s.length() * i as f64 / n as f64);
-                let p = s.points();
-                (
-                    p[seg].lerp(p[seg + 1], t),
-                    side_uv[k][seg].lerp(side_uv[k][seg + 1], t),
-                )
-            })
-            .collect()
-    };
-    let d = [divide(0), divide(1), divide(2)];
+    let sides = three_sides(mesh, uv, corners);
+    let d = [0, 1, 2].map(|k| sides[k].divide(n));
 
     // Lattice (i, j) with i + j <= n: corner 0 at (0, 0), corner 1 at (n, 0), corner 2 at
     // (0, n). Side 0 is j = 0 (i up), side 1 is i + j = n (j up), side 2 is i = 0 (j down).
@@ -124,11 +94,6 @@ pub fn triangle_lattice(
         q[id[n][0] as usize],
         q[id[0][n] as usize],
     ];
-    let side_at = |k: usize, t: f64| -> DVec2 {
-        let s = &side_xyz[k];
-        let (seg, f) = s.locate_length(s.length() * t.clamp(0.0, 1.0));
-        side_uv[k][seg].lerp(side_uv[k][seg + 1], f)
-    };
     for (v, &(i, j)) in lattice.iter().enumerate() {
         if fixed[v] {
             continue;
@@ -142,7 +107,7 @@ pub fn triangle_lattice(
                 continue;
             }
             let t = wk1 / (wk + wk1);
-            let bow = side_at(k, t) - corner[k].lerp(corner[(k + 1) % 3], t);
+            let bow = sides[k].uv_at(t) - corner[k].lerp(corner[(k + 1) % 3], t);
             p += bow * (1.0 - w[(k + 2) % 3]);
         }
         q[v] = p;
@@ -151,11 +116,7 @@ pub fn triangle_lattice(
     for v in 0..count {
         if !fixed[v] {
             let loc = locator.locate(q[v]);
-            let tri = mesh.triangles()[loc.triangle as usize];
-            let w = loc.barycentric;
-            xyz[v] = mesh.positions()[tri[0] as usize] * w[0]
-                + mesh.positions()[tri[1] as usize] * w[1]
-                + mesh.positions()[tri[2] as usize] * w[2];
+            xyz[v] = surface_point(mesh, loc.triangle as usize, loc.barycentric);
         }
     }
     // Cells, oriented like the plane map (which LSCM keeps counter-clockwise).
@@ -194,7 +155,7 @@ pub fn triangle_lattice(
     Ok(TriangleLattice {
         grid: Grid { nodes: xyz, cells },
         lattice,
-        sides: side_xyz,
+        sides: sides.map(|s| s.xyz),
         node_side,
         corners: [id[0][0], id[n][0], id[0][n]],
         lines,

@@ -51,15 +51,7 @@ pub fn annulus_map(mesh: &SurfaceMesh) -> Result<AnnulusMap, LscmError> {
     if euler != 0 {
         return Err(LscmError::NotAnAnnulus { euler });
     }
-    let length = |l: &[u32]| -> f64 {
-        (0..l.len())
-            .map(|k| {
-                mesh.positions()[l[k] as usize]
-                    .distance(mesh.positions()[l[(k + 1) % l.len()] as usize])
-            })
-            .sum()
-    };
-    let (outer_loop, inner_loop) = if length(&loops[0]) >= length(&loops[1]) {
+    let (outer_loop, inner_loop) = if mesh.loop_length(0) >= mesh.loop_length(1) {
         (0, 1)
     } else {
         (1, 0)

@@ -292,16 +292,7 @@ pub(crate) fn ring_layout(
     crate::pipeline::go(progress, Stage::Parameterization)?;
     let map = annulus_map(mesh)?;
     crate::pipeline::go(progress, Stage::InitialGrid)?;
-    let loops = mesh.boundary_loops();
-    let loop_len = |l: &[u32]| -> f64 {
-        (0..l.len())
-            .map(|k| {
-                mesh.positions()[l[k] as usize]
-                    .distance(mesh.positions()[l[(k + 1) % l.len()] as usize])
-            })
-            .sum()
-    };
-    let mean_circumference = 0.5 * (loop_len(&loops[0]) + loop_len(&loops[1]));
+    let mean_circumference = 0.5 * (mesh.loop_length(0) + mesh.loop_length(1));
     let phase = options.phase.unwrap_or(DiagonalPhase::Rising);
     // Rows per node around for square cells in the cylinder map, or equilateral rows √3/2 of
     // a cell apart for triangles, and diagonal squares for the diagrid.

@@ -299,13 +299,7 @@ fn three_sided_lattice(
     let param = springgrid_lscm::lscm(mesh, &options.lscm)?;
     let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
     go(progress, Stage::InitialGrid)?;
-    let p = |v: u32| mesh.positions()[v as usize];
-    let perimeter: f64 = {
-        let lp = &mesh.boundary_loops()[0];
-        (0..lp.len())
-            .map(|k| p(lp[k]).distance(p(lp[(k + 1) % lp.len()])))
-            .sum()
-    };
+    let perimeter = mesh.loop_length(0);
     let quads = !options.pattern.is_triangular();
     // Divisions per side (the lattice) or per half side (the three patches).
     // A patch's sides are half a side and a middle-to-centre curve, about 3/4 of that on average.
