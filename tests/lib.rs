@@ -5,6 +5,7 @@ mod invariants;
 mod many_sided;
 mod patch;
 mod pipeline_errors;
+mod reliability;
 mod ring;
 mod stages;
 mod three_sided;

@@ -559,6 +559,7 @@ impl sg_generate_options {
             lscm: self.lscm.into(),
             node_adjustment: self.node_adjustment.into(),
             relaxation: self.relaxation.into(),
+            max_nodes: GridOptions::DEFAULT_MAX_NODES,
         })
     }
 

@@ -89,6 +89,8 @@ impl From<GridError> for Error {
                 Error::new(SG_INVALID_GEOMETRY, format!("invalid input: {s}"))
             }
             GridError::Cancelled => Error::cancelled(),
+            e @ GridError::NonFinite { .. } => Error::new(SG_FAILED, e.to_string()),
+            e @ GridError::TooLarge(_) => Error::invalid(e.to_string()),
         }
     }
 }

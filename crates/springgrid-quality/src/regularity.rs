@@ -6,6 +6,23 @@ use springgrid_geometry::{Cell, DVec3, Grid};
 /// `4√3`, the factor that makes an equilateral triangle score 1 in Eq. (21).
 const FOUR_SQRT3: f64 = 6.928_203_230_275_509;
 
+/// The cell moved to its first corner and scaled to a box of size about one, so that neither
+/// the squared lengths nor the areas overflow or underflow at any model scale (q is
+/// scale-free; 1e100-sized cells scored 1 when their areas overflowed to infinity).
+#[inline]
+fn to_unit_box<const N: usize>(p: [DVec3; N]) -> [DVec3; N] {
+    let o = p[0];
+    let size = p
+        .iter()
+        .map(|&q| (q - o).abs().max_element())
+        .fold(0.0, f64::max);
+    if size > 0.0 && size.is_finite() {
+        p.map(|q| (q - o) / size)
+    } else {
+        p
+    }
+}
+
 /// Area of the 3D triangle `a b c` (non-negative), model units².
 #[inline]
 fn area(a: DVec3, b: DVec3, c: DVec3) -> f64 {
@@ -28,6 +45,7 @@ fn area(a: DVec3, b: DVec3, c: DVec3) -> f64 {
 /// assert!((q - 1.0).abs() < 1e-12);
 /// ```
 pub fn q_tri(a: DVec3, b: DVec3, c: DVec3) -> f64 {
+    let [a, b, c] = to_unit_box([a, b, c]);
     let sum_sq = a.distance_squared(b) + b.distance_squared(c) + a.distance_squared(c);
     // Eq. (21)
     clamp_unit(FOUR_SQRT3 * area(a, b, c) / sum_sq)
@@ -59,6 +77,7 @@ pub fn q_tri(a: DVec3, b: DVec3, c: DVec3) -> f64 {
 /// assert!((q - 0.8).abs() < 1e-12);
 /// ```
 pub fn q_qua(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let [a, b, c, d] = to_unit_box([a, b, c, d]);
     let (ab, bc, cd, ad) = (
         a.distance_squared(b),
         b.distance_squared(c),
@@ -175,6 +194,35 @@ fn clamp_unit(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn q_is_the_same_at_any_scale() {
+        let h = 3f64.sqrt() / 2.0;
+        let tri = [
+            DVec3::ZERO,
+            DVec3::new(1.0, 0.1, 0.0),
+            DVec3::new(0.5, h, 0.3),
+        ];
+        let quad = [
+            DVec3::ZERO,
+            DVec3::new(2.0, 0.0, 0.1),
+            DVec3::new(2.1, 1.0, 0.0),
+            DVec3::new(0.0, 1.2, 0.0),
+        ];
+        let (qt, qq) = (
+            q_tri(tri[0], tri[1], tri[2]),
+            q_qua(quad[0], quad[1], quad[2], quad[3]),
+        );
+        for s in [1e-200, 1e-79, 1e100, 1e150, 1e300] {
+            let t = tri.map(|p| p * s);
+            let q = quad.map(|p| p * s);
+            assert!((q_tri(t[0], t[1], t[2]) - qt).abs() < 1e-12, "tri at {s}");
+            assert!(
+                (q_qua(q[0], q[1], q[2], q[3]) - qq).abs() < 1e-12,
+                "quad at {s}"
+            );
+        }
+    }
+
     use super::*;
 
     const EPS: f64 = 1e-12;

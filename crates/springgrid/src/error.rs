@@ -29,6 +29,18 @@ pub enum GridError {
     InvalidInput(String),
     /// The progress callback asked to stop.
     Cancelled,
+    /// A stage left a non-finite coordinate. This is springgrid's bug (or a surface so
+    /// degenerate that no check caught it): please report it with the surface.
+    NonFinite {
+        /// The stage whose output was checked.
+        stage: crate::Stage,
+        /// The first non-finite node.
+        node: usize,
+        /// How many are non-finite.
+        count: usize,
+    },
+    /// The request would give more nodes than the cap allows; nothing was allocated for it.
+    TooLarge(String),
 }
 
 impl fmt::Display for GridError {
@@ -43,6 +55,14 @@ impl fmt::Display for GridError {
             Self::InvalidOptions(e) => write!(f, "invalid options: {e}"),
             Self::InvalidInput(e) => write!(f, "invalid input: {e}"),
             Self::Cancelled => write!(f, "cancelled"),
+            Self::NonFinite { stage, node, count } => write!(
+                f,
+                "internal error: the {} stage left {count} non-finite coordinate(s) (node \
+                 {node} first); no grid is returned. This is a bug in springgrid: please report \
+                 it with the surface",
+                stage.name()
+            ),
+            Self::TooLarge(e) => write!(f, "request too large: {e}"),
         }
     }
 }

@@ -247,7 +247,12 @@ pub(crate) fn patch_layout(
         }
         _ => m_ideal.round().max(1.0) as usize,
     };
-    check_counts(n, m, options.size)?;
+    check_counts(
+        n,
+        m,
+        n.saturating_add(2).saturating_mul(m.saturating_add(2)),
+        options,
+    )?;
     let init_opts = InitialGridOptions {
         n,
         m,
@@ -331,7 +336,10 @@ pub(crate) fn ring_layout(
                 "n = {n}: a ring needs at least 3 nodes around"
             )));
         }
-        GridSize::Counts { n, m } => (n, m, build(n, m)?),
+        GridSize::Counts { n, m } => {
+            check_counts(n, m, n.saturating_mul(m.saturating_add(2)), options)?;
+            (n, m, build(n, m)?)
+        }
         GridSize::EdgeLength(l) => {
             // Start from the mean loop length, then rescale by the mean edge the relaxed
             // pattern will have: its matrix cells' sides, w around and h across, become
@@ -347,7 +355,12 @@ pub(crate) fn ring_layout(
                 Pattern::M3 | Pattern::M4 => 2.0 / (1.0 + 3f64.sqrt() / 2.0),
             };
             let mut n = even(((mean_circumference / along).round() as usize).max(3));
-            check_counts(n, m_for(n), options.size)?;
+            check_counts(
+                n,
+                m_for(n),
+                n.saturating_mul(m_for(n).saturating_add(2)),
+                options,
+            )?;
             let mut ring = build(n, m_for(n))?;
             for _ in 0..3 {
                 let mean = ring.nodes.quad_grid().mean_edge_length() * relaxed_per_matrix_edge;
@@ -356,7 +369,12 @@ pub(crate) fn ring_layout(
                     break;
                 }
                 n = next;
-                check_counts(n, m_for(n), options.size)?;
+                check_counts(
+                    n,
+                    m_for(n),
+                    n.saturating_mul(m_for(n).saturating_add(2)),
+                    options,
+                )?;
                 ring = build(n, m_for(n))?;
             }
             (n, m_for(n), ring)
@@ -394,15 +412,41 @@ pub(crate) fn ring_layout(
 /// The most lines, polylines or nodes around a size request may give (as for explicit counts).
 pub(crate) const MAX_COUNT: usize = 5000;
 
-/// Refuses counts an edge length gave beyond [`MAX_COUNT`], before anything is allocated.
-pub(crate) fn check_counts(n: usize, m: usize, size: GridSize) -> Result<(), GridError> {
+/// Memory per grid node, bytes: measured on the built-in patch from 8k to 32k nodes (peak
+/// resident size of the whole `generate` command, output included).
+const BYTES_PER_NODE: f64 = 1000.0;
+/// Time per grid node, seconds, on one core: measured as above.
+const SECONDS_PER_NODE: f64 = 70e-6;
+
+/// Refuses counts beyond [`MAX_COUNT`] or an estimated node count beyond the options' cap,
+/// before anything proportional to them is allocated.
+pub(crate) fn check_counts(
+    n: usize,
+    m: usize,
+    nodes: usize,
+    options: &GridOptions,
+) -> Result<(), GridError> {
+    let what = match options.size {
+        GridSize::EdgeLength(l) => format!("the edge length {l}"),
+        GridSize::Counts { .. } => "the counts".to_string(),
+    };
+    let fix = match options.size {
+        GridSize::EdgeLength(_) => "choose a larger edge length",
+        GridSize::Counts { .. } => "choose smaller counts",
+    };
     if n > MAX_COUNT || m > MAX_COUNT {
-        let what = match size {
-            GridSize::EdgeLength(l) => format!("the edge length {l}"),
-            GridSize::Counts { .. } => "the counts".to_string(),
-        };
-        return Err(GridError::InvalidOptions(format!(
-            "{what} would give n = {n}, m = {m}: each must be at most {MAX_COUNT}; choose a larger edge length"
+        return Err(GridError::TooLarge(format!(
+            "{what} would give n = {n}, m = {m}: each must be at most {MAX_COUNT}; {fix}"
+        )));
+    }
+    if nodes > options.max_nodes {
+        return Err(GridError::TooLarge(format!(
+            "{what} would give n = {n}, m = {m}, about {nodes} nodes (about {:.1} GB and {:.0} s \
+             on one core), above the cap of {} nodes: {fix}, or raise the cap with max_nodes \
+             (--max-nodes on the command line)",
+            nodes as f64 * BYTES_PER_NODE / 1e9,
+            nodes as f64 * SECONDS_PER_NODE,
+            options.max_nodes
         )));
     }
     Ok(())

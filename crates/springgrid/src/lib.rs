@@ -23,16 +23,21 @@
 
 mod error;
 mod examples;
+mod frame;
 mod inputs;
 mod layout;
 mod options;
 mod pipeline;
+mod warnings;
 
 pub use error::GridError;
 pub use examples::Example;
 pub use inputs::{Anchor, GridInputs, Trim};
 pub use options::{GridOptions, GridSize, Topology};
 pub use pipeline::{GridResult, Resolved, Stage, generate, generate_with};
+pub use warnings::{
+    EDGE_LENGTH_MISMATCH, GridWarning, OFF_SURFACE_RELATIVE, POOR_CELL_Q, WarningKind,
+};
 
 pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, Pattern};
 pub use springgrid_filter::{self as filtering, FilterOptions, TrimKind};

@@ -113,6 +113,10 @@ pub struct GridOptions {
     pub node_adjustment: RelaxOptions,
     /// Relaxation of the connected grid with its own cells (paper 5.3).
     pub relaxation: RelaxOptions,
+    /// The most nodes a request may give; a larger one is refused, before anything is
+    /// allocated for it, with its estimate of nodes, memory and time. Default:
+    /// [`GridOptions::DEFAULT_MAX_NODES`].
+    pub max_nodes: usize,
 }
 
 impl GridOptions {
@@ -127,8 +131,12 @@ impl GridOptions {
     /// Default [`GridOptions::ring_grid_edge`]: measured on `sunvalley` (README, "Rings").
     pub const DEFAULT_RING_GRID_EDGE: f64 = 0.05;
 
+    /// Default [`GridOptions::max_nodes`]: a million nodes, about a gigabyte and a minute.
+    pub const DEFAULT_MAX_NODES: usize = 1_000_000;
+
     /// All defaults.
     pub const DEFAULT: Self = Self {
+        max_nodes: Self::DEFAULT_MAX_NODES,
         topology: Topology::Auto,
         ring_grid_edge: Self::DEFAULT_RING_GRID_EDGE,
         filter: FilterOptions::DEFAULT,
@@ -184,6 +192,11 @@ impl GridOptions {
     pub const fn with_max_iterations(mut self, n: usize) -> Self {
         self.node_adjustment.max_iterations = n;
         self.relaxation.max_iterations = n;
+        self
+    }
+    /// Sets the node cap.
+    pub const fn with_max_nodes(mut self, n: usize) -> Self {
+        self.max_nodes = n;
         self
     }
     /// Sets the fairness coefficient of both relaxations.

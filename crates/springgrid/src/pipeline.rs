@@ -5,7 +5,9 @@
 use serde::{Deserialize, Serialize};
 use springgrid_connect::{ConnectOptions, ConnectedGrid, DiagonalPhase, Pattern, connect};
 use springgrid_filter::filter;
-use springgrid_geometry::{DVec3, Grid, NodeMatrix, Polyline, SurfaceIndex, SurfaceMesh};
+use springgrid_geometry::{
+    CornerSpec, DVec3, Grid, NodeMatrix, Polyline, SurfaceIndex, SurfaceMesh,
+};
 use springgrid_initial::LinePair;
 use springgrid_quality::{QualityReport, evaluate};
 use springgrid_relax::{
@@ -13,9 +15,11 @@ use springgrid_relax::{
 };
 
 use crate::error::GridError;
+use crate::frame::Frame;
 use crate::inputs::{Anchor, GridInputs};
 use crate::layout::{Layout, patch_layout, resolve_topology, ring_layout};
 use crate::options::{GridOptions, GridSize, Topology};
+use crate::warnings::{Checked, GridWarning, WarningKind, check};
 
 /// A pipeline stage, as reported to the progress callback.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -100,6 +104,31 @@ pub struct GridResult {
     /// Largest angle distortion of the LSCM map, radians (`None` for a ring, which uses its
     /// cylinder map).
     pub lscm_angle_distortion: Option<f64>,
+    /// What to look at before trusting the grid (folded cells, slivers, nodes off the
+    /// surface, a missed edge length, a step limit hit); empty for a clean grid.
+    pub warnings: Vec<GridWarning>,
+}
+
+impl GridResult {
+    /// Every position back in world units.
+    fn scale_to_world(&mut self, frame: Frame) {
+        frame.points_to_world(&mut self.grid.nodes);
+        frame.points_to_world(&mut self.initial.positions);
+        self.curves = self
+            .curves
+            .iter()
+            .map(|c| frame.polyline_to_world(c))
+            .collect();
+        self.constraints.curves = self
+            .constraints
+            .curves
+            .iter()
+            .map(|c| frame.polyline_to_world(c))
+            .collect();
+        for p in &mut self.constraints.points {
+            p.target = frame.to_world(p.target);
+        }
+    }
 }
 
 /// Runs the whole method: a four-sided patch or a ring, as the surface's boundary (or
@@ -130,6 +159,59 @@ pub fn generate_with(
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<GridResult, GridError> {
     validate_options(options)?;
+    let frame = Frame::of(mesh)?;
+    let local = frame.mesh(mesh)?;
+    let mut result = run(
+        &local,
+        &frame.inputs(inputs),
+        &frame.options(options),
+        progress,
+    )?;
+    let surface = SurfaceIndex::new(&local);
+    let mut warnings = check(&Checked {
+        grid: &result.grid,
+        quality: &result.quality,
+        mesh: &local,
+        surface: &surface,
+        edge_length: match options.size {
+            GridSize::EdgeLength(l) => Some(l),
+            GridSize::Counts { .. } => None,
+        },
+        frame,
+        corners_given: options.corners != CornerSpec::Auto,
+    });
+    for (stage, report) in [
+        (Stage::NodeAdjustment, &result.node_adjustment),
+        (Stage::Relaxation, &result.relaxation),
+    ] {
+        if report.iterations > 0 && !report.converged && !report.cancelled {
+            warnings.push(GridWarning {
+                kind: WarningKind::StepLimit,
+                message: format!(
+                    "{} stopped at its step limit ({} steps) with the residual at {:.2e} of an \
+                     edge per step: raise max_iterations for a finished grid",
+                    stage.name(),
+                    report.iterations,
+                    report.residual
+                ),
+            });
+        }
+    }
+    if !frame.is_identity() {
+        result.scale_to_world(frame);
+        result.quality = evaluate(&result.grid);
+    }
+    result.warnings = warnings;
+    Ok(result)
+}
+
+/// The pipeline in the working frame; the quality and warnings are the caller's.
+fn run(
+    mesh: &SurfaceMesh,
+    inputs: &GridInputs,
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<GridResult, GridError> {
     let topology = resolve_topology(mesh, options.topology, options.corners)?;
     let surface = SurfaceIndex::new(mesh);
     let anchors = inputs.validated_anchors(mesh, &surface)?;
@@ -147,6 +229,7 @@ pub fn generate_with(
         }
         t => patch_layout(mesh, options, t, progress)?,
     };
+    finite(Stage::InitialGrid, &layout.nodes.positions)?;
     let trims = inputs.plane_trims(mesh, &surface, &layout.plane)?;
     let Layout {
         nodes: initial,
@@ -190,6 +273,7 @@ pub fn generate_with(
         progress,
     )?;
 
+    finite(Stage::NodeAdjustment, &quad.nodes)?;
     go(progress, Stage::Connection)?;
     let adjusted = NodeMatrix {
         positions: quad.nodes,
@@ -230,6 +314,7 @@ pub fn generate_with(
         grid = f.grid;
     }
 
+    finite(Stage::Connection, &grid.nodes)?;
     go(progress, Stage::Relaxation)?;
     let mut constraints = boundary.constraints(&matrix_node, &curves);
     for (i, t) in trim_node.iter().enumerate() {
@@ -260,6 +345,7 @@ pub fn generate_with(
         &relaxation_options,
         progress,
     )?;
+    finite(Stage::Relaxation, &grid.nodes)?;
 
     go(progress, Stage::Quality)?;
     let quality = evaluate(&grid);
@@ -275,6 +361,7 @@ pub fn generate_with(
         node_adjustment,
         relaxation,
         lscm_angle_distortion: distortion,
+        warnings: Vec::new(),
     })
 }
 
@@ -308,7 +395,9 @@ fn three_sided_lattice(
         GridSize::Counts { n, .. } => n + 1,
         GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
     };
-    crate::layout::check_counts(n, n, options.size)?;
+    // The lattice has (n+1)(n+2)/2 nodes; the three patches 3 (n+1)^2 at most.
+    let side = n.saturating_add(1);
+    crate::layout::check_counts(n, n, side.saturating_mul(side).saturating_mul(3), options)?;
     let lattice = if quads {
         springgrid_initial::three_patch_grid(mesh, &param.uv, corners, n)?
     } else {
@@ -317,6 +406,7 @@ fn three_sided_lattice(
     go(progress, Stage::NodeAdjustment)?;
     go(progress, Stage::Connection)?;
     go(progress, Stage::Relaxation)?;
+    finite(Stage::InitialGrid, &lattice.grid.nodes)?;
     let mut grid = lattice.grid.clone();
     let curves = lattice.sides.to_vec();
     let mut constraints = Constraints {
@@ -344,6 +434,7 @@ fn three_sided_lattice(
         &options.relaxation,
         progress,
     )?;
+    finite(Stage::Relaxation, &grid.nodes)?;
     go(progress, Stage::Quality)?;
     let quality = evaluate(&grid);
     // The initial nodes laid out by their lattice coordinates (unused slots stay at zero:
@@ -388,6 +479,7 @@ fn three_sided_lattice(
         node_adjustment: RelaxReport::default(),
         relaxation,
         lscm_angle_distortion: Some(distortion),
+        warnings: Vec::new(),
     })
 }
 
@@ -538,6 +630,19 @@ impl MatrixBoundary<'_> {
             node_curve,
             points,
         }
+    }
+}
+
+/// Turns a non-finite coordinate left by `stage` into an error naming the stage, so that no
+/// NaN grid is ever returned as a success.
+fn finite(stage: Stage, points: &[DVec3]) -> Result<(), GridError> {
+    match points.iter().position(|p| !p.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(GridError::NonFinite {
+            stage,
+            node: i,
+            count: points.iter().filter(|p| !p.is_finite()).count(),
+        }),
     }
 }
 
