@@ -49,7 +49,7 @@ namespace SpringGrid.Grasshopper.Components
             int[] triangles;
             MeshArrays.ToSurfaceArrays(mesh, out xyz, out triangles);
             var findings = new Findings();
-            var pins = Pins.Check(pinList.ToArray(), xyz.Length / 3, findings);
+            var pins = Core.Pins.Check(pinList.ToArray(), xyz.Length / 3, findings);
             if (Report(findings)) return;
 
             double max = 0, mean = 0;

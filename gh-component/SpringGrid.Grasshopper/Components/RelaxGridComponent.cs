@@ -66,7 +66,7 @@ namespace SpringGrid.Grasshopper.Components
             }
             catch (ArgumentException e)
             {
-                Report(RuntimeMessages.FromException(e));
+                Report(Core.RuntimeMessages.FromException(e));
                 return;
             }
             // The surface mesh is tied to the grid's own mean edge length.

@@ -52,7 +52,7 @@ namespace SpringGrid.Grasshopper.Components
             catch (Exception e) when (e is SpringGridException || e is ArgumentException
                 || e is InvalidOperationException || e is DllNotFoundException)
             {
-                Report(RuntimeMessages.FromException(e));
+                Report(Core.RuntimeMessages.FromException(e));
                 return null;
             }
         }
@@ -75,7 +75,9 @@ namespace SpringGrid.Grasshopper.Components
 
         // ---- the spring coefficient inputs shared by Spring Grid and Relax Grid
 
-        internal void RegisterRelaxInputs(GH_InputParamManager p)
+        // private protected: GH_InputParamManager is a protected nested type of GH_Component and
+        // NumberRule is internal, so neither internal nor protected compiles (CS0051).
+        private protected void RegisterRelaxInputs(GH_InputParamManager p)
         {
             AddNumber(p, "k_g", "kg", "Grid-edge springs, N/m (Eq. 3); paper 260-300", Rules.Kg);
             AddNumber(p, "k_f", "kf", "Face-edge springs, N/m (Eq. 5); paper 260-300", Rules.Kf);
@@ -101,7 +103,7 @@ namespace SpringGrid.Grasshopper.Components
 
         internal const int RelaxInputCount = 6;
 
-        internal static void AddNumber(GH_InputParamManager p, string name, string nick, string description, NumberRule rule)
+        private protected static void AddNumber(GH_InputParamManager p, string name, string nick, string description, NumberRule rule)
         {
             int i = p.AddNumberParameter(name, nick, description + " (default " + NumberRule.Fmt(rule.Default) + ")", GH_ParamAccess.item, rule.Default);
             p[i].Optional = true;

@@ -84,7 +84,7 @@ namespace SpringGrid.Grasshopper.Components
             if (relax)
             {
                 try { lines = GridTopology.Lines(cells, nodes.Length / 3); }
-                catch (ArgumentException e) { Report(RuntimeMessages.FromException(e)); return; }
+                catch (ArgumentException e) { Report(Core.RuntimeMessages.FromException(e)); return; }
             }
 
             // The filter's plane: the surface's own (u, v), a closed direction as the periodic u.
