@@ -1,4 +1,4 @@
-// Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// Compiled here against the Grasshopper stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 // (Inside namespace SpringGrid.Grasshopper the name "Grasshopper" means ours: the SDK is global::Grasshopper.)
 using System;
 using System.Drawing;

@@ -1,4 +1,4 @@
-// Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// Compiled here against the Grasshopper stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 using System;
 using System.Collections.Generic;
 using Grasshopper.Kernel;
@@ -49,6 +49,7 @@ namespace SpringGrid.Grasshopper.Components
             topology.AddNamedValue("Auto", 0);
             topology.AddNamedValue("Patch", 1);
             topology.AddNamedValue("Ring", 2);
+            topology.AddNamedValue("Three-sided", 3);
         }
 
         protected override void RegisterOutputParams(GH_OutputParamManager p)

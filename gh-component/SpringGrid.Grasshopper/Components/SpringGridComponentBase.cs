@@ -1,4 +1,4 @@
-// Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// Compiled here against the Grasshopper stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 // What every SpringGrid component shares: the tab, icons, Core findings and binding exceptions
 // as runtime messages, Esc to cancel, the coefficient inputs. Components stay thin: guard
 // returns, Rhino types to arrays, one binding call, arrays to Rhino types.

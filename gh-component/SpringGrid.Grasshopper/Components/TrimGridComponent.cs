@@ -1,4 +1,4 @@
-// Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// Compiled here against the Grasshopper stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 using System;
 using System.Collections.Generic;
 using Grasshopper.Kernel;

@@ -1,4 +1,4 @@
-// Not compiled here (needs RhinoCommon); see gh-component/README.md.
+// Compiled here against the RhinoCommon stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 // Rhino to kernel: a one-face Brep (a Surface arrives as one) meshed with Rhino's mesher at a
 // spacing tied to the grid edge length (Core/SurfaceMeshing.cs), its trim loops as closed
 // polylines (Core/Loops.cs), and the final nodes pulled onto the exact surface.

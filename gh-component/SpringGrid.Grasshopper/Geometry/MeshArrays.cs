@@ -1,4 +1,4 @@
-// Not compiled here (needs RhinoCommon); see gh-component/README.md.
+// Compiled here against the RhinoCommon stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 // Rhino meshes, points and lines to and from the binding's plain arrays; the only place
 // RhinoCommon geometry meets SpringGrid.Native. No decisions here: those live in Core/.
 using System.Collections.Generic;

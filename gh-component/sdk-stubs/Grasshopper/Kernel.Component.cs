@@ -154,6 +154,7 @@ namespace Grasshopper.Kernel
 
     public interface IGH_Param
     {
+        GH_ParamAccess Access { get; }
         bool Optional { get; set; }
         int SourceCount { get; }
     }
@@ -169,6 +170,7 @@ namespace Grasshopper.Kernel
         internal readonly string StubName;
         internal readonly GH_ParamAccess StubAccess;
         internal readonly object StubPersistent;
+        public GH_ParamAccess Access { get { return StubAccess; } }
         public bool Optional { get; set; }
         /// <summary>No wires under the stubs.</summary>
         public int SourceCount { get { return 0; } }
@@ -199,6 +201,7 @@ namespace Grasshopper.Kernel.Parameters
         internal readonly GH_ParamAccess StubAccess;
         internal readonly int? StubPersistent;
 
+        public GH_ParamAccess Access { get { return StubAccess; } }
         public bool Optional { get; set; }
         public int SourceCount { get { return 0; } }
         public void AddNamedValue(string name, int value) { named.Add(new KeyValuePair<string, int>(name, value)); }

@@ -1,8 +1,10 @@
 // Compile-time stand-ins for RhinoCommon's Mesh and its lists (see Rhino.cs for what these files
 // are and are not). Unlike the Brep stand-ins these hold data, so that tests/StubRunTests.cs can
 // feed a mesh to a component and read the mesh it outputs: vertices, faces, normals and colours
-// are plain lists. The meshing of Breps (CreateFromBrep) and the clean-ups (CombineIdentical,
-// Compact, ConvertQuadsToTriangles) throw: they are Rhino's algorithms, not stood in for here.
+// are plain lists. Rhino's algorithms are not stood in for: CreateFromBrep and Append throw, and
+// the clean-ups (ConvertQuadsToTriangles, CombineIdentical, Compact) do what Rhino does only when
+// they have nothing to do (no quad, no repeated vertex, no unused vertex) and otherwise throw
+// NotSupportedException.
 using System.Collections.Generic;
 using System.Drawing;
 using Rhino.Geometry.Collections;
@@ -56,8 +58,25 @@ namespace Rhino.Geometry
 
         public static Mesh[] CreateFromBrep(Brep brep, MeshingParameters meshingParameters) { throw null; }
         public void Append(Mesh other) { throw null; }
-        public bool Compact() { throw null; }
-        public Mesh DuplicateMesh() { throw null; }
+        public bool Compact()
+        {
+            var used = new bool[vertices.Count];
+            for (int f = 0; f < faces.Count; f++)
+            {
+                var face = faces[f];
+                used[face.A] = used[face.B] = used[face.C] = used[face.D] = true;
+            }
+            if (System.Array.IndexOf(used, false) >= 0) throw new System.NotSupportedException("stand-in Mesh.Compact: unused vertices");
+            return true;
+        }
+
+        public Mesh DuplicateMesh()
+        {
+            var m = new Mesh();
+            for (int i = 0; i < vertices.Count; i++) { var p = vertices.Point3dAt(i); m.vertices.Add(p.X, p.Y, p.Z); }
+            for (int f = 0; f < faces.Count; f++) m.faces.Add(faces[f]);
+            return m;
+        }
     }
 }
 
@@ -72,7 +91,12 @@ namespace Rhino.Geometry.Collections
         /// doubles (what Point3dAt returns when double precision is on).</summary>
         public int Add(double x, double y, double z) { points.Add(new Point3d(x, y, z)); return points.Count - 1; }
         public Point3d Point3dAt(int index) { return points[index]; }
-        public bool CombineIdentical(bool ignoreNormals, bool ignoreAdditional) { throw null; }
+        public bool CombineIdentical(bool ignoreNormals, bool ignoreAdditional)
+        {
+            if (new HashSet<Point3d>(points).Count != points.Count)
+                throw new System.NotSupportedException("stand-in MeshVertexList.CombineIdentical: repeated vertices");
+            return false;
+        }
     }
 
     public class MeshFaceList
@@ -83,7 +107,13 @@ namespace Rhino.Geometry.Collections
         public MeshFace this[int index] { get { return faces[index]; } }
         public int AddFace(int vertex1, int vertex2, int vertex3) { faces.Add(new MeshFace(vertex1, vertex2, vertex3)); return faces.Count - 1; }
         public int AddFace(int vertex1, int vertex2, int vertex3, int vertex4) { faces.Add(new MeshFace(vertex1, vertex2, vertex3, vertex4)); return faces.Count - 1; }
-        public bool ConvertQuadsToTriangles() { throw null; }
+        public bool ConvertQuadsToTriangles()
+        {
+            if (faces.Exists(f => f.IsQuad)) throw new System.NotSupportedException("stand-in MeshFaceList.ConvertQuadsToTriangles: quads");
+            return false;
+        }
+
+        internal void Add(MeshFace face) { faces.Add(face); }
     }
 
     public class MeshVertexNormalList
