@@ -12,10 +12,14 @@ checks, in the .pyi module of the same namespace:
 - a constructor as an __init__ with the same parameter count (a class declaring none has C#'s
   implicit parameterless one, which must exist too);
 - a method as a def of the same name and parameter count (out parameters not counted, as the
-  .pyi returns them), static exactly when the .pyi's is;
-- a property as a property of that name, static when the .pyi's is, with a setter only if the
-  .pyi has one; an indexer as __getitem__/Item (and __setitem__ for a setter); GetEnumerator as
-  __iter__; a field as an attribute or property; an enum member with the same name and value.
+  .pyi returns them), static exactly when the .pyi's is, and one such overload with the same
+  parameter and return types in the .pyi's terms (double and float are float, string and char
+  str, arrays and collections sequences of their element type; with out/ref parameters the
+  return type is the first of the .pyi's tuple);
+- a property as a property of that name and type, static when the .pyi's is, with a setter only
+  if the .pyi has one; an indexer as __getitem__/Item (and __setitem__ for a setter) of that
+  type; GetEnumerator as __iter__; a field as an attribute or property; an enum member with the
+  same name and value.
 
 Members the typed stubs omit (protected ones, nested types) must be on ALLOWED below, each with
 the McNeel documentation page it was written from; an allow-list entry that no stand-in uses is an
@@ -122,6 +126,59 @@ def count_params(plist):
     return sum(1 for p in split_top(plist) if not re.match(r"out\s", p))
 
 
+def param_types(plist):
+    """The types of the passed (not out) parameters; whether any is out or ref (the .pyi then
+    returns a tuple)."""
+    types, byref = [], False
+    for p in split_top(plist):
+        p = p.split("=")[0].strip()
+        if re.match(r"(out|ref)\s", p):
+            byref = True
+        if re.match(r"out\s", p):
+            continue
+        p = re.sub(r"^(ref|params|this|in)\s+", "", p)
+        types.append(p[: p.rstrip().rfind(" ")].strip() if " " in p.strip() else p)
+    return types, byref
+
+
+SEQUENCES_CS = {"List", "IList", "IEnumerable", "ICollection", "IReadOnlyList", "IEnumerator"}
+SEQUENCES_PY = {"Iterable", "MutableSequence", "Sequence", "Iterator", "list", "List"}
+PRIMITIVES = {"bool": "bool", "int": "int", "long": "int", "short": "int", "byte": "int", "uint": "int",
+              "double": "float", "float": "float", "string": "str", "char": "str", "void": "None",
+              "object": "object", "IEnumerable": "seq[Any]", "IEnumerator": "seq[Any]"}
+
+
+def canon_cs(t):
+    """A C# type in the .pyi's terms: double -> float, arrays and collections -> seq[T]."""
+    t = t.strip().replace("global::", "")
+    if t.endswith("[]"):
+        return "seq[%s]" % canon_cs(t[:-2])
+    if t.endswith("?"):
+        return canon_cs(t[:-1])
+    m = re.match(r"([\w.]+)\s*<(.*)>$", t, flags=re.S)
+    if m:
+        base, args = m.group(1).split(".")[-1], [canon_cs(a) for a in split_top(m.group(2))]
+        return "seq[%s]" % args[0] if base in SEQUENCES_CS else "%s[%s]" % (base, ",".join(args))
+    base = t.split(".")[-1]
+    return PRIMITIVES.get(base, base)
+
+
+def canon_py(a):
+    a = a.strip()
+    m = re.match(r"([\w.]+)\[(.*)\]$", a, flags=re.S)
+    if m:
+        base, args = m.group(1).split(".")[-1], [canon_py(x) for x in split_top(m.group(2))]
+        return "seq[%s]" % args[0] if base in SEQUENCES_PY else "%s[%s]" % (base, ",".join(args))
+    return a.split(".")[-1]
+
+
+def same_type(cs, py):
+    """Equal canonical types; Any (the .pyi's untyped, C#'s non-generic IEnumerable) matches any."""
+    if cs == py or "Any" in (cs, py):
+        return True
+    return cs.startswith("seq[") and py.startswith("seq[") and same_type(cs[4:-1], py[4:-1])
+
+
 def matching(text, i, open_ch, close_ch):
     depth = 0
     for j in range(i, len(text)):
@@ -165,9 +222,11 @@ def parse_header(header, t):
         return None
     words = re.findall(r"[A-Za-z_@][\w@]*", header.split("(")[0].split("[")[0].split("=")[0])
     mods = {w for w in words if w in MODIFIERS}
-    m = re.match(r"(.*?)\bthis\s*\[(.*)\]\s*$", header, flags=re.S)
+    rest = re.sub(r"^(\s*\b(%s)\b)+" % "|".join(MODIFIERS), "", header).strip()
+    m = re.match(r"(.*?)\bthis\s*\[(.*)\]\s*$", rest, flags=re.S)
     if m:
-        return ("indexer", "this[]", count_params(m.group(2)), "static" in mods, mods)
+        return ("indexer", "this[]", count_params(m.group(2)), "static" in mods, mods,
+                (m.group(1).strip(), param_types(m.group(2))[0], False))
     if "(" in header:
         before = header[: header.index("(")]
         close = matching(header, header.index("("), "(", ")")
@@ -178,10 +237,15 @@ def parse_header(header, t):
             return ("explicit", name, 0, False, mods)
         leading = [w for w in re.findall(r"[\w.<>\[\]]+", before) if w not in MODIFIERS]
         kind = "ctor" if name == t.name and len(leading) == 1 else "method"
+        ptypes, byref = param_types(plist)
+        head = rest[: rest.index("(")]
+        ret = re.sub(r"\s*\b%s\s*(<[^>]*>)?\s*$" % re.escape(name), "", head).strip()
         if kind == "ctor":
             name = ".ctor"
-        return (kind, name, count_params(plist), "static" in mods, mods)
-    return ("property", re.findall(r"[\w.]+", header)[-1], 0, "static" in mods, mods)
+        return (kind, name, count_params(plist), "static" in mods, mods, (ret, ptypes, byref))
+    name = re.findall(r"[\w.]+", header)[-1]
+    return ("property", name, 0, "static" in mods, mods,
+            (re.sub(r"\s*\b%s\s*$" % re.escape(name), "", rest).strip(), [], False))
 
 
 def parse_body(text, i, ns, stack, types, path):
@@ -209,7 +273,7 @@ def parse_body(text, i, ns, stack, types, path):
                 else:
                     rec = parse_header(h.split("=")[0] if "(" not in h.split("=")[0] or "(" in h else h, t)
                     if rec and rec[0] == "property":
-                        rec = ("field",) + rec[1:]
+                        rec = ("field",) + rec[1:5]
                     add_member(t, rec, setter=False)
             i += 1
             continue
@@ -252,14 +316,15 @@ def parse_body(text, i, ns, stack, types, path):
 def add_member(t, rec, setter):
     if rec is None:
         return
-    kind, name, n, static, mods = rec
+    kind, name, n, static, mods = rec[:5]
+    sig = rec[5] if len(rec) > 5 else None
     if kind == "ctor":
         t.ctors_declared += 1
     if kind == "explicit":
         return  # explicit interface implementation: not a member of the class's own surface
     if not visibility(mods, t.kind == "interface"):
         return
-    t.members.append((kind, name, n, static, setter))
+    t.members.append((kind, name, n, static, setter, sig))
 
 
 def parse_stubs(stub_dir):
@@ -310,19 +375,22 @@ def parse_pyi(path):
         if s.startswith("@"):
             decos.append(s)
             continue
-        m = re.match(r"def (\w+)\((.*)\)", s)
+        m = re.match(r"def (\w+)\((.*?)\)\s*(?:->\s*(.*?))?\s*:\s*\.\.\.$", s)
         if m:
             params = split_top(m.group(2))
             first = params[0].split(":")[0].strip() if params else ""
             static = first not in ("self", "cls") or "@classmethod" in decos or "@staticmethod" in decos
-            n = len(params) - (1 if first in ("self", "cls") else 0)
+            if first in ("self", "cls"):
+                params = params[1:]
+            anns = [canon_py(p.split(":", 1)[1]) if ":" in p else "Any" for p in params]
+            ret = canon_py(m.group(3) or "None")
             name = m.group(1)
             if any(d.endswith(".setter") for d in decos):
                 cur.setters.add(name)
             elif "@property" in decos:
-                cur.props[name] = "@classmethod" in decos
+                cur.props[name] = ("@classmethod" in decos, ret)
             else:
-                cur.defs.setdefault(name, []).append((n, static))
+                cur.defs.setdefault(name, []).append((len(params), static, anns, ret))
             decos = []
             continue
         m = re.match(r"#?\s*(\w+)\s*=\s*(-?\w+)$", s)
@@ -385,8 +453,8 @@ def check(pyi_root, stub_dir):
 
         members = list(t.members)
         if t.kind == "class" and t.ctors_declared == 0 and "static" not in t.modifiers:
-            members.append(("ctor", ".ctor", 0, False, False))  # C#'s implicit constructor
-        for kind, name, n, static, setter in members:
+            members.append(("ctor", ".ctor", 0, False, False, ("", [], False)))  # C#'s implicit constructor
+        for kind, name, n, static, setter, sig in members:
             checked_members += 1
             label = "%s.%s/%d" % (t.full, "this[]" if kind == "indexer" else name, n)
             key = "%s::%s/%d" % (t.full, name, n)
@@ -398,32 +466,62 @@ def check(pyi_root, stub_dir):
             if cls is None:
                 problems.append("%s: member %s of a type the typed stubs lack is not on the allow-list" % (where, label))
                 continue
+            ret_cs, params_cs, byref = sig
+            params_cs = [canon_cs(p) for p in params_cs]
+            ret_cs = canon_cs(ret_cs) if ret_cs else None
+
+            def types_match(anns, ret, check_ret=True):
+                if len(anns) != len(params_cs) or not all(same_type(c, p) for c, p in zip(params_cs, anns)):
+                    return False
+                if not check_ret or ret_cs is None:
+                    return True
+                if byref and ret.startswith("tuple["):
+                    ret = split_top(ret[len("tuple["):-1])[0]
+                return same_type(ret_cs, ret)
+
+            def shown(overloads):
+                return "; ".join("(%s) -> %s" % (", ".join(a), r) for _, _, a, r in overloads)
+
             if kind == "ctor":
-                ok = any(k == n for k, _ in cls.defs.get("__init__", []))
-                if not ok:
+                inits = cls.defs.get("__init__", [])
+                if not any(k == n for k, _, _, _ in inits):
                     problems.append("%s: constructor with %d parameters: the typed stubs' __init__ overloads take %s"
-                                    % (where, n, sorted({k for k, _ in cls.defs.get("__init__", [])}) or "none (no public constructor)"))
+                                    % (where, n, sorted({k for k, _, _, _ in inits}) or "none (no public constructor)"))
+                elif not any(types_match(a, r, check_ret=False) for k, _, a, r in inits if k == n):
+                    problems.append("%s: constructor (%s): the typed stubs' take %s" % (where, ", ".join(params_cs), shown(inits)))
             elif kind == "method":
                 py_name = "__iter__" if name == "GetEnumerator" and "__iter__" in cls.defs else name
                 overloads = cls.defs.get(py_name, [])
                 if not overloads:
                     problems.append("%s: method %s: no such method in the typed stubs" % (where, label))
-                elif not any(k == n for k, _ in overloads):
+                elif not any(k == n for k, _, _, _ in overloads):
                     problems.append("%s: method %s: the typed stubs' overloads take %s parameters"
-                                    % (where, label, sorted({k for k, _ in overloads})))
-                elif not any(k == n and s == static for k, s in overloads):
+                                    % (where, label, sorted({k for k, _, _, _ in overloads})))
+                elif not any(k == n and s == static for k, s, _, _ in overloads):
                     problems.append("%s: method %s is %sstatic, the typed stubs' is not" % (where, label, "" if static else "not "))
+                elif not any(types_match(a, r) for k, s, a, r in overloads if k == n and s == static):
+                    problems.append("%s: method %s (%s) -> %s: the typed stubs' overloads are %s"
+                                    % (where, label, ", ".join(params_cs), ret_cs, shown(overloads)))
             elif kind == "indexer":
-                if "__getitem__" not in cls.defs and "Item" not in cls.props:
+                if "__getitem__" in cls.defs:
+                    if not any(types_match(a, r) for _, _, a, r in cls.defs["__getitem__"]):
+                        problems.append("%s: indexer [%s] -> %s: the typed stubs' __getitem__ is %s"
+                                        % (where, ", ".join(params_cs), ret_cs, shown(cls.defs["__getitem__"])))
+                elif "Item" in cls.props:
+                    if not same_type("seq[%s]" % ret_cs, cls.props["Item"][1]):
+                        problems.append("%s: indexer -> %s: the typed stubs' Item is %s" % (where, ret_cs, cls.props["Item"][1]))
+                else:
                     problems.append("%s: indexer: the typed stubs have neither __getitem__ nor Item" % where)
                 if setter and "__setitem__" not in cls.defs and "Item" not in cls.setters:
                     problems.append("%s: indexer setter: the typed stubs' indexer is read-only" % where)
             elif kind in ("property", "field"):
                 if name in cls.props:
-                    if cls.props[name] != static:
+                    if cls.props[name][0] != static:
                         problems.append("%s: property %s is %sstatic, the typed stubs' is not" % (where, name, "" if static else "not "))
                     if setter and name not in cls.setters:
                         problems.append("%s: property %s has a setter, the typed stubs' is read-only" % (where, name))
+                    if ret_cs and not same_type(ret_cs, cls.props[name][1]):
+                        problems.append("%s: property %s is %s, the typed stubs' is %s" % (where, name, ret_cs, cls.props[name][1]))
                 elif kind == "field" and name in cls.attrs:
                     pass
                 else:

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Tests of check_sdk_stubs.py: the real stand-ins pass, and each way a stand-in can drift from the
-SDK (an invented member, a wrong parameter count, an out parameter counted, a setter or a
-constructor the SDK lacks, a static mismatch, a wrong base class, a wrong enum value, an unused
+SDK (an invented member, a wrong parameter count, type or return type, an out parameter counted,
+a setter or a constructor the SDK lacks, a static mismatch, a wrong base class, a wrong enum value, an unused
 allow-list entry) is caught with its message.
 
 Usage: check_sdk_stubs_test.py PYI_ROOT STUB_DIR
@@ -28,6 +28,15 @@ MUTATIONS = [
     ("out parameters passed in", "Rhino/Geometry.Brep.cs",
      "ClosestPoint(Point3d testPoint, out double u, out double v)", "ClosestPoint(Point3d testPoint, double u, double v)",
      "method Rhino.Geometry.Surface.ClosestPoint/3"),
+    ("parameter type", "Grasshopper/Kernel.Plugin.cs",
+     "AddCategorySymbolName(string fullCategoryName, char symbol)", "AddCategorySymbolName(string fullCategoryName, int symbol)",
+     "AddCategorySymbolName/2 (str, int) -> None: the typed stubs' overloads are (str, str) -> None"),
+    ("return type", "Rhino/Geometry.Brep.cs",
+     "public Interval Domain(int direction)", "public Point3d Domain(int direction)",
+     "Surface.Domain/1 (int) -> Point3d: the typed stubs' overloads are (int) -> Interval"),
+    ("property type", "Rhino/Geometry.Brep.cs",
+     "public double Area", "public int Area",
+     "property Area is int, the typed stubs' is float"),
     ("setter the SDK lacks", "Rhino/Geometry.Brep.cs",
      "public double Area { get { throw null; } }", "public double Area { get { throw null; } set { throw null; } }",
      "property Area has a setter, the typed stubs' is read-only"),
