@@ -7,8 +7,9 @@
 //
 // What is compiled where: the region between "BEGIN CORE" and "END CORE" uses only the binding
 // and System; gh-component/tests/run.sh cuts it out, compiles it with mcs -langversion:7.2 and runs
-// it on the built-in patch example (tests/ScriptDriver.cs). The Rhino part above it is NOT
-// compiled here (no RhinoCommon on Linux); it uses only RhinoCommon calls of Rhino 8.
+// it on the built-in patch example (tests/ScriptDriver.cs). The whole script, its top-level
+// statements wrapped in a method (mcs has no C# 9), is also compiled against the RhinoCommon
+// stand-ins in gh-component/sdk-stubs (checked against the typed SDK stubs); it is not run here.
 #r "SpringGrid.Native.dll"
 
 using System;
@@ -114,7 +115,8 @@ public static class SpringGridScript
     /// true stops the run (SpringGridException with Status.Cancelled).</summary>
     public static Grid Run(double[] xyz, int[] triangles, double edge, Pattern pattern, Func<bool> cancel)
     {
-        using (var surface = Surface.FromMesh(xyz, triangles))
+        // Qualified: beside "using Rhino.Geometry;" a bare Surface is ambiguous (CS0104).
+        using (var surface = SpringGrid.Native.Surface.FromMesh(xyz, triangles))
         {
             var options = GenerateOptions.Default();
             options.Size = SizeMode.EdgeLength;

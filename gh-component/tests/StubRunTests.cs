@@ -195,6 +195,22 @@ internal static class StubRunTests
         Equal(GH_ParamAccess.list, sg.Params.Input[6].Access, "Anchors access");
     }
 
+    public static void TestIconsAreEmbeddedAsTheComponentsLoadThem()
+    {
+        // run.sh embeds Icons/*.png under the csproj's LogicalName; Icon is protected, as in Grasshopper.
+        var icon = typeof(GH_DocumentObject).GetProperty("Icon", BindingFlags.Instance | BindingFlags.NonPublic);
+        foreach (GH_Component c in new GH_Component[] { new SpringGridComponent(), new RelaxGridComponent(), new TrimGridComponent(), new FlattenComponent(), new GridQualityComponent() })
+        {
+            var b = (Bitmap)icon.GetValue(c);
+            True(b != null, c.Name + " has an icon");
+            Equal(24, b.Width, c.Name + " icon width");
+            Equal(24, b.Height, c.Name + " icon height");
+        }
+        var info = new SpringGrid.Grasshopper.SpringGridInfo();
+        True(info.Icon != null && info.Icon.Width == 24, "the assembly icon");
+        True(info.Id != Guid.Empty && info.Name == "SpringGrid", "the assembly's identity");
+    }
+
     // ---- Grid Quality
 
     public static void TestGridQualityOnUnitSquares()

@@ -18,7 +18,7 @@ checks, in the .pyi module of the same namespace:
   return type is the first of the .pyi's tuple);
 - a property as a property of that name and type, static when the .pyi's is, with a setter only
   if the .pyi has one; an indexer as __getitem__/Item (and __setitem__ for a setter) of that
-  type; GetEnumerator as __iter__; a field as an attribute or property; an enum member with the
+  type; an event as add_/remove_ methods; GetEnumerator as __iter__; a field as an attribute or property; an enum member with the
   same name and value.
 
 Members the typed stubs omit (protected ones, nested types) must be on ALLOWED below, each with
@@ -223,6 +223,8 @@ def parse_header(header, t):
     words = re.findall(r"[A-Za-z_@][\w@]*", header.split("(")[0].split("[")[0].split("=")[0])
     mods = {w for w in words if w in MODIFIERS}
     rest = re.sub(r"^(\s*\b(%s)\b)+" % "|".join(MODIFIERS), "", header).strip()
+    if re.match(r"event\s", rest):
+        return ("event", re.findall(r"\w+", rest)[-1], 1, "static" in mods, mods, None)
     m = re.match(r"(.*?)\bthis\s*\[(.*)\]\s*$", rest, flags=re.S)
     if m:
         return ("indexer", "this[]", count_params(m.group(2)), "static" in mods, mods,
@@ -465,6 +467,12 @@ def check(pyi_root, stub_dir):
                 continue
             if cls is None:
                 problems.append("%s: member %s of a type the typed stubs lack is not on the allow-list" % (where, label))
+                continue
+            if kind == "event":
+                for acc in ("add_", "remove_"):
+                    if not any(k == 1 and st == static for k, st, _, _ in cls.defs.get(acc + name, [])):
+                        problems.append("%s: event %s: the typed stubs have no %sstatic %s%s(handler)"
+                                        % (where, name, "" if static else "non-", acc, name))
                 continue
             ret_cs, params_cs, byref = sig
             params_cs = [canon_cs(p) for p in params_cs]

@@ -90,6 +90,7 @@ namespace Rhino.Geometry.Collections
         /// <summary>RhinoCommon stores single-precision vertices by default; the stand-in keeps
         /// doubles (what Point3dAt returns when double precision is on).</summary>
         public int Add(double x, double y, double z) { points.Add(new Point3d(x, y, z)); return points.Count - 1; }
+        public int Add(Point3d vertex) { points.Add(vertex); return points.Count - 1; }
         public Point3d Point3dAt(int index) { return points[index]; }
         public bool CombineIdentical(bool ignoreNormals, bool ignoreAdditional)
         {

@@ -14,6 +14,8 @@ namespace Rhino
         /// between documents).</summary>
         public static RhinoDoc ActiveDoc { get { return null; } }
         public double ModelAbsoluteTolerance { get { throw null; } }
+        public Rhino.DocObjects.Tables.ObjectTable Objects { get { throw null; } }
+        public Rhino.DocObjects.Tables.ViewTable Views { get { throw null; } }
     }
 
     public static class RhinoMath
