@@ -54,7 +54,6 @@ ALLOWED = {
     "Grasshopper.Kernel.GH_Component.GH_InputParamManager::type": GH1 + "grasshopper.kernel.gh-component.gh-inputparammanager.md",
     # public override IGH_Param this[int index] { get; } (documented as "Param")
     "Grasshopper.Kernel.GH_Component.GH_InputParamManager::this[]/1": GH1 + "grasshopper.kernel.gh-component.gh-inputparammanager/item.md",
-    "Grasshopper.Kernel.GH_Component.GH_InputParamManager::ParamCount/0": GH1 + "grasshopper.kernel.gh-component.gh-inputparammanager/paramcount.md",
     # public int AddXParameter(string name, string nickname, string description, GH_ParamAccess access[, T default])
     "Grasshopper.Kernel.GH_Component.GH_InputParamManager::AddBooleanParameter/5": GHAPI + "Overload_Grasshopper_Kernel_GH_Component_GH_InputParamManager_AddBooleanParameter.htm",
     "Grasshopper.Kernel.GH_Component.GH_InputParamManager::AddBrepParameter/4": GHAPI + "M_Grasshopper_Kernel_GH_Component_GH_InputParamManager_AddBrepParameter.htm",
@@ -69,7 +68,6 @@ ALLOWED = {
     # protected class GH_Component.GH_OutputParamManager : GH_Component.GH_ParamManager
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::type": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::this[]/1": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
-    "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::ParamCount/0": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
     # public int AddXParameter(string name, string nickname, string description, GH_ParamAccess access)
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::AddBooleanParameter/4": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::AddIntegerParameter/4": GHAPI + "Methods_T_Grasshopper_Kernel_GH_Component_GH_OutputParamManager.htm",
@@ -423,7 +421,7 @@ def check(pyi_root, stub_dir):
     types, problems = parse_stubs(stub_dir)
     pyi = Pyi(pyi_root)
     used_allow = set()
-    checked_types = checked_members = 0
+    checked_types = checked_members = checked_values = 0
     stub_classes = {t.name for t in types if t.kind in ("class", "struct")}
 
     def allowed(key):
@@ -536,7 +534,7 @@ def check(pyi_root, stub_dir):
                     problems.append("%s: %s %s: no such property in the typed stubs" % (where, kind, name))
         if t.kind == "enum" and cls is not None:
             for name, value in t.enum_values:
-                checked_members += 1
+                checked_values += 1
                 if name not in cls.enum:
                     problems.append("%s: enum member %s: not in the typed stubs" % (where, name))
                 elif value and value != cls.enum[name]:
@@ -544,7 +542,7 @@ def check(pyi_root, stub_dir):
 
     for key in sorted(set(ALLOWED) - used_allow):
         problems.append("allow-list entry %s is used by no stand-in: remove it" % key)
-    return checked_types, checked_members, len(used_allow), problems
+    return checked_types, checked_members, checked_values, len(used_allow), problems
 
 
 def main(argv):
@@ -557,15 +555,15 @@ def main(argv):
             print("check_sdk_stubs: no %s/__init__.pyi under %s (install rhino-stubs-typed and grasshopper-stubs-typed there)"
                   % (pkg, pyi_root), file=sys.stderr)
             return 2
-    ntypes, nmembers, nallowed, problems = check(pyi_root, stub_dir)
+    ntypes, nmembers, nvalues, nallowed, problems = check(pyi_root, stub_dir)
     if problems:
         print("check_sdk_stubs: %d stand-in(s) do not match the typed SDK stubs:" % len(problems))
         for p in problems:
             print("  " + p)
         print("Fix the stand-in to the real signature, or (if the plugin needs a member the SDK does not have) fix the plugin.")
         return 1
-    print("check_sdk_stubs: %d types and %d members of the SDK stand-ins match the typed SDK stubs "
-          "(%d of them from the documented allow-list)" % (ntypes, nmembers, nallowed))
+    print("check_sdk_stubs: %d types, %d members and %d enum values of the SDK stand-ins match the typed SDK stubs "
+          "(%d types/members from the documented allow-list)" % (ntypes, nmembers, nvalues, nallowed))
     return 0
 
 

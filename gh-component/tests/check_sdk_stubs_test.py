@@ -60,8 +60,8 @@ MUTATIONS = [
      "protected abstract void SolveInstance(IGH_DataAccess DA);\n        protected virtual void BeforeSolve() { }",
      "method Grasshopper.Kernel.GH_Component.BeforeSolve/0: no such method"),
     ("unused allow-list entry", "Grasshopper/Kernel.Component.cs",
-     "public int ParamCount { get { return owner.parameters.Output.Count; } }", "",
-     "allow-list entry Grasshopper.Kernel.GH_Component.GH_OutputParamManager::ParamCount/0 is used by no stand-in"),
+     "public int AddIntervalParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(new StubParam(name, access, null)); }", "",
+     "allow-list entry Grasshopper.Kernel.GH_Component.GH_InputParamManager::AddIntervalParameter/4 is used by no stand-in"),
     ("missing header", "Rhino/Rhino.cs",
      "// Compile-time stand-ins", "// Stand-ins",
      "no header saying these are stand-ins"),
@@ -70,10 +70,11 @@ MUTATIONS = [
 
 class CheckSdkStubs(unittest.TestCase):
     def test_the_stand_ins_match(self):
-        ntypes, nmembers, nallowed, problems = check_sdk_stubs.check(PYI_ROOT, STUB_DIR)
+        ntypes, nmembers, nvalues, nallowed, problems = check_sdk_stubs.check(PYI_ROOT, STUB_DIR)
         self.assertEqual(problems, [])
         self.assertGreater(ntypes, 40)
         self.assertGreater(nmembers, 150)
+        self.assertGreater(nvalues, 10)
         self.assertEqual(nallowed, len(check_sdk_stubs.ALLOWED))
 
     def test_every_drift_is_caught(self):
@@ -88,7 +89,7 @@ class CheckSdkStubs(unittest.TestCase):
                     self.assertEqual(text.count(old), 1, "mutation %r: %r must occur once in %s" % (label, old, rel))
                     with open(path, "w", encoding="utf-8") as f:
                         f.write(text.replace(old, new))
-                    _, _, _, problems = check_sdk_stubs.check(PYI_ROOT, copy)
+                    problems = check_sdk_stubs.check(PYI_ROOT, copy)[-1]
                     self.assertTrue(any(expected in p for p in problems),
                                     "mutation %r not caught as %r; problems: %s" % (label, expected, problems))
                 finally:

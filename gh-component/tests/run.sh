@@ -37,7 +37,7 @@ sdk_stubs_version=8.20.25157
 pyi="${SPRINGGRID_SDK_PYI:-${XDG_CACHE_HOME:-$HOME/.cache}/springgrid/sdk-typed-stubs-$sdk_stubs_version}"
 if [ ! -f "$pyi/Rhino/__init__.pyi" ] || [ ! -f "$pyi/Grasshopper/__init__.pyi" ]; then
     echo "--- installing rhino-stubs-typed and grasshopper-stubs-typed $sdk_stubs_version into $pyi"
-    python3 -m pip install --quiet --disable-pip-version-check --no-deps --target "$pyi" \
+    PIP_ROOT_USER_ACTION=ignore python3 -m pip install --quiet --disable-pip-version-check --no-deps --target "$pyi" \
         "rhino-stubs-typed==$sdk_stubs_version" "grasshopper-stubs-typed==$sdk_stubs_version"
 fi
 
@@ -85,19 +85,20 @@ python3 gh-component/tests/check_sdk_stubs_test.py "$pyi" gh-component/sdk-stubs
 echo "check_sdk_stubs_test.py: $(grep -E '^Ran ' "$out/check_test.txt"), every seeded drift caught"
 
 echo "--- the whole plugin compiled against the SDK stand-ins"
-"${csc[@]}" -target:library -out:"$out/RhinoCommon.dll" -r:System.Drawing gh-component/sdk-stubs/Rhino/*.cs
-"${csc[@]}" -target:library -out:"$out/Grasshopper.dll" -r:System.Drawing -r:"$out/RhinoCommon.dll" \
-    gh-component/sdk-stubs/Grasshopper/*.cs
-plugin_sources=$(find gh-component/SpringGrid.Grasshopper -name '*.cs' | sort)
+# Two assemblies, as Rhino ships them: internal stand-in plumbing stays invisible to the plugin.
+mapfile -t rhino_stubs < <(find gh-component/sdk-stubs/Rhino -name '*.cs' | sort)
+mapfile -t gh_stubs < <(find gh-component/sdk-stubs/Grasshopper -name '*.cs' | sort)
+"${csc[@]}" -target:library -out:"$out/RhinoCommon.dll" -r:System.Drawing "${rhino_stubs[@]}"
+"${csc[@]}" -target:library -out:"$out/Grasshopper.dll" -r:System.Drawing -r:"$out/RhinoCommon.dll" "${gh_stubs[@]}"
+mapfile -t plugin_sources < <(find gh-component/SpringGrid.Grasshopper -name '*.cs' | sort)
 icons=()
 for f in gh-component/SpringGrid.Grasshopper/Icons/*.png; do
     icons+=("-resource:$f,SpringGrid.Grasshopper.Icons.$(basename "$f")")  # as the csproj embeds them
 done
 # The assembly is SpringGrid.Grasshopper.dll here (the csproj names it .gha) so Mono can load it.
-# shellcheck disable=SC2086
 "${csc[@]}" -target:library -out:"$out/SpringGrid.Grasshopper.dll" -r:System.Drawing \
-    -r:"$out/RhinoCommon.dll" -r:"$out/Grasshopper.dll" -r:"$out/SpringGrid.Native.dll" "${icons[@]}" $plugin_sources
-echo "compiled $(echo "$plugin_sources" | wc -l) plugin files"
+    -r:"$out/RhinoCommon.dll" -r:"$out/Grasshopper.dll" -r:"$out/SpringGrid.Native.dll" "${icons[@]}" "${plugin_sources[@]}"
+echo "compiled ${#plugin_sources[@]} plugin files (Components, Geometry, Core, SpringGridInfo.cs) and ${#icons[@]} icons"
 
 echo "--- the whole Rhino 8 script example compiled against the RhinoCommon stand-ins"
 # Its top-level statements (C# 9, as Rhino 8's script editor takes them) wrapped in a method.

@@ -1,5 +1,6 @@
-// Compile-time stand-ins for the parts of Grasshopper 1's SDK that SpringGrid.Grasshopper uses,
-// written from its public SDK surface (PyPI grasshopper-stubs-typed 8.20.25157, generated from
+// Compile-time stand-ins for exactly the Grasshopper 1 SDK types and members that
+// SpringGrid.Grasshopper uses (plus the few tests/StubRunTests.cs reads), written from its public
+// SDK surface (PyPI grasshopper-stubs-typed 8.20.25157, generated from
 // Grasshopper.dll, and McNeel's documentation for the protected members those stubs omit); NOT
 // McNeel's code. tests/check_sdk_stubs.py holds every type and member here against those typed
 // stubs (protected ones against its commented allow-list). The class chain is Grasshopper's
@@ -107,7 +108,6 @@ namespace Grasshopper.Kernel
             }
 
             public IGH_Param this[int index] { get { return owner.parameters.Input[index]; } }
-            public int ParamCount { get { return owner.parameters.Input.Count; } }
 
             public int AddBooleanParameter(string name, string nickname, string description, GH_ParamAccess access, bool @default) { return Add(new StubParam(name, access, @default)); }
             public int AddBrepParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(new StubParam(name, access, null)); }
@@ -133,7 +133,6 @@ namespace Grasshopper.Kernel
             }
 
             public IGH_Param this[int index] { get { return owner.parameters.Output[index]; } }
-            public int ParamCount { get { return owner.parameters.Output.Count; } }
 
             public int AddBooleanParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(name, access); }
             public int AddIntegerParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(name, access); }
@@ -192,7 +191,6 @@ namespace Grasshopper.Kernel.Parameters
     {
         private readonly List<KeyValuePair<string, int>> named = new List<KeyValuePair<string, int>>();
 
-        public Param_Integer() { }
         internal Param_Integer(string name, GH_ParamAccess access, int? persistent)
         {
             StubName = name; StubAccess = access; StubPersistent = persistent;

@@ -39,7 +39,7 @@ namespace Grasshopper.Kernel
 
     public class GH_Document
     {
-        public GH_Document() { }
+        internal GH_Document() { }
         /// <summary>No keyboard under the stubs: Esc is never down.</summary>
         public static bool IsEscapeKeyDown() { return false; }
     }
@@ -48,15 +48,12 @@ namespace Grasshopper.Kernel
     {
         primary = 2,
         secondary = 4,
-        tertiary = 8,
-        hidden = -1,
     }
 
     public enum GH_ParamAccess
     {
         item = 0,
         list = 1,
-        tree = 2,
     }
 
     public enum GH_RuntimeMessageLevel
@@ -70,6 +67,5 @@ namespace Grasshopper.Kernel
     public enum GH_LoadingInstruction
     {
         Proceed = 0,
-        Abort = 1,
     }
 }

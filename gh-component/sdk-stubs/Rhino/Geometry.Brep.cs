@@ -36,7 +36,7 @@ namespace Rhino.Geometry
 
     public class Brep : GeometryBase
     {
-        public Brep() { }
+        internal Brep() { }
         public BrepFaceList Faces { get { throw null; } }
         public bool IsSurface { get { throw null; } }
         public static Brep CreateFromSurface(Surface surface) { throw null; }
@@ -72,13 +72,12 @@ namespace Rhino.Geometry
 
     public class PolylineCurve : Curve
     {
-        public PolylineCurve() { }
+        internal PolylineCurve() { }
     }
 
     public class Polyline : Rhino.Collections.Point3dList
     {
-        public Polyline() { }
-        public Polyline(IEnumerable<Point3d> collection) : base(collection) { }
+        internal Polyline() { }
     }
 
     public class AreaMassProperties
@@ -124,8 +123,7 @@ namespace Rhino.Collections
     public class Point3dList : IList<Point3d>
     {
         private readonly List<Point3d> items;
-        public Point3dList() { items = new List<Point3d>(); }
-        public Point3dList(IEnumerable<Point3d> collection) { items = new List<Point3d>(collection); }
+        internal Point3dList() { items = new List<Point3d>(); }
         public int Count { get { return items.Count; } }
         public Point3d this[int index] { get { return items[index]; } set { items[index] = value; } }
         public void Add(Point3d item) { items.Add(item); }

@@ -1,5 +1,5 @@
 // Compile-time stand-ins for RhinoCommon value types (see Rhino.cs for what these files are and
-// are not). Point3d, Interval and Line carry their fields so the run test can use them.
+// are not). Point3d, Interval and MeshFace carry their fields so the run test can use them.
 using System;
 
 namespace Rhino.Geometry
@@ -32,14 +32,7 @@ namespace Rhino.Geometry
 
     public struct Line
     {
-        private Point3d from, to;
-        public Line(double x0, double y0, double z0, double x1, double y1, double z1)
-        {
-            from = new Point3d(x0, y0, z0);
-            to = new Point3d(x1, y1, z1);
-        }
-        public Point3d From { get { return from; } }
-        public Point3d To { get { return to; } }
+        public Line(double x0, double y0, double z0, double x1, double y1, double z1) { throw null; }
     }
 
     public struct MeshFace
@@ -57,9 +50,6 @@ namespace Rhino.Geometry
 
     public enum IsoStatus
     {
-        None = 0,
-        X = 1,
-        Y = 2,
         West = 3,
         South = 4,
         East = 5,
@@ -68,11 +58,7 @@ namespace Rhino.Geometry
 
     public enum BrepLoopType
     {
-        Unknown = 0,
         Outer = 1,
         Inner = 2,
-        Slit = 3,
-        CurveOnSurface = 4,
-        PointOnSurface = 5,
     }
 }

@@ -21,9 +21,6 @@ namespace Rhino.Commands
     public enum Result
     {
         Success = 0,
-        Cancel = 1,
-        Nothing = 2,
-        Failure = 3,
     }
 }
 
@@ -31,12 +28,7 @@ namespace Rhino.DocObjects
 {
     public enum ObjectType
     {
-        None = 0,
-        Point = 1,
-        Curve = 4,
         Surface = 8,
-        Brep = 16,
-        Mesh = 32,
     }
 
     public class ObjRef

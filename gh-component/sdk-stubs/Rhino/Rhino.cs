@@ -1,5 +1,6 @@
-// Compile-time stand-ins for the parts of RhinoCommon that SpringGrid.Grasshopper uses, written
-// from RhinoCommon's public SDK surface (PyPI rhino-stubs-typed 8.20.25157, generated from
+// Compile-time stand-ins for exactly the RhinoCommon types and members that SpringGrid.Grasshopper
+// and examples/rhino8_spring_grid.cs use (plus the few tests/StubRunTests.cs reads), written from
+// RhinoCommon's public SDK surface (PyPI rhino-stubs-typed 8.20.25157, generated from
 // RhinoCommon.dll, and McNeel's documentation); NOT McNeel's code. tests/check_sdk_stubs.py holds
 // every type and member here against those typed stubs. Bodies throw unless a runtime behaviour is
 // needed by tests/StubRunTests.cs; such behaviour is the simplest one consistent with the docs.
