@@ -404,15 +404,20 @@ def parse_pyi(path):
     return classes
 
 
+_PARSED = {}  # (root, namespace) -> classes: the .pyi files are large and never change during a run
+
+
 class Pyi:
     def __init__(self, root):
-        self.root, self.cache = root, {}
+        self.root = root
+        self.cache = _PARSED
 
     def module(self, ns):
-        if ns not in self.cache:
+        key = (self.root, ns)
+        if key not in self.cache:
             path = os.path.join(self.root, *ns.split("."), "__init__.pyi")
-            self.cache[ns] = parse_pyi(path) if os.path.exists(path) else None
-        return self.cache[ns]
+            self.cache[key] = parse_pyi(path) if os.path.exists(path) else None
+        return self.cache[key]
 
 
 # ---------------------------------------------------------------- the check
