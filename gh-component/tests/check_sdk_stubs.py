@@ -67,7 +67,6 @@ ALLOWED = {
     "Grasshopper.Kernel.GH_Component.GH_InputParamManager::AddPointParameter/4": GHAPI + "Methods_T_Grasshopper_Kernel_GH_Component_GH_InputParamManager.htm",
     # protected class GH_Component.GH_OutputParamManager : GH_Component.GH_ParamManager
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::type": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
-    "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::this[]/1": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
     # public int AddXParameter(string name, string nickname, string description, GH_ParamAccess access)
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::AddBooleanParameter/4": GH1 + "grasshopper.kernel.gh-component.gh-outputparammanager/",
     "Grasshopper.Kernel.GH_Component.GH_OutputParamManager::AddIntegerParameter/4": GHAPI + "Methods_T_Grasshopper_Kernel_GH_Component_GH_OutputParamManager.htm",

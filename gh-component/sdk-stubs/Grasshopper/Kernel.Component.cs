@@ -20,19 +20,16 @@ namespace Grasshopper.Kernel
 {
     public abstract class GH_InstanceDescription
     {
-        private readonly string name, nickname, description, category, subCategory;
+        private readonly string name, category;
 
         internal GH_InstanceDescription(string name, string nickname, string description, string category, string subCategory)
         {
-            this.name = name; this.nickname = nickname; this.description = description;
-            this.category = category; this.subCategory = subCategory;
+            this.name = name;
+            this.category = category;
         }
 
         public string Name { get { return name; } }
-        public string NickName { get { return nickname; } }
-        public string Description { get { return description; } }
         public string Category { get { return category; } }
-        public string SubCategory { get { return subCategory; } }
     }
 
     public abstract class GH_DocumentObject : GH_InstanceDescription
@@ -132,7 +129,6 @@ namespace Grasshopper.Kernel
                 return owner.parameters.Output.Count - 1;
             }
 
-            public IGH_Param this[int index] { get { return owner.parameters.Output[index]; } }
 
             public int AddBooleanParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(name, access); }
             public int AddIntegerParameter(string name, string nickname, string description, GH_ParamAccess access) { return Add(name, access); }

@@ -90,19 +90,16 @@ namespace Rhino.Geometry
 
 namespace Rhino.Geometry.Collections
 {
-    public class BrepFaceList : IEnumerable<BrepFace>
+    public class BrepFaceList
     {
         internal BrepFaceList() { }
         public int Count { get { throw null; } }
         public BrepFace this[int index] { get { throw null; } }
-        public IEnumerator<BrepFace> GetEnumerator() { throw null; }
-        System.Collections.IEnumerator System.Collections.IEnumerable.GetEnumerator() { throw null; }
     }
 
     public class BrepLoopList : IEnumerable<BrepLoop>
     {
         internal BrepLoopList() { }
-        public int Count { get { throw null; } }
         public IEnumerator<BrepLoop> GetEnumerator() { throw null; }
         System.Collections.IEnumerator System.Collections.IEnumerable.GetEnumerator() { throw null; }
     }
@@ -110,7 +107,6 @@ namespace Rhino.Geometry.Collections
     public class BrepTrimList : IEnumerable<BrepTrim>
     {
         internal BrepTrimList() { }
-        public int Count { get { throw null; } }
         public IEnumerator<BrepTrim> GetEnumerator() { throw null; }
         System.Collections.IEnumerator System.Collections.IEnumerable.GetEnumerator() { throw null; }
     }

@@ -38,8 +38,8 @@ namespace Rhino.Geometry
     public struct MeshFace
     {
         private int a, b, c, d;
-        public MeshFace(int a, int b, int c) { this.a = a; this.b = b; this.c = c; d = c; }
-        public MeshFace(int a, int b, int c, int d) { this.a = a; this.b = b; this.c = c; this.d = d; }
+        internal MeshFace(int a, int b, int c) { this.a = a; this.b = b; this.c = c; d = c; }
+        internal MeshFace(int a, int b, int c, int d) { this.a = a; this.b = b; this.c = c; this.d = d; }
         public int A { get { return a; } }
         public int B { get { return b; } }
         public int C { get { return c; } }
