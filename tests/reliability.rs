@@ -118,7 +118,8 @@ fn the_waist_without_size_control_warns_of_its_folds() {
     let mesh = Example::Waist.default_mesh();
     let options = GridOptions::DEFAULT
         .with_size(GridSize::EdgeLength(Example::Waist.default_edge_length()))
-        .with_pattern(Pattern::M1);
+        .with_pattern(Pattern::M1)
+        .with_size_control(false);
     let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
     assert!(r.quality.folded_quads > 0, "the case lost its folds");
     let kinds: Vec<WarningKind> = r.warnings.iter().map(|w| w.kind).collect();

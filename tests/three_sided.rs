@@ -120,3 +120,29 @@ fn a_four_sided_patch_with_one_obtuse_corner_stays_a_patch() {
     .unwrap();
     assert_eq!(r.resolved.topology, Topology::Patch);
 }
+
+#[test]
+fn options_the_lattice_cannot_honour_are_refused() {
+    use springgrid::{GridError, LinePair};
+    let mesh = Example::ThreeSided.mesh(30, 30);
+    let base = GridOptions::DEFAULT.with_size(GridSize::Counts { n: 6, m: 6 });
+    let mut line_pair = base;
+    line_pair.line_pair = Some(LinePair::Second);
+    let mut rho = base;
+    rho.rho = 0.05;
+    for (o, name) in [
+        (base.with_size_control(true), "size_control on"),
+        (line_pair, "line_pair"),
+        (rho, "rho"),
+        (base.with_max_iterations(10), "node_adjustment"),
+    ] {
+        let err = springgrid::generate(&mesh, &o, &mut |_, _, _| true).unwrap_err();
+        assert!(matches!(err, GridError::InvalidOptions(_)), "{err}");
+        assert!(err.to_string().contains(name), "{name}: {err}");
+    }
+    // The same options in pattern m2 (a patch) are honoured.
+    let ok = base
+        .with_size_control(true)
+        .with_pattern(springgrid::Pattern::M2);
+    springgrid::generate(&mesh, &ok, &mut |_, _, _| true).unwrap();
+}

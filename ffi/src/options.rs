@@ -555,7 +555,11 @@ impl sg_generate_options {
             phase: phase_from(self.phase, true)?,
             rho: self.rho,
             lines: lines_from(self.lines)?,
-            size_control: self.size_control,
+            size_control: if self.size_control {
+                springgrid::SizeControl::On
+            } else {
+                springgrid::SizeControl::Auto
+            },
             lscm: self.lscm.into(),
             node_adjustment: self.node_adjustment.into(),
             relaxation: self.relaxation.into(),
@@ -584,7 +588,7 @@ impl sg_generate_options {
             phase: o.phase.map_or(SG_PHASE_AUTO, phase_to),
             rho: o.rho,
             lines: lines_to(o.lines),
-            size_control: o.size_control,
+            size_control: o.size_control == springgrid::SizeControl::On,
             lscm: o.lscm.into(),
             node_adjustment: o.node_adjustment.into(),
             relaxation: o.relaxation.into(),

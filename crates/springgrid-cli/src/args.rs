@@ -133,9 +133,11 @@ pub struct GenerateArgs {
     /// inside merged sides hold their nearest boundary node. Overrides --corners.
     #[arg(long)]
     pub sides: Option<String>,
-    /// Grid size control (paper section 6, Eqs. 15-17): cells grade with the surface.
-    #[arg(long)]
-    pub size_control: bool,
+    /// Grid size control (paper section 6, Eqs. 15-17): cells grade with the surface. auto
+    /// (the default) switches it on where the surface narrows (its grid curves differ in
+    /// length by more than 1.5 times); `--size-control` alone is `on`.
+    #[arg(long, default_value = "auto", num_args = 0..=1, default_missing_value = "on")]
+    pub size_control: springgrid::SizeControl,
     /// Which pair of opposite sides carries the n lines: auto (the longer pair, so rows run
     /// along the longer sides), first (sides 0 and 2, from corner 0) or second.
     #[arg(long, value_enum, default_value = "auto")]

@@ -38,13 +38,21 @@ pub enum Example {
     /// A dome over a triangular plan of about 60 m x 50 m (paper 7.2, Fig. 20): three
     /// boundary curves (`three-sided`). Its `(u, v)` are barycentric, `u + v <= 1`.
     ThreeSided,
+    /// A saddle roof that narrows 1:3: 40 m long, 30 m wide at its ends and 10 m at the
+    /// middle, its ridge dipping 4 m between two 8 m high ends (`saddle`).
+    Saddle,
+    /// A vault that tapers 1:4: 48 m long, 32 m wide at one end and 8 m at the other, its
+    /// crown falling from 10 m to 4 m, with a slight lean (`taper`).
+    Taper,
 }
 
 impl Example {
     /// All examples.
-    pub const ALL: [Example; 8] = [
+    pub const ALL: [Example; 10] = [
         Example::Patch,
         Example::Waist,
+        Example::Saddle,
+        Example::Taper,
         Example::SunValley,
         Example::PatchHole,
         Example::PatchOutline,
@@ -126,6 +134,8 @@ impl Example {
             Example::SunValleyTrimmed => "sunvalley-trimmed",
             Example::SevenSided => "seven-sided",
             Example::ThreeSided => "three-sided",
+            Example::Saddle => "saddle",
+            Example::Taper => "taper",
         }
     }
 
@@ -148,6 +158,8 @@ impl Example {
                 "a 60 x 40 m roof whose plan has seven boundary curves: kinks in three sides"
             }
             Example::ThreeSided => "a dome over a triangular plan, three boundary curves",
+            Example::Saddle => "a saddle roof narrowing 1:3, 40 m long, 30 m to 10 m wide",
+            Example::Taper => "a vault tapering 1:4, 48 m long, 32 m to 8 m wide",
         }
     }
 
@@ -159,6 +171,7 @@ impl Example {
             Example::SunValley | Example::SunValleyTrimmed => 2.5,
             Example::PatchHole | Example::PatchOutline | Example::SevenSided => 1.2,
             Example::ThreeSided => 1.5,
+            Example::Saddle | Example::Taper => 2.5,
         }
     }
 
@@ -197,6 +210,23 @@ impl Example {
                 let y = 20.0 * t - 7.0 * tent(u, 0.5) * (1.0 - v) + 6.0 * tent(u, 0.6) * v;
                 let (a, b) = (x / 30.0, y / 20.0);
                 let z = 9.0 * (1.0 - 0.75 * a * a) * (1.0 - 0.55 * b * b) + 2.5 * a * b;
+                DVec3::new(x, y, z)
+            }
+            Example::Saddle => {
+                let s = 2.0 * u - 1.0;
+                let half_width = 5.0 + 10.0 * s * s;
+                let t = 2.0 * v - 1.0;
+                let (x, y) = (20.0 * s, t * half_width);
+                // Rising along its length to the ends, falling across to the sides.
+                let z = 4.0 + 4.0 * s * s - 0.012 * y * y;
+                DVec3::new(x, y, z)
+            }
+            Example::Taper => {
+                let t = 2.0 * v - 1.0;
+                let half_width = 16.0 - 12.0 * u;
+                let x = 48.0 * u;
+                let y = t * half_width + 3.0 * u * u;
+                let z = (10.0 - 6.0 * u) * (1.0 - t * t) + 1.0;
                 DVec3::new(x, y, z)
             }
             Example::Waist => {
@@ -324,6 +354,8 @@ impl Example {
             Example::Patch | Example::SevenSided => (90, 60),
             Example::ThreeSided => (90, 90),
             Example::Waist => (100, 40),
+            Example::Saddle => (80, 60),
+            Example::Taper => (96, 48),
             _ => (160, 40),
         }
     }
@@ -416,7 +448,13 @@ mod tests {
 
     #[test]
     fn meshes_are_valid_single_patches() {
-        for e in [Example::Patch, Example::Waist, Example::SevenSided] {
+        for e in [
+            Example::Patch,
+            Example::Waist,
+            Example::SevenSided,
+            Example::Saddle,
+            Example::Taper,
+        ] {
             let m = e.mesh(20, 12);
             assert_eq!(m.boundary_loops().len(), 1);
             assert_eq!(m.triangles().len(), 2 * 20 * 12);
@@ -444,6 +482,15 @@ mod tests {
         let (nu, nv) = Example::SevenSided.default_resolution();
         let m = Example::SevenSided.mesh(nu, nv);
         assert_eq!(springgrid_geometry::curve_vertices(&m).len(), 7);
+    }
+
+    #[test]
+    fn the_narrowing_examples_have_their_published_ratios() {
+        let width = |e: Example, u: f64| e.point(u, 1.0).distance(e.point(u, 0.0));
+        let r = width(Example::Saddle, 0.0) / width(Example::Saddle, 0.5);
+        assert!((r - 3.0).abs() < 0.05, "saddle {r}");
+        let r = width(Example::Taper, 0.0) / width(Example::Taper, 1.0);
+        assert!((r - 4.0).abs() < 1e-9, "taper {r}");
     }
 
     #[test]

@@ -13,7 +13,7 @@ use springgrid_initial::{
 use springgrid_lscm::{annulus_map, lscm};
 
 use crate::error::GridError;
-use crate::options::{GridOptions, GridSize, Topology};
+use crate::options::{GridOptions, GridSize, SizeControl, Topology};
 use crate::pipeline::{Resolved, Stage};
 
 /// The node matrix with what holds its boundary, and the plane the filter works in.
@@ -227,7 +227,7 @@ pub(crate) fn patch_layout(
     } else {
         DiagonalPhase::Falling
     });
-    let m = match (options.size, options.pattern, options.phase) {
+    let pick_m = |m_ideal: f64| match (options.size, options.pattern, options.phase) {
         (GridSize::EdgeLength(_), Pattern::M4, None) => {
             // Row m (the last cell row) is rising when m is even and row 0 rises (M4
             // alternates); rising splits corner (m+1, n+1), falling splits (m+1, 0).
@@ -247,20 +247,49 @@ pub(crate) fn patch_layout(
         }
         _ => m_ideal.round().max(1.0) as usize,
     };
-    check_counts(
-        n,
-        m,
-        n.saturating_add(2).saturating_mul(m.saturating_add(2)),
-        options,
-    )?;
-    let init_opts = InitialGridOptions {
-        n,
-        m,
-        rho: options.rho,
-        line_pair,
-        lines: options.lines,
+    let m = pick_m(m_ideal);
+    let build = |n: usize, m: usize| {
+        check_counts(
+            n,
+            m,
+            n.saturating_add(2).saturating_mul(m.saturating_add(2)),
+            options,
+        )?;
+        let init_opts = InitialGridOptions {
+            n,
+            m,
+            rho: options.rho,
+            line_pair,
+            lines: options.lines,
+        };
+        Ok::<_, GridError>(initial_grid(mesh, &param.uv, &sides, &init_opts)?)
     };
-    let initial = initial_grid(mesh, &param.uv, &sides, &init_opts)?;
+    let mut initial = build(n, m)?;
+    let (mut n, mut m) = (n, m);
+    // Counts from the surface (issue: grids that grade): the first grid's curves measure how
+    // the surface narrows; beyond the grading ratio the cells grade with it (Eqs. 15-17) and
+    // the counts follow the harmonic mean of the curve lengths, which keeps the mean edge at
+    // the request when cell size follows the local width.
+    let curves = CurveLengths::of(&initial.nodes);
+    let ratio = curves.ratio();
+    let size_control = match (options.size_control, options.size) {
+        (SizeControl::On, _) => true,
+        (SizeControl::Auto, GridSize::EdgeLength(_)) => ratio > GridOptions::GRADING_RATIO,
+        _ => false,
+    };
+    if size_control {
+        if let GridSize::EdgeLength(l) = options.size {
+            let (along, across) = pattern_steps(options.pattern, l);
+            let graded_n = ((curves.rows_harmonic / along).round() as usize)
+                .saturating_sub(1)
+                .max(1);
+            let graded_m = pick_m((curves.columns_harmonic / across - 1.0).max(1.0));
+            if (graded_n, graded_m) != (n, m) {
+                (n, m) = (graded_n, graded_m);
+                initial = build(n, m)?;
+            }
+        }
+    }
     Ok(Layout {
         nodes: initial.nodes,
         curves: initial.sides.to_vec(),
@@ -278,6 +307,9 @@ pub(crate) fn patch_layout(
             line_pair,
             phase,
             pattern: options.pattern,
+            size_control,
+            curve_ratio: ratio,
+            counts_tried: 1,
         },
         plane: Plane {
             uv: param.uv,
@@ -400,6 +432,9 @@ pub(crate) fn ring_layout(
             line_pair: LinePair::First,
             phase,
             pattern: options.pattern,
+            size_control: options.size_control == SizeControl::On,
+            curve_ratio: 1.0,
+            counts_tried: 1,
         },
         plane: Plane {
             uv,
@@ -452,18 +487,66 @@ pub(crate) fn check_counts(
     Ok(())
 }
 
+/// The lengths of a node matrix's grid curves: its columns (the `n + 2` curves across the
+/// divided pair of sides) and its rows (the `m + 2` curves along them).
+struct CurveLengths {
+    rows: Vec<f64>,
+    columns: Vec<f64>,
+    rows_harmonic: f64,
+    columns_harmonic: f64,
+}
+
+impl CurveLengths {
+    fn of(m: &NodeMatrix) -> Self {
+        let row = |r: usize| {
+            (1..m.cols)
+                .map(|c| m.at(r, c).distance(m.at(r, c - 1)))
+                .sum::<f64>()
+        };
+        let column = |c: usize| {
+            (1..m.rows)
+                .map(|r| m.at(r, c).distance(m.at(r - 1, c)))
+                .sum::<f64>()
+        };
+        let rows: Vec<f64> = (0..m.rows).map(row).collect();
+        let columns: Vec<f64> = (0..m.cols).map(column).collect();
+        let harmonic = |v: &[f64]| v.len() as f64 / v.iter().map(|x| 1.0 / x).sum::<f64>();
+        Self {
+            rows_harmonic: harmonic(&rows),
+            columns_harmonic: harmonic(&columns),
+            rows,
+            columns,
+        }
+    }
+
+    /// Longest over shortest curve, across or along, whichever is larger.
+    fn ratio(&self) -> f64 {
+        let r = |v: &[f64]| {
+            let max = v.iter().copied().fold(0.0, f64::max);
+            let min = v.iter().copied().fold(f64::INFINITY, f64::min);
+            if min > 0.0 { max / min } else { 1.0 }
+        };
+        r(&self.rows).max(r(&self.columns))
+    }
+}
+
+/// The step along the rows and across them of a pattern's cells at edge length `l`.
+fn pattern_steps(pattern: Pattern, l: f64) -> (f64, f64) {
+    match pattern {
+        Pattern::M1 => (l, l),
+        // The diamond edge is a cell diagonal.
+        Pattern::M2 => (l / std::f64::consts::SQRT_2, l / std::f64::consts::SQRT_2),
+        // Equilateral rows are √3/2 L apart.
+        Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
+    }
+}
+
 /// `(n, m)` for a size request: `n` from the row sides, `m` (unrounded) from the column sides.
 fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usize, f64) {
     match size {
         GridSize::Counts { n, m } => (n, m as f64),
         GridSize::EdgeLength(l) => {
-            let (along, across) = match pattern {
-                Pattern::M1 => (l, l),
-                // The diamond edge is a cell diagonal.
-                Pattern::M2 => (l / std::f64::consts::SQRT_2, l / std::f64::consts::SQRT_2),
-                // Equilateral rows are √3/2 L apart.
-                Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
-            };
+            let (along, across) = pattern_steps(pattern, l);
             let n = ((row_len / along).round() as usize)
                 .saturating_sub(1)
                 .max(1);

@@ -33,7 +33,7 @@ mod warnings;
 pub use error::GridError;
 pub use examples::Example;
 pub use inputs::{Anchor, GridInputs, Trim};
-pub use options::{GridOptions, GridSize, Topology};
+pub use options::{GridOptions, GridSize, SizeControl, Topology};
 pub use pipeline::{GridResult, Resolved, Stage, generate, generate_with};
 pub use warnings::{
     EDGE_LENGTH_MISMATCH, GridWarning, OFF_SURFACE_RELATIVE, POOR_CELL_Q, WarningKind,

@@ -68,6 +68,43 @@ impl std::str::FromStr for Topology {
     }
 }
 
+/// Grid size control (paper section 6, Eqs. 15-17): grid-edge springs whose slack and
+/// coefficient follow their own grid curve, so that cells grade with the surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum SizeControl {
+    /// On when the surface narrows: when its grid curves across (or along) differ in length
+    /// by more than [`GridOptions::GRADING_RATIO`] (longest over shortest), with an edge-length
+    /// request. Counts then come from the harmonic mean of the curve lengths, so that cells
+    /// shrink in both directions where the surface narrows.
+    #[default]
+    Auto,
+    /// Always on (Eqs. 15-17 as published).
+    On,
+    /// Always off: the uniform grid-edge springs of Eq. (2).
+    Off,
+}
+
+impl SizeControl {
+    /// The lower-case name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::On => "on",
+            Self::Off => "off",
+        }
+    }
+}
+
+impl std::str::FromStr for SizeControl {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        [Self::Auto, Self::On, Self::Off]
+            .into_iter()
+            .find(|t| t.name() == s)
+            .ok_or_else(|| format!("unknown size control '{s}': choose auto, on or off"))
+    }
+}
+
 /// Options of [`crate::generate`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridOptions {
@@ -94,8 +131,8 @@ pub struct GridOptions {
     pub rho: f64,
     /// Grid size control (paper section 6, Eqs. 15-17): grid-edge springs whose slack and
     /// coefficient follow their own grid curve, so cells grade with the surface instead of
-    /// being pulled to one size. Default: off (the uniform springs of Eq. 2).
-    pub size_control: bool,
+    /// being pulled to one size. Default: [`SizeControl::Auto`] (on where the surface narrows).
+    pub size_control: SizeControl,
     /// Factor on the grid-edge coefficient `k_g` for rings. A ring of fixed count around has
     /// cells that must grade with its circumference to stay regular, which the uniform-length
     /// pull of the grid-edge springs (Eq. 2) fights; the face and visual springs, which are
@@ -128,6 +165,11 @@ impl GridOptions {
     /// the final relaxation, with the pattern's own cells, decides the cell shapes.
     pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 100;
 
+    /// Ratio of the longest to the shortest grid curve across (or along) a patch beyond which
+    /// [`SizeControl::Auto`] grades the cells: 1.5, below which a structured grid of uniform
+    /// cells stays regular (measured on the built-in examples, README "Grading").
+    pub const GRADING_RATIO: f64 = 1.5;
+
     /// Default [`GridOptions::ring_grid_edge`]: measured on `sunvalley` (README, "Rings").
     pub const DEFAULT_RING_GRID_EDGE: f64 = 0.05;
 
@@ -150,7 +192,7 @@ impl GridOptions {
         phase: None,
         lines: LineShape::Blended,
         rho: InitialGridOptions::DEFAULT_RHO,
-        size_control: false,
+        size_control: SizeControl::Auto,
         lscm: LscmOptions::DEFAULT,
         node_adjustment: RelaxOptions::DEFAULT
             .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
@@ -172,9 +214,13 @@ impl GridOptions {
         self.pattern = pattern;
         self
     }
-    /// Turns grid size control (Eqs. 15-17) on or off.
+    /// Turns grid size control (Eqs. 15-17) on or off (see [`SizeControl`] for automatic).
     pub const fn with_size_control(mut self, on: bool) -> Self {
-        self.size_control = on;
+        self.size_control = if on {
+            SizeControl::On
+        } else {
+            SizeControl::Off
+        };
         self
     }
     /// Sets the corners.

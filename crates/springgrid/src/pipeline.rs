@@ -18,7 +18,7 @@ use crate::error::GridError;
 use crate::frame::Frame;
 use crate::inputs::{Anchor, GridInputs};
 use crate::layout::{Layout, patch_layout, resolve_topology, ring_layout};
-use crate::options::{GridOptions, GridSize, Topology};
+use crate::options::{GridOptions, GridSize, SizeControl, Topology};
 use crate::warnings::{Checked, GridWarning, WarningKind, check};
 
 /// A pipeline stage, as reported to the progress callback.
@@ -71,6 +71,15 @@ pub struct Resolved {
     pub phase: DiagonalPhase,
     /// The pattern.
     pub pattern: Pattern,
+    /// Whether the grid-edge springs follow their grid curves (Eqs. 15-17).
+    pub size_control: bool,
+    /// Longest over shortest grid curve of the first initial grid, across and along (the
+    /// larger); beyond [`GridOptions::GRADING_RATIO`] automatic size control grades the
+    /// cells. 1 where it was not measured (rings, three-sided lattices).
+    pub curve_ratio: f64,
+    /// How many `(n, m)` were run to choose these (1: the formula's alone; more when a
+    /// graded grid searched its neighbouring counts).
+    pub counts_tried: usize,
 }
 
 /// Everything [`generate`] produced.
@@ -205,8 +214,81 @@ pub fn generate_with(
     Ok(result)
 }
 
+/// Graded grids of at most this many nodes try their neighbouring counts (see [`run`]).
+pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
+
 /// The pipeline in the working frame; the quality and warnings are the caller's.
+///
+/// Where automatic size control graded the cells (a narrowing surface, an edge-length
+/// request), the counts of the formula are a starting point: the eight neighbouring
+/// `(n ± 1, m ± δ)` (δ = 2 for M4, which keeps its corner parity, else 1) are run too, and
+/// the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
+/// the nearest in edge length when none is). Skipped above [`COUNT_SEARCH_MAX_NODES`].
 fn run(
+    mesh: &SurfaceMesh,
+    inputs: &GridInputs,
+    options: &GridOptions,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<GridResult, GridError> {
+    let first = run_once(mesh, inputs, options, progress)?;
+    let r = first.resolved;
+    let GridSize::EdgeLength(l) = options.size else {
+        return Ok(first);
+    };
+    if !(options.size_control == SizeControl::Auto
+        && r.size_control
+        && r.topology == Topology::Patch
+        && first.grid.nodes.len() <= COUNT_SEARCH_MAX_NODES)
+    {
+        return Ok(first);
+    }
+    let step = 1;
+    let fixed = GridOptions {
+        size_control: SizeControl::On,
+        phase: Some(r.phase),
+        line_pair: Some(r.line_pair),
+        ..*options
+    };
+    let score = |g: &GridResult| {
+        let mean = g.quality.edge_length_mean.unwrap_or(0.0);
+        let within = ((mean - l) / l).abs() <= 0.05;
+        (
+            within,
+            if within {
+                g.quality.q_mean.unwrap_or(0.0)
+            } else {
+                -(mean - l).abs()
+            },
+        )
+    };
+    let mut best = first;
+    let mut tried = 1;
+    for dn in [-1i64, 0, 1] {
+        for dm in [-step, 0, step] {
+            let (n, m) = (r.n as i64 + dn, r.m as i64 + dm);
+            if (dn, dm) == (0, 0) || n < 1 || m < 1 {
+                continue;
+            }
+            let o = fixed.with_size(GridSize::Counts {
+                n: n as usize,
+                m: m as usize,
+            });
+            let candidate = run_once(mesh, inputs, &o, progress)?;
+            tried += 1;
+            let (a, b) = (score(&candidate), score(&best));
+            if (a.0, a.1) > (b.0, b.1) {
+                best = candidate;
+            }
+        }
+    }
+    best.resolved.size_control = true;
+    best.resolved.curve_ratio = r.curve_ratio;
+    best.resolved.counts_tried = tried;
+    Ok(best)
+}
+
+/// One run of the pipeline at the options' counts.
+fn run_once(
     mesh: &SurfaceMesh,
     inputs: &GridInputs,
     options: &GridOptions,
@@ -225,6 +307,7 @@ fn run(
                         .into(),
                 ));
             }
+            refuse_unhonoured_by_lattice(options)?;
             return three_sided_lattice(mesh, &surface, &anchors, options, progress);
         }
         t => patch_layout(mesh, options, t, progress)?,
@@ -255,7 +338,7 @@ fn run(
     let mut constraints = boundary.constraints(&all, &curves);
     anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors)?;
     let mut net = SpringNet::new(&quad).with_lines(quad_lines);
-    if options.size_control {
+    if resolved.size_control {
         let c = &options.node_adjustment.coefficients;
         let (slack, k) = size_control_springs(&initial, &all, net.edges(), c.f_g, c.k_g, false);
         net = net
@@ -326,7 +409,7 @@ fn run(
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
     let mut net = SpringNet::new(&grid).with_lines(lines.clone());
-    if options.size_control {
+    if resolved.size_control {
         let c = &options.relaxation.coefficients;
         let diagrid = options.pattern == Pattern::M2;
         let (slack, k) =
@@ -472,6 +555,9 @@ fn three_sided_lattice(
             line_pair: LinePair::First,
             phase: DiagonalPhase::Rising,
             pattern: options.pattern,
+            size_control: false,
+            curve_ratio: 1.0,
+            counts_tried: 1,
         },
         initial,
         curves,
@@ -481,6 +567,36 @@ fn three_sided_lattice(
         lscm_angle_distortion: Some(distortion),
         warnings: Vec::new(),
     })
+}
+
+/// The three-sided lattice and three-patch layouts are already the connected grid: options
+/// about the lines of a node matrix, its node adjustment or its size control cannot be
+/// honoured there, and are refused rather than ignored.
+fn refuse_unhonoured_by_lattice(o: &GridOptions) -> Result<(), GridError> {
+    let d = GridOptions::DEFAULT;
+    let unhonoured = [
+        ("size_control on", o.size_control == SizeControl::On),
+        ("line_pair", o.line_pair.is_some()),
+        ("phase", o.phase.is_some()),
+        ("lines", o.lines != d.lines),
+        ("rho", o.rho != d.rho),
+        ("node_adjustment", o.node_adjustment != d.node_adjustment),
+    ];
+    let names: Vec<&str> = unhonoured
+        .iter()
+        .filter(|(_, set)| *set)
+        .map(|(n, _)| *n)
+        .collect();
+    if names.is_empty() {
+        return Ok(());
+    }
+    Err(GridError::InvalidOptions(format!(
+        "a three-sided surface in pattern {} is laid out as a triangular lattice (or three \
+         quad patches) with no node matrix: {} cannot be honoured there. Leave them at their \
+         defaults, or use pattern m2 (a patch with its longest side split)",
+        o.pattern,
+        names.join(", ")
+    )))
 }
 
 /// One relaxation run reported to `progress` as `stage`; cancelling it is

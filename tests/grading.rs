@@ -1,0 +1,149 @@
+//! Grids that grade by default: counts chosen from the surface and automatic size control on
+//! narrowing surfaces made here, none of them a built-in example (kept aside from tuning).
+
+use springgrid::{
+    DVec3, GridOptions, GridSize, Pattern, SizeControl, SurfaceMesh, WarningKind, generate,
+};
+
+/// `f` over `[0, 1]²` meshed into `2 nu nv` triangles.
+fn mesh_of(f: impl Fn(f64, f64) -> DVec3, nu: usize, nv: usize) -> SurfaceMesh {
+    let mut p = Vec::new();
+    for j in 0..=nv {
+        for i in 0..=nu {
+            p.push(f(i as f64 / nu as f64, j as f64 / nv as f64));
+        }
+    }
+    let w = nu as u32 + 1;
+    let mut t = Vec::new();
+    for j in 0..nv as u32 {
+        for i in 0..nu as u32 {
+            let a = j * w + i;
+            t.push([a, a + 1, a + w + 1]);
+            t.push([a, a + w + 1, a + w]);
+        }
+    }
+    SurfaceMesh::new(p, t).unwrap()
+}
+
+/// A twisted, arched strip 44 m long whose width falls from 22 m at the ends to 22/r at the
+/// middle.
+fn narrowing(r: f64) -> SurfaceMesh {
+    mesh_of(
+        |u, v| {
+            let s = 2.0 * u - 1.0;
+            let half = 11.0 * (1.0 - (1.0 - 1.0 / r) * (1.0 - s * s));
+            let t = 2.0 * v - 1.0;
+            let (x, y) = (22.0 * s, t * half);
+            DVec3::new(x, y + 1.5 * s * s * s, 5.0 * (1.0 - s * s) + 0.08 * x * t)
+        },
+        88,
+        44,
+    )
+}
+
+/// A shell 40 m long whose width falls linearly from 24 m to 24/r, bowing up 6 m.
+fn tapering(r: f64) -> SurfaceMesh {
+    mesh_of(
+        |u, v| {
+            let half = 12.0 * (1.0 - (1.0 - 1.0 / r) * u);
+            let t = 2.0 * v - 1.0;
+            DVec3::new(40.0 * u, t * half, 6.0 * (1.0 - t * t) * (1.0 - 0.4 * u))
+        },
+        80,
+        40,
+    )
+}
+
+fn run(mesh: &SurfaceMesh, pattern: Pattern, l: f64) -> springgrid::GridResult {
+    let options = GridOptions::DEFAULT
+        .with_size(GridSize::EdgeLength(l))
+        .with_pattern(pattern);
+    generate(mesh, &options, &mut |_, _, _| true).unwrap()
+}
+
+#[test]
+fn narrowing_and_tapering_surfaces_grade_without_folds_or_slivers() {
+    for r in [2.0, 3.0, 4.0] {
+        for (name, mesh) in [("narrowing", narrowing(r)), ("tapering", tapering(r))] {
+            for pattern in [Pattern::M1, Pattern::M4] {
+                let g = run(&mesh, pattern, 2.0);
+                let q = &g.quality;
+                let what = format!("{name} 1:{r} {pattern}");
+                assert!(
+                    g.resolved.size_control,
+                    "{what}: grading was not switched on"
+                );
+                assert_eq!(q.folded_quads, 0, "{what}");
+                assert!(
+                    g.warnings
+                        .iter()
+                        .all(|w| w.kind != WarningKind::FoldedCells
+                            && w.kind != WarningKind::PoorCells),
+                    "{what}: {:?}",
+                    g.warnings
+                );
+                assert!(q.q_min.unwrap() >= 0.5, "{what}: min q {:?}", q.q_min);
+                assert!(q.q_mean.unwrap() >= 0.97, "{what}: mean q {:?}", q.q_mean);
+                let mean = q.edge_length_mean.unwrap();
+                assert!((mean - 2.0).abs() <= 0.1, "{what}: mean edge {mean}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_surface_that_does_not_narrow_keeps_uniform_springs() {
+    let mesh = narrowing(1.1);
+    let g = run(&mesh, Pattern::M4, 2.0);
+    assert!(!g.resolved.size_control);
+    assert!(g.resolved.curve_ratio < GridOptions::GRADING_RATIO);
+    assert_eq!(g.resolved.counts_tried, 1);
+}
+
+#[test]
+fn size_control_off_is_honoured_and_given_counts_win() {
+    let mesh = narrowing(3.0);
+    let off = GridOptions::DEFAULT
+        .with_size(GridSize::EdgeLength(2.0))
+        .with_size_control(false);
+    assert_eq!(off.size_control, SizeControl::Off);
+    let g = generate(&mesh, &off, &mut |_, _, _| true).unwrap();
+    assert!(!g.resolved.size_control);
+    let counts = GridOptions::DEFAULT.with_size(GridSize::Counts { n: 12, m: 5 });
+    let g = generate(&mesh, &counts, &mut |_, _, _| true).unwrap();
+    assert_eq!((g.resolved.n, g.resolved.m), (12, 5));
+    assert_eq!(g.resolved.counts_tried, 1);
+}
+
+/// The rule's pick (formula and neighbour search) against a brute-force sweep of (n, m):
+/// within 0.005 of the best mean q among the sweep's grids whose mean edge is within 5 % of
+/// the request.
+#[test]
+fn the_count_rule_is_near_the_best_of_a_sweep() {
+    for (name, mesh) in [
+        ("narrowing 1:3", narrowing(3.0)),
+        ("tapering 1:3", tapering(3.0)),
+    ] {
+        let l = 2.5;
+        let pick = run(&mesh, Pattern::M4, l);
+        let q_pick = pick.quality.q_mean.unwrap();
+        let (n0, m0) = (pick.resolved.n, pick.resolved.m);
+        let mut best = 0.0f64;
+        for n in n0.saturating_sub(3).max(1)..=n0 + 3 {
+            for m in m0.saturating_sub(2).max(1)..=m0 + 2 {
+                let o = GridOptions::DEFAULT
+                    .with_size(GridSize::Counts { n, m })
+                    .with_size_control(true);
+                let g = generate(&mesh, &o, &mut |_, _, _| true).unwrap();
+                let mean = g.quality.edge_length_mean.unwrap();
+                if ((mean - l) / l).abs() <= 0.05 {
+                    best = best.max(g.quality.q_mean.unwrap());
+                }
+            }
+        }
+        assert!(
+            q_pick >= best - 0.005,
+            "{name}: pick ({n0}, {m0}) q {q_pick} vs best {best}"
+        );
+    }
+}
