@@ -147,3 +147,53 @@ fn the_count_rule_is_near_the_best_of_a_sweep() {
         );
     }
 }
+
+/// A flat patch with one obtuse (120°) and one acute (60°) corner: M3's single diagonal
+/// direction splits the obtuse corner (its phase leaves the smaller corners whole), and no
+/// cell is a sliver in either triangle pattern.
+#[test]
+fn triangle_patterns_split_the_obtuse_corner() {
+    let (a, b, c, d) = (
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(24.0, 0.0, 0.0),
+        DVec3::new(24.0, 12.0, 0.0),
+        DVec3::new(12.0 / 3f64.sqrt() - 0.0, 12.0, 0.0) * DVec3::new(-1.0, 1.0, 1.0),
+    );
+    // Corner A is 120°, corner D 60°, B and C right angles; the parameter square starts at
+    // each corner in turn, so the obtuse corner takes every place in the node matrix.
+    let q = [a, b, c, d];
+    for turn in 0..4 {
+        let [p0, p1, p2, p3] = [0, 1, 2, 3].map(|k| q[(k + turn) % 4]);
+        let mesh = mesh_of(
+            |u, v| {
+                p0 * (1.0 - u) * (1.0 - v) + p1 * u * (1.0 - v) + p2 * u * v + p3 * (1.0 - u) * v
+            },
+            48,
+            24,
+        );
+        for pattern in [Pattern::M3, Pattern::M4] {
+            let g = run(&mesh, pattern, 2.0);
+            let corner = g
+                .grid
+                .nodes
+                .iter()
+                .position(|p| p.distance(a) < 1e-9)
+                .expect("the obtuse corner carries a node") as u32;
+            let fan = g
+                .grid
+                .cells
+                .iter()
+                .filter(|cell| cell.nodes().contains(&corner))
+                .count();
+            assert_eq!(
+                fan, 2,
+                "{pattern}, turn {turn}: the 120° corner is not split"
+            );
+            assert!(
+                g.quality.q_min.unwrap() >= 0.5,
+                "{pattern}, turn {turn}: min q {:?}",
+                g.quality.q_min
+            );
+        }
+    }
+}

@@ -6,6 +6,10 @@ use springgrid::{
     generate,
 };
 
+fn msg_of(e: &GridError) -> String {
+    e.to_string()
+}
+
 fn scaled(mesh: &SurfaceMesh, s: f64) -> SurfaceMesh {
     SurfaceMesh::new(
         mesh.positions().iter().map(|&p| p * s).collect(),
@@ -76,7 +80,9 @@ fn an_oversized_request_is_refused_with_its_estimate() {
         },
     )
     .unwrap_err();
-    assert!(matches!(err, GridError::TooLarge(_)), "{err}");
+    assert!(matches!(err, GridError::TooLarge { .. }), "{err}");
+    // In model units, not the working frame's.
+    assert!(msg_of(&err).contains("the edge length 0.05 "), "{err}");
     let msg = err.to_string();
     assert!(
         msg.contains("nodes") && msg.contains("GB") && msg.contains("max_nodes"),

@@ -90,7 +90,7 @@ impl From<GridError> for Error {
             }
             GridError::Cancelled => Error::cancelled(),
             e @ GridError::NonFinite { .. } => Error::new(SG_FAILED, e.to_string()),
-            e @ GridError::TooLarge(_) => Error::invalid(e.to_string()),
+            e @ GridError::TooLarge { .. } => Error::invalid(e.to_string()),
         }
     }
 }

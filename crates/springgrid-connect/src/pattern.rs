@@ -47,6 +47,31 @@ impl Pattern {
         matches!(self, Pattern::M3 | Pattern::M4)
     }
 
+    /// Which patch corners a diagonal splits, in matrix order `(0,0)`, `(0,n+1)`,
+    /// `(m+1,n+1)`, `(m+1,0)`, for a node matrix with `m` interior rows connected with the
+    /// first cell row leaning `phase`. A corner no diagonal splits sits in one triangle whose
+    /// angle is the whole corner angle: an obtuse corner left unsplit is a sliver. Quads split
+    /// none.
+    ///
+    /// ```
+    /// use springgrid_connect::{DiagonalPhase, Pattern};
+    /// // M3 leans one way everywhere: rising splits (0,0) and (m+1,n+1).
+    /// assert_eq!(Pattern::M3.split_corners(DiagonalPhase::Rising, 5), [true, false, true, false]);
+    /// // M4 alternates by row: with m even the last row leans like the first.
+    /// assert_eq!(Pattern::M4.split_corners(DiagonalPhase::Rising, 4), [true, false, true, false]);
+    /// assert_eq!(Pattern::M4.split_corners(DiagonalPhase::Rising, 5), [true, false, false, true]);
+    /// ```
+    pub fn split_corners(self, phase: DiagonalPhase, m: usize) -> [bool; 4] {
+        let rising_first = phase == DiagonalPhase::Rising;
+        let rising_last = match self {
+            Pattern::M1 | Pattern::M2 => return [false; 4],
+            Pattern::M3 => rising_first,
+            // Cell row m leans like row 0 when m is even.
+            Pattern::M4 => rising_first == (m % 2 == 0),
+        };
+        [rising_first, !rising_first, rising_last, !rising_last]
+    }
+
     /// The pattern's lower-case name, `m1` to `m4`.
     pub fn name(self) -> &'static str {
         match self {

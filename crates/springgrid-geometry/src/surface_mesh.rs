@@ -35,12 +35,20 @@ pub enum SurfaceError {
     SeveralComponents { count: usize },
     /// The mesh is closed: it has no boundary loop at all.
     NoBoundary,
+    /// The mean edge length is zero or beyond what `f64` can measure.
+    OutOfRange { mean_edge: f64 },
 }
 
 impl fmt::Display for SurfaceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Empty => write!(f, "the surface mesh is empty: give at least one triangle"),
+            Self::OutOfRange { mean_edge } => write!(
+                f,
+                "the mesh's mean edge length is {mean_edge:e}: its coordinates are beyond what \
+                 can be measured; scale the surface into a range such as millimetres to \
+                 kilometres"
+            ),
             Self::NonFiniteCoordinate { vertex } => write!(
                 f,
                 "vertex {vertex} has a NaN or infinite coordinate: fix or remove that vertex"
@@ -134,23 +142,29 @@ impl SurfaceMesh {
                 return Err(SurfaceError::RepeatedVertex { triangle: t });
             }
         }
+        // Lengths by hypot, so that coordinates up to f64's range neither overflow when
+        // squared nor underflow at 1e-150; areas relative to the mean edge, for the same
+        // reason (the degenerate test is scale-free).
+        let length = |d: DVec3| d.x.hypot(d.y).hypot(d.z);
         let mut edge_sum = 0.0;
         for tri in &triangles {
             for k in 0..3 {
                 edge_sum +=
-                    positions[tri[k] as usize].distance(positions[tri[(k + 1) % 3] as usize]);
+                    length(positions[tri[(k + 1) % 3] as usize] - positions[tri[k] as usize]);
             }
         }
         let mean_edge = edge_sum / (3 * triangles.len()) as f64;
-        let min_area = tolerance::DEGENERATE_AREA_RELATIVE * mean_edge * mean_edge;
+        if !(mean_edge.is_finite() && mean_edge > 0.0) {
+            return Err(SurfaceError::OutOfRange { mean_edge });
+        }
         for (t, tri) in triangles.iter().enumerate() {
-            let area = triangle_area(
-                positions[tri[0] as usize],
-                positions[tri[1] as usize],
-                positions[tri[2] as usize],
-            );
-            if area.is_nan() || area <= min_area {
-                return Err(SurfaceError::DegenerateTriangle { triangle: t, area });
+            let [a, b, c] = tri.map(|v| positions[v as usize]);
+            let relative = 0.5 * ((b - a) / mean_edge).cross((c - a) / mean_edge).length();
+            if relative.is_nan() || relative <= tolerance::DEGENERATE_AREA_RELATIVE {
+                return Err(SurfaceError::DegenerateTriangle {
+                    triangle: t,
+                    area: relative * mean_edge * mean_edge,
+                });
             }
         }
         let neighbours = build_neighbours(&triangles)?;
@@ -390,6 +404,35 @@ mod tests {
             }
         }
         (p, t)
+    }
+
+    #[test]
+    fn validation_is_the_same_at_any_scale() {
+        let quad = |s: f64| {
+            let p = vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(s, 0.0, 0.0),
+                DVec3::new(s, s, 0.0),
+                DVec3::new(0.0, s, 0.0),
+            ];
+            SurfaceMesh::new(p, vec![[0, 1, 2], [0, 2, 3]])
+        };
+        for s in [1e-300, 1e-150, 1e-77, 1.0, 1e150, 1e250] {
+            assert!(quad(s).is_ok(), "{s}: {:?}", quad(s).err());
+        }
+        // A sliver is degenerate at every scale.
+        for s in [1e-150, 1.0, 1e250] {
+            let p = vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(s, 0.0, 0.0),
+                DVec3::new(0.5 * s, 1e-14 * s, 0.0),
+            ];
+            let e = SurfaceMesh::new(p, vec![[0, 1, 2]]).unwrap_err();
+            assert!(
+                matches!(e, SurfaceError::DegenerateTriangle { .. }),
+                "{s}: {e}"
+            );
+        }
     }
 
     #[test]

@@ -39,8 +39,20 @@ pub enum GridError {
         /// How many are non-finite.
         count: usize,
     },
-    /// The request would give more nodes than the cap allows; nothing was allocated for it.
-    TooLarge(String),
+    /// The request would give more nodes than the cap allows (or counts beyond
+    /// [`crate::MAX_COUNT`]); refused before anything proportional to it was allocated.
+    TooLarge {
+        /// The requested edge length, model units (`None`: counts were given).
+        edge_length: Option<f64>,
+        /// The counts it gives.
+        n: usize,
+        /// The counts it gives.
+        m: usize,
+        /// The estimated node count.
+        nodes: usize,
+        /// The cap ([`crate::GridOptions::max_nodes`]).
+        max_nodes: usize,
+    },
 }
 
 impl fmt::Display for GridError {
@@ -62,7 +74,39 @@ impl fmt::Display for GridError {
                  it with the surface",
                 stage.name()
             ),
-            Self::TooLarge(e) => write!(f, "request too large: {e}"),
+            Self::TooLarge {
+                edge_length,
+                n,
+                m,
+                nodes,
+                max_nodes,
+            } => {
+                let (what, fix) = match edge_length {
+                    Some(l) => (
+                        format!("the edge length {l}"),
+                        "choose a larger edge length",
+                    ),
+                    None => ("the counts".to_string(), "choose smaller counts"),
+                };
+                if *n > crate::MAX_COUNT || *m > crate::MAX_COUNT {
+                    write!(
+                        f,
+                        "request too large: {what} would give n = {n}, m = {m}: each must be at \
+                         most {}; {fix}",
+                        crate::MAX_COUNT
+                    )
+                } else {
+                    write!(
+                        f,
+                        "request too large: {what} would give n = {n}, m = {m}, about {nodes} \
+                         nodes (about {:.1} GB and {:.0} s on one core), above the cap of \
+                         {max_nodes} nodes: {fix}, or raise the cap with max_nodes \
+                         (--max-nodes on the command line)",
+                        *nodes as f64 * crate::layout::BYTES_PER_NODE / 1e9,
+                        *nodes as f64 * crate::layout::SECONDS_PER_NODE,
+                    )
+                }
+            }
         }
     }
 }

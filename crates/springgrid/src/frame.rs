@@ -104,6 +104,26 @@ impl Frame {
         i
     }
 
+    /// An error whose lengths are in working units, in world units.
+    pub fn error_to_world(self, e: GridError) -> GridError {
+        match e {
+            GridError::TooLarge {
+                edge_length,
+                n,
+                m,
+                nodes,
+                max_nodes,
+            } => GridError::TooLarge {
+                edge_length: edge_length.map(|l| self.length_to_world(l)),
+                n,
+                m,
+                nodes,
+                max_nodes,
+            },
+            e => e,
+        }
+    }
+
     /// Points back in world units, in place.
     pub fn points_to_world(self, points: &mut [DVec3]) {
         if !self.is_identity() {

@@ -222,10 +222,22 @@ pub(crate) fn patch_layout(
         (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0,
     );
     let (n, m_ideal) = counts(options.size, options.pattern, row_len, col_len);
-    let phase = options.phase.unwrap_or(if angle(0) >= angle(1) {
-        DiagonalPhase::Rising
-    } else {
-        DiagonalPhase::Falling
+    let phase = options.phase.unwrap_or(match options.pattern {
+        // One diagonal direction splits two opposite corners: split the pair that leaves the
+        // smaller corner angle unsplit (an obtuse corner in one triangle is a sliver).
+        Pattern::M3 => {
+            let unsplit = |phase| {
+                let split = Pattern::M3.split_corners(phase, 0);
+                (0..4).filter(|&j| !split[j]).map(angle).fold(0.0, f64::max)
+            };
+            if unsplit(DiagonalPhase::Rising) <= unsplit(DiagonalPhase::Falling) {
+                DiagonalPhase::Rising
+            } else {
+                DiagonalPhase::Falling
+            }
+        }
+        _ if angle(0) >= angle(1) => DiagonalPhase::Rising,
+        _ => DiagonalPhase::Falling,
     });
     let pick_m = |m_ideal: f64| match (options.size, options.pattern, options.phase) {
         (GridSize::EdgeLength(_), Pattern::M4, None) => {
@@ -445,13 +457,13 @@ pub(crate) fn ring_layout(
 }
 
 /// The most lines, polylines or nodes around a size request may give (as for explicit counts).
-pub(crate) const MAX_COUNT: usize = 5000;
+pub const MAX_COUNT: usize = 5000;
 
 /// Memory per grid node, bytes: measured on the built-in patch from 8k to 32k nodes (peak
 /// resident size of the whole `generate` command, output included).
-const BYTES_PER_NODE: f64 = 1000.0;
+pub(crate) const BYTES_PER_NODE: f64 = 1000.0;
 /// Time per grid node, seconds, on one core: measured as above.
-const SECONDS_PER_NODE: f64 = 70e-6;
+pub(crate) const SECONDS_PER_NODE: f64 = 70e-6;
 
 /// Refuses counts beyond [`MAX_COUNT`] or an estimated node count beyond the options' cap,
 /// before anything proportional to them is allocated.
@@ -461,28 +473,17 @@ pub(crate) fn check_counts(
     nodes: usize,
     options: &GridOptions,
 ) -> Result<(), GridError> {
-    let what = match options.size {
-        GridSize::EdgeLength(l) => format!("the edge length {l}"),
-        GridSize::Counts { .. } => "the counts".to_string(),
-    };
-    let fix = match options.size {
-        GridSize::EdgeLength(_) => "choose a larger edge length",
-        GridSize::Counts { .. } => "choose smaller counts",
-    };
-    if n > MAX_COUNT || m > MAX_COUNT {
-        return Err(GridError::TooLarge(format!(
-            "{what} would give n = {n}, m = {m}: each must be at most {MAX_COUNT}; {fix}"
-        )));
-    }
-    if nodes > options.max_nodes {
-        return Err(GridError::TooLarge(format!(
-            "{what} would give n = {n}, m = {m}, about {nodes} nodes (about {:.1} GB and {:.0} s \
-             on one core), above the cap of {} nodes: {fix}, or raise the cap with max_nodes \
-             (--max-nodes on the command line)",
-            nodes as f64 * BYTES_PER_NODE / 1e9,
-            nodes as f64 * SECONDS_PER_NODE,
-            options.max_nodes
-        )));
+    if n > MAX_COUNT || m > MAX_COUNT || nodes > options.max_nodes {
+        return Err(GridError::TooLarge {
+            edge_length: match options.size {
+                GridSize::EdgeLength(l) => Some(l),
+                GridSize::Counts { .. } => None,
+            },
+            n,
+            m,
+            nodes,
+            max_nodes: options.max_nodes,
+        });
     }
     Ok(())
 }

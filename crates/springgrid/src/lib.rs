@@ -33,6 +33,7 @@ mod warnings;
 pub use error::GridError;
 pub use examples::Example;
 pub use inputs::{Anchor, GridInputs, Trim};
+pub use layout::MAX_COUNT;
 pub use options::{GridOptions, GridSize, SizeControl, Topology};
 pub use pipeline::{GridResult, Resolved, Stage, generate, generate_with};
 pub use warnings::{

@@ -175,7 +175,8 @@ pub fn generate_with(
         &frame.inputs(inputs),
         &frame.options(options),
         progress,
-    )?;
+    )
+    .map_err(|e| frame.error_to_world(e))?;
     let surface = SurfaceIndex::new(&local);
     let mut warnings = check(&Checked {
         grid: &result.grid,
@@ -189,10 +190,9 @@ pub fn generate_with(
         frame,
         corners_given: options.corners != CornerSpec::Auto,
     });
-    for (stage, report) in [
-        (Stage::NodeAdjustment, &result.node_adjustment),
-        (Stage::Relaxation, &result.relaxation),
-    ] {
+    // Node adjustment's step limit is by design (the connected grid is relaxed again with
+    // its own cells); the final relaxation's is a grid that did not finish.
+    for (stage, report) in [(Stage::Relaxation, &result.relaxation)] {
         if report.iterations > 0 && !report.converged && !report.cancelled {
             warnings.push(GridWarning {
                 kind: WarningKind::StepLimit,
