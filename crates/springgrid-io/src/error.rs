@@ -38,6 +38,19 @@ pub enum IoError {
         /// What is wrong and how to fix it.
         message: String,
     },
+    /// The input passes a cap of [`crate::ReadLimits`] (bytes or elements); nothing more of it
+    /// was read.
+    TooLarge {
+        /// The file, when read from a path.
+        path: Option<PathBuf>,
+        /// The size met, the cap, and how to raise it.
+        message: String,
+    },
+    /// The path names a directory, not a file.
+    IsDirectory {
+        /// The directory.
+        path: PathBuf,
+    },
     /// The file's extension names no format this reader knows.
     UnsupportedFormat {
         /// The extension, without the dot (empty when the file has none).
@@ -63,10 +76,11 @@ impl IoError {
     /// The file the error is about, when known.
     pub fn path(&self) -> Option<&Path> {
         match self {
-            Self::Io { path, .. } => Some(path),
-            Self::Parse { path, .. } | Self::Binary { path, .. } | Self::Empty { path, .. } => {
-                path.as_deref()
-            }
+            Self::Io { path, .. } | Self::IsDirectory { path } => Some(path),
+            Self::Parse { path, .. }
+            | Self::Binary { path, .. }
+            | Self::Empty { path, .. }
+            | Self::TooLarge { path, .. } => path.as_deref(),
             Self::UnsupportedFormat { .. } | Self::Surface(_) => None,
         }
     }
@@ -74,10 +88,17 @@ impl IoError {
     /// The same error, naming `file` where it can.
     pub(crate) fn in_file(mut self, file: &Path) -> Self {
         match &mut self {
-            Self::Parse { path, .. } | Self::Binary { path, .. } | Self::Empty { path, .. } => {
+            Self::Parse { path, .. }
+            | Self::Binary { path, .. }
+            | Self::Empty { path, .. }
+            | Self::TooLarge { path, .. } => {
                 *path = Some(file.to_path_buf());
             }
-            Self::Io { .. } | Self::UnsupportedFormat { .. } | Self::Surface(_) => {}
+            Self::Io { path, .. } if path.as_os_str().is_empty() => *path = file.to_path_buf(),
+            Self::Io { .. }
+            | Self::IsDirectory { .. }
+            | Self::UnsupportedFormat { .. }
+            | Self::Surface(_) => {}
         }
         self
     }
@@ -115,6 +136,9 @@ impl fmt::Display for InFile<'_> {
 impl fmt::Display for IoError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::Io { path, source } if path.as_os_str().is_empty() => {
+                write!(f, "cannot read the input ({source})")
+            }
             Self::Io { path, source } => {
                 write!(
                     f,
@@ -132,6 +156,12 @@ impl fmt::Display for IoError {
                 offset,
                 message,
             } => write!(f, "{}byte {offset}: {message}", InFile(path)),
+            Self::TooLarge { path, message } => write!(f, "{}{message}", InFile(path)),
+            Self::IsDirectory { path } => write!(
+                f,
+                "{} is a directory, not a mesh file: give the path of an .obj, .ply or .stl file",
+                path.display()
+            ),
             Self::UnsupportedFormat { extension } if extension.is_empty() => write!(
                 f,
                 "the file has no extension, so its format is unknown: name it .obj, .ply or .stl"

@@ -7,7 +7,9 @@
 //!   ([`write_grid_obj`], [`write_mesh_obj`]), and SVG pictures of grids coloured by the
 //!   paper's quality indexes ([`grid_svg`]).
 //!
-//! Readers never panic: bad input is an [`IoError`] naming the file, the line (or byte), what
+//! Readers stream their input and stop at the caps of [`ReadLimits`] (4 GiB, ten million
+//! vertices or triangles, 1 MiB per text line), so an endless or huge input is refused in
+//! bounded memory. Readers never panic: bad input is an [`IoError`] naming the file, the line (or byte), what
 //! is wrong and how to fix it; surface validation errors pass through as
 //! [`IoError::Surface`]. Every `read_*(path)` has a `*_from_str` (or `*_from_bytes`) twin.
 //!
@@ -22,6 +24,7 @@
 
 mod colormap;
 mod error;
+mod limits;
 mod obj;
 mod ply;
 mod stl;
@@ -36,10 +39,14 @@ pub use colormap::{
     viridis,
 };
 pub use error::IoError;
+pub use limits::ReadLimits;
 pub use obj::{
     read_grid, read_grid_from_str, read_points_obj, read_points_obj_from_str, read_polylines_obj,
     read_polylines_obj_from_str, write_grid_obj, write_mesh_obj,
 };
-pub use surface::{MeshFormat, read_surface, read_surface_from_bytes, read_surface_from_str};
+pub use surface::{
+    MeshFormat, SurfaceFile, read_surface, read_surface_file, read_surface_from_bytes,
+    read_surface_from_reader, read_surface_from_str,
+};
 pub use svg::{ColourBy, SvgOptions, View, grid_svg};
 pub use weld::{weld_points, weld_tolerance};

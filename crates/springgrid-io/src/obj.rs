@@ -8,13 +8,14 @@
 //! `usemtl`, `mtllib`, free-form curves ...) is skipped; an unknown statement is an error.
 
 use std::borrow::Cow;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use std::path::Path;
 
-use springgrid_geometry::{Cell, DVec3, Grid, SurfaceMesh};
+use springgrid_geometry::{Cell, DVec3, Grid};
 
 use crate::error::{IoError, parse_error};
-use crate::surface::{build_surface, read_file};
+use crate::limits::{Limited, Lines, ReadLimits, from_io};
+use crate::surface::{SurfaceFile, build_surface};
 
 /// Statements of the OBJ specification that carry nothing springgrid needs.
 const IGNORED: &[&str] = &[
@@ -73,17 +74,42 @@ struct ObjData {
     faces: Vec<Element>,
     lines: Vec<Element>,
     points: Vec<Element>,
+    /// Triangles the faces split into, plus polyline and point vertices: what the element
+    /// cap counts.
+    elements: usize,
 }
 
 fn parse(text: &str) -> Result<ObjData, IoError> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    parse_reader(&mut text.as_bytes(), &ReadLimits::DEFAULT)
+}
+
+/// Parses OBJ statements from `reader` line by line, refusing at the caps of `limits`.
+fn parse_reader(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<ObjData, IoError> {
     let mut data = ObjData::default();
     let mut pending: Option<(usize, String)> = None;
-    for (i, raw) in text.lines().enumerate() {
-        let number = i + 1;
+    let mut lines = Lines::new(reader, limits);
+    while let Some((number, raw)) = lines.next_line()? {
+        let raw = if number == 1 {
+            raw.strip_prefix('\u{feff}')
+                .unwrap_or(&raw)
+                .to_owned()
+                .into()
+        } else {
+            raw
+        };
         let content = raw.split('#').next().unwrap_or("").trim_end();
         if let Some(head) = content.strip_suffix('\\') {
             let (_, joined) = pending.get_or_insert_with(|| (number, String::new()));
+            if joined.len() + head.len() > ReadLimits::MAX_LINE_BYTES {
+                return Err(parse_error(
+                    number,
+                    format!(
+                        "a statement continued with `\\` is longer than {} bytes: this is not a \
+                         usable OBJ file (or it is corrupt)",
+                        ReadLimits::MAX_LINE_BYTES
+                    ),
+                ));
+            }
             joined.push_str(head);
             joined.push(' ');
             continue;
@@ -95,15 +121,20 @@ fn parse(text: &str) -> Result<ObjData, IoError> {
             }
             None => (number, Cow::Borrowed(content)),
         };
-        parse_statement(line, &statement, &mut data)?;
+        parse_statement(line, &statement, &mut data, limits)?;
     }
     if let Some((first, joined)) = pending {
-        parse_statement(first, &joined, &mut data)?;
+        parse_statement(first, &joined, &mut data, limits)?;
     }
     Ok(data)
 }
 
-fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(), IoError> {
+fn parse_statement(
+    line: usize,
+    statement: &str,
+    data: &mut ObjData,
+    limits: &ReadLimits,
+) -> Result<(), IoError> {
     let mut tokens = statement.split_whitespace();
     let Some(keyword) = tokens.next() else {
         return Ok(());
@@ -135,6 +166,7 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
                     ),
                 ));
             }
+            limits.check("vertices", data.vertices.len() + 1)?;
             data.vertices.push(DVec3::from_array(xyz));
             data.vertex_lines.push(line);
         }
@@ -162,6 +194,16 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
                     format!("{what}, but this one has {}", indices.len()),
                 ));
             }
+            // Faces count as the triangles they split into.
+            data.elements += indices.len().saturating_sub(least - 1);
+            limits.check(
+                if least == 3 {
+                    "triangles"
+                } else {
+                    "polyline or point vertices"
+                },
+                data.elements,
+            )?;
             list.push(Element { line, indices });
         }
         k if IGNORED.contains(&k) => {}
@@ -277,8 +319,11 @@ fn finite_vertex(data: &ObjData, v: u32) -> Result<DVec3, IoError> {
 
 /// Reads a surface mesh from OBJ text: faces only (`l` and `p` are ignored), polygons split
 /// into fans `(0, k, k+1)`.
-pub(crate) fn read_surface_obj(text: &str) -> Result<SurfaceMesh, IoError> {
-    let data = parse(text)?;
+pub(crate) fn read_surface_obj(
+    reader: &mut impl BufRead,
+    limits: &ReadLimits,
+) -> Result<SurfaceFile, IoError> {
+    let data = parse_reader(reader, limits)?;
     check_range(&data.faces, data.vertices.len())?;
     let mut triangles = Vec::with_capacity(data.faces.len());
     for face in &data.faces {
@@ -438,10 +483,25 @@ fn read_obj_file(path: &Path) -> Result<String, IoError> {
         .extension()
         .map(|e| e.to_string_lossy().into_owned())
         .unwrap_or_default();
+    if path.is_dir() {
+        return Err(IoError::IsDirectory {
+            path: path.to_path_buf(),
+        });
+    }
     if !extension.eq_ignore_ascii_case("obj") {
         return Err(IoError::UnsupportedFormat { extension });
     }
-    Ok(String::from_utf8_lossy(&read_file(path)?).into_owned())
+    let limits = ReadLimits::DEFAULT;
+    let io = |source| IoError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    BufReader::new(Limited::new(file, limits.max_bytes))
+        .read_to_end(&mut bytes)
+        .map_err(|e| from_io(e, &limits).in_file(path))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
 /// Writes `grid` as OBJ: a header comment, one `v x y z` per node (shortest round-trip

@@ -4,10 +4,15 @@
 //! `face` element a list property `vertex_indices` (or `vertex_index`, or its only list).
 //! Other properties and elements are read past and ignored; polygons are split into fans.
 
-use springgrid_geometry::{DVec3, SurfaceMesh};
+use std::io::BufRead;
+
+use springgrid_geometry::DVec3;
+#[cfg(test)]
+use springgrid_geometry::SurfaceMesh;
 
 use crate::error::{IoError, binary_error, parse_error};
-use crate::surface::build_surface;
+use crate::limits::{Lines, ReadLimits, from_io};
+use crate::surface::{SurfaceFile, build_surface};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Encoding {
@@ -84,30 +89,23 @@ struct Header {
     encoding: Encoding,
     elements: Vec<Element>,
     /// Byte offset where the data begins.
-    data_start: usize,
+    data_start: u64,
     /// Number of header lines (ASCII data lines continue from here).
     lines: usize,
 }
 
-fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
-    let mut pos = 0;
-    let mut line = 0;
+fn parse_header(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Header, IoError> {
     let mut encoding = None;
     let mut elements: Vec<Element> = Vec::new();
+    let mut lines = Lines::new(reader, limits);
     loop {
-        if pos >= bytes.len() {
+        let last = lines.number;
+        let Some((line, text)) = lines.next_line()? else {
             return Err(parse_error(
-                line.max(1),
+                last.max(1),
                 "the PLY header has no `end_header` line: the file is truncated",
             ));
-        }
-        let end = bytes[pos..]
-            .iter()
-            .position(|&b| b == b'\n')
-            .map_or(bytes.len(), |k| pos + k);
-        let text = String::from_utf8_lossy(&bytes[pos..end]);
-        pos = (end + 1).min(bytes.len());
-        line += 1;
+        };
         let mut tokens = text.split_whitespace();
         let keyword = tokens.next().unwrap_or("");
         if line == 1 {
@@ -150,6 +148,16 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
                         format!("the element count `{count}` is not a whole number"),
                     )
                 })?;
+                let what = match *name {
+                    "vertex" => Some("vertices"),
+                    "face" => Some("faces"),
+                    _ => None,
+                };
+                if let Some(what) = what
+                    && count > limits.max_elements as u64
+                {
+                    return Err(limits.too_many(what, count, true));
+                }
                 elements.push(Element {
                     name: (*name).to_owned(),
                     count,
@@ -218,8 +226,8 @@ fn parse_header(bytes: &[u8]) -> Result<Header, IoError> {
     Ok(Header {
         encoding,
         elements,
-        data_start: pos,
-        lines: line,
+        data_start: lines.offset,
+        lines: lines.number,
     })
 }
 
@@ -240,36 +248,54 @@ impl Location {
 }
 
 /// Reads the values of the data section one by one, as f64 (exact for every PLY type).
-#[derive(Debug)]
-struct Reader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
+struct Reader<'a, R> {
+    reader: &'a mut R,
+    /// Byte offset of the next byte.
+    pos: u64,
     encoding: Encoding,
     line: usize,
+    limits: ReadLimits,
 }
 
-impl Reader<'_> {
+/// The longest ASCII PLY value, bytes (a double needs at most 24).
+const MAX_TOKEN: usize = 64;
+
+impl<R: BufRead> Reader<'_, R> {
     /// Where the next value starts.
-    fn location(&mut self) -> Location {
-        match self.encoding {
+    fn location(&mut self) -> Result<Location, IoError> {
+        Ok(match self.encoding {
             Encoding::Ascii => {
-                self.skip_whitespace();
+                self.skip_whitespace()?;
                 Location::Line(self.line)
             }
-            _ => Location::Offset(self.pos as u64),
-        }
+            _ => Location::Offset(self.pos),
+        })
     }
 
-    fn skip_whitespace(&mut self) {
-        while let Some(&c) = self.bytes.get(self.pos) {
+    fn peek(&mut self) -> Result<Option<u8>, IoError> {
+        let b = self
+            .reader
+            .fill_buf()
+            .map_err(|e| from_io(e, &self.limits))?;
+        Ok(b.first().copied())
+    }
+
+    fn bump(&mut self) {
+        self.reader.consume(1);
+        self.pos += 1;
+    }
+
+    fn skip_whitespace(&mut self) -> Result<(), IoError> {
+        while let Some(c) = self.peek()? {
             if !c.is_ascii_whitespace() {
                 break;
             }
             if c == b'\n' {
                 self.line += 1;
             }
-            self.pos += 1;
+            self.bump();
         }
+        Ok(())
     }
 
     fn read(&mut self, ty: Scalar, what: &str) -> Result<f64, IoError> {
@@ -277,18 +303,28 @@ impl Reader<'_> {
             return self.read_ascii(ty, what);
         }
         let size = ty.size();
-        let Some(raw) = self.bytes.get(self.pos..self.pos + size) else {
-            return Err(binary_error(
-                self.pos as u64,
-                format!("the file ends while reading {what}: the binary PLY is truncated"),
-            ));
-        };
         let mut b = [0u8; 8];
-        b[..size].copy_from_slice(raw);
+        let mut got = 0;
+        while got < size {
+            let available = self
+                .reader
+                .fill_buf()
+                .map_err(|e| from_io(e, &self.limits))?;
+            if available.is_empty() {
+                return Err(binary_error(
+                    self.pos,
+                    format!("the file ends while reading {what}: the binary PLY is truncated"),
+                ));
+            }
+            let k = available.len().min(size - got);
+            b[got..got + k].copy_from_slice(&available[..k]);
+            self.reader.consume(k);
+            got += k;
+        }
         if self.encoding == Encoding::BigEndian {
             b[..size].reverse();
         }
-        self.pos += size;
+        self.pos += size as u64;
         Ok(match ty {
             Scalar::I8 => f64::from(b[0] as i8),
             Scalar::U8 => f64::from(b[0]),
@@ -302,22 +338,22 @@ impl Reader<'_> {
     }
 
     fn read_ascii(&mut self, ty: Scalar, what: &str) -> Result<f64, IoError> {
-        self.skip_whitespace();
-        let start = self.pos;
-        while self
-            .bytes
-            .get(self.pos)
-            .is_some_and(|c| !c.is_ascii_whitespace())
-        {
-            self.pos += 1;
+        self.skip_whitespace()?;
+        let mut token = Vec::new();
+        while let Some(c) = self.peek()? {
+            if c.is_ascii_whitespace() || token.len() > MAX_TOKEN {
+                break;
+            }
+            token.push(c);
+            self.bump();
         }
-        if start == self.pos {
+        if token.is_empty() {
             return Err(parse_error(
                 self.line,
                 format!("the file ends while reading {what}: the PLY is truncated"),
             ));
         }
-        let token = String::from_utf8_lossy(&self.bytes[start..self.pos]);
+        let token = String::from_utf8_lossy(&token);
         let value = if ty.is_integer() {
             token.parse::<i64>().ok().map(|v| v as f64)
         } else {
@@ -345,8 +381,19 @@ fn as_index(x: f64) -> Option<u32> {
     (x >= 0.0 && x <= f64::from(u32::MAX) && x.fract() == 0.0).then_some(x as u32)
 }
 
+/// [`read_surface_ply_from`] on bytes in memory, with the default limits.
+#[cfg(test)]
 pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
-    let header = parse_header(bytes)?;
+    read_surface_ply_from(&mut &bytes[..], &ReadLimits::DEFAULT).map(|f| f.mesh)
+}
+
+/// Reads a PLY from `reader`, streamed; a declared vertex or face count above the cap is
+/// refused from the header.
+pub(crate) fn read_surface_ply_from(
+    reader: &mut impl BufRead,
+    limits: &ReadLimits,
+) -> Result<SurfaceFile, IoError> {
+    let header = parse_header(reader, limits)?;
     let vertex_element = header.elements.iter().find(|e| e.name == "vertex");
     let vertex_count = vertex_element.map_or(0, |e| e.count);
     // Where x, y, z sit among the vertex properties.
@@ -384,13 +431,14 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
     }
 
     let mut reader = Reader {
-        bytes,
+        reader,
         pos: header.data_start,
         encoding: header.encoding,
         line: header.lines + 1,
+        limits: *limits,
     };
-    // The data cannot hold more values than bytes: cap allocations by that.
-    let cap = |count: u64| count.min(bytes.len() as u64) as usize;
+    // Reserve no more than a million ahead of the data that fills it.
+    let cap = |count: u64| count.min(1 << 20) as usize;
     let mut positions = Vec::new();
     let mut triangles = Vec::new();
     for e in &header.elements {
@@ -408,7 +456,7 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
         let mut values = [0.0; 3];
         let mut polygon: Vec<u32> = Vec::new();
         for item in 0..e.count {
-            let mut face_at = reader.location();
+            let mut face_at = reader.location()?;
             for (k, p) in e.properties.iter().enumerate() {
                 match p {
                     Property::Scalar { name, ty } => {
@@ -422,7 +470,7 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
                         count,
                         item: item_ty,
                     } => {
-                        let at = reader.location();
+                        let at = reader.location()?;
                         let n = reader.read(*count, name)?;
                         let Some(n) = as_index(n) else {
                             return Err(at.error(format!(
@@ -435,7 +483,7 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
                             face_at = at;
                         }
                         for _ in 0..n {
-                            let at = reader.location();
+                            let at = reader.location()?;
                             let v = reader.read(*item_ty, name)?;
                             if keep {
                                 match as_index(v).filter(|&v| u64::from(v) < vertex_count) {
@@ -471,6 +519,7 @@ pub(crate) fn read_surface_ply(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
                 for k in 1..polygon.len() - 1 {
                     triangles.push([polygon[0], polygon[k], polygon[k + 1]]);
                 }
+                limits.check("triangles", triangles.len())?;
             }
         }
     }

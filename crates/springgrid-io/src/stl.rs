@@ -2,10 +2,15 @@
 //! so coincident corners are welded ([`crate::weld_points`], with [`crate::weld_tolerance`])
 //! to recover which triangles share edges.
 
-use springgrid_geometry::{DVec3, SurfaceMesh};
+use std::io::{BufRead, Cursor, Read};
+
+use springgrid_geometry::DVec3;
+#[cfg(test)]
+use springgrid_geometry::SurfaceMesh;
 
 use crate::error::{IoError, binary_error, parse_error};
-use crate::surface::build_surface;
+use crate::limits::{Lines, ReadLimits, from_io};
+use crate::surface::{SurfaceFile, build_surface};
 use crate::weld::{weld_points, weld_tolerance};
 
 /// Bytes before the first facet of a binary STL: an 80-byte header and a `u32` count.
@@ -13,11 +18,55 @@ const BINARY_HEADER: usize = 84;
 /// Bytes per binary facet: normal and three corners as 12 `f32`, and a `u16` attribute.
 const BINARY_FACET: usize = 50;
 
+/// [`read_surface_stl_from`] on bytes in memory, with the default limits.
+#[cfg(test)]
 pub(crate) fn read_surface_stl(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
-    let corners = if is_binary(bytes) {
-        parse_binary(bytes)?
-    } else {
-        parse_ascii(bytes)?
+    read_surface_stl_from(&mut &bytes[..], &ReadLimits::DEFAULT).map(|f| f.mesh)
+}
+
+/// Reads an STL from `reader`, streamed.
+///
+/// Binary when the size matches the facet count exactly (some binary headers begin with
+/// `solid` too), or when the input does not begin with `solid`. To tell the two apart
+/// without knowing the size, an input beginning with `solid` whose count is within the cap
+/// is buffered up to the size that count gives; an ASCII file's count bytes are text, which
+/// reads as more than 167 million, so an ASCII file is never buffered under the default cap.
+pub(crate) fn read_surface_stl_from(
+    reader: &mut impl BufRead,
+    limits: &ReadLimits,
+) -> Result<SurfaceFile, IoError> {
+    let mut head = Vec::with_capacity(BINARY_HEADER);
+    reader
+        .take(BINARY_HEADER as u64)
+        .read_to_end(&mut head)
+        .map_err(|e| from_io(e, limits))?;
+    let start = head
+        .iter()
+        .position(|b| !b.is_ascii_whitespace())
+        .unwrap_or(head.len());
+    let solid = head[start..]
+        .get(..5)
+        .is_some_and(|s| s.eq_ignore_ascii_case(b"solid"));
+    let count = binary_count(&head);
+    let corners = match (solid, count) {
+        (false, _) => parse_binary(&head, reader, limits)?,
+        (true, Some(c)) if (c as usize) <= limits.max_elements => {
+            let body_len = BINARY_FACET as u64 * u64::from(c);
+            let mut body = Vec::new();
+            reader
+                .take(body_len + 1)
+                .read_to_end(&mut body)
+                .map_err(|e| from_io(e, limits))?;
+            if body.len() as u64 == body_len {
+                parse_binary(&head, &mut &body[..], limits)?
+            } else {
+                parse_ascii(
+                    &mut Cursor::new(head).chain(Cursor::new(body)).chain(reader),
+                    limits,
+                )?
+            }
+        }
+        (true, _) => parse_ascii(&mut Cursor::new(head).chain(reader), limits)?,
     };
     if corners.is_empty() {
         return Err(IoError::Empty {
@@ -30,64 +79,69 @@ pub(crate) fn read_surface_stl(bytes: &[u8]) -> Result<SurfaceMesh, IoError> {
     build_surface(positions, triangles)
 }
 
-/// Binary when the size matches the facet count exactly (some binary headers begin with
-/// `solid` too), or when the file does not begin with `solid`.
-fn is_binary(bytes: &[u8]) -> bool {
-    let exact = binary_count(bytes).is_some_and(|count| {
-        BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count) == bytes.len() as u64
-    });
-    if exact {
-        return true;
-    }
-    let start = bytes
-        .iter()
-        .position(|b| !b.is_ascii_whitespace())
-        .unwrap_or(bytes.len());
-    !bytes[start..]
-        .get(..5)
-        .is_some_and(|s| s.eq_ignore_ascii_case(b"solid"))
-}
-
 fn binary_count(bytes: &[u8]) -> Option<u32> {
     let c = bytes.get(80..84)?;
     Some(u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
 }
 
-/// The corners of every facet, three per facet. Bytes after the last facet are ignored.
-fn parse_binary(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
-    let Some(count) = binary_count(bytes) else {
+/// Reads into `buf` until it is full or the input ends; the count read.
+fn read_full(reader: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut got = 0;
+    while got < buf.len() {
+        match reader.read(&mut buf[got..]) {
+            Ok(0) => break,
+            Ok(k) => got += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(got)
+}
+
+/// The corners of every facet, three per facet, after the 84-byte `head`. Bytes after the
+/// last facet are not read.
+fn parse_binary(
+    head: &[u8],
+    reader: &mut impl Read,
+    limits: &ReadLimits,
+) -> Result<Vec<DVec3>, IoError> {
+    let Some(count) = binary_count(head) else {
         return Err(binary_error(
             0,
             format!(
                 "a binary STL has an 84-byte header, but the file has only {} bytes",
-                bytes.len()
+                head.len()
             ),
         ));
     };
-    let needed = BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count);
-    if (bytes.len() as u64) < needed {
-        return Err(binary_error(
-            bytes.len() as u64,
-            format!(
-                "the binary STL declares {count} triangles ({needed} bytes), but the file has only {} bytes: \
-                 it is truncated",
-                bytes.len()
-            ),
-        ));
+    if count as usize > limits.max_elements {
+        return Err(limits.too_many("triangles", u64::from(count), true));
     }
-    let f32_at = |at: usize| {
-        f64::from(f32::from_le_bytes([
-            bytes[at],
-            bytes[at + 1],
-            bytes[at + 2],
-            bytes[at + 3],
-        ]))
-    };
+    let needed = BINARY_HEADER as u64 + BINARY_FACET as u64 * u64::from(count);
     let mut corners = Vec::with_capacity(3 * count as usize);
-    for t in 0..count as usize {
-        let facet = BINARY_HEADER + t * BINARY_FACET;
+    let mut facet = [0u8; BINARY_FACET];
+    for t in 0..u64::from(count) {
+        let got = read_full(reader, &mut facet).map_err(|e| from_io(e, limits))?;
+        if got < BINARY_FACET {
+            let size = BINARY_HEADER as u64 + BINARY_FACET as u64 * t + got as u64;
+            return Err(binary_error(
+                size,
+                format!(
+                    "the binary STL declares {count} triangles ({needed} bytes), but the file has only {size} bytes: \
+                     it is truncated"
+                ),
+            ));
+        }
+        let f32_at = |at: usize| {
+            f64::from(f32::from_le_bytes([
+                facet[at],
+                facet[at + 1],
+                facet[at + 2],
+                facet[at + 3],
+            ]))
+        };
         for k in 0..3 {
-            let at = facet + 12 + 12 * k;
+            let at = 12 + 12 * k;
             corners.push(DVec3::new(f32_at(at), f32_at(at + 4), f32_at(at + 8)));
         }
     }
@@ -104,14 +158,13 @@ enum State {
 
 /// The corners of every facet of an ASCII STL, three per triangle (loops of more than three
 /// vertices split into fans). Keywords are case-insensitive; `endsolid` may be missing.
-fn parse_ascii(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
-    let text = String::from_utf8_lossy(bytes);
+fn parse_ascii(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Vec<DVec3>, IoError> {
     let mut corners = Vec::new();
     let mut state = State::Outside;
     let mut lp: Vec<DVec3> = Vec::new();
     let mut last_line = 0;
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
+    let mut lines = Lines::new(reader, limits);
+    while let Some((line, raw)) = lines.next_line()? {
         last_line = line;
         let mut tokens = raw.split_whitespace();
         let Some(keyword) = tokens.next() else {
@@ -162,6 +215,12 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
                         format!("a corner is `vertex x y z`, but this one has {count} numbers"),
                     ));
                 }
+                if lp.len() >= ReadLimits::MAX_LINE_BYTES {
+                    return Err(parse_error(
+                        line,
+                        "a facet loop has more than a million corners: the ASCII STL is malformed",
+                    ));
+                }
                 lp.push(DVec3::from_array(xyz));
                 State::InLoop
             }
@@ -175,6 +234,7 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<DVec3>, IoError> {
                 for k in 1..lp.len() - 1 {
                     corners.extend([lp[0], lp[k], lp[k + 1]]);
                 }
+                limits.check("triangles", corners.len() / 3)?;
                 State::InFacet
             }
             (State::InLoop, _) => return Err(unexpected("`vertex` or `endloop`")),

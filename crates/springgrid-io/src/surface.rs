@@ -1,11 +1,22 @@
 //! Reading the architect's surface mesh from OBJ, PLY or STL, picked by the file extension.
 
+use std::io::{BufReader, Read};
 use std::path::Path;
 
 use springgrid_geometry::{DVec3, SurfaceError, SurfaceMesh};
 
 use crate::error::IoError;
+use crate::limits::{Limited, ReadLimits};
 use crate::{obj, ply, stl};
+
+/// A surface mesh as read from a file, with what the reader changed.
+#[derive(Debug, Clone)]
+pub struct SurfaceFile {
+    /// The validated surface.
+    pub mesh: SurfaceMesh,
+    /// Vertices no face uses, dropped (LSCM cannot place them).
+    pub unused_vertices: usize,
+}
 
 /// The surface mesh formats [`read_surface`] knows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -52,9 +63,54 @@ impl MeshFormat {
 /// # Runtime
 /// Linear in the file size, plus `O(F log F)` validation.
 pub fn read_surface(path: &Path) -> Result<SurfaceMesh, IoError> {
+    read_surface_file(path, &ReadLimits::DEFAULT).map(|f| f.mesh)
+}
+
+/// [`read_surface`] within `limits`, also saying how many unused vertices were dropped.
+///
+/// The file is streamed: a file longer than [`ReadLimits::max_bytes`] is refused before it is
+/// read, and one that declares or holds more than [`ReadLimits::max_elements`] vertices or
+/// triangles as soon as the count passes the cap.
+///
+/// # Errors
+/// As [`read_surface`], plus [`IoError::IsDirectory`] for a directory and
+/// [`IoError::TooLarge`] past a cap.
+pub fn read_surface_file(path: &Path, limits: &ReadLimits) -> Result<SurfaceFile, IoError> {
+    if path.is_dir() {
+        return Err(IoError::IsDirectory {
+            path: path.to_path_buf(),
+        });
+    }
     let format = MeshFormat::from_path(path)?;
-    let bytes = read_file(path)?;
-    read_surface_from_bytes(&bytes, format).map_err(|e| e.in_file(path))
+    let file = std::fs::File::open(path).map_err(|source| IoError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    if let Ok(meta) = file.metadata()
+        && meta.is_file()
+        && meta.len() > limits.max_bytes
+    {
+        return Err(limits.too_many_bytes(Some(meta.len())).in_file(path));
+    }
+    read_surface_from_reader(file, format, limits).map_err(|e| e.in_file(path))
+}
+
+/// [`read_surface_file`] from any reader (a pipe, a socket, an archive member): streamed, in
+/// memory bounded by `limits`, whatever the reader gives.
+///
+/// # Errors
+/// As [`read_surface_file`], with no path in the messages.
+pub fn read_surface_from_reader(
+    reader: impl Read,
+    format: MeshFormat,
+    limits: &ReadLimits,
+) -> Result<SurfaceFile, IoError> {
+    let mut r = BufReader::with_capacity(1 << 16, Limited::new(reader, limits.max_bytes));
+    match format {
+        MeshFormat::Obj => obj::read_surface_obj(&mut r, limits),
+        MeshFormat::Ply => ply::read_surface_ply_from(&mut r, limits),
+        MeshFormat::Stl => stl::read_surface_stl_from(&mut r, limits),
+    }
 }
 
 /// [`read_surface`] from the bytes of a file.
@@ -62,11 +118,7 @@ pub fn read_surface(path: &Path) -> Result<SurfaceMesh, IoError> {
 /// # Errors
 /// As [`read_surface`], without [`IoError::Io`] and with no path in the messages.
 pub fn read_surface_from_bytes(bytes: &[u8], format: MeshFormat) -> Result<SurfaceMesh, IoError> {
-    match format {
-        MeshFormat::Obj => obj::read_surface_obj(&String::from_utf8_lossy(bytes)),
-        MeshFormat::Ply => ply::read_surface_ply(bytes),
-        MeshFormat::Stl => stl::read_surface_stl(bytes),
-    }
+    read_surface_from_reader(bytes, format, &ReadLimits::DEFAULT).map(|f| f.mesh)
 }
 
 /// [`read_surface`] from the text of a file (OBJ, ASCII PLY or ASCII STL).
@@ -83,19 +135,11 @@ pub fn read_surface_from_str(text: &str, format: MeshFormat) -> Result<SurfaceMe
     read_surface_from_bytes(text.as_bytes(), format)
 }
 
-/// The whole file, or [`IoError::Io`] naming it.
-pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, IoError> {
-    std::fs::read(path).map_err(|source| IoError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
-}
-
 /// Drops unused vertices, validates, and reports vertex numbers in the caller's numbering.
 pub(crate) fn build_surface(
     positions: Vec<DVec3>,
     triangles: Vec<[u32; 3]>,
-) -> Result<SurfaceMesh, IoError> {
+) -> Result<SurfaceFile, IoError> {
     if triangles.is_empty() {
         return Err(IoError::Empty {
             path: None,
@@ -110,8 +154,14 @@ pub(crate) fn build_surface(
             }
         }
     }
-    if used.iter().all(|&u| u) {
-        return SurfaceMesh::new(positions, triangles).map_err(IoError::Surface);
+    let unused_vertices = used.iter().filter(|&&u| !u).count();
+    if unused_vertices == 0 {
+        return SurfaceMesh::new(positions, triangles)
+            .map(|mesh| SurfaceFile {
+                mesh,
+                unused_vertices,
+            })
+            .map_err(IoError::Surface);
     }
     let mut new_index = vec![u32::MAX; positions.len()];
     let mut kept = Vec::new();
@@ -127,7 +177,12 @@ pub(crate) fn build_surface(
         .iter()
         .map(|t| t.map(|v| new_index.get(v as usize).copied().unwrap_or(v)))
         .collect();
-    SurfaceMesh::new(compact, triangles).map_err(|e| IoError::Surface(renumber(e, &kept)))
+    SurfaceMesh::new(compact, triangles)
+        .map(|mesh| SurfaceFile {
+            mesh,
+            unused_vertices,
+        })
+        .map_err(|e| IoError::Surface(renumber(e, &kept)))
 }
 
 /// `e` with its vertex numbers mapped back through `kept` (new index -> original index).
@@ -202,7 +257,9 @@ mod tests {
     fn unused_vertices_are_dropped_and_errors_keep_file_numbers() {
         // Vertex 0 is a stray point; the triangle uses 1, 2, 3.
         let p = vec![DVec3::splat(9.0), DVec3::ZERO, DVec3::X, DVec3::Y];
-        let mesh = build_surface(p.clone(), vec![[1, 2, 3]]).unwrap();
+        let file = build_surface(p.clone(), vec![[1, 2, 3]]).unwrap();
+        assert_eq!(file.unused_vertices, 1);
+        let mesh = file.mesh;
         assert_eq!(mesh.positions(), &p[1..]);
         assert_eq!(mesh.triangles(), &[[0, 1, 2]]);
         let mut bad = p;

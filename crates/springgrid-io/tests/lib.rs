@@ -2,4 +2,5 @@
 
 mod files;
 mod garbled;
+mod limits;
 mod pipeline;

@@ -2,7 +2,7 @@ use super::*;
 use crate::MeshFormat;
 use crate::surface::read_surface_from_str;
 use crate::test_files::{obj, saddle, square};
-use springgrid_geometry::SurfaceError;
+use springgrid_geometry::{SurfaceError, SurfaceMesh};
 
 fn surface(text: &str) -> Result<SurfaceMesh, IoError> {
     read_surface_from_str(text, MeshFormat::Obj)

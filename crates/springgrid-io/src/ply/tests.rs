@@ -131,5 +131,15 @@ fn huge_declared_counts_fail_without_allocating() {
     let text = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n\
                 property float y\nproperty float z\nelement face 4000000000\nproperty list uint uint vertex_indices\nend_header\n";
     let e = read_surface_ply(text.as_bytes()).unwrap_err();
+    // Refused from the header, naming the cap and the option that raises it.
+    assert!(matches!(e, IoError::TooLarge { .. }), "{e:?}");
+    assert!(
+        e.to_string().contains("declares 4000000000 vertices")
+            && e.to_string().contains("--max-input-elements"),
+        "{e}"
+    );
+    // Under the cap, the missing data is a truncation.
+    let text = text.replace("4000000000", "4000000");
+    let e = read_surface_ply(text.as_bytes()).unwrap_err();
     assert!(matches!(e, IoError::Binary { .. }), "{e:?}");
 }
