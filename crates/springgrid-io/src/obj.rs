@@ -188,10 +188,15 @@ fn parse_statement(
                 ),
                 _ => (&mut data.faces, 3, "a face needs at least three vertices"),
             };
+            let fix = match keyword {
+                "l" => "give the polyline its points, or remove the line",
+                "p" => "name the point's vertex, or remove the line",
+                _ => "remove the face or give it all its corners",
+            };
             if indices.len() < least {
                 return Err(parse_error(
                     line,
-                    format!("{what}, but this one has {}", indices.len()),
+                    format!("{what}, but this one has {}: {fix}", indices.len()),
                 ));
             }
             // Faces count as the triangles they split into.
@@ -249,7 +254,8 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
             return Err(parse_error(
                 line,
                 format!(
-                    "the relative index {index} reaches before the first vertex (only {so_far} vertices precede this line)"
+                    "the relative index {index} reaches before the first vertex (only {so_far} vertices precede this line): \
+                     negative indices count back from the last `v` above the element"
                 ),
             ));
         }
@@ -264,7 +270,8 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
         parse_error(
             line,
             format!(
-                "vertex index {index} is too large (at most {} vertices are supported)",
+                "vertex index {index} is too large (at most {} vertices are supported): check \
+                 the index, which counts from 1",
                 u32::MAX
             ),
         )

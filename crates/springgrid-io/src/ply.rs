@@ -145,7 +145,10 @@ fn parse_header(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Header
                 let count: u64 = count.parse().map_err(|_| {
                     parse_error(
                         line,
-                        format!("the element count `{count}` is not a whole number"),
+                        format!(
+                            "the element count `{count}` is not a whole number: write \
+                             `element <name> <count>`"
+                        ),
                     )
                 })?;
                 let what = match *name {
@@ -186,7 +189,8 @@ fn parse_header(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Header
                         if !count.is_integer() {
                             return Err(parse_error(
                                 line,
-                                "a list's count type must be an integer type",
+                                "a list's count type must be an integer type: write \
+                                 `property list uchar int vertex_indices`",
                             ));
                         }
                         Property::List {
@@ -213,7 +217,8 @@ fn parse_header(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Header
                 return Err(parse_error(
                     line,
                     format!(
-                        "unknown PLY header line `{}`",
+                        "unknown PLY header line `{}`: expected `format`, `element`, \
+                         `property`, `comment` or `end_header` (is this really a PLY file?)",
                         other.chars().take(24).collect::<String>().escape_debug()
                     ),
                 ));
@@ -221,7 +226,11 @@ fn parse_header(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Header
         }
     }
     let Some(encoding) = encoding else {
-        return Err(parse_error(2, "the PLY header has no `format` line"));
+        return Err(parse_error(
+            2,
+            "the PLY header has no `format` line: add `format ascii 1.0` (or \
+             `binary_little_endian 1.0`) after `ply`",
+        ));
     };
     Ok(Header {
         encoding,
@@ -368,7 +377,8 @@ impl<R: BufRead> Reader<'_, R> {
             parse_error(
                 self.line,
                 format!(
-                    "`{}` is not {kind} ({what})",
+                    "`{}` is not {kind} ({what}): the data does not match the header's \
+                     properties (is the file corrupt?)",
                     token.chars().take(24).collect::<String>().escape_debug()
                 ),
             )
@@ -426,7 +436,8 @@ pub(crate) fn read_surface_ply_from(
     if let Some((e, None)) = face_list {
         return Err(parse_error(
             e.line,
-            "the face element has no `vertex_indices` list property",
+            "the face element has no `vertex_indices` list property: give it \
+             `property list uchar int vertex_indices`",
         ));
     }
 
@@ -490,8 +501,8 @@ pub(crate) fn read_surface_ply_from(
                                     Some(v) => polygon.push(v),
                                     None => {
                                         return Err(at.error(format!(
-                                            "face {item} names vertex {v}, but the file has {vertex_count} vertices \
-                                             (PLY indices count from 0)"
+                                            "face {item} names vertex {v}, but the file has {vertex_count} vertices: \
+                                             check the face's indices, which count from 0"
                                         )));
                                     }
                                 }
@@ -506,7 +517,8 @@ pub(crate) fn read_surface_ply_from(
             if face_property.is_some() {
                 if polygon.len() < 3 {
                     return Err(face_at.error(format!(
-                        "face {item} has {} vertices: a face needs at least three",
+                        "face {item} has {} vertices: a face needs at least three; remove it \
+                         or give it all its corners",
                         polygon.len()
                     )));
                 }

@@ -109,7 +109,8 @@ fn parse_binary(
         return Err(binary_error(
             0,
             format!(
-                "a binary STL has an 84-byte header, but the file has only {} bytes",
+                "a binary STL has an 84-byte header, but the file has only {} bytes: it is \
+                 truncated, or not an STL file",
                 head.len()
             ),
         ));
@@ -212,7 +213,10 @@ fn parse_ascii(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Vec<DVe
                 if count != 3 {
                     return Err(parse_error(
                         line,
-                        format!("a corner is `vertex x y z`, but this one has {count} numbers"),
+                        format!(
+                            "a corner is `vertex x y z`, but this one has {count} numbers: \
+                             fix the line (is the file truncated?)"
+                        ),
                     ));
                 }
                 if lp.len() >= ReadLimits::MAX_LINE_BYTES {
@@ -228,7 +232,11 @@ fn parse_ascii(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<Vec<DVe
                 if lp.len() < 3 {
                     return Err(parse_error(
                         line,
-                        format!("a facet needs three corners, but this one has {}", lp.len()),
+                        format!(
+                            "a facet needs three corners, but this one has {}: remove the \
+                             facet or export the mesh again",
+                            lp.len()
+                        ),
                     ));
                 }
                 for k in 1..lp.len() - 1 {
