@@ -11,7 +11,7 @@ use springgrid::{Example, Pattern, SpringCoefficients};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
-    /// No progress on stderr.
+    /// No progress on stderr (warnings are still printed: they are about the result).
     #[arg(long, short, global = true)]
     pub quiet: bool,
 }
@@ -19,12 +19,17 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Generate a grid on a surface mesh (OBJ, PLY or STL) or a built-in example.
+    #[command(allow_negative_numbers = true)]
     Generate(Box<GenerateArgs>),
     /// Flatten a surface mesh by LSCM alone and report the angle distortion.
     Flatten(FlattenArgs),
+    /// Write a built-in example's surface mesh as OBJ, with its trims as `l` loops, to try
+    /// file input with.
+    Example(ExampleArgs),
     /// The quality indexes of any triangle, quad or mixed grid given as OBJ.
     Quality(QualityArgs),
     /// Every pattern and the plain mapping grid on a built-in example, as a table.
+    #[command(allow_negative_numbers = true)]
     Compare(CompareArgs),
 }
 
@@ -85,9 +90,7 @@ pub enum ColourArg {
 pub struct GenerateArgs {
     /// Surface mesh (.obj, .ply or .stl). Without it, the example is used.
     pub input: Option<PathBuf>,
-    /// Built-in example used when no INPUT is given: patch, waist, sunvalley, patch-hole,
-    /// patch-outline, sunvalley-trimmed (the last three bring their own trims).
-    #[arg(long, default_value = "patch", value_parser = parse_example)]
+    #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help())]
     pub example: Example,
     /// Patch, ring or three-sided; auto takes two boundary loops as a ring, one with three
     /// corners as three-sided, else a patch.
@@ -109,21 +112,32 @@ pub struct GenerateArgs {
     #[arg(long)]
     pub keep_trim_corners: bool,
     /// Factor on k_g for rings (weak uniform-length pull, so cells grade with the ring).
-    #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_RING_GRID_EDGE)]
+    #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_RING_GRID_EDGE,
+          value_parser = non_negative)]
     pub ring_grid_edge: f64,
     /// Node-connection pattern: m1, m2 quads; m3, m4 triangles.
     #[arg(long, value_enum, default_value = "m4")]
     pub pattern: PatternArg,
     /// Interior lines between the divided pair of sides (with --m).
-    #[arg(long, requires = "m", conflicts_with = "edge_length")]
+    #[arg(long, requires = "m", conflicts_with = "edge_length", value_parser = count)]
     pub n: Option<usize>,
     /// Interior polylines across them (with --n).
-    #[arg(long, requires = "n")]
+    #[arg(long, requires = "n", value_parser = count)]
     pub m: Option<usize>,
-    /// Target mean edge length, model units (default: the example's, or for an input file
-    /// the length that gives about 2,000 nodes).
-    #[arg(long)]
+    /// Target mean edge length, model units, finite and positive (default: the example's,
+    /// or for an input file the length that gives about 2,000 nodes by the surface's area).
+    #[arg(long, value_parser = positive)]
     pub edge_length: Option<f64>,
+    /// The most grid nodes a request may give; a larger one is refused before anything is
+    /// allocated, with its estimate of nodes, memory and time.
+    #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_MAX_NODES,
+          value_parser = at_least_one)]
+    pub max_nodes: usize,
+    /// Exit with status 3 (after writing the grid) when the result has warnings.
+    #[arg(long)]
+    pub strict_warnings: bool,
+    #[command(flatten)]
+    pub input_limits: InputLimitArgs,
     /// Patch corners: auto, or four boundary vertex indices i,j,k,l (0-based).
     #[arg(long, default_value = "auto")]
     pub corners: String,
@@ -154,39 +168,62 @@ pub struct GenerateArgs {
 #[derive(Debug, Args, Clone)]
 pub struct SpringArgs {
     /// Grid-edge spring coefficient k_g (paper range 260-300).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_G)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_G, value_parser = positive)]
     pub k_g: f64,
     /// Face-edge spring coefficient k_f (paper range 260-300).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_F)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_F, value_parser = positive)]
     pub k_f: f64,
     /// Visual spring coefficient k_v (paper range 260-300).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_V)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_V, value_parser = positive)]
     pub k_v: f64,
     /// Drag coefficient (paper range 25-30).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_DRAG)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_DRAG, value_parser = positive)]
     pub drag: f64,
-    /// Grid-edge slack factor f_g (Eq. 2).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_F_G)]
+    /// Grid-edge slack factor f_g (Eq. 2: slack e_g = f_g times the mean edge), strictly
+    /// between 0 and 1.
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_F_G, value_parser = slack_factor)]
     pub f_g: f64,
     /// Fairness spring coefficient (beyond the paper; 0 turns it off).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_FAIR)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_FAIR, value_parser = non_negative)]
     pub k_fair: f64,
     /// Use the paper's constraint springs (k_s, k_c, k_p) instead of exact projection onto
     /// the surface, the sides and the corners.
     #[arg(long)]
     pub soft_constraints: bool,
     /// Surface constraint spring coefficient k_s (with --soft-constraints; paper 2800-3200).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_S)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_S, value_parser = positive)]
     pub k_s: f64,
     /// Curve constraint spring coefficient k_c (with --soft-constraints; paper 2800-3200).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_C)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_C, value_parser = positive)]
     pub k_c: f64,
     /// Point constraint spring coefficient k_p (with --soft-constraints; paper 8000-10000).
-    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_P)]
+    #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_P, value_parser = positive)]
     pub k_p: f64,
-    /// Maximum Verlet steps of the final relaxation.
-    #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS)]
+    /// Maximum Verlet steps of the final relaxation, 1 to 1,000,000.
+    #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS,
+          value_parser = iterations)]
     pub max_iterations: usize,
+}
+
+/// The caps of the surface mesh reader (they bound memory and time whatever the file holds).
+#[derive(Debug, Args, Clone)]
+pub struct InputLimitArgs {
+    /// The largest input file read, MB.
+    #[arg(long, default_value_t = springgrid_io::ReadLimits::DEFAULT_MAX_BYTES >> 20,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_input_mb: u64,
+    /// The most vertices, and the most triangles, an input file may hold.
+    #[arg(long, default_value_t = springgrid_io::ReadLimits::DEFAULT_MAX_ELEMENTS,
+          value_parser = at_least_one)]
+    pub max_input_elements: usize,
+}
+
+impl InputLimitArgs {
+    pub fn limits(&self) -> springgrid_io::ReadLimits {
+        springgrid_io::ReadLimits::DEFAULT
+            .with_max_bytes(self.max_input_mb.saturating_mul(1 << 20))
+            .with_max_elements(self.max_input_elements)
+    }
 }
 
 #[derive(Debug, Args)]
@@ -194,6 +231,19 @@ pub struct FlattenArgs {
     /// Surface mesh (.obj, .ply or .stl).
     pub input: PathBuf,
     /// Where to write the planar mesh (OBJ, z = 0).
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub input_limits: InputLimitArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct ExampleArgs {
+    /// The built-in example.
+    #[arg(value_parser = parse_example, help = example_help())]
+    pub example: Example,
+    /// Where to write its surface mesh (OBJ); its trims, if any, go beside it as
+    /// `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l` loops.
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -209,11 +259,10 @@ pub struct QualityArgs {
 
 #[derive(Debug, Args)]
 pub struct CompareArgs {
-    /// Built-in example.
-    #[arg(long, default_value = "patch", value_parser = parse_example)]
+    #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help())]
     pub example: Example,
-    /// Target mean edge length (default: the example's).
-    #[arg(long)]
+    /// Target mean edge length, finite and positive (default: the example's).
+    #[arg(long, value_parser = positive)]
     pub edge_length: Option<f64>,
     /// Output folder for one picture per grid.
     #[arg(long, default_value = "out/compare")]
@@ -222,4 +271,86 @@ pub struct CompareArgs {
 
 fn parse_example(s: &str) -> Result<Example, String> {
     s.parse()
+}
+
+/// The `--example` help, listing every built-in example.
+fn example_help() -> String {
+    let trimmed: Vec<&str> = Example::ALL
+        .iter()
+        .filter(|e| !e.trims().is_empty())
+        .map(|e| e.name())
+        .collect();
+    format!(
+        "Built-in example used when no INPUT is given: {} ({} bring their own trims)",
+        Example::ALL.map(Example::name).join(", "),
+        trimmed.join(", ")
+    )
+}
+
+fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .map_err(|_| format!("`{s}` is not a number"))
+}
+
+/// A finite number above 0.
+fn positive(s: &str) -> Result<f64, String> {
+    let x = number(s)?;
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be finite and positive, not {s}"))
+    }
+}
+
+/// A finite number, 0 or more.
+fn non_negative(s: &str) -> Result<f64, String> {
+    let x = number(s)?;
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be finite and 0 or more, not {s}"))
+    }
+}
+
+/// `f_g`, strictly inside (0, 1): the grid-edge springs are slack at `f_g` times the mean
+/// edge (Eq. 2), so they pull; at 1 or above they push the grid off the surface.
+fn slack_factor(s: &str) -> Result<f64, String> {
+    let x = number(s)?;
+    if x > 0.0 && x < 1.0 {
+        Ok(x)
+    } else {
+        Err(format!(
+            "f_g must be strictly between 0 and 1 (Eq. 2: the grid-edge springs' slack length is \
+             f_g times the mean edge; the paper's default is {}), not {s}",
+            SpringCoefficients::DEFAULT_F_G
+        ))
+    }
+}
+
+/// The most relaxation steps accepted.
+pub const MAX_ITERATIONS: usize = 1_000_000;
+
+fn iterations(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<i128>() {
+        Ok(n) if (1..=MAX_ITERATIONS as i128).contains(&n) => Ok(n as usize),
+        Ok(_) => Err(format!(
+            "must be between 1 and {MAX_ITERATIONS} (a relaxation converges in a few hundred \
+             steps), not {s}"
+        )),
+        Err(_) => Err(format!("`{s}` is not a whole number")),
+    }
+}
+
+fn at_least_one(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<i128>() {
+        Ok(n) if n >= 1 && n <= usize::MAX as i128 => Ok(n as usize),
+        Ok(_) => Err(format!("must be a positive whole number, not {s}")),
+        Err(_) => Err(format!("`{s}` is not a whole number")),
+    }
+}
+
+/// `--n` / `--m`: a whole number, at least 1.
+fn count(s: &str) -> Result<usize, String> {
+    at_least_one(s)
 }

@@ -9,11 +9,11 @@ use springgrid::{
     SpringCoefficients, Strictness, SurfaceMesh, TrimKind, connection, generate_with, lscm,
     quality,
 };
-use springgrid_io::{ColourBy, read_grid, read_surface, write_mesh_obj};
+use springgrid_io::{ColourBy, ReadLimits, read_grid, read_surface_file, write_mesh_obj};
 
 use crate::args::{
-    Cli, ColourArg, Command, CompareArgs, FlattenArgs, GenerateArgs, LinePairArg, QualityArgs,
-    SpringArgs,
+    Cli, ColourArg, Command, CompareArgs, ExampleArgs, FlattenArgs, GenerateArgs, LinePairArg,
+    QualityArgs, SpringArgs,
 };
 use crate::output::{QualitySummary, write_all, write_svg};
 use crate::progress::Progress;
@@ -26,14 +26,162 @@ macro_rules! say {
     }};
 }
 
-pub fn run(cli: Cli) -> Result<(), String> {
+/// How a command that did its work ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Done.
+    Done,
+    /// Done, with warnings, and `--strict-warnings` asked for a failing status.
+    Warned,
+}
+
+/// The exit status of a run that wrote its output but had warnings under `--strict-warnings`.
+pub const WARNING_STATUS: u8 = 3;
+
+pub fn run(cli: Cli) -> Result<Outcome, String> {
     match cli.command {
         Command::Generate(a) => generate_cmd(*a, cli.quiet),
-        Command::Flatten(a) => flatten_cmd(a),
-        Command::Quality(a) => quality_cmd(a),
-        Command::Compare(a) => compare_cmd(a, cli.quiet),
+        Command::Flatten(a) => flatten_cmd(a).map(|()| Outcome::Done),
+        Command::Example(a) => example_cmd(a).map(|()| Outcome::Done),
+        Command::Quality(a) => quality_cmd(a).map(|()| Outcome::Done),
+        Command::Compare(a) => compare_cmd(a, cli.quiet).map(|()| Outcome::Done),
     }
 }
+
+/// Prints a warning on stderr (always, even with --quiet: it is about the result, not
+/// progress).
+fn warn(message: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr().lock(), "springgrid: warning: {message}");
+}
+
+/// Reads a surface mesh within `limits`, warning about the unused vertices it drops.
+fn read_mesh(path: &std::path::Path, limits: &ReadLimits) -> Result<SurfaceMesh, String> {
+    let file = read_surface_file(path, limits).map_err(|e| match e {
+        // Name the file where the reader could not (a surface check, an unknown format).
+        springgrid_io::IoError::Surface(_) | springgrid_io::IoError::UnsupportedFormat { .. } => {
+            format!("{}: {e}", path.display())
+        }
+        e => e.to_string(),
+    })?;
+    if file.unused_vertices > 0 {
+        let (n, what) = match file.unused_vertices {
+            1 => ("1".to_string(), "vertex no face uses was"),
+            n => (n.to_string(), "vertices no face uses were"),
+        };
+        warn(&format!(
+            "{}: {n} {what} dropped (LSCM cannot place them); vertex numbers in --corners \
+             count the file's vertices without them",
+            path.display(),
+        ));
+    }
+    Ok(file.mesh)
+}
+
+/// The edge length that gives about `nodes` nodes of an equilateral triangle grid over
+/// `mesh`, from its area computed in a frame scaled by its bounding box (so coordinates of
+/// 1e150 or 1e-150 neither overflow nor underflow); an error if the mesh's extent is not a
+/// finite, non-zero number.
+pub fn default_edge_length(mesh: &SurfaceMesh, nodes: f64) -> Result<f64, String> {
+    let p = mesh.positions();
+    let lo = p.iter().fold(DVec3::splat(f64::INFINITY), |a, &b| a.min(b));
+    let hi = p
+        .iter()
+        .fold(DVec3::splat(f64::NEG_INFINITY), |a, &b| a.max(b));
+    let extent = (hi - lo).max_element();
+    if !(extent.is_finite() && extent > 0.0) {
+        return Err(format!(
+            "the surface's extent ({extent:e} model units) is not a usable number, so no default \
+             edge length can be derived from it: scale the model into a sensible range, or give \
+             --n and --m"
+        ));
+    }
+    let scaled_area: f64 = mesh
+        .triangles()
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|v| (p[v as usize] - lo) / extent);
+            0.5 * (b - a).cross(c - a).length()
+        })
+        .sum();
+    let l = extent * (scaled_area / (nodes * 3f64.sqrt() / 2.0)).sqrt();
+    if l.is_finite() && l > 0.0 {
+        Ok(l)
+    } else {
+        Err(format!(
+            "the surface's area is zero or not a number in model units ({extent:e} across), so \
+             no default edge length can be derived from it: give --edge-length or --n and --m"
+        ))
+    }
+}
+
+/// Where the edge length of a run came from, so messages can say who chose it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum LengthOrigin {
+    /// `--edge-length`.
+    Given(f64),
+    /// Derived from the input file's area ([`default_edge_length`]).
+    FromSurface(f64),
+    /// The built-in example's own.
+    Example(f64),
+    /// `--n` and `--m`: no edge length.
+    Counts,
+}
+
+/// The core's error restated for the command line: the edge length in world units and who
+/// chose it, and the options that fix it.
+fn restate_error(e: springgrid::GridError, origin: LengthOrigin) -> String {
+    let springgrid::GridError::TooLarge(m) = e else {
+        return e.to_string();
+    };
+    let (who, fix) = match origin {
+        LengthOrigin::Counts => return format!("request too large: {m}"),
+        LengthOrigin::Given(l) => (
+            format!("the edge length {l}"),
+            "choose a larger --edge-length".to_string(),
+        ),
+        LengthOrigin::FromSurface(l) => (
+            format!(
+                "the default edge length {l:.6} (derived from the surface's area for about \
+                 {DEFAULT_NODES} nodes; no --edge-length was given)"
+            ),
+            "give a larger --edge-length, or --n and --m, for this surface".to_string(),
+        ),
+        LengthOrigin::Example(l) => (
+            format!("the example's default edge length {l}"),
+            "give a larger --edge-length, or --n and --m".to_string(),
+        ),
+    };
+    // The core names the length as it saw it (in its working frame): name it as chosen.
+    let m = match m
+        .strip_prefix("the edge length ")
+        .and_then(|rest| rest.find(" would give").map(|k| &rest[k..]))
+    {
+        Some(rest) => format!("{who}{rest}"),
+        None => m,
+    };
+    format!(
+        "request too large: {}",
+        m.replace("choose a larger edge length", &fix)
+    )
+}
+
+/// A core warning restated for the command line: the corner hint names the option, and is
+/// dropped when the corners were not the user's (a built-in example's own).
+fn restate_warning(message: &str, corners_given: bool) -> String {
+    const HINT: &str = " The corners were given by hand: check that they are the surface's four \
+                        corners, or let them be detected (corners auto).";
+    let replacement = if corners_given {
+        " The corners were given with --corners: check that they are the surface's four \
+         corners, or let them be detected (--corners auto)."
+    } else {
+        ""
+    };
+    message.replace(HINT, replacement)
+}
+
+/// The node count the default edge length of an input file aims at.
+const DEFAULT_NODES: f64 = 2000.0;
 
 fn parse_corners(s: &str) -> Result<CornerSpec, String> {
     if s.eq_ignore_ascii_case("auto") {
@@ -88,12 +236,13 @@ fn coefficients(s: &SpringArgs) -> SpringCoefficients {
 fn load(
     input: Option<&std::path::Path>,
     example: Example,
+    limits: &ReadLimits,
 ) -> Result<(SurfaceMesh, String, f64, Option<CornerSpec>), String> {
     match input {
         Some(path) => {
-            let mesh = read_surface(path).map_err(|e| e.to_string())?;
-            // About 2,000 nodes of an equilateral triangle grid.
-            let l = (mesh.area() / (2000.0 * 3f64.sqrt() / 2.0)).sqrt();
+            let mesh = read_mesh(path, limits)?;
+            let l = default_edge_length(&mesh, DEFAULT_NODES)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
             Ok((mesh, path.display().to_string(), l, None))
         }
         None => Ok((
@@ -105,8 +254,16 @@ fn load(
     }
 }
 
-fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
-    let (mesh, name, default_l, example_corners) = load(a.input.as_deref(), a.example)?;
+fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
+    let (mesh, name, default_l, example_corners) =
+        load(a.input.as_deref(), a.example, &a.input_limits.limits())?;
+    let origin = match (a.n, a.edge_length) {
+        (Some(_), _) => LengthOrigin::Counts,
+        (None, Some(l)) => LengthOrigin::Given(l),
+        (None, None) if a.input.is_some() => LengthOrigin::FromSurface(default_l),
+        (None, None) => LengthOrigin::Example(default_l),
+    };
+    let corners_given = a.sides.is_some() || !a.corners.eq_ignore_ascii_case("auto");
     let size = match (a.n, a.m, a.edge_length) {
         (Some(n), Some(m), _) => GridSize::Counts { n, m },
         (_, _, Some(l)) => GridSize::EdgeLength(l),
@@ -121,7 +278,8 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         .with_size(size)
         .with_pattern(a.pattern.into())
         .with_corners(corners)
-        .with_coefficients(coefficients(&a.springs));
+        .with_coefficients(coefficients(&a.springs))
+        .with_max_nodes(a.max_nodes);
     options.relaxation.max_iterations = a.springs.max_iterations;
     options.size_control = a.size_control;
     options.line_pair = match a.line_pair {
@@ -158,7 +316,11 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
     let result = generate_with(&mesh, &inputs, &options, &mut |s, i, r| {
         progress.report(s, i, r)
     })
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| restate_error(e, origin))?;
+    let mut result = result;
+    for w in &mut result.warnings {
+        w.message = restate_warning(&w.message, corners_given);
+    }
     let colour = match a.colour {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
@@ -169,15 +331,24 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<(), String> {
         "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg",
         a.out.display()
     );
-    Ok(())
+    for w in &result.warnings {
+        warn(&format!("{} ({})", w.message, w.kind.name()));
+    }
+    Ok(if a.strict_warnings && !result.warnings.is_empty() {
+        Outcome::Warned
+    } else {
+        Outcome::Done
+    })
 }
 
 fn print_result(name: &str, r: &GridResult, seconds: f64) {
     say!(
-        "{name}: pattern {}, n = {}, m = {}, {} + {} relaxation steps ({}), {seconds:.2} s",
+        "{name}: pattern {}, n = {}, m = {}, {} nodes, {} cells, {} + {} relaxation steps ({}), {seconds:.2} s",
         r.resolved.pattern,
         r.resolved.n,
         r.resolved.m,
+        r.grid.nodes.len(),
+        r.grid.cells.len(),
         r.node_adjustment.iterations,
         r.relaxation.iterations,
         if r.relaxation.converged {
@@ -190,7 +361,7 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
 }
 
 fn flatten_cmd(a: FlattenArgs) -> Result<(), String> {
-    let mesh = read_surface(&a.input).map_err(|e| e.to_string())?;
+    let mesh = read_mesh(&a.input, &a.input_limits.limits())?;
     let p = lscm::lscm(&mesh, &lscm::LscmOptions::DEFAULT).map_err(|e| e.to_string())?;
     let d = lscm::angle_distortion(&mesh, &p.uv);
     let flat: Vec<DVec3> = p.uv.iter().map(|q| DVec3::new(q.x, q.y, 0.0)).collect();
@@ -228,7 +399,12 @@ fn quality_cmd(a: QualityArgs) -> Result<(), String> {
         .map_err(|e| e.to_string())?;
         say!("{text}");
     } else {
-        say!("{}: {report}", a.grid.display());
+        say!(
+            "{}: {} nodes, {} cells\n{report}",
+            a.grid.display(),
+            grid.nodes.len(),
+            grid.cells.len()
+        );
     }
     Ok(())
 }
@@ -265,6 +441,13 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
         };
         let r = generate_with(&mesh, &inputs, &options, &mut |_, _, _| true)
             .map_err(|e| e.to_string())?;
+        for w in &r.warnings {
+            warn(&format!(
+                "{pattern}: {} ({})",
+                restate_warning(&w.message, false),
+                w.kind.name()
+            ));
+        }
         let seconds = start.elapsed().as_secs_f64();
         let name = format!("spring net {pattern}");
         write_svg(
@@ -357,5 +540,74 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
         );
     }
     say!("\npictures in {}", a.out.display());
+    Ok(())
+}
+
+/// Writes a built-in example's surface mesh, and its trims as closed `l` loops beside it.
+fn example_cmd(a: ExampleArgs) -> Result<(), String> {
+    let mesh = a.example.default_mesh();
+    let write = |path: &std::path::Path,
+                 body: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>| {
+        let file =
+            fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        let mut w = BufWriter::new(file);
+        body(&mut w)
+            .and_then(|()| std::io::Write::flush(&mut w))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    };
+    write(&a.out, &|w| {
+        writeln!(
+            w,
+            "# springgrid example {}: {}",
+            a.example.name(),
+            a.example.description()
+        )?;
+        write_mesh_obj(mesh.positions(), mesh.triangles(), &mut &mut *w)
+    })?;
+    say!(
+        "wrote {} ({} vertices, {} triangles)",
+        a.out.display(),
+        mesh.positions().len(),
+        mesh.triangles().len()
+    );
+    let trims = a.example.trims();
+    let stem = a
+        .out
+        .file_stem()
+        .map_or_else(|| "example".into(), |s| s.to_string_lossy().into_owned());
+    for (kind, suffix, option) in [
+        (TrimKind::Hole, "trims", "--trims"),
+        (TrimKind::Outline, "outlines", "--outline"),
+    ] {
+        let loops: Vec<&springgrid::Trim> = trims.iter().filter(|t| t.kind == kind).collect();
+        if loops.is_empty() {
+            continue;
+        }
+        let path = a.out.with_file_name(format!("{stem}-{suffix}.obj"));
+        write(&path, &|w| {
+            writeln!(
+                w,
+                "# {} of springgrid example {}: closed loops",
+                suffix,
+                a.example.name()
+            )?;
+            let mut first = 1;
+            for t in &loops {
+                for p in &t.points {
+                    writeln!(w, "v {:?} {:?} {:?}", p.x, p.y, p.z)?;
+                }
+                let n = t.points.len();
+                let indices: Vec<String> = (first..first + n).map(|i| i.to_string()).collect();
+                writeln!(w, "l {} {first}", indices.join(" "))?;
+                first += n;
+            }
+            Ok(())
+        })?;
+        say!(
+            "wrote {} ({} loops; give it as {option})",
+            path.display(),
+            loops.len()
+        );
+    }
     Ok(())
 }

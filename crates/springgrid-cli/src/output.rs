@@ -53,10 +53,22 @@ struct Settings<'a> {
     relaxation: &'a RelaxOptions,
 }
 
+/// One warning as `grid.json` lists it.
+#[derive(Debug, Serialize)]
+struct WarningJson<'a> {
+    /// [`springgrid::WarningKind::name`].
+    kind: &'static str,
+    /// [`springgrid::WarningKind::code`], the C ABI's `SG_WARNING_*`.
+    code: u32,
+    message: &'a str,
+}
+
 #[derive(Debug, Serialize)]
 struct GridJson<'a> {
     springgrid_version: &'static str,
     settings: Settings<'a>,
+    /// What to look at before trusting the grid; empty when there is nothing.
+    warnings: Vec<WarningJson<'a>>,
     nodes: Vec<[f64; 3]>,
     edges: Vec<[u32; 2]>,
     faces: Vec<&'a [u32]>,
@@ -96,6 +108,15 @@ pub fn write_all(
             node_adjustment: &options.node_adjustment,
             relaxation: &options.relaxation,
         },
+        warnings: r
+            .warnings
+            .iter()
+            .map(|w| WarningJson {
+                kind: w.kind.name(),
+                code: w.kind.code(),
+                message: &w.message,
+            })
+            .collect(),
         nodes: r.grid.nodes.iter().map(|p| p.to_array()).collect(),
         edges: r.grid.edges().into_iter().map(|(a, b)| [a, b]).collect(),
         faces: r.grid.cells.iter().map(|c| c.nodes()).collect(),

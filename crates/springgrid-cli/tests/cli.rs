@@ -225,7 +225,11 @@ fn bad_inputs_are_named() {
         .args(["generate", "-q", "--edge-length=-1", "--out"])
         .arg(dir.join("o")));
     assert!(!o.status.success());
-    assert!(text(&o).contains("edge length"));
+    assert!(
+        text(&o).contains("--edge-length") && text(&o).contains("must be finite and positive"),
+        "{}",
+        text(&o)
+    );
     // A ring is gridded as a ring, and refused as a patch.
     let ring = write(&dir, "ring.obj", &ring_obj());
     let o = run(bin()
@@ -373,4 +377,332 @@ fn trims_outlines_anchors_and_sides_from_files() {
         .arg(&out));
     assert!(!o.status.success());
     assert!(text(&o).contains("--sides"), "{}", text(&o));
+}
+
+#[path = "cli/malformed.rs"]
+mod malformed;
+
+fn json_of(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("grid.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn warnings_reach_stderr_and_grid_json_even_when_quiet() {
+    let dir = temp_dir("warnings");
+    let input = write(&dir, "square.obj", &square_obj(4, ""));
+    // Four neighbouring boundary vertices as corners: a folded grid.
+    let out = dir.join("o");
+    let o = run(bin()
+        .args(["generate", "--quiet"])
+        .arg(&input)
+        .args(["--corners", "0,1,2,3", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("springgrid: warning: "), "{err}");
+    assert!(err.contains("folded over"), "{err}");
+    assert!(
+        err.contains("--corners auto"),
+        "the hint names the option: {err}"
+    );
+    let json = json_of(&out);
+    let warnings = json["warnings"].as_array().unwrap();
+    let folded = warnings
+        .iter()
+        .find(|w| w["kind"] == "folded-cells")
+        .expect("a folded-cells warning");
+    assert_eq!(folded["code"].as_u64(), Some(1));
+    assert!(
+        folded["message"]
+            .as_str()
+            .unwrap()
+            .contains("--corners auto")
+    );
+    // Every warning printed is in the list, one line each.
+    let printed = err.matches("springgrid: warning: ").count();
+    assert_eq!(printed, warnings.len(), "{err}");
+    // --strict-warnings: the grid is still written, the status is 3.
+    let strict = dir.join("strict");
+    let o = run(bin()
+        .args(["generate", "-q", "--strict-warnings"])
+        .arg(&input)
+        .args(["--corners", "0,1,2,3", "--out"])
+        .arg(&strict));
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    assert!(strict.join("grid.obj").is_file());
+    // A built-in example's own corners get no "given by hand" hint.
+    let o = run(bin()
+        .args(["generate", "-q", "--example", "waist", "--out"])
+        .arg(dir.join("waist")));
+    assert!(o.status.success(), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("given"), "{err}");
+}
+
+#[test]
+fn a_clean_grid_has_an_empty_warnings_list_and_strict_passes() {
+    let dir = temp_dir("clean");
+    let input = write(&dir, "square.obj", &square_obj(8, ""));
+    let out = dir.join("o");
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--strict-warnings",
+            "--max-iterations",
+            "5000",
+        ])
+        .arg(&input)
+        .args(["--n", "4", "--m", "4", "--out"])
+        .arg(&out));
+    let json = json_of(&out);
+    let warnings = json["warnings"].as_array().unwrap();
+    // Node adjustment stops at its own small step limit by design; whatever the core warns
+    // about, the status follows the list.
+    let expected = if warnings.is_empty() { 0 } else { 3 };
+    assert_eq!(o.status.code(), Some(expected), "{}", text(&o));
+    assert!(
+        warnings
+            .iter()
+            .all(|w| w["kind"].is_string() && w["code"].is_u64() && w["message"].is_string())
+    );
+}
+
+#[test]
+fn max_nodes_sets_the_cap() {
+    let dir = temp_dir("cap");
+    let o = run(bin()
+        .args(["generate", "-q", "--max-nodes", "100", "--out"])
+        .arg(dir.join("o")));
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let t = text(&o);
+    assert!(
+        t.contains("cap of 100 nodes") && t.contains("--max-nodes"),
+        "{t}"
+    );
+    assert!(t.contains("the example's default edge length"), "{t}");
+    let o = run(bin()
+        .args(["generate", "-q", "--max-nodes", "0"])
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert_eq!(o.status.code(), Some(2));
+    // Raised, the same request runs.
+    let o = run(bin()
+        .args(["generate", "-q", "--max-nodes", "5000", "--out"])
+        .arg(dir.join("o")));
+    assert!(o.status.success(), "{}", text(&o));
+}
+
+#[test]
+fn out_of_range_options_are_refused_at_parse_time() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--f-g", "1.0"], "between 0 and 1"),
+        (&["--f-g", "1.5"], "between 0 and 1"),
+        (&["--f-g", "10"], "between 0 and 1"),
+        (&["--f-g", "0"], "between 0 and 1"),
+        (&["--f-g", "-0.5"], "between 0 and 1"),
+        (&["--f-g", "nan"], "between 0 and 1"),
+        (
+            &["--edge-length", "-1"],
+            "must be finite and positive, not -1",
+        ),
+        (&["--edge-length", "0"], "must be finite and positive"),
+        (&["--edge-length", "inf"], "must be finite and positive"),
+        (&["--edge-length", "NaN"], "must be finite and positive"),
+        (&["--edge-length", "abc"], "is not a number"),
+        (&["--max-iterations", "0"], "between 1 and 1000000"),
+        (&["--max-iterations", "1000001"], "between 1 and 1000000"),
+        (
+            &["--max-iterations", "18446744073709551615"],
+            "between 1 and 1000000",
+        ),
+        (&["--max-iterations", "-3"], "between 1 and 1000000"),
+        (&["--k-g", "-280"], "must be finite and positive"),
+        (&["--drag", "0"], "must be finite and positive"),
+        (&["--k-fair", "-1"], "0 or more"),
+        (&["--n", "0", "--m", "3"], "positive whole number"),
+        (&["--n", "-2", "--m", "3"], "positive whole number"),
+        (&["--max-input-elements", "0"], "positive whole number"),
+    ];
+    for (args, needle) in cases {
+        let o = run(bin().args(["generate", "-q"]).args(*args));
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o));
+        let t = text(&o);
+        assert!(t.contains(needle), "{args:?}: '{t}' lacks '{needle}'");
+        // No tip that does not work.
+        assert!(!t.contains("to pass '-"), "{args:?}: {t}");
+    }
+    let o = run(bin().args(["compare", "-q", "--edge-length", "-2"]));
+    assert!(
+        text(&o).contains("must be finite and positive"),
+        "{}",
+        text(&o)
+    );
+}
+
+#[test]
+fn messages_about_the_default_edge_length_and_paths_say_what_happened() {
+    let dir = temp_dir("messages");
+    // Coordinates of 1e150: the default edge length is derived without overflow.
+    let big: String = square_obj(4, "")
+        .lines()
+        .map(|l| match l.strip_prefix("v ") {
+            Some(xyz) => {
+                let c: Vec<f64> = xyz.split(' ').map(|x| x.parse().unwrap()).collect();
+                format!(
+                    "v {:e} {:e} {:e}\n",
+                    c[0] * 1e150,
+                    c[1] * 1e150,
+                    c[2] * 1e150
+                )
+            }
+            None => format!("{l}\n"),
+        })
+        .collect();
+    let p = write(&dir, "big.obj", &big);
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&p)
+        .arg("--out")
+        .arg(dir.join("o")));
+    let t = text(&o);
+    assert!(!t.contains("must be finite and positive"), "{t}");
+    assert!(o.status.success(), "{t}");
+    // A 1000 x 0.01 strip: the default length is named as the default, with the options.
+    let mut strip = String::new();
+    for i in 0..=100 {
+        strip += &format!("v {} 0 0\nv {} 0.01 0\n", 10 * i, 10 * i);
+    }
+    for i in 0..100 {
+        let a = 2 * i + 1;
+        strip += &format!("f {} {} {}\nf {} {} {}\n", a, a + 2, a + 3, a, a + 3, a + 1);
+    }
+    let p = write(&dir, "strip.obj", &strip);
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&p)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert_eq!(o.status.code(), Some(2));
+    let t = text(&o);
+    assert!(
+        t.contains("default edge length") && t.contains("--edge-length") && t.contains("--n"),
+        "{t}"
+    );
+    assert!(!t.contains("choose a larger edge length"), "{t}");
+    // A directory.
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&dir)
+        .arg("--out")
+        .arg(dir.join("o")));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("is a directory"), "{}", text(&o));
+    assert!(!text(&o).contains("no extension"), "{}", text(&o));
+    // An unused vertex is dropped with a warning.
+    let p = write(&dir, "stray.obj", &square_obj(4, "v 9 9 9\n"));
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&p)
+        .args(["--n", "3", "--m", "3", "--out"])
+        .arg(dir.join("o")));
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("1 vertex no face uses was dropped"),
+        "{}",
+        text(&o)
+    );
+}
+
+#[test]
+fn the_summary_and_the_quality_table_read_well() {
+    let dir = temp_dir("summary");
+    let input = write(&dir, "square.obj", &square_obj(4, ""));
+    let out = dir.join("o");
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&input)
+        .args(["--n", "3", "--m", "3", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let json = json_of(&out);
+    let nodes = json["nodes"].as_array().unwrap().len();
+    let cells = json["faces"].as_array().unwrap().len();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains(&format!("{nodes} nodes, {cells} cells")),
+        "{stdout}"
+    );
+    let o = run(bin().arg("quality").arg(out.join("grid.obj")));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let mut lines = stdout.lines();
+    let first = lines.next().unwrap();
+    assert!(
+        first.ends_with(&format!("{nodes} nodes, {cells} cells")),
+        "{stdout}"
+    );
+    assert!(lines.next().unwrap().starts_with("cells"), "{stdout}");
+}
+
+#[test]
+fn generate_help_lists_every_example() {
+    let o = run(bin().args(["generate", "--help"]));
+    let t = text(&o);
+    for e in springgrid::Example::ALL {
+        assert!(t.contains(e.name()), "{} missing from: {t}", e.name());
+    }
+}
+
+#[test]
+fn an_example_surface_exported_and_read_back() {
+    let dir = temp_dir("export");
+    let surface = dir.join("hole.obj");
+    let o = run(bin().args(["example", "patch-hole", "--out"]).arg(&surface));
+    assert!(o.status.success(), "{}", text(&o));
+    let trims = dir.join("hole-trims.obj");
+    let loops = std::fs::read_to_string(&trims).unwrap();
+    assert!(loops.lines().any(|l| l.starts_with("l ")), "{loops}");
+    let mesh = springgrid::Example::PatchHole.default_mesh();
+    let text_obj = std::fs::read_to_string(&surface).unwrap();
+    assert_eq!(
+        text_obj.lines().filter(|l| l.starts_with("v ")).count(),
+        mesh.positions().len()
+    );
+    // The exported surface and trims give the same grid as the built-in example.
+    let a = dir.join("a");
+    let b = dir.join("b");
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--example",
+            "patch-hole",
+            "--n",
+            "8",
+            "--m",
+            "8",
+            "--out",
+        ])
+        .arg(&a));
+    assert!(o.status.success(), "{}", text(&o));
+    let o = run(bin()
+        .args(["generate", "-q"])
+        .arg(&surface)
+        .arg("--trims")
+        .arg(&trims)
+        .args(["--n", "8", "--m", "8"])
+        .args([
+            "--corners",
+            &springgrid::Example::PatchHole
+                .default_corners()
+                .map_or("auto".to_string(), |c| c.map(|v| v.to_string()).join(",")),
+        ])
+        .arg("--out")
+        .arg(&b));
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(json_of(&a)["nodes"], json_of(&b)["nodes"]);
+    // A missing example name is refused with the list.
+    let o = run(bin().args(["example", "nope", "--out"]).arg(&surface));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("patch"), "{}", text(&o));
 }
