@@ -35,8 +35,8 @@ impl ReadLimits {
     /// about 2.5 GB).
     pub const DEFAULT_MAX_BYTES: u64 = 4 << 30;
     /// Default [`ReadLimits::max_elements`]: ten million, about 1 GB of memory while reading
-    /// and far more surface than a grid of [a million nodes](https://docs.rs/springgrid)
-    /// needs.
+    /// (2 s for an OBJ, release build) and far more surface than a grid of a million nodes
+    /// (the pipeline's default cap) needs.
     pub const DEFAULT_MAX_ELEMENTS: usize = 10_000_000;
     /// The longest text line (an OBJ statement with its `\` continuations, a PLY header
     /// line), bytes: 1 MiB, room for a polygon of about 100,000 corners.
@@ -63,18 +63,18 @@ impl ReadLimits {
     /// The error for `count` elements of kind `what` (`"vertices"`, `"triangles"` ...) above
     /// the cap; `declared` when a header announced them.
     pub(crate) fn too_many(&self, what: &str, count: u64, declared: bool) -> IoError {
+        let cap = self.max_elements;
         let how = if declared {
-            format!("declares {count} {what}")
+            format!("declares {count} {what}, above the cap of {cap} per file")
         } else {
-            format!("has more than {} {what}", self.max_elements)
+            format!("holds more {what} than the cap of {cap} per file")
         };
         IoError::TooLarge {
             path: None,
             message: format!(
-                "the file {how}, above the cap of {} per file: simplify the mesh (a surface of \
-                 a few hundred thousand triangles is plenty), or raise the cap with \
-                 ReadLimits::max_elements (--max-input-elements on the command line)",
-                self.max_elements
+                "the file {how}: simplify the mesh (a surface of a few hundred thousand \
+                 triangles is plenty), or raise the cap with ReadLimits::max_elements \
+                 (--max-input-elements on the command line)"
             ),
         }
     }

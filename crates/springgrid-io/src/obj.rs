@@ -8,13 +8,13 @@
 //! `usemtl`, `mtllib`, free-form curves ...) is skipped; an unknown statement is an error.
 
 use std::borrow::Cow;
-use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
+use std::io::{self, BufRead, BufReader, BufWriter, Write};
 use std::path::Path;
 
 use springgrid_geometry::{Cell, DVec3, Grid};
 
 use crate::error::{IoError, parse_error};
-use crate::limits::{Limited, Lines, ReadLimits, from_io};
+use crate::limits::{Limited, Lines, ReadLimits};
 use crate::surface::{SurfaceFile, build_surface};
 
 /// Statements of the OBJ specification that carry nothing springgrid needs.
@@ -353,8 +353,8 @@ pub(crate) fn read_surface_obj(
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_grid_from_str`].
 pub fn read_grid(path: &Path) -> Result<Grid, IoError> {
-    let text = read_obj_file(path)?;
-    read_grid_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    grid_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_grid`] from OBJ text.
@@ -371,7 +371,10 @@ pub fn read_grid(path: &Path) -> Result<Grid, IoError> {
 /// polygon of five or more vertices, a cell repeating a node, or a non-finite node;
 /// [`IoError::Empty`] when there is no cell.
 pub fn read_grid_from_str(text: &str) -> Result<Grid, IoError> {
-    let data = parse(text)?;
+    grid_from(parse(text)?)
+}
+
+fn grid_from(data: ObjData) -> Result<Grid, IoError> {
     check_range(&data.faces, data.vertices.len())?;
     let mut cells = Vec::with_capacity(data.faces.len());
     for face in &data.faces {
@@ -415,8 +418,8 @@ pub fn read_grid_from_str(text: &str) -> Result<Grid, IoError> {
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_polylines_obj_from_str`].
 pub fn read_polylines_obj(path: &Path) -> Result<Vec<Vec<DVec3>>, IoError> {
-    let text = read_obj_file(path)?;
-    read_polylines_obj_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    polylines_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_polylines_obj`] from OBJ text.
@@ -432,7 +435,10 @@ pub fn read_polylines_obj(path: &Path) -> Result<Vec<Vec<DVec3>>, IoError> {
 /// [`IoError::Parse`] naming the line of a malformed statement, an index out of range, an
 /// `l` with fewer than two vertices, or a non-finite point; [`IoError::Empty`] with no `l`.
 pub fn read_polylines_obj_from_str(text: &str) -> Result<Vec<Vec<DVec3>>, IoError> {
-    let data = parse(text)?;
+    polylines_from(parse(text)?)
+}
+
+fn polylines_from(data: ObjData) -> Result<Vec<Vec<DVec3>>, IoError> {
     check_range(&data.lines, data.vertices.len())?;
     if data.lines.is_empty() {
         return Err(IoError::Empty {
@@ -453,8 +459,8 @@ pub fn read_polylines_obj_from_str(text: &str) -> Result<Vec<Vec<DVec3>>, IoErro
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_points_obj_from_str`].
 pub fn read_points_obj(path: &Path) -> Result<Vec<DVec3>, IoError> {
-    let text = read_obj_file(path)?;
-    read_points_obj_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    points_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_points_obj`] from OBJ text.
@@ -463,7 +469,10 @@ pub fn read_points_obj(path: &Path) -> Result<Vec<DVec3>, IoError> {
 /// [`IoError::Parse`] naming the line of a malformed statement, an index out of range or a
 /// non-finite point; [`IoError::Empty`] with no vertex.
 pub fn read_points_obj_from_str(text: &str) -> Result<Vec<DVec3>, IoError> {
-    let data = parse(text)?;
+    points_from(parse(text)?)
+}
+
+fn points_from(data: ObjData) -> Result<Vec<DVec3>, IoError> {
     check_range(&data.points, data.vertices.len())?;
     let points: Vec<DVec3> = if data.points.is_empty() {
         (0..data.vertices.len() as u32)
@@ -485,7 +494,8 @@ pub fn read_points_obj_from_str(text: &str) -> Result<Vec<DVec3>, IoError> {
     Ok(points)
 }
 
-fn read_obj_file(path: &Path) -> Result<String, IoError> {
+/// The parsed statements of the OBJ file at `path`, streamed within the default limits.
+fn read_obj_file(path: &Path) -> Result<ObjData, IoError> {
     let extension = path
         .extension()
         .map(|e| e.to_string_lossy().into_owned())
@@ -499,16 +509,12 @@ fn read_obj_file(path: &Path) -> Result<String, IoError> {
         return Err(IoError::UnsupportedFormat { extension });
     }
     let limits = ReadLimits::DEFAULT;
-    let io = |source| IoError::Io {
+    let file = std::fs::File::open(path).map_err(|source| IoError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    BufReader::new(Limited::new(file, limits.max_bytes))
-        .read_to_end(&mut bytes)
-        .map_err(|e| from_io(e, &limits).in_file(path))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    })?;
+    let mut reader = BufReader::new(Limited::new(file, limits.max_bytes));
+    parse_reader(&mut reader, &limits).map_err(|e| e.in_file(path))
 }
 
 /// Writes `grid` as OBJ: a header comment, one `v x y z` per node (shortest round-trip

@@ -264,6 +264,8 @@ struct Reader<'a, R> {
     encoding: Encoding,
     line: usize,
     limits: ReadLimits,
+    /// The ASCII value being read (kept to reuse its allocation).
+    token: Vec<u8>,
 }
 
 /// The longest ASCII PLY value, bytes (a double needs at most 24).
@@ -281,30 +283,49 @@ impl<R: BufRead> Reader<'_, R> {
         })
     }
 
-    fn peek(&mut self) -> Result<Option<u8>, IoError> {
-        let b = self
-            .reader
-            .fill_buf()
-            .map_err(|e| from_io(e, &self.limits))?;
-        Ok(b.first().copied())
-    }
-
-    fn bump(&mut self) {
-        self.reader.consume(1);
-        self.pos += 1;
-    }
-
     fn skip_whitespace(&mut self) -> Result<(), IoError> {
-        while let Some(c) = self.peek()? {
-            if !c.is_ascii_whitespace() {
-                break;
+        loop {
+            let buf = self
+                .reader
+                .fill_buf()
+                .map_err(|e| from_io(e, &self.limits))?;
+            let len = buf.len();
+            let k = buf
+                .iter()
+                .position(|c| !c.is_ascii_whitespace())
+                .unwrap_or(len);
+            self.line += buf[..k].iter().filter(|&&c| c == b'\n').count();
+            self.reader.consume(k);
+            self.pos += k as u64;
+            if k < len || len == 0 {
+                return Ok(());
             }
-            if c == b'\n' {
-                self.line += 1;
-            }
-            self.bump();
         }
-        Ok(())
+    }
+
+    /// Reads the next run of non-whitespace bytes, at most [`MAX_TOKEN`] + 1 of them, into
+    /// `self.token`.
+    fn token(&mut self) -> Result<(), IoError> {
+        let token = &mut self.token;
+        token.clear();
+        loop {
+            let buf = self
+                .reader
+                .fill_buf()
+                .map_err(|e| from_io(e, &self.limits))?;
+            let len = buf.len();
+            let k = buf
+                .iter()
+                .position(u8::is_ascii_whitespace)
+                .unwrap_or(len)
+                .min(MAX_TOKEN + 1 - token.len());
+            token.extend_from_slice(&buf[..k]);
+            self.reader.consume(k);
+            self.pos += k as u64;
+            if k < len || len == 0 || token.len() > MAX_TOKEN {
+                return Ok(());
+            }
+        }
     }
 
     fn read(&mut self, ty: Scalar, what: &str) -> Result<f64, IoError> {
@@ -348,21 +369,15 @@ impl<R: BufRead> Reader<'_, R> {
 
     fn read_ascii(&mut self, ty: Scalar, what: &str) -> Result<f64, IoError> {
         self.skip_whitespace()?;
-        let mut token = Vec::new();
-        while let Some(c) = self.peek()? {
-            if c.is_ascii_whitespace() || token.len() > MAX_TOKEN {
-                break;
-            }
-            token.push(c);
-            self.bump();
-        }
+        self.token()?;
+        let token = &self.token;
         if token.is_empty() {
             return Err(parse_error(
                 self.line,
                 format!("the file ends while reading {what}: the PLY is truncated"),
             ));
         }
-        let token = String::from_utf8_lossy(&token);
+        let token = String::from_utf8_lossy(token);
         let value = if ty.is_integer() {
             token.parse::<i64>().ok().map(|v| v as f64)
         } else {
@@ -447,6 +462,7 @@ pub(crate) fn read_surface_ply_from(
         encoding: header.encoding,
         line: header.lines + 1,
         limits: *limits,
+        token: Vec::new(),
     };
     // Reserve no more than a million ahead of the data that fills it.
     let cap = |count: u64| count.min(1 << 20) as usize;

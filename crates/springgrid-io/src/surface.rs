@@ -254,6 +254,30 @@ mod tests {
     }
 
     #[test]
+    fn a_directory_is_named_as_one() {
+        let dir = std::env::temp_dir();
+        for e in [
+            read_surface(&dir).unwrap_err(),
+            crate::read_grid(&dir).unwrap_err(),
+            crate::read_polylines_obj(&dir).unwrap_err(),
+        ] {
+            assert!(matches!(e, IoError::IsDirectory { .. }), "{e:?}");
+            assert!(e.to_string().contains("is a directory"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_file_above_the_byte_cap_is_refused_before_reading() {
+        let path = std::env::temp_dir().join(format!("sg-io-cap-{}.obj", std::process::id()));
+        std::fs::write(&path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        let e = read_surface_file(&path, &ReadLimits::DEFAULT.with_max_bytes(10)).unwrap_err();
+        assert!(e.to_string().contains("cap of 1 MB (1 MB)"), "{e}");
+        assert_eq!(e.path(), Some(path.as_path()));
+        assert!(read_surface_file(&path, &ReadLimits::DEFAULT).is_ok());
+        let _ = std::fs::remove_file(&path);
+    }
+
+    #[test]
     fn unused_vertices_are_dropped_and_errors_keep_file_numbers() {
         // Vertex 0 is a stray point; the triangle uses 1, 2, 3.
         let p = vec![DVec3::splat(9.0), DVec3::ZERO, DVec3::X, DVec3::Y];

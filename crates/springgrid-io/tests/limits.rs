@@ -72,12 +72,17 @@ fn endless_vertices_and_faces_stop_at_the_element_cap() {
     assert!(matches!(e, IoError::TooLarge { .. }), "{e:?}");
     let text = e.to_string();
     assert!(
-        text.contains("more than 10000 vertices") && text.contains("--max-input-elements"),
+        text.contains("holds more vertices than the cap of 10000")
+            && text.contains("--max-input-elements"),
         "{text}"
     );
     assert!(given < 1 << 20, "read {given} bytes");
     let (e, _) = endless(b"f 1 2 3\n", MeshFormat::Obj, &limits);
-    assert!(e.to_string().contains("more than 10000 triangles"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("more triangles than the cap of 10000"),
+        "{e}"
+    );
     // An ASCII STL that never ends.
     let mut facet = b"solid s\n".to_vec();
     facet.extend_from_slice(
@@ -90,7 +95,11 @@ fn endless_vertices_and_faces_stop_at_the_element_cap() {
         &limits,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("more than 10000 triangles"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("more triangles than the cap of 10000"),
+        "{e}"
+    );
     // An ASCII PLY declaring more faces than the cap, followed by endless faces: refused
     // from its header.
     let header = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
