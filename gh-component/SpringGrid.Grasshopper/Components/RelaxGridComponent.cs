@@ -1,4 +1,4 @@
-// Not compiled here (needs the Grasshopper SDK); see gh-component/README.md.
+// Compiled here against the Grasshopper stand-ins (sdk-stubs/, tests/run.sh); built for Rhino with the real SDK.
 using System;
 using Grasshopper.Kernel;
 using Rhino.Geometry;
@@ -66,7 +66,7 @@ namespace SpringGrid.Grasshopper.Components
             }
             catch (ArgumentException e)
             {
-                Report(RuntimeMessages.FromException(e));
+                Report(Core.RuntimeMessages.FromException(e));
                 return;
             }
             // The surface mesh is tied to the grid's own mean edge length.
