@@ -134,6 +134,10 @@ fn restate_error(e: springgrid::GridError, origin: LengthOrigin) -> String {
     let springgrid::GridError::TooLarge(m) = e else {
         return e.to_string();
     };
+    let m = m.replace(
+        "raise the cap with max_nodes (--max-nodes on the command line)",
+        "raise the cap with --max-nodes",
+    );
     let (who, fix) = match origin {
         LengthOrigin::Counts => return format!("request too large: {m}"),
         LengthOrigin::Given(l) => (
@@ -332,7 +336,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         a.out.display()
     );
     for w in &result.warnings {
-        warn(&format!("{} ({})", w.message, w.kind.name()));
+        warn(&format!("{} [{}]", w.message, w.kind.name()));
     }
     Ok(if a.strict_warnings && !result.warnings.is_empty() {
         Outcome::Warned
@@ -443,7 +447,7 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
         for w in &r.warnings {
             warn(&format!(
-                "{pattern}: {} ({})",
+                "{pattern}: {} [{}]",
                 restate_warning(&w.message, false),
                 w.kind.name()
             ));

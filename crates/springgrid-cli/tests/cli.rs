@@ -400,7 +400,10 @@ fn warnings_reach_stderr_and_grid_json_even_when_quiet() {
     assert!(o.status.success(), "{}", text(&o));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("springgrid: warning: "), "{err}");
-    assert!(err.contains("folded over"), "{err}");
+    assert!(
+        err.contains("folded over") && err.contains("[folded-cells]"),
+        "{err}"
+    );
     assert!(
         err.contains("--corners auto"),
         "the hint names the option: {err}"
