@@ -615,3 +615,63 @@ fn example_cmd(a: ExampleArgs) -> Result<(), String> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 4 x 3 rectangle of unit squares (area 12), scaled by `s`.
+    fn rectangle(s: f64) -> SurfaceMesh {
+        let mut p = Vec::new();
+        for j in 0..=3 {
+            for i in 0..=4 {
+                p.push(DVec3::new(i as f64, j as f64, 0.0) * s);
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..3u32 {
+            for i in 0..4u32 {
+                let a = j * 5 + i;
+                t.push([a, a + 1, a + 6]);
+                t.push([a, a + 6, a + 5]);
+            }
+        }
+        SurfaceMesh::new(p, t).unwrap()
+    }
+
+    #[test]
+    fn the_default_edge_length_scales_with_the_surface() {
+        // Area 12 over 2,000 equilateral triangles' share of area: sqrt(12 / (2000 * sqrt3/2)).
+        let expected = (12.0 / (DEFAULT_NODES * 3f64.sqrt() / 2.0)).sqrt();
+        let unit = default_edge_length(&rectangle(1.0), DEFAULT_NODES).unwrap();
+        assert!((unit - expected).abs() < 1e-15, "{unit} vs {expected}");
+        // (SurfaceMesh::new itself calls triangles degenerate below about 1e-77 and above about
+        // 1e154, where its area underflows or overflows.)
+        for s in [1e-60, 1e-3, 1e3, 1e150] {
+            let l = default_edge_length(&rectangle(s), DEFAULT_NODES).unwrap();
+            assert!(
+                ((l / s) - expected).abs() < 1e-12 * expected,
+                "scale {s}: {l} vs {}",
+                expected * s
+            );
+        }
+    }
+
+    #[test]
+    fn the_default_length_named_as_such_in_a_too_large_error() {
+        let e = springgrid::GridError::TooLarge(
+            "the edge length 0.0000742 would give n = 8225, m = 5: each must be at most 5000; \
+             choose a larger edge length"
+                .into(),
+        );
+        let m = restate_error(e.clone(), LengthOrigin::FromSurface(0.076));
+        assert!(
+            m.contains("the default edge length 0.076000 (derived from the surface's area"),
+            "{m}"
+        );
+        assert!(m.contains("--edge-length, or --n and --m"), "{m}");
+        let m = restate_error(e, LengthOrigin::Given(0.076));
+        assert!(m.contains("the edge length 0.076 would give"), "{m}");
+        assert!(m.contains("choose a larger --edge-length"), "{m}");
+    }
+}
