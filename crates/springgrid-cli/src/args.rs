@@ -90,7 +90,7 @@ pub enum ColourArg {
 pub struct GenerateArgs {
     /// Surface mesh (.obj, .ply or .stl). Without it, the example is used.
     pub input: Option<PathBuf>,
-    #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help())]
+    #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help("Built-in example used when no INPUT is given"))]
     pub example: Example,
     /// Patch, ring or three-sided; auto takes two boundary loops as a ring, one with three
     /// corners as three-sided, else a patch.
@@ -242,7 +242,7 @@ pub struct FlattenArgs {
 #[derive(Debug, Args)]
 pub struct ExampleArgs {
     /// The built-in example.
-    #[arg(value_parser = parse_example, help = example_help())]
+    #[arg(value_parser = parse_example, help = example_help("The built-in example"))]
     pub example: Example,
     /// Where to write its surface mesh (OBJ); its trims, if any, go beside it as
     /// `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l` loops.
@@ -261,7 +261,8 @@ pub struct QualityArgs {
 
 #[derive(Debug, Args)]
 pub struct CompareArgs {
-    #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help())]
+    #[arg(long, default_value = "patch", value_parser = parse_example,
+          help = example_help("Built-in example"))]
     pub example: Example,
     /// Target mean edge length, finite and positive (default: the example's).
     #[arg(long, value_parser = positive)]
@@ -275,15 +276,15 @@ fn parse_example(s: &str) -> Result<Example, String> {
     s.parse()
 }
 
-/// The `--example` help, listing every built-in example.
-fn example_help() -> String {
+/// The help of an example argument: `lead`, then every built-in example.
+fn example_help(lead: &str) -> String {
     let trimmed: Vec<&str> = Example::ALL
         .iter()
         .filter(|e| !e.trims().is_empty())
         .map(|e| e.name())
         .collect();
     format!(
-        "Built-in example used when no INPUT is given: {} ({} bring their own trims)",
+        "{lead}: {} ({} bring their own trims)",
         Example::ALL.map(Example::name).join(", "),
         trimmed.join(", ")
     )
