@@ -8,13 +8,14 @@
 //! `usemtl`, `mtllib`, free-form curves ...) is skipped; an unknown statement is an error.
 
 use std::borrow::Cow;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, BufRead, BufReader, BufWriter, Write};
 use std::path::Path;
 
-use springgrid_geometry::{Cell, DVec3, Grid, SurfaceMesh};
+use springgrid_geometry::{Cell, DVec3, Grid};
 
 use crate::error::{IoError, parse_error};
-use crate::surface::{build_surface, read_file};
+use crate::limits::{Limited, Lines, ReadLimits};
+use crate::surface::{SurfaceFile, build_surface};
 
 /// Statements of the OBJ specification that carry nothing springgrid needs.
 const IGNORED: &[&str] = &[
@@ -73,17 +74,42 @@ struct ObjData {
     faces: Vec<Element>,
     lines: Vec<Element>,
     points: Vec<Element>,
+    /// Triangles the faces split into, plus polyline and point vertices: what the element
+    /// cap counts.
+    elements: usize,
 }
 
 fn parse(text: &str) -> Result<ObjData, IoError> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    parse_reader(&mut text.as_bytes(), &ReadLimits::DEFAULT)
+}
+
+/// Parses OBJ statements from `reader` line by line, refusing at the caps of `limits`.
+fn parse_reader(reader: &mut impl BufRead, limits: &ReadLimits) -> Result<ObjData, IoError> {
     let mut data = ObjData::default();
     let mut pending: Option<(usize, String)> = None;
-    for (i, raw) in text.lines().enumerate() {
-        let number = i + 1;
+    let mut lines = Lines::new(reader, limits);
+    while let Some((number, raw)) = lines.next_line()? {
+        let raw = if number == 1 {
+            raw.strip_prefix('\u{feff}')
+                .unwrap_or(&raw)
+                .to_owned()
+                .into()
+        } else {
+            raw
+        };
         let content = raw.split('#').next().unwrap_or("").trim_end();
         if let Some(head) = content.strip_suffix('\\') {
             let (_, joined) = pending.get_or_insert_with(|| (number, String::new()));
+            if joined.len() + head.len() > ReadLimits::MAX_LINE_BYTES {
+                return Err(parse_error(
+                    number,
+                    format!(
+                        "a statement continued with `\\` is longer than {} bytes: this is not a \
+                         usable OBJ file (or it is corrupt)",
+                        ReadLimits::MAX_LINE_BYTES
+                    ),
+                ));
+            }
             joined.push_str(head);
             joined.push(' ');
             continue;
@@ -95,15 +121,20 @@ fn parse(text: &str) -> Result<ObjData, IoError> {
             }
             None => (number, Cow::Borrowed(content)),
         };
-        parse_statement(line, &statement, &mut data)?;
+        parse_statement(line, &statement, &mut data, limits)?;
     }
     if let Some((first, joined)) = pending {
-        parse_statement(first, &joined, &mut data)?;
+        parse_statement(first, &joined, &mut data, limits)?;
     }
     Ok(data)
 }
 
-fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(), IoError> {
+fn parse_statement(
+    line: usize,
+    statement: &str,
+    data: &mut ObjData,
+    limits: &ReadLimits,
+) -> Result<(), IoError> {
     let mut tokens = statement.split_whitespace();
     let Some(keyword) = tokens.next() else {
         return Ok(());
@@ -135,6 +166,7 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
                     ),
                 ));
             }
+            limits.check("vertices", data.vertices.len() + 1)?;
             data.vertices.push(DVec3::from_array(xyz));
             data.vertex_lines.push(line);
         }
@@ -156,12 +188,27 @@ fn parse_statement(line: usize, statement: &str, data: &mut ObjData) -> Result<(
                 ),
                 _ => (&mut data.faces, 3, "a face needs at least three vertices"),
             };
+            let fix = match keyword {
+                "l" => "give the polyline its points, or remove the line",
+                "p" => "name the point's vertex, or remove the line",
+                _ => "remove the face or give it all its corners",
+            };
             if indices.len() < least {
                 return Err(parse_error(
                     line,
-                    format!("{what}, but this one has {}", indices.len()),
+                    format!("{what}, but this one has {}: {fix}", indices.len()),
                 ));
             }
+            // Faces count as the triangles they split into.
+            data.elements += indices.len().saturating_sub(least - 1);
+            limits.check(
+                if least == 3 {
+                    "triangles"
+                } else {
+                    "polyline or point vertices"
+                },
+                data.elements,
+            )?;
             list.push(Element { line, indices });
         }
         k if IGNORED.contains(&k) => {}
@@ -207,7 +254,8 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
             return Err(parse_error(
                 line,
                 format!(
-                    "the relative index {index} reaches before the first vertex (only {so_far} vertices precede this line)"
+                    "the relative index {index} reaches before the first vertex (only {so_far} vertices precede this line): \
+                     negative indices count back from the last `v` above the element"
                 ),
             ));
         }
@@ -222,7 +270,8 @@ fn parse_index(line: usize, token: &str, so_far: usize) -> Result<u32, IoError> 
         parse_error(
             line,
             format!(
-                "vertex index {index} is too large (at most {} vertices are supported)",
+                "vertex index {index} is too large (at most {} vertices are supported): check \
+                 the index, which counts from 1",
                 u32::MAX
             ),
         )
@@ -277,8 +326,11 @@ fn finite_vertex(data: &ObjData, v: u32) -> Result<DVec3, IoError> {
 
 /// Reads a surface mesh from OBJ text: faces only (`l` and `p` are ignored), polygons split
 /// into fans `(0, k, k+1)`.
-pub(crate) fn read_surface_obj(text: &str) -> Result<SurfaceMesh, IoError> {
-    let data = parse(text)?;
+pub(crate) fn read_surface_obj(
+    reader: &mut impl BufRead,
+    limits: &ReadLimits,
+) -> Result<SurfaceFile, IoError> {
+    let data = parse_reader(reader, limits)?;
     check_range(&data.faces, data.vertices.len())?;
     let mut triangles = Vec::with_capacity(data.faces.len());
     for face in &data.faces {
@@ -301,8 +353,8 @@ pub(crate) fn read_surface_obj(text: &str) -> Result<SurfaceMesh, IoError> {
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_grid_from_str`].
 pub fn read_grid(path: &Path) -> Result<Grid, IoError> {
-    let text = read_obj_file(path)?;
-    read_grid_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    grid_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_grid`] from OBJ text.
@@ -319,7 +371,10 @@ pub fn read_grid(path: &Path) -> Result<Grid, IoError> {
 /// polygon of five or more vertices, a cell repeating a node, or a non-finite node;
 /// [`IoError::Empty`] when there is no cell.
 pub fn read_grid_from_str(text: &str) -> Result<Grid, IoError> {
-    let data = parse(text)?;
+    grid_from(parse(text)?)
+}
+
+fn grid_from(data: ObjData) -> Result<Grid, IoError> {
     check_range(&data.faces, data.vertices.len())?;
     let mut cells = Vec::with_capacity(data.faces.len());
     for face in &data.faces {
@@ -363,8 +418,8 @@ pub fn read_grid_from_str(text: &str) -> Result<Grid, IoError> {
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_polylines_obj_from_str`].
 pub fn read_polylines_obj(path: &Path) -> Result<Vec<Vec<DVec3>>, IoError> {
-    let text = read_obj_file(path)?;
-    read_polylines_obj_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    polylines_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_polylines_obj`] from OBJ text.
@@ -380,7 +435,10 @@ pub fn read_polylines_obj(path: &Path) -> Result<Vec<Vec<DVec3>>, IoError> {
 /// [`IoError::Parse`] naming the line of a malformed statement, an index out of range, an
 /// `l` with fewer than two vertices, or a non-finite point; [`IoError::Empty`] with no `l`.
 pub fn read_polylines_obj_from_str(text: &str) -> Result<Vec<Vec<DVec3>>, IoError> {
-    let data = parse(text)?;
+    polylines_from(parse(text)?)
+}
+
+fn polylines_from(data: ObjData) -> Result<Vec<Vec<DVec3>>, IoError> {
     check_range(&data.lines, data.vertices.len())?;
     if data.lines.is_empty() {
         return Err(IoError::Empty {
@@ -401,8 +459,8 @@ pub fn read_polylines_obj_from_str(text: &str) -> Result<Vec<Vec<DVec3>>, IoErro
 /// [`IoError::Io`], [`IoError::UnsupportedFormat`] unless the extension is `.obj`, and as
 /// [`read_points_obj_from_str`].
 pub fn read_points_obj(path: &Path) -> Result<Vec<DVec3>, IoError> {
-    let text = read_obj_file(path)?;
-    read_points_obj_from_str(&text).map_err(|e| e.in_file(path))
+    let data = read_obj_file(path)?;
+    points_from(data).map_err(|e| e.in_file(path))
 }
 
 /// [`read_points_obj`] from OBJ text.
@@ -411,7 +469,10 @@ pub fn read_points_obj(path: &Path) -> Result<Vec<DVec3>, IoError> {
 /// [`IoError::Parse`] naming the line of a malformed statement, an index out of range or a
 /// non-finite point; [`IoError::Empty`] with no vertex.
 pub fn read_points_obj_from_str(text: &str) -> Result<Vec<DVec3>, IoError> {
-    let data = parse(text)?;
+    points_from(parse(text)?)
+}
+
+fn points_from(data: ObjData) -> Result<Vec<DVec3>, IoError> {
     check_range(&data.points, data.vertices.len())?;
     let points: Vec<DVec3> = if data.points.is_empty() {
         (0..data.vertices.len() as u32)
@@ -433,15 +494,27 @@ pub fn read_points_obj_from_str(text: &str) -> Result<Vec<DVec3>, IoError> {
     Ok(points)
 }
 
-fn read_obj_file(path: &Path) -> Result<String, IoError> {
+/// The parsed statements of the OBJ file at `path`, streamed within the default limits.
+fn read_obj_file(path: &Path) -> Result<ObjData, IoError> {
     let extension = path
         .extension()
         .map(|e| e.to_string_lossy().into_owned())
         .unwrap_or_default();
+    if path.is_dir() {
+        return Err(IoError::IsDirectory {
+            path: path.to_path_buf(),
+        });
+    }
     if !extension.eq_ignore_ascii_case("obj") {
         return Err(IoError::UnsupportedFormat { extension });
     }
-    Ok(String::from_utf8_lossy(&read_file(path)?).into_owned())
+    let limits = ReadLimits::DEFAULT;
+    let file = std::fs::File::open(path).map_err(|source| IoError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut reader = BufReader::new(Limited::new(file, limits.max_bytes));
+    parse_reader(&mut reader, &limits).map_err(|e| e.in_file(path))
 }
 
 /// Writes `grid` as OBJ: a header comment, one `v x y z` per node (shortest round-trip
