@@ -131,9 +131,11 @@ enum LengthOrigin {
 /// The core's error restated for the command line: the edge length in world units and who
 /// chose it, and the options that fix it.
 fn restate_error(e: springgrid::GridError, origin: LengthOrigin) -> String {
-    let springgrid::GridError::TooLarge(m) = e else {
+    if !matches!(e, springgrid::GridError::TooLarge { .. }) {
         return e.to_string();
-    };
+    }
+    let m = e.to_string();
+    let m = m.strip_prefix("request too large: ").unwrap_or(&m).to_string();
     let m = m.replace(
         "raise the cap with max_nodes (--max-nodes on the command line)",
         "raise the cap with --max-nodes",
@@ -156,7 +158,7 @@ fn restate_error(e: springgrid::GridError, origin: LengthOrigin) -> String {
             "give a larger --edge-length, or --n and --m".to_string(),
         ),
     };
-    // The core names the length as it saw it (in its working frame): name it as chosen.
+    // The core names the length in model units: name who chose it.
     let m = match m
         .strip_prefix("the edge length ")
         .and_then(|rest| rest.find(" would give").map(|k| &rest[k..]))
