@@ -39,12 +39,38 @@
  * against an older header (a changed struct layout, a renumbered constant). Bindings compare
  * it with `sg_abi_version()` at load time.
  */
-#define SG_ABI_VERSION 2
+#define SG_ABI_VERSION 3
 
 /**
  * The same as `SG_ABI_VERSION`.
  */
 #define SPRINGGRID_ABI_VERSION SG_ABI_VERSION
+
+/**
+ * Warning: cells folded over (a non-convex or self-intersecting quad, or a cell facing
+ * against the surface). (ABI 3.)
+ */
+#define SG_WARNING_FOLDED_CELLS 1
+
+/**
+ * Warning: cells with q below 0.1 (slivers). (ABI 3.)
+ */
+#define SG_WARNING_POOR_CELLS 2
+
+/**
+ * Warning: nodes off the surface beyond tolerance. (ABI 3.)
+ */
+#define SG_WARNING_OFF_SURFACE 3
+
+/**
+ * Warning: the mean edge length is far from the requested one. (ABI 3.)
+ */
+#define SG_WARNING_EDGE_LENGTH 4
+
+/**
+ * Warning: a relaxation stopped at its step limit before meeting its tolerance. (ABI 3.)
+ */
+#define SG_WARNING_STEP_LIMIT 5
 
 /**
  * A trim loop is a hole: the grid inside it is removed (paper 7.3).
@@ -143,6 +169,23 @@
  * patches meeting at the centre (M1), or the longest side split (M2).
  */
 #define SG_TOPOLOGY_THREE_SIDED 3
+
+/**
+ * Largest `max_iterations` of `sg_relax_options`: a million steps (minutes on a large grid).
+ * A larger value is `SG_INVALID_ARGUMENT`, so a typo cannot start a run without end. (ABI 3.)
+ */
+#define SG_MAX_ITERATIONS 1000000
+
+/**
+ * Largest `n` or `m` of `sg_generate_options` and `sg_initial_grid_options`. (ABI 3.)
+ */
+#define SG_MAX_COUNT 5000
+
+/**
+ * The default `max_nodes` of `sg_generate_options` (`GridOptions::DEFAULT_MAX_NODES`), and
+ * the cap of `sg_initial_grid_new`'s `(n + 2) (m + 2)` nodes. (ABI 3.)
+ */
+#define SG_DEFAULT_MAX_NODES 1000000
 
 /**
  * Initial lines: straight segments in the parameter plane, as in the paper.
@@ -467,7 +510,7 @@ typedef struct {
    */
   double drag;
   /**
-   * Slack factor `f_g` of the grid-edge springs (Eq. 2), below 1. Default 0.8.
+   * Slack factor `f_g` of the grid-edge springs (Eq. 2), in (0, 1). Default 0.8.
    */
   double f_g;
   /**
@@ -507,7 +550,7 @@ typedef struct {
    */
   sg_strictness strict;
   /**
-   * Maximum number of Verlet steps. Default 300.
+   * Maximum number of Verlet steps, at most `SG_MAX_ITERATIONS`. Default 300.
    */
   size_t max_iterations;
   /**
@@ -627,6 +670,12 @@ typedef struct {
    * all 0 it replaces `corners`. Default: unused (all 0). (ABI 2.)
    */
   sg_side_grouping sides;
+  /**
+   * The most nodes a request may give, at least 1: a larger one is refused with
+   * `SG_INVALID_ARGUMENT` before anything is allocated for it, the message naming the
+   * estimate of nodes, memory and time. Default `SG_DEFAULT_MAX_NODES` (a million). (ABI 3.)
+   */
+  size_t max_nodes;
 } sg_generate_options;
 
 /**
@@ -805,6 +854,12 @@ typedef struct {
    * gridded as. (ABI 2.)
    */
   uint32_t topology;
+  /**
+   * Number of warnings on the result (folded or poor cells, nodes off the surface, a missed
+   * edge length, a step limit): 0 for a clean grid; read them with
+   * `sg_grid_result_warning`. (ABI 3.)
+   */
+  size_t warnings;
 } sg_generate_report;
 
 /**
@@ -812,12 +867,12 @@ typedef struct {
  */
 typedef struct {
   /**
-   * Interior lines between the divided pair of sides, at least 1 (the matrix has `n + 2`
-   * columns). Default 20.
+   * Interior lines between the divided pair of sides, 1 to `SG_MAX_COUNT` (the matrix has
+   * `n + 2` columns; at most `SG_DEFAULT_MAX_NODES` nodes in all). Default 20.
    */
   size_t n;
   /**
-   * Interior polylines across them, at least 1 (`m + 2` rows). Default 20.
+   * Interior polylines across them, 1 to `SG_MAX_COUNT` (`m + 2` rows). Default 20.
    */
   size_t m;
   /**
@@ -1164,6 +1219,35 @@ sg_status sg_grid_result_get_report(const sg_grid_result *result, sg_generate_re
  * Returns `SG_NULL_POINTER` for a NULL argument.
  */
 sg_status sg_grid_result_grid(const sg_grid_result *result, sg_grid **out);
+
+/**
+ * Number of warnings on the result (ABI 3): 0 for a clean grid and for NULL. A result with
+ * warnings is still `SG_OK`; the grid is there, but worth a look.
+ */
+size_t sg_grid_result_warning_count(const sg_grid_result *result);
+
+/**
+ * Warning `index` of the result (ABI 3): its kind, an `SG_WARNING_*` number, to `*out_code`
+ * (unless NULL), and its message as a NUL-terminated string into `buf` (two-call pattern:
+ * `*needed` receives the length in bytes including the NUL; a NULL `buf` only asks it; a
+ * shorter `buf` gets `SG_BUFFER_TOO_SMALL` and neither it nor `*out_code` is written).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `result` or `needed`; `SG_INVALID_ARGUMENT` for an
+ * `index` not below `sg_grid_result_warning_count`.
+ */
+sg_status sg_grid_result_warning(const sg_grid_result *result,
+                                 size_t index,
+                                 uint32_t *out_code,
+                                 char *buf,
+                                 size_t len,
+                                 size_t *needed);
+
+/**
+ * The short name of an `SG_WARNING_*` number as a static NUL-terminated string
+ * ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+ * `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
+ */
+const char *sg_warning_name(uint32_t code);
 
 /**
  * Frees a result. NULL is fine.

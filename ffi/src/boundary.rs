@@ -134,8 +134,19 @@ pub(crate) fn record_panic(payload: Box<dyn Any + Send>) {
     set_last_error(&format!(
         "internal error: springgrid panicked ({message}); this is a bug in springgrid, please report it"
     ));
-    // A payload whose destructor panics would unwind out of the boundary: forget it instead.
-    std::mem::forget(payload);
+    drop_payload(payload);
+}
+
+/// Drops a caught panic's payload. Its destructor may itself panic (a payload is any type the
+/// panicking code chose): that second panic is caught too, and only its own payload is leaked,
+/// so nothing unwinds out of the boundary and an ordinary payload leaks nothing.
+fn drop_payload(payload: Box<dyn Any + Send>) {
+    let dropped = std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(payload)));
+    if let Err(second) = dropped {
+        std::mem::forget(second);
+        // The hook kept the second panic's message: it is not the next call's.
+        let _ = PANIC_MESSAGE.try_with(|m| m.borrow_mut().take());
+    }
 }
 
 /// The status of a caught call; errors and panics become the last error.

@@ -41,7 +41,7 @@ pub extern "C" fn sg_connect(
         ptr::finite(&points, "positions")?;
         // SAFETY: NULL or an initialised struct by the caller's contract.
         let options =
-            unsafe { ptr::struct_or(options, crate::options::sg_connect_options_default()) };
+            unsafe { ptr::struct_or(options, crate::options::sg_connect_options_default())? };
         let options = options.to_rust()?;
         let matrix = NodeMatrix {
             rows,

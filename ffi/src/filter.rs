@@ -6,7 +6,7 @@ use springgrid::filtering::{Filtered, TrimLoop, filter};
 
 use crate::boundary::{Error, ffi_boundary, sg_status};
 use crate::grid::{SG_NO_NODE, sg_grid};
-use crate::loops::split_loops;
+use crate::loops::{check_total, split_loops};
 use crate::options::sg_filter_options;
 use crate::ptr::{self, Out};
 
@@ -66,13 +66,18 @@ pub extern "C" fn sg_filter(
         // SAFETY: `2 * node_count` doubles at `node_uv` by the caller's contract.
         let flat = unsafe { ptr::required(node_uv, n, "node_uv")? };
         let uv = plane_points(flat, "node_uv")?;
+        if loop_point_count > 0 && loop_points.is_null() {
+            return Err(Error::null("loop_points"));
+        }
+        // SAFETY: NULL with 0, or `loop_count` sizes at `loop_sizes`, by the caller's contract.
+        let sizes = unsafe { ptr::optional(loop_sizes, loop_count, "loop_sizes")? };
+        // The sizes must add up before the points are read.
+        check_total(sizes, loop_point_count, "loop_point_count")?;
         let n = ptr::times(loop_point_count, 2, "loop_points")?;
         // SAFETY: NULL with 0, or `2 * loop_point_count` doubles at `loop_points`, by the
         // caller's contract.
         let flat = unsafe { ptr::optional(loop_points, n, "loop_points")? };
         let points = plane_points(flat, "loop_points")?;
-        // SAFETY: NULL with 0, or `loop_count` sizes at `loop_sizes`, by the caller's contract.
-        let sizes = unsafe { ptr::optional(loop_sizes, loop_count, "loop_sizes")? };
         // SAFETY: NULL, or `loop_count` kinds at `loop_kinds`, by the caller's contract.
         let kinds = unsafe {
             ptr::optional(
@@ -93,7 +98,7 @@ pub extern "C" fn sg_filter(
         let period = (period > 0.0).then_some(period);
         // SAFETY: NULL or an initialised struct by the caller's contract.
         let options =
-            unsafe { ptr::struct_or(options, crate::options::sg_filter_options_default()) }
+            unsafe { ptr::struct_or(options, crate::options::sg_filter_options_default())? }
                 .to_rust()?;
         let filtered = filter(&g.grid, &uv, &loops, period, &options).map_err(|e| {
             use springgrid::filtering::FilterError as F;

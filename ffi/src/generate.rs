@@ -1,13 +1,13 @@
 //! The whole pipeline in one call, and the result's getters.
 
-use std::ffi::c_void;
+use std::ffi::{c_char, c_void};
 
-use springgrid::{Anchor, DVec3, GridInputs, Stage, Trim, generate_with};
+use springgrid::{Anchor, DVec3, GridInputs, GridWarning, Stage, Trim, WarningKind, generate_with};
 
 use crate::boundary::{Error, Result, ffi_boundary, sg_status};
 use crate::grid::SG_NO_NODE;
 use crate::grid::{copy_cells, copy_lines, sg_grid};
-use crate::loops::split_loops;
+use crate::loops::{check_total, split_loops};
 use crate::options::{line_pair_to, pattern_to, phase_to, sg_generate_options, topology_to};
 use crate::ptr::{self, Out};
 use crate::quality::{sg_quality, sg_quality_summary};
@@ -42,6 +42,27 @@ pub struct sg_generate_report {
     /// `SG_TOPOLOGY_PATCH`, `SG_TOPOLOGY_RING` or `SG_TOPOLOGY_THREE_SIDED`: what the surface was
     /// gridded as. (ABI 2.)
     pub topology: u32,
+    /// Number of warnings on the result (folded or poor cells, nodes off the surface, a missed
+    /// edge length, a step limit): 0 for a clean grid; read them with
+    /// `sg_grid_result_warning`. (ABI 3.)
+    pub warnings: usize,
+}
+
+/// Warning: cells folded over (a non-convex or self-intersecting quad, or a cell facing
+/// against the surface). (ABI 3.)
+pub const SG_WARNING_FOLDED_CELLS: u32 = 1;
+/// Warning: cells with q below 0.1 (slivers). (ABI 3.)
+pub const SG_WARNING_POOR_CELLS: u32 = 2;
+/// Warning: nodes off the surface beyond tolerance. (ABI 3.)
+pub const SG_WARNING_OFF_SURFACE: u32 = 3;
+/// Warning: the mean edge length is far from the requested one. (ABI 3.)
+pub const SG_WARNING_EDGE_LENGTH: u32 = 4;
+/// Warning: a relaxation stopped at its step limit before meeting its tolerance. (ABI 3.)
+pub const SG_WARNING_STEP_LIMIT: u32 = 5;
+
+/// The `SG_WARNING_*` number of a warning kind (`WarningKind::code`).
+fn warning_code(kind: WarningKind) -> u32 {
+    kind.code()
 }
 
 /// A trim loop is a hole: the grid inside it is removed (paper 7.3).
@@ -77,6 +98,11 @@ pub struct sg_grid_inputs {
     pub tolerance: f64,
 }
 
+impl ptr::InputStruct for sg_grid_inputs {
+    const NAME: &'static str = "sg_grid_inputs";
+    const BOOLS: &'static [(usize, &'static str)] = &[];
+}
+
 /// No trims, no anchors, the default tolerance. Never fails.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_grid_inputs_default() -> sg_grid_inputs {
@@ -100,13 +126,9 @@ impl sg_grid_inputs {
     /// # Safety
     /// The arrays hold what the counts say, by the caller's contract.
     unsafe fn to_rust(self) -> Result<GridInputs> {
-        let points = if self.trim_point_count == 0 && self.trim_points.is_null() {
-            Vec::new()
-        } else {
-            // SAFETY: forwarded contract.
-            unsafe { ptr::read_points(self.trim_points, self.trim_point_count, "trim_points")? }
-        };
-        ptr::finite(&points, "trim_points")?;
+        if self.trim_point_count > 0 && self.trim_points.is_null() {
+            return Err(Error::null("trim_points"));
+        }
         // SAFETY: forwarded contract.
         let sizes = unsafe {
             ptr::optional(
@@ -130,6 +152,15 @@ impl sg_grid_inputs {
                 "trim_kinds",
             )?
         };
+        // The sizes must add up before the points are read.
+        check_total(sizes, self.trim_point_count, "trim_point_count")?;
+        let points = if self.trim_point_count == 0 {
+            Vec::new()
+        } else {
+            // SAFETY: forwarded contract.
+            unsafe { ptr::read_points(self.trim_points, self.trim_point_count, "trim_points")? }
+        };
+        ptr::finite(&points, "trim_points")?;
         let trims = split_loops(&points, sizes, kinds, "trim_point_count")?
             .into_iter()
             .map(|(points, kind)| Trim { points, kind })
@@ -182,6 +213,7 @@ pub struct sg_grid_result {
     grid: sg_grid,
     quality: sg_quality,
     report: sg_generate_report,
+    warnings: Vec<GridWarning>,
 }
 
 fn stage_number(stage: Stage) -> u32 {
@@ -251,7 +283,7 @@ pub extern "C" fn sg_generate_with(
 ) -> sg_status {
     ffi_boundary!({
         // SAFETY: NULL or an initialised struct by the caller's contract.
-        let inputs = unsafe { ptr::struct_or(inputs, sg_grid_inputs_default()) };
+        let inputs = unsafe { ptr::struct_or(inputs, sg_grid_inputs_default())? };
         // SAFETY: its arrays hold what its counts say by the caller's contract.
         let inputs = unsafe { inputs.to_rust()? };
         run(surface, options, inputs, progress, user_data, out)
@@ -270,8 +302,9 @@ fn run(
     let s = unsafe { ptr::handle(surface, "surface")? };
     let out = Out::new(out, "out")?;
     // SAFETY: NULL or an initialised struct by the caller's contract.
-    let options = unsafe { ptr::struct_or(options, crate::options::sg_generate_options_default()) }
-        .to_rust()?;
+    let options =
+        unsafe { ptr::struct_or(options, crate::options::sg_generate_options_default())? }
+            .to_rust()?;
     let r = generate_with(&s.mesh, &inputs, &options, &mut |stage, it, res| {
         report(progress, user_data, stage_number(stage), it, res)
     })?;
@@ -287,7 +320,9 @@ fn run(
             relaxation: r.relaxation.into(),
             lscm_angle_distortion: r.lscm_angle_distortion.unwrap_or(f64::NAN),
             topology: topology_to(r.resolved.topology),
+            warnings: r.warnings.len(),
         },
+        warnings: r.warnings,
         grid: sg_grid {
             grid: r.grid,
             lines: r.lines,
@@ -456,6 +491,86 @@ pub extern "C" fn sg_grid_result_grid(
         let out = Out::new(out, "out")?;
         ptr::give(out, r.grid.clone());
         Ok(())
+    })
+}
+
+/// Number of warnings on the result (ABI 3): 0 for a clean grid and for NULL. A result with
+/// warnings is still `SG_OK`; the grid is there, but worth a look.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_grid_result_warning_count(result: *const sg_grid_result) -> usize {
+    ffi_boundary!(value 0, {
+        // SAFETY: NULL or a live handle by the caller's contract.
+        unsafe { ptr::handle(result, "result") }.map_or(0, |r| r.warnings.len())
+    })
+}
+
+/// Warning `index` of the result (ABI 3): its kind, an `SG_WARNING_*` number, to `*out_code`
+/// (unless NULL), and its message as a NUL-terminated string into `buf` (two-call pattern:
+/// `*needed` receives the length in bytes including the NUL; a NULL `buf` only asks it; a
+/// shorter `buf` gets `SG_BUFFER_TOO_SMALL` and neither it nor `*out_code` is written).
+///
+/// Returns `SG_NULL_POINTER` for a NULL `result` or `needed`; `SG_INVALID_ARGUMENT` for an
+/// `index` not below `sg_grid_result_warning_count`.
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_grid_result_warning(
+    result: *const sg_grid_result,
+    index: usize,
+    out_code: *mut u32,
+    buf: *mut c_char,
+    len: usize,
+    needed: *mut usize,
+) -> sg_status {
+    ffi_boundary!({
+        // SAFETY: a live handle by the caller's contract.
+        let r = unsafe { ptr::handle(result, "result")? };
+        if needed.is_null() {
+            return Err(Error::null("needed"));
+        }
+        let w = r.warnings.get(index).ok_or_else(|| {
+            Error::invalid(format!(
+                "warning index {index}, but the result has {} warning(s)",
+                r.warnings.len()
+            ))
+        })?;
+        let bytes: Vec<u8> = w
+            .message
+            .bytes()
+            .map(|b| if b == 0 { b' ' } else { b })
+            .collect();
+        // SAFETY: `buf` writable for `len` bytes by the caller's contract.
+        unsafe {
+            ptr::copy_out(
+                buf.cast::<u8>(),
+                len,
+                needed,
+                bytes.len() + 1,
+                "message",
+                |dst| {
+                    dst[..bytes.len()].copy_from_slice(&bytes);
+                    dst[bytes.len()] = 0;
+                },
+            )?
+        };
+        ptr::write_optional(out_code, warning_code(w.kind));
+        Ok(())
+    })
+}
+
+/// The short name of an `SG_WARNING_*` number as a static NUL-terminated string
+/// ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+/// `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
+#[unsafe(no_mangle)]
+pub extern "C" fn sg_warning_name(code: u32) -> *const c_char {
+    ffi_boundary!(value c"unknown".as_ptr(), {
+        let name = match code {
+            SG_WARNING_FOLDED_CELLS => c"folded-cells",
+            SG_WARNING_POOR_CELLS => c"poor-cells",
+            SG_WARNING_OFF_SURFACE => c"off-surface",
+            SG_WARNING_EDGE_LENGTH => c"edge-length",
+            SG_WARNING_STEP_LIMIT => c"step-limit",
+            _ => c"unknown",
+        };
+        name.as_ptr()
     })
 }
 

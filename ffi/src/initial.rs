@@ -38,13 +38,17 @@ pub extern "C" fn sg_initial_grid_new(
         // SAFETY: a live surface by the caller's contract.
         let s = unsafe { ptr::handle(surface, "surface")? };
         let out = Out::new(out, "out")?;
-        // SAFETY: `2 * uv_count` doubles at `uv` by the caller's contract.
-        let uv = unsafe { read_uv(uv, uv_count)? };
-        check_uv_count(s, &uv)?;
+        // Every count and option is checked before `uv` is read.
+        if uv.is_null() {
+            return Err(Error::null("uv"));
+        }
+        check_uv_count(s, uv_count)?;
         // SAFETY: NULL or an initialised struct by the caller's contract.
         let options =
-            unsafe { ptr::struct_or(options, crate::options::sg_initial_grid_options_default()) };
+            unsafe { ptr::struct_or(options, crate::options::sg_initial_grid_options_default())? };
         let (options, corners) = options.to_rust()?;
+        // SAFETY: `2 * uv_count` doubles at `uv` by the caller's contract.
+        let uv = unsafe { read_uv(uv, uv_count)? };
         let sides = PatchSides::new(&s.mesh, corners)?;
         let grid = initial_grid(&s.mesh, &uv, &sides, &options)?;
         ptr::give(out, sg_initial_grid { grid });

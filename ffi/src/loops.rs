@@ -6,6 +6,17 @@ use springgrid::TrimKind;
 use crate::boundary::{Error, Result};
 use crate::generate::{SG_TRIM_HOLE, SG_TRIM_OUTLINE};
 
+/// Refuses loop sizes that do not add up to `count` points, before the points are read.
+pub(crate) fn check_total(sizes: &[u32], count: usize, count_name: &str) -> Result<()> {
+    let total: u64 = sizes.iter().map(|&s| u64::from(s)).sum();
+    if total != count as u64 {
+        return Err(Error::invalid(format!(
+            "the loop sizes add up to {total} points, but {count_name} is {count}"
+        )));
+    }
+    Ok(())
+}
+
 /// Splits `points` into loops of `sizes[i]` points each, with `kinds[i]` (missing: a hole).
 ///
 /// # Errors
@@ -17,13 +28,7 @@ pub(crate) fn split_loops<T: Clone>(
     kinds: &[u32],
     count_name: &str,
 ) -> Result<Vec<(Vec<T>, TrimKind)>> {
-    let total: usize = sizes.iter().map(|&s| s as usize).sum();
-    if total != points.len() {
-        return Err(Error::invalid(format!(
-            "the loop sizes add up to {total} points, but {count_name} is {}",
-            points.len()
-        )));
-    }
+    check_total(sizes, points.len(), count_name)?;
     let mut loops = Vec::with_capacity(sizes.len());
     let mut start = 0;
     for (i, &n) in sizes.iter().enumerate() {
@@ -60,5 +65,7 @@ mod tests {
         assert!(split_loops(&p, &[3, 3], &[], "n").is_err());
         assert!(split_loops(&p, &[2, 5], &[], "n").is_err());
         assert!(split_loops(&p, &[3, 4], &[9], "n").is_err());
+        assert!(check_total(&[3, 4], 7, "n").is_ok());
+        assert!(check_total(&[u32::MAX, u32::MAX], 7, "n").is_err());
     }
 }

@@ -35,7 +35,7 @@ pub extern "C" fn sg_lscm(
         let s = unsafe { ptr::handle(surface, "surface")? };
         let out = Out::new(out, "out")?;
         // SAFETY: NULL or an initialised struct by the caller's contract.
-        let options = unsafe { ptr::struct_or(options, sg_lscm_options::default()) };
+        let options = unsafe { ptr::struct_or(options, sg_lscm_options::default())? };
         let p = lscm(&s.mesh, &options.into())?;
         ptr::give(
             out,
@@ -119,9 +119,12 @@ pub extern "C" fn sg_angle_distortion(
         let s = unsafe { ptr::handle(surface, "surface")? };
         let out_max = Out::new(out_max, "out_max")?;
         let out_mean = Out::new(out_mean, "out_mean")?;
+        if uv.is_null() {
+            return Err(Error::null("uv"));
+        }
+        check_uv_count(s, uv_count)?;
         // SAFETY: `2 * uv_count` doubles at `uv` by the caller's contract.
         let uv = unsafe { read_uv(uv, uv_count)? };
-        check_uv_count(s, &uv)?;
         let d = angle_distortion(&s.mesh, &uv);
         out_max.write(d.max_abs);
         out_mean.write(d.mean_abs);
@@ -146,12 +149,13 @@ pub(crate) unsafe fn read_uv(uv: *const f64, count: usize) -> Result<Vec<DVec2>>
     Ok(uv)
 }
 
-pub(crate) fn check_uv_count(s: &sg_surface, uv: &[DVec2]) -> Result<()> {
+/// Refuses a `uv_count` other than the vertex count, before anything is read from `uv`.
+pub(crate) fn check_uv_count(s: &sg_surface, uv_count: usize) -> Result<()> {
     let vertices = s.mesh.positions().len();
-    if uv.len() != vertices {
+    if uv_count != vertices {
         return Err(Error::invalid(format!(
-            "uv has {} points for a surface of {vertices} vertices",
-            uv.len()
+            "uv_count is {uv_count}, but the surface has {vertices} vertices: give one u v \
+             pair per vertex"
         )));
     }
     Ok(())

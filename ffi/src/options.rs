@@ -12,7 +12,10 @@ use springgrid::{
     SpringCoefficients, Strictness, Topology,
 };
 
+use std::mem::offset_of;
+
 use crate::boundary::{Error, Result, ffi_boundary};
+use crate::ptr::InputStruct;
 
 /// Pattern M1: quads along the grid lines.
 pub const SG_PATTERN_M1: u32 = 1;
@@ -52,6 +55,15 @@ pub const SG_TOPOLOGY_RING: u32 = 2;
 /// patches meeting at the centre (M1), or the longest side split (M2).
 pub const SG_TOPOLOGY_THREE_SIDED: u32 = 3;
 
+/// Largest `max_iterations` of `sg_relax_options`: a million steps (minutes on a large grid).
+/// A larger value is `SG_INVALID_ARGUMENT`, so a typo cannot start a run without end. (ABI 3.)
+pub const SG_MAX_ITERATIONS: usize = 1_000_000;
+/// Largest `n` or `m` of `sg_generate_options` and `sg_initial_grid_options`. (ABI 3.)
+pub const SG_MAX_COUNT: usize = 5000;
+/// The default `max_nodes` of `sg_generate_options` (`GridOptions::DEFAULT_MAX_NODES`), and
+/// the cap of `sg_initial_grid_new`'s `(n + 2) (m + 2)` nodes. (ABI 3.)
+pub const SG_DEFAULT_MAX_NODES: usize = 1_000_000;
+
 /// Initial lines: straight segments in the parameter plane, as in the paper.
 pub const SG_LINES_STRAIGHT: u32 = 0;
 /// Initial lines: bent like the two sides they run between (the default).
@@ -77,7 +89,7 @@ pub struct sg_spring_coefficients {
     pub k_p: f64,
     /// Drag coefficient `k_ve` (Eq. 12). Default 27.
     pub drag: f64,
-    /// Slack factor `f_g` of the grid-edge springs (Eq. 2), below 1. Default 0.8.
+    /// Slack factor `f_g` of the grid-edge springs (Eq. 2), in (0, 1). Default 0.8.
     pub f_g: f64,
     /// Fairness springs along grid lines (beyond the paper); 0 turns them off. Default 100.
     pub k_fair: f64,
@@ -103,7 +115,7 @@ pub struct sg_relax_options {
     pub coefficients: sg_spring_coefficients,
     /// Which constraints are strict.
     pub strict: sg_strictness,
-    /// Maximum number of Verlet steps. Default 300.
+    /// Maximum number of Verlet steps, at most `SG_MAX_ITERATIONS`. Default 300.
     pub max_iterations: usize,
     /// Stop when the largest step of a node falls below this fraction of the mean edge
     /// length; finite, non-negative. Default 1e-4.
@@ -140,10 +152,10 @@ pub struct sg_corners {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct sg_initial_grid_options {
-    /// Interior lines between the divided pair of sides, at least 1 (the matrix has `n + 2`
-    /// columns). Default 20.
+    /// Interior lines between the divided pair of sides, 1 to `SG_MAX_COUNT` (the matrix has
+    /// `n + 2` columns; at most `SG_DEFAULT_MAX_NODES` nodes in all). Default 20.
     pub n: usize,
-    /// Interior polylines across them, at least 1 (`m + 2` rows). Default 20.
+    /// Interior polylines across them, 1 to `SG_MAX_COUNT` (`m + 2` rows). Default 20.
     pub m: usize,
     /// Sampling factor rho of Eq. (14), in (0, 0.2). Default 0.1.
     pub rho: f64,
@@ -213,6 +225,10 @@ pub struct sg_generate_options {
     /// A grouping of the boundary curves into four sides (paper 7.2); when its counts are not
     /// all 0 it replaces `corners`. Default: unused (all 0). (ABI 2.)
     pub sides: sg_side_grouping,
+    /// The most nodes a request may give, at least 1: a larger one is refused with
+    /// `SG_INVALID_ARGUMENT` before anything is allocated for it, the message naming the
+    /// estimate of nodes, memory and time. Default `SG_DEFAULT_MAX_NODES` (a million). (ABI 3.)
+    pub max_nodes: usize,
 }
 
 /// Boundary curves grouped into four sides (paper 7.2, Figs. 22-26). The boundary is split into
@@ -248,6 +264,50 @@ pub struct sg_filter_options {
     pub ear_keep_above: f64,
     /// Cut convex two-triangle corners of the created boundary. Default true.
     pub cut_corners: bool,
+}
+
+macro_rules! input_struct {
+    ($t:ident: $($($f:ident).+),*) => {
+        impl InputStruct for $t {
+            const NAME: &'static str = stringify!($t);
+            const BOOLS: &'static [(usize, &'static str)] =
+                &[$((offset_of!($t, $($f).+), stringify!($($f).+))),*];
+        }
+    };
+}
+
+input_struct!(sg_filter_options: remove_ears, cut_corners);
+input_struct!(sg_relax_options: strict.surface, strict.curves, strict.points);
+input_struct!(sg_lscm_options: pins_given);
+input_struct!(sg_corners: given);
+input_struct!(sg_initial_grid_options: corners.given);
+input_struct!(sg_connect_options:);
+input_struct!(sg_generate_options:
+    corners.given, size_control, lscm.pins_given,
+    node_adjustment.strict.surface, node_adjustment.strict.curves, node_adjustment.strict.points,
+    relaxation.strict.surface, relaxation.strict.curves, relaxation.strict.points,
+    filter.remove_ears, filter.cut_corners);
+
+/// Refuses a value that is not finite and at least 0, naming the field.
+fn non_negative(v: f64, what: &str) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!(
+            "{what} is {v}: it must be finite and non-negative"
+        )))
+    }
+}
+
+/// Refuses rho outside (0, 0.2), the range of Eq. (14).
+fn check_rho(rho: f64, what: &str) -> Result<()> {
+    if rho > 0.0 && rho < 0.2 {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!(
+            "{what} is {rho}: it must be in (0, 0.2), the range of the paper's Eq. (14) (default 0.1)"
+        )))
+    }
 }
 
 impl From<FilterOptions> for sg_filter_options {
@@ -358,23 +418,54 @@ impl From<RelaxOptions> for sg_relax_options {
     }
 }
 
-impl From<sg_relax_options> for RelaxOptions {
-    /// The stage validates the values (finite, non-negative coefficients and so on).
-    fn from(o: sg_relax_options) -> Self {
-        let auto = |v: f64| (v != 0.0).then_some(v);
-        Self {
-            coefficients: o.coefficients.into(),
-            strict: Strictness {
-                surface: o.strict.surface,
-                curves: o.strict.curves,
-                points: o.strict.points,
-            },
-            max_iterations: o.max_iterations,
-            tolerance: o.tolerance,
-            mass: auto(o.mass),
-            time_step: auto(o.time_step),
-            ..RelaxOptions::DEFAULT
+impl sg_relax_options {
+    /// The Rust options, every value checked first: finite non-negative coefficients,
+    /// `f_g` in (0, 1), at most [`SG_MAX_ITERATIONS`] steps, finite non-negative tolerance,
+    /// mass and time step (0 for automatic). `what` names the struct in messages.
+    pub(crate) fn to_rust(self, what: &str) -> Result<RelaxOptions> {
+        let c = &self.coefficients;
+        for (name, v) in [
+            ("k_g", c.k_g),
+            ("k_f", c.k_f),
+            ("k_v", c.k_v),
+            ("k_s", c.k_s),
+            ("k_c", c.k_c),
+            ("k_p", c.k_p),
+            ("drag", c.drag),
+            ("k_fair", c.k_fair),
+        ] {
+            non_negative(v, &format!("{what}.coefficients.{name}"))?;
         }
+        if !(c.f_g > 0.0 && c.f_g < 1.0) {
+            return Err(Error::invalid(format!(
+                "{what}.coefficients.f_g is {}: the slack factor of Eq. (2) must be in (0, 1) \
+                 (default 0.8)",
+                c.f_g
+            )));
+        }
+        if self.max_iterations > SG_MAX_ITERATIONS {
+            return Err(Error::invalid(format!(
+                "{what}.max_iterations is {}: at most SG_MAX_ITERATIONS ({SG_MAX_ITERATIONS})",
+                self.max_iterations
+            )));
+        }
+        non_negative(self.tolerance, &format!("{what}.tolerance"))?;
+        non_negative(self.mass, &format!("{what}.mass"))?;
+        non_negative(self.time_step, &format!("{what}.time_step"))?;
+        let auto = |v: f64| (v != 0.0).then_some(v);
+        Ok(RelaxOptions {
+            coefficients: self.coefficients.into(),
+            strict: Strictness {
+                surface: self.strict.surface,
+                curves: self.strict.curves,
+                points: self.strict.points,
+            },
+            max_iterations: self.max_iterations,
+            tolerance: self.tolerance,
+            mass: auto(self.mass),
+            time_step: auto(self.time_step),
+            ..RelaxOptions::DEFAULT
+        })
     }
 }
 
@@ -494,6 +585,24 @@ pub(crate) fn line_pair_to(p: LinePair) -> u32 {
 impl sg_initial_grid_options {
     pub(crate) fn to_rust(self) -> Result<(InitialGridOptions, CornerSpec)> {
         let line_pair = line_pair_from(self.line_pair, false)?.unwrap_or_default();
+        for (name, v) in [("n", self.n), ("m", self.m)] {
+            if !(1..=SG_MAX_COUNT).contains(&v) {
+                return Err(Error::invalid(format!(
+                    "{name} is {v}: it must be 1 to SG_MAX_COUNT ({SG_MAX_COUNT})"
+                )));
+            }
+        }
+        // Both at most SG_MAX_COUNT: no overflow.
+        let nodes = (self.n + 2) * (self.m + 2);
+        if nodes > SG_DEFAULT_MAX_NODES {
+            return Err(Error::invalid(format!(
+                "n = {} and m = {} give {nodes} nodes, above the cap of SG_DEFAULT_MAX_NODES \
+                 ({SG_DEFAULT_MAX_NODES}): choose smaller counts, or use sg_generate, whose \
+                 max_nodes raises the cap",
+                self.n, self.m
+            )));
+        }
+        check_rho(self.rho, "rho")?;
         Ok((
             InitialGridOptions {
                 n: self.n,
@@ -530,6 +639,28 @@ impl sg_generate_options {
                 )));
             }
         };
+        if let GridSize::Counts { n, m } = size {
+            for (name, v) in [("n", n), ("m", m)] {
+                if !(1..=SG_MAX_COUNT).contains(&v) {
+                    return Err(Error::invalid(format!(
+                        "{name} is {v}: it must be 1 to SG_MAX_COUNT ({SG_MAX_COUNT})"
+                    )));
+                }
+            }
+        }
+        if let GridSize::EdgeLength(l) = size {
+            if !(l.is_finite() && l > 0.0) {
+                return Err(Error::invalid(format!(
+                    "edge_length is {l}: with SG_SIZE_EDGE_LENGTH it must be finite and positive"
+                )));
+            }
+        }
+        check_rho(self.rho, "rho")?;
+        if self.max_nodes == 0 {
+            return Err(Error::invalid(
+                "max_nodes is 0: it must be at least 1 (default SG_DEFAULT_MAX_NODES, a million)",
+            ));
+        }
         if !(self.ring_grid_edge.is_finite() && self.ring_grid_edge >= 0.0) {
             return Err(Error::invalid(format!(
                 "ring_grid_edge {} must be finite and non-negative",
@@ -557,9 +688,9 @@ impl sg_generate_options {
             lines: lines_from(self.lines)?,
             size_control: self.size_control,
             lscm: self.lscm.into(),
-            node_adjustment: self.node_adjustment.into(),
-            relaxation: self.relaxation.into(),
-            max_nodes: GridOptions::DEFAULT_MAX_NODES,
+            node_adjustment: self.node_adjustment.to_rust("node_adjustment")?,
+            relaxation: self.relaxation.to_rust("relaxation")?,
+            max_nodes: self.max_nodes,
         })
     }
 
@@ -595,6 +726,7 @@ impl sg_generate_options {
                 CornerSpec::Grouped { counts, first } => sg_side_grouping { counts, first },
                 _ => sg_side_grouping::default(),
             },
+            max_nodes: o.max_nodes,
         }
     }
 }

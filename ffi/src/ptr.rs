@@ -67,17 +67,41 @@ pub(crate) unsafe fn handle<'a, T>(ptr: *const T, what: &str) -> Result<&'a T> {
     Ok(unsafe { &*ptr })
 }
 
+/// An input struct with `bool` fields. A C `bool` holding another byte than 0 or 1 is not a
+/// `bool` to Rust (reading it would be undefined behaviour), so those bytes are checked first.
+pub(crate) trait InputStruct: Copy {
+    /// The struct's name in messages.
+    const NAME: &'static str;
+    /// Byte offset and field path of every `bool` in the struct, nested ones included.
+    const BOOLS: &'static [(usize, &'static str)];
+}
+
 /// An input struct the caller passed by pointer; NULL gives `default`.
 ///
+/// # Errors
+/// `SG_INVALID_ARGUMENT` for a `bool` field holding neither 0 nor 1 (garbage memory).
+///
 /// # Safety
-/// A non-NULL `ptr` must point to an initialised `T`.
-pub(crate) unsafe fn struct_or<T: Copy>(ptr: *const T, default: T) -> T {
+/// A non-NULL `ptr` must point to an initialised `T` (its fields written; the bytes of its
+/// `bool` fields may hold anything).
+pub(crate) unsafe fn struct_or<T: InputStruct>(ptr: *const T, default: T) -> Result<T> {
     if ptr.is_null() {
-        default
-    } else {
-        // SAFETY: non-NULL and initialised by the caller's contract; `T: Copy`.
-        unsafe { ptr.read_unaligned() }
+        return Ok(default);
     }
+    for &(offset, field) in T::BOOLS {
+        // SAFETY: `offset` is within `T` (from `offset_of!`), whose bytes the caller wrote.
+        let byte = unsafe { ptr.cast::<u8>().add(offset).read() };
+        if byte > 1 {
+            return Err(Error::invalid(format!(
+                "{}.{field} holds {byte}, neither true (1) nor false (0): the struct is not \
+                 initialised; start from its sg_*_default() function",
+                T::NAME
+            )));
+        }
+    }
+    // SAFETY: non-NULL and initialised by the caller's contract, every `bool` checked valid;
+    // `T: Copy`.
+    Ok(unsafe { ptr.read_unaligned() })
 }
 
 /// An out-parameter, checked before any work so that nothing is computed for a NULL one.

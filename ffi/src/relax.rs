@@ -144,6 +144,13 @@ unsafe fn read_constraints(c: &sg_constraints, nodes: usize) -> Result<Constrain
         curves.push(Polyline::new(points[start..start + n].to_vec()));
         start += n;
     }
+    if c.node_curve_count != 0 && c.node_curve_count != nodes {
+        return Err(Error::invalid(format!(
+            "node_curve_count is {}, but the grid has {nodes} nodes: give one entry per node \
+             (SG_NO_NODE for none), or 0 with NULL for no curve",
+            c.node_curve_count
+        )));
+    }
     // SAFETY: `node_curve_count` indices at `node_curve` by the caller's contract.
     let node_curve = unsafe { ptr::optional(c.node_curve, c.node_curve_count, "node_curve")? };
     let node_curve = if node_curve.is_empty() {
@@ -214,7 +221,8 @@ pub extern "C" fn sg_relax(
         };
         // SAFETY: NULL or an initialised struct by the caller's contract.
         let options: RelaxOptions =
-            unsafe { ptr::struct_or(options, crate::options::sg_relax_options_default()) }.into();
+            unsafe { ptr::struct_or(options, crate::options::sg_relax_options_default())? }
+                .to_rust("options")?;
         if !report(progress, user_data, SG_STAGE_RELAXATION, 0, 0.0) {
             return Err(Error::cancelled());
         }

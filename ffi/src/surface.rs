@@ -268,7 +268,7 @@ pub extern "C" fn sg_surface_patch_corners(
         let s = unsafe { ptr::handle(surface, "surface")? };
         let out = Out::new(out_corners.cast::<[u32; 4]>(), "out_corners")?;
         // SAFETY: NULL or an initialised struct by the caller's contract.
-        let spec: CornerSpec = unsafe { ptr::struct_or(corners, sg_corners::default()) }.into();
+        let spec: CornerSpec = unsafe { ptr::struct_or(corners, sg_corners::default())? }.into();
         let sides = PatchSides::new(&s.mesh, spec)?;
         out.write(sides.corners);
         Ok(())

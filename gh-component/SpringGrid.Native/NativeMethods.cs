@@ -91,6 +91,8 @@ namespace SpringGrid.Native
         public double ring_grid_edge;
         public SgFilterOptions filter;
         public SgSideGrouping sides;
+        // ABI 3
+        public UIntPtr max_nodes;
     }
 
     /// <summary>sg_side_grouping (ABI 2): boundary curves per side, all 0 for none.</summary>
@@ -161,6 +163,7 @@ namespace SpringGrid.Native
         public SgRelaxReport relaxation;
         public double lscm_angle_distortion;
         public uint topology; // ABI 2
+        public UIntPtr warnings; // ABI 3
     }
 
     [StructLayout(LayoutKind.Sequential)]

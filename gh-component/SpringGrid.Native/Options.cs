@@ -173,6 +173,9 @@ namespace SpringGrid.Native
         public int[] SideCounts;
         /// <summary>The curve vertex that is corner 0 when <see cref="SideCounts"/> is set.</summary>
         public int FirstCurve;
+        /// <summary>The most nodes a request may give (default a million); a larger request is
+        /// refused before anything is allocated, naming its estimate. ABI 3.</summary>
+        public long MaxNodes;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -198,6 +201,7 @@ namespace SpringGrid.Native
             bool grouped = o.sides.c0 != 0 || o.sides.c1 != 0 || o.sides.c2 != 0 || o.sides.c3 != 0;
             SideCounts = grouped ? new[] { (int)o.sides.c0, (int)o.sides.c1, (int)o.sides.c2, (int)o.sides.c3 } : null;
             FirstCurve = (int)o.sides.first;
+            MaxNodes = (long)o.max_nodes.ToUInt64();
         }
 
         internal SgGenerateOptions ToNative()
@@ -212,6 +216,7 @@ namespace SpringGrid.Native
             if (SideCounts != null && Array.Exists(SideCounts, c => c < 1))
                 throw new ArgumentOutOfRangeException("SideCounts", "each side needs at least one curve");
             if (FirstCurve < 0) throw new ArgumentOutOfRangeException("FirstCurve", "must not be negative");
+            if (MaxNodes < 1) throw new ArgumentOutOfRangeException("MaxNodes", "must be at least 1");
             return new SgGenerateOptions
             {
                 size = (uint)Size,
@@ -234,6 +239,7 @@ namespace SpringGrid.Native
                         c0 = (uint)SideCounts[0], c1 = (uint)SideCounts[1],
                         c2 = (uint)SideCounts[2], c3 = (uint)SideCounts[3], first = (uint)FirstCurve,
                     },
+                max_nodes = (UIntPtr)(ulong)MaxNodes,
             };
         }
     }

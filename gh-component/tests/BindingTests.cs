@@ -156,7 +156,7 @@ internal static class BindingTests
         var want = Environment.GetEnvironmentVariable("SPRINGGRID_EXPECTED_VERSION");
         if (!string.IsNullOrEmpty(want)) Equal(want, Library.Version, "version");
         Equal(Library.ExpectedAbiVersion, Library.AbiVersion, "ABI version");
-        Equal(2u, Library.ExpectedAbiVersion, "binding's ABI version");
+        Equal(3u, Library.ExpectedAbiVersion, "binding's ABI version");
     }
 
     private static void TestAbiMismatchIsAClearError()

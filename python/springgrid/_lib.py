@@ -26,7 +26,7 @@ from ctypes import (
 )
 
 #: The header's `SG_ABI_VERSION`: the layouts below are those of this version.
-ABI_VERSION = 2
+ABI_VERSION = 3
 #: `SG_NO_NODE` (`UINT32_MAX`): a triangle's fourth cell entry, "no curve".
 NO_NODE = 0xFFFFFFFF
 #: `SG_EXAMPLE_MAX_RESOLUTION`.
@@ -161,6 +161,7 @@ class sg_generate_options(Structure):
         ("ring_grid_edge", c_double),
         ("filter", sg_filter_options),
         ("sides", sg_side_grouping),
+        ("max_nodes", c_size_t),  # ABI 3
     ]
 
 
@@ -213,6 +214,7 @@ class sg_generate_report(Structure):
         ("relaxation", sg_relax_report),
         ("lscm_angle_distortion", c_double),
         ("topology", c_uint32),  # ABI 2
+        ("warnings", c_size_t),  # ABI 3
     ]
 
 

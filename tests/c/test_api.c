@@ -9,12 +9,14 @@
  *
  * Prints "N passed, M failed" and exits non-zero on any failure.
  */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "springgrid.h"
 
@@ -1286,6 +1288,341 @@ static void test_rings_trims_anchors(void) {
     sg_grid_free(g);
 }
 
+
+/* Issue 12: every bad input refused cleanly, never SG_PANIC, never a NaN success. */
+
+/* Copies a surface's arrays out, scaled by `scale`. */
+static mesh surface_arrays(const sg_surface *s, double scale) {
+    mesh m;
+    size_t needed = 0;
+    m.vertex_count = sg_surface_vertex_count(s);
+    m.triangle_count = sg_surface_triangle_count(s);
+    m.positions = malloc(3 * m.vertex_count * sizeof(double));
+    m.triangles = malloc(3 * m.triangle_count * sizeof(uint32_t));
+    CHECK(sg_surface_positions(s, m.positions, 3 * m.vertex_count, &needed) == SG_OK);
+    CHECK(sg_surface_triangles(s, m.triangles, 3 * m.triangle_count, &needed) == SG_OK);
+    for (size_t i = 0; i < 3 * m.vertex_count; i++) m.positions[i] *= scale;
+    return m;
+}
+
+static int all_finite(const sg_grid_result *r) {
+    size_t needed = 0;
+    if (sg_grid_result_nodes(r, NULL, 0, &needed) != SG_OK || needed == 0) return 0;
+    double *p = malloc(needed * sizeof(double));
+    int ok = sg_grid_result_nodes(r, p, needed, &needed) == SG_OK;
+    for (size_t i = 0; ok && i < needed; i++) ok = isfinite(p[i]);
+    free(p);
+    return ok;
+}
+
+static double seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static void test_counts_checked_before_reading(void) {
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 12, 8, &s), SG_OK);
+    size_t nv = sg_surface_vertex_count(s), needed = 0;
+    sg_parameterization *p = NULL;
+    EXPECT(sg_lscm(s, NULL, &p), SG_OK);
+    double *uv = malloc(2 * nv * sizeof(double));
+    EXPECT(sg_parameterization_uv(p, uv, 2 * nv, &needed), SG_OK);
+    sg_initial_grid *ig = UNTOUCHED;
+    /* A count far beyond the array: refused before the array is read (it aborted the host on
+     * a 34 GB allocation, reading past the caller's buffer). */
+    EXPECT(sg_initial_grid_new(s, uv, (size_t)1 << 31, NULL, &ig), SG_INVALID_ARGUMENT);
+    CHECK(ig == UNTOUCHED && error_contains("uv_count"));
+    EXPECT(sg_initial_grid_new(s, uv, nv + 1, NULL, &ig), SG_INVALID_ARGUMENT);
+    EXPECT(sg_initial_grid_new(s, uv, SIZE_MAX, NULL, &ig), SG_INVALID_ARGUMENT);
+    double dmax = -1, dmean = -1;
+    EXPECT(sg_angle_distortion(s, uv, (size_t)1 << 31, &dmax, &dmean), SG_INVALID_ARGUMENT);
+    CHECK(dmax == -1 && error_contains("uv_count"));
+    /* n or m near SIZE_MAX: refused before allocating (it was SG_PANIC). */
+    sg_initial_grid_options io = sg_initial_grid_options_default();
+    size_t huge[3] = {SIZE_MAX, SIZE_MAX / 2, SIZE_MAX - 1};
+    for (int k = 0; k < 3; k++) {
+        io = sg_initial_grid_options_default();
+        io.n = huge[k];
+        EXPECT(sg_initial_grid_new(s, uv, nv, &io, &ig), SG_INVALID_ARGUMENT);
+        CHECK(error_contains("SG_MAX_COUNT"));
+        io = sg_initial_grid_options_default();
+        io.m = huge[k];
+        EXPECT(sg_initial_grid_new(s, uv, nv, &io, &ig), SG_INVALID_ARGUMENT);
+    }
+    io = sg_initial_grid_options_default();
+    io.n = SG_MAX_COUNT;
+    io.m = SG_MAX_COUNT;
+    EXPECT(sg_initial_grid_new(s, uv, nv, &io, &ig), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("nodes") && error_contains("SG_DEFAULT_MAX_NODES"));
+    io = sg_initial_grid_options_default();
+    io.rho = NAN;
+    EXPECT(sg_initial_grid_new(s, uv, nv, &io, &ig), SG_INVALID_ARGUMENT);
+    CHECK(ig == UNTOUCHED && error_contains("rho"));
+    sg_parameterization_free(p);
+    free(uv);
+
+    /* Trims whose sizes do not add up to a huge point count: refused before reading. */
+    double tri[3 * 3] = {10, 10, 0, 20, 10, 0, 15, 20, 0};
+    uint32_t three[1] = {3};
+    sg_grid_inputs in = sg_grid_inputs_default();
+    in.trim_points = tri;
+    in.trim_point_count = (size_t)1 << 31;
+    in.trim_loop_sizes = three;
+    in.trim_loop_count = 1;
+    sg_grid_result *r = UNTOUCHED;
+    EXPECT(sg_generate_with(s, NULL, &in, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("add up"));
+    uint32_t many[2] = {UINT32_MAX, UINT32_MAX};
+    in.trim_point_count = 3;
+    in.trim_loop_sizes = many;
+    in.trim_loop_count = 2;
+    EXPECT(sg_generate_with(s, NULL, &in, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED);
+
+    /* The filter's loops likewise, and sg_relax's node_curve. */
+    sg_grid_result *ok = NULL;
+    sg_generate_options o = sg_generate_options_default();
+    o.n = 4;
+    o.m = 4;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &ok), SG_OK);
+    sg_grid *g = NULL;
+    EXPECT(sg_grid_result_grid(ok, &g), SG_OK);
+    size_t gn = sg_grid_node_count(g);
+    double *guv = calloc(2 * gn, sizeof(double));
+    double square[2 * 4] = {0, 0, 1, 0, 1, 1, 0, 1};
+    uint32_t four[1] = {4};
+    sg_filter_result *fr = UNTOUCHED;
+    EXPECT(sg_filter(g, guv, gn, square, (size_t)1 << 31, four, NULL, 1, 0.0, NULL, &fr),
+           SG_INVALID_ARGUMENT);
+    CHECK(fr == UNTOUCHED && error_contains("add up"));
+    uint32_t *nc = malloc(gn * sizeof(uint32_t));
+    for (size_t i = 0; i < gn; i++) nc[i] = SG_NO_NODE;
+    sg_constraints c;
+    memset(&c, 0, sizeof c);
+    c.node_curve = nc;
+    c.node_curve_count = (size_t)1 << 31;
+    sg_grid *relaxed = UNTOUCHED;
+    EXPECT(sg_relax(s, g, &c, NULL, NULL, NULL, &relaxed, NULL), SG_INVALID_ARGUMENT);
+    CHECK(relaxed == UNTOUCHED && error_contains("node_curve_count"));
+    free(nc);
+    free(guv);
+    sg_grid_free(g);
+    sg_grid_result_free(ok);
+    sg_surface_free(s);
+}
+
+static void test_options_refused(void) {
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 12, 8, &s), SG_OK);
+    sg_grid_result *r = UNTOUCHED;
+    sg_generate_options o = sg_generate_options_default();
+    CHECK(o.max_nodes == SG_DEFAULT_MAX_NODES && SG_DEFAULT_MAX_NODES == 1000000);
+    /* f_g must be below 1 (Eq. 2); 1.0, 1.5 and 10 were accepted. */
+    double bad_fg[5] = {1.0, 1.5, 10.0, 0.0, NAN};
+    for (int k = 0; k < 5; k++) {
+        o = sg_generate_options_default();
+        o.relaxation.coefficients.f_g = bad_fg[k];
+        EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+        CHECK(r == UNTOUCHED && error_contains("f_g"));
+    }
+    o = sg_generate_options_default();
+    o.node_adjustment.max_iterations = SIZE_MAX;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("SG_MAX_ITERATIONS"));
+    o = sg_generate_options_default();
+    o.relaxation.max_iterations = SG_MAX_ITERATIONS + 1;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    /* NaN and infinite inputs are refused, naming the field. */
+    o = sg_generate_options_default();
+    o.rho = NAN;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("rho"));
+    o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = NAN;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("edge_length"));
+    o.edge_length = INFINITY;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    o = sg_generate_options_default();
+    o.relaxation.coefficients.k_g = -INFINITY;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("relaxation.coefficients.k_g"));
+    o = sg_generate_options_default();
+    o.relaxation.mass = NAN;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    sg_relax_options ro = sg_relax_options_default();
+    ro.coefficients.f_g = 1.0;
+    sg_grid *g = UNTOUCHED;
+    sg_grid_result *ok = NULL;
+    o = sg_generate_options_default();
+    o.n = 4;
+    o.m = 4;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &ok), SG_OK);
+    sg_grid *from = NULL;
+    EXPECT(sg_grid_result_grid(ok, &from), SG_OK);
+    EXPECT(sg_relax(s, from, NULL, &ro, NULL, NULL, &g, NULL), SG_INVALID_ARGUMENT);
+    CHECK(g == UNTOUCHED && error_contains("f_g"));
+    sg_grid_free(from);
+    sg_grid_result_free(ok);
+    /* Garbage where a bool is: refused, not read as a bool. */
+    memset(&o, 0x5A, sizeof o);
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("neither true"));
+    memset(&o, 0x01, sizeof o);
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED);
+
+    /* max_nodes: an oversized request is refused within a second, naming its estimate. */
+    o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 0.02;
+    double t0 = seconds();
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(seconds() - t0 < 1.0);
+    CHECK(r == UNTOUCHED && error_contains("nodes") && error_contains("max_nodes"));
+    o = sg_generate_options_default();
+    o.max_nodes = 100; /* 20 x 20 asks for about 484 */
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("cap of 100 nodes"));
+    o.max_nodes = 0;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("max_nodes"));
+    o.max_nodes = 1000;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+}
+
+static void test_warnings(void) {
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 12, 8, &s), SG_OK);
+    sg_generate_options o = sg_generate_options_default();
+    o.n = 6;
+    o.m = 6;
+    o.relaxation.max_iterations = 1; /* stops at its step limit: a warning */
+    sg_grid_result *r = NULL;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    size_t count = sg_grid_result_warning_count(r);
+    sg_generate_report rep;
+    EXPECT(sg_grid_result_get_report(r, &rep), SG_OK);
+    CHECK(count >= 1 && rep.warnings == count);
+    int step_limit = 0;
+    for (size_t i = 0; i < count; i++) {
+        size_t needed = 0;
+        uint32_t code = 0;
+        EXPECT(sg_grid_result_warning(r, i, &code, NULL, 0, &needed), SG_OK);
+        CHECK(needed > 1);
+        char *msg = malloc(needed);
+        char tiny[2] = {'x', 'x'};
+        uint32_t untouched = 77;
+        EXPECT(sg_grid_result_warning(r, i, &untouched, tiny, sizeof tiny, &needed),
+               SG_BUFFER_TOO_SMALL);
+        CHECK(untouched == 77 && tiny[0] == 'x');
+        EXPECT(sg_grid_result_warning(r, i, &code, msg, needed, &needed), SG_OK);
+        CHECK(msg[needed - 1] == '\0' && strlen(msg) == needed - 1);
+        CHECK(code >= SG_WARNING_FOLDED_CELLS && code <= SG_WARNING_STEP_LIMIT);
+        CHECK(strcmp(sg_warning_name(code), "unknown") != 0);
+        step_limit += code == SG_WARNING_STEP_LIMIT;
+        free(msg);
+    }
+    CHECK(step_limit >= 1);
+    CHECK(strcmp(sg_warning_name(SG_WARNING_STEP_LIMIT), "step-limit") == 0);
+    CHECK(strcmp(sg_warning_name(SG_WARNING_FOLDED_CELLS), "folded-cells") == 0);
+    CHECK(strcmp(sg_warning_name(0), "unknown") == 0 && strcmp(sg_warning_name(99), "unknown") == 0);
+    size_t needed = 0;
+    EXPECT(sg_grid_result_warning(r, count, NULL, NULL, 0, &needed), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("warning index"));
+    EXPECT(sg_grid_result_warning(r, SIZE_MAX, NULL, NULL, 0, &needed), SG_INVALID_ARGUMENT);
+    EXPECT(sg_grid_result_warning(r, 0, NULL, NULL, 0, NULL), SG_NULL_POINTER);
+    EXPECT(sg_grid_result_warning(NULL, 0, NULL, NULL, 0, &needed), SG_NULL_POINTER);
+    CHECK(sg_grid_result_warning_count(NULL) == 0);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+}
+
+static void test_scale_and_messages(void) {
+    /* The three-sided dome scaled by 1e-79: SG_OK with finite coordinates (750 of 759 were NaN). */
+    sg_surface *ex = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_THREE_SIDED, 20, 0, &ex), SG_OK);
+    mesh m = surface_arrays(ex, 1e-79);
+    sg_surface *s = NULL;
+    EXPECT(sg_surface_new(m.positions, m.vertex_count, m.triangles, m.triangle_count, &s), SG_OK);
+    sg_grid_result *r = NULL;
+    sg_generate_options o = sg_generate_options_default();
+    o.n = 8;
+    o.m = 8;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    CHECK(r != NULL && all_finite(r));
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+    mesh_free(&m);
+    /* A NaN vertex is refused, naming it. */
+    m = surface_arrays(ex, 1.0);
+    m.positions[3 * 5 + 1] = NAN;
+    s = UNTOUCHED;
+    EXPECT(sg_surface_new(m.positions, m.vertex_count, m.triangles, m.triangle_count, &s),
+           SG_INVALID_GEOMETRY);
+    CHECK(s == UNTOUCHED && error_contains("vertex 5"));
+    mesh_free(&m);
+    sg_surface_free(ex);
+
+    /* A trimmed patch scaled by 1e-80: a clean status, never SG_PANIC ("min > max, or either
+     * was NaN"), and a finite grid when it succeeds. */
+    mesh p = square_mesh(24, 16);
+    for (size_t i = 0; i < 3 * p.vertex_count; i++) p.positions[i] *= 1e-80;
+    EXPECT(sg_surface_new(p.positions, p.vertex_count, p.triangles, p.triangle_count, &s), SG_OK);
+    enum { K = 32 };
+    double circle[3 * K];
+    for (int k = 0; k < K; k++) {
+        double a = 2.0 * 3.14159265358979 * k / K;
+        double x = 12.0 + 4.0 * cos(a), y = 8.0 + 4.0 * sin(a);
+        circle[3 * k] = 1e-80 * x;
+        circle[3 * k + 1] = 1e-80 * y;
+        circle[3 * k + 2] = 1e-80 * 0.05 * sin(0.7 * x) * cos(0.5 * y);
+    }
+    uint32_t sizes[1] = {K};
+    sg_grid_inputs in = sg_grid_inputs_default();
+    in.trim_points = circle;
+    in.trim_point_count = K;
+    in.trim_loop_sizes = sizes;
+    in.trim_loop_count = 1;
+    o = sg_generate_options_default();
+    o.n = 12;
+    o.m = 8;
+    r = NULL;
+    sg_status st = sg_generate_with(s, &o, &in, NULL, NULL, &r);
+    CHECK(st != SG_PANIC);
+    CHECK(st == SG_OK);
+    if (st != SG_OK) fprintf(stderr, "trim at 1e-80: %s: %s\n", sg_status_name(st), last_error());
+    if (st == SG_OK) CHECK(all_finite(r));
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+    mesh_free(&p);
+
+    /* An annulus with one unused vertex: named as such, not as a handle. */
+    mesh h = square_mesh(3, 3);
+    memmove(h.triangles + 3 * 8, h.triangles + 3 * 10, 3 * 8 * sizeof(uint32_t));
+    double *pos = malloc(3 * (h.vertex_count + 1) * sizeof(double));
+    memcpy(pos, h.positions, 3 * h.vertex_count * sizeof(double));
+    pos[3 * h.vertex_count] = 9.0;
+    pos[3 * h.vertex_count + 1] = 9.0;
+    pos[3 * h.vertex_count + 2] = 0.0;
+    EXPECT(sg_surface_new(pos, h.vertex_count + 1, h.triangles, h.triangle_count - 2, &s), SG_OK);
+    r = UNTOUCHED;
+    o = sg_generate_options_default();
+    o.n = 8;
+    o.m = 1;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_GEOMETRY);
+    CHECK(r == UNTOUCHED && error_contains("vertex 16 belongs to no triangle"));
+    CHECK(!error_contains("handle"));
+    sg_surface_free(s);
+    free(pos);
+    mesh_free(&h);
+}
+
 static void test_free_null(void) {
     sg_surface_free(NULL);
     sg_parameterization_free(NULL);
@@ -1307,6 +1644,10 @@ int main(int argc, char **argv) {
     test_relax();
     test_generate();
     test_rings_trims_anchors();
+    test_counts_checked_before_reading();
+    test_options_refused();
+    test_warnings();
+    test_scale_and_messages();
     test_free_null();
     if (argc > 1) dump_generate(argv[1]);
     printf("test_api: %d passed, %d failed\n", passed, failed);

@@ -28,6 +28,7 @@ use crate::LscmError;
 ///
 /// # Errors
 /// [`LscmError::NotARing`] when the mesh does not have exactly two boundary loops;
+/// [`LscmError::IsolatedVertex`] for a vertex no triangle uses;
 /// [`LscmError::IllConditioned`] / [`LscmError::NonFiniteResult`] for a numerically singular
 /// mesh; [`LscmError::SolverFailed`] for springgrid's own failure.
 ///
@@ -38,6 +39,16 @@ pub fn annulus_map(mesh: &SurfaceMesh) -> Result<AnnulusMap, LscmError> {
     let loops = mesh.boundary_loops();
     if loops.len() != 2 {
         return Err(LscmError::NotARing { loops: loops.len() });
+    }
+    // An unused vertex would count in V below and pass for a handle: name it instead.
+    let mut used = vec![false; mesh.positions().len()];
+    for &v in mesh.triangles().iter().flatten() {
+        used[v as usize] = true;
+    }
+    if let Some(vertex) = used.iter().position(|&u| !u) {
+        return Err(LscmError::IsolatedVertex {
+            vertex: vertex as u32,
+        });
     }
     // An annulus has Euler characteristic V - E + F = 0; two loops on a handle do not.
     let mut edges: Vec<(u32, u32)> = mesh
@@ -431,6 +442,19 @@ mod tests {
             let area = (th[1] - th[0]) * (r[2] - r[0]) - (th[2] - th[0]) * (r[1] - r[0]);
             assert!(area < 0.0, "triangle {t}: {area}");
         }
+    }
+
+    #[test]
+    fn an_unused_vertex_is_named_not_taken_for_a_handle() {
+        let mesh = annulus(2.0, 5.0, 12, 3, 0.0);
+        let unused = mesh.positions().len() as u32;
+        let mut p = mesh.positions().to_vec();
+        p.push(DVec3::new(9.0, 9.0, 9.0));
+        let with_unused = SurfaceMesh::new(p, mesh.triangles().to_vec()).unwrap();
+        assert_eq!(
+            annulus_map(&with_unused),
+            Err(LscmError::IsolatedVertex { vertex: unused })
+        );
     }
 
     #[test]

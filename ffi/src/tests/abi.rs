@@ -48,7 +48,7 @@ fn defaults_mirror_the_rust_defaults() {
         sg_generate_options_default().to_rust().unwrap(),
         GridOptions::DEFAULT
     );
-    let r: springgrid::RelaxOptions = sg_relax_options_default().into();
+    let r = sg_relax_options_default().to_rust("options").unwrap();
     assert_eq!(r, springgrid::RelaxOptions::DEFAULT);
     let (i, c) = sg_initial_grid_options_default().to_rust().unwrap();
     assert_eq!(i, springgrid::InitialGridOptions::DEFAULT);
@@ -94,6 +94,77 @@ fn a_panic_becomes_a_status_and_the_last_error() {
     );
     assert_eq!((needed, tiny), (6, [0, 0]));
     assert_eq!(last_error(), "later");
+}
+
+#[test]
+fn a_caught_panic_frees_its_payload_even_one_whose_drop_panics() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static DROPPED: AtomicUsize = AtomicUsize::new(0);
+    struct Counted;
+    impl Drop for Counted {
+        fn drop(&mut self) {
+            DROPPED.fetch_add(1, Ordering::SeqCst);
+        }
+    }
+    struct Nasty;
+    impl Drop for Nasty {
+        fn drop(&mut self) {
+            panic!("a payload that panics when dropped");
+        }
+    }
+    let before = DROPPED.load(Ordering::SeqCst);
+    let status = ffi_boundary!({
+        if true {
+            std::panic::panic_any(Counted);
+        }
+        Ok(())
+    });
+    assert_eq!(status, SG_PANIC);
+    // Freed, not forgotten (it leaked 24 bytes per SG_PANIC under valgrind before).
+    assert_eq!(DROPPED.load(Ordering::SeqCst), before + 1);
+    let v: u32 = ffi_boundary!(value 9, {
+        if true {
+            std::panic::panic_any(Nasty);
+        }
+        1
+    });
+    assert_eq!(v, 9);
+    assert!(last_error().contains("bug in springgrid"));
+    // The second panic's message does not stick to the next panic.
+    let status = ffi_boundary!({
+        if true {
+            panic!("third");
+        }
+        Ok(())
+    });
+    assert_eq!(status, SG_PANIC);
+    assert!(last_error().contains("third"), "{}", last_error());
+}
+
+#[test]
+fn warning_numbers_and_names_are_the_cores() {
+    use springgrid::WarningKind as K;
+    let kinds = [
+        (K::FoldedCells, SG_WARNING_FOLDED_CELLS),
+        (K::PoorCells, SG_WARNING_POOR_CELLS),
+        (K::OffSurface, SG_WARNING_OFF_SURFACE),
+        (K::EdgeLength, SG_WARNING_EDGE_LENGTH),
+        (K::StepLimit, SG_WARNING_STEP_LIMIT),
+    ];
+    for (kind, code) in kinds {
+        assert_eq!(kind.code(), code);
+        // SAFETY: a static NUL-terminated string.
+        let name = unsafe { std::ffi::CStr::from_ptr(sg_warning_name(code)) };
+        assert_eq!(name.to_str().unwrap(), kind.name());
+    }
+    // SAFETY: as above.
+    let unknown = unsafe { std::ffi::CStr::from_ptr(sg_warning_name(0)) };
+    assert_eq!(unknown.to_str().unwrap(), "unknown");
+    assert_eq!(
+        sg_generate_options_default().max_nodes,
+        GridOptions::DEFAULT_MAX_NODES
+    );
+    assert_eq!(SG_DEFAULT_MAX_NODES, GridOptions::DEFAULT_MAX_NODES);
 }
 
 #[test]
