@@ -588,7 +588,7 @@ impl sg_initial_grid_options {
         for (name, v) in [("n", self.n), ("m", self.m)] {
             if !(1..=SG_MAX_COUNT).contains(&v) {
                 return Err(Error::invalid(format!(
-                    "{name} is {v}: it must be 1 to SG_MAX_COUNT ({SG_MAX_COUNT})"
+                    "{name} = {v}: it must be 1 to SG_MAX_COUNT ({SG_MAX_COUNT})"
                 )));
             }
         }
@@ -639,22 +639,7 @@ impl sg_generate_options {
                 )));
             }
         };
-        if let GridSize::Counts { n, m } = size {
-            for (name, v) in [("n", n), ("m", m)] {
-                if !(1..=SG_MAX_COUNT).contains(&v) {
-                    return Err(Error::invalid(format!(
-                        "{name} is {v}: it must be 1 to SG_MAX_COUNT ({SG_MAX_COUNT})"
-                    )));
-                }
-            }
-        }
-        if let GridSize::EdgeLength(l) = size {
-            if !(l.is_finite() && l > 0.0) {
-                return Err(Error::invalid(format!(
-                    "edge_length is {l}: with SG_SIZE_EDGE_LENGTH it must be finite and positive"
-                )));
-            }
-        }
+        // n, m and the edge length are checked by the pipeline, before anything is allocated.
         check_rho(self.rho, "rho")?;
         if self.max_nodes == 0 {
             return Err(Error::invalid(

@@ -146,9 +146,9 @@ unsafe fn read_constraints(c: &sg_constraints, nodes: usize) -> Result<Constrain
     }
     if c.node_curve_count != 0 && c.node_curve_count != nodes {
         return Err(Error::invalid(format!(
-            "node_curve_count is {}, but the grid has {nodes} nodes: give one entry per node \
-             (SG_NO_NODE for none), or 0 with NULL for no curve",
-            c.node_curve_count
+            "node_curve_count is {}: a curve assignment for {} nodes, but the grid has {nodes} \
+             nodes; give one entry per node (SG_NO_NODE for none), or 0 with NULL for no curve",
+            c.node_curve_count, c.node_curve_count
         )));
     }
     // SAFETY: `node_curve_count` indices at `node_curve` by the caller's contract.

@@ -362,6 +362,12 @@ PROTOTYPES = {
     "sg_grid_result_get_summary": (_S, [_H, POINTER(sg_quality_summary)]),
     "sg_grid_result_get_report": (_S, [_H, POINTER(sg_generate_report)]),
     "sg_grid_result_grid": (_S, [_H, POINTER(_H)]),
+    "sg_grid_result_warning_count": (c_size_t, [_H]),  # ABI 3
+    "sg_grid_result_warning": (
+        _S,
+        [_H, c_size_t, POINTER(c_uint32), POINTER(c_char), c_size_t, _PZ],
+    ),
+    "sg_warning_name": (c_char_p, [c_uint32]),
     "sg_grid_result_free": (None, [_H]),
     # filtering (ABI 2)
     "sg_filter": (

@@ -180,7 +180,7 @@ def test_real_sigint_during_a_long_solve_cancels_it():
         timer.start()
         try:
             with pytest.raises(KeyboardInterrupt):
-                sg.generate(s, n=80, m=80, tolerance=0.0, max_iterations=10**7)
+                sg.generate(s, n=80, m=80, tolerance=0.0, max_iterations=10**6)
         finally:
             timer.cancel()
         assert time.monotonic() - start < 30

@@ -2,7 +2,9 @@
 # The C tests of libspringgrid: builds the library, compiles the C programs against the header
 # with -Wall -Wextra -Werror (and the header once as C++), runs them (the API test against the
 # shared library, the README example against the static one), compares the C ABI's result with
-# the Rust API's, and runs the programs again under valgrind.
+# the Rust API's, generates the storm from the header (tests/c/storm.py: every sg_ function
+# called with NULL, 0, huge counts, NaN, inf, bad enums and garbage structs; none may return
+# SG_PANIC), and runs the programs again under valgrind (0 errors, 0 bytes lost).
 #
 # Usage: bash tests/c/run.sh [--no-valgrind]
 set -euo pipefail
@@ -23,6 +25,9 @@ cflags=(-std=c11 -Wall -Wextra -Werror -pedantic -g -I include)
 
 gcc "${cflags[@]}" tests/c/test_api.c -o "$out/test_api" \
     -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm -lpthread
+python3 tests/c/storm.py include/springgrid.h "$out/storm.c"
+gcc "${cflags[@]}" "$out/storm.c" -o "$out/storm" \
+    -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm
 gcc "${cflags[@]}" tests/c/example.c -o "$out/example" "$lib/libspringgrid.a" -lm -ldl -lpthread
 g++ -std=c++17 -Wall -Wextra -Werror -pedantic -fsyntax-only -I include tests/c/header_cpp.cpp
 
@@ -30,6 +35,8 @@ echo "--- test_api"
 "$out/test_api" "$out/c_dump.txt"
 echo "--- example"
 "$out/example"
+echo "--- storm"
+"$out/storm"
 
 echo "--- the C ABI's result equals the Rust API's"
 SPRINGGRID_C_DUMP="$out/c_dump.txt" cargo test --release --locked --quiet -p springgrid-ffi \
@@ -42,5 +49,7 @@ if [ "$valgrind" = 1 ]; then
     "${vg[@]}" "$out/test_api"
     echo "--- valgrind example"
     "${vg[@]}" "$out/example"
+    echo "--- valgrind storm"
+    "${vg[@]}" "$out/storm"
 fi
 echo "C tests passed"

@@ -1443,7 +1443,7 @@ static void test_options_refused(void) {
     o.size = SG_SIZE_EDGE_LENGTH;
     o.edge_length = NAN;
     EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
-    CHECK(error_contains("edge_length"));
+    CHECK(error_contains("edge length"));
     o.edge_length = INFINITY;
     EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
     o = sg_generate_options_default();
