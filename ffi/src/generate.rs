@@ -235,9 +235,15 @@ fn stage_number(stage: Stage) -> u32 {
 /// the order above, `SG_STAGE_*`). On success `*out` receives the result, which the caller
 /// frees with `sg_grid_result_free`. The same as `sg_generate_with` with no trims or anchors.
 ///
+/// A result may carry warnings (folded or poor cells, nodes off the surface, a missed edge
+/// length, a step limit): it is still `SG_OK`; see `sg_grid_result_warning_count`. Its
+/// coordinates are always finite: a stage that leaves a NaN gives `SG_FAILED` naming it.
+///
 /// Returns `SG_NULL_POINTER` for a NULL `surface` or `out`; `SG_INVALID_ARGUMENT` for options
 /// out of range (counts outside 1..5000, a non-positive edge length, an unknown enum value,
-/// rho outside (0, 0.2), bad pins or corners, bad coefficients); `SG_INVALID_GEOMETRY` for a
+/// rho outside (0, 0.2), bad pins or corners, bad coefficients, `f_g` outside (0, 1), more
+/// than `SG_MAX_ITERATIONS` steps, a bool field that is neither 0 nor 1) or a request above
+/// `max_nodes` (refused before anything is allocated, naming the estimate); `SG_INVALID_GEOMETRY` for a
 /// surface that is neither a patch nor a ring (or not the topology asked for) or does not
 /// flatten; `SG_FAILED` if a relaxation diverged; `SG_CANCELLED` if `progress` returned false.
 /// On error `*out` is not touched.
