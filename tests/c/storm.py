@@ -7,7 +7,8 @@ structs, large output buffers; see BASELINE), then, one parameter at a time, cal
 parameter replaced by each bad value of its type:
 
 - a handle, an array, a struct, an out-parameter: NULL;
-- an input array: a copy with a NaN, +inf or -inf (doubles) or UINT32_MAX (indices) in it;
+- an input array (a parameter or a struct's field): a copy with a NaN, +inf or -inf
+  (doubles), UINT32_MAX or 2^31 (indices), SIZE_MAX or SIZE_MAX / 2 (counts) in it;
 - an input struct: garbage-filled (bytes 0x00, 0x01, 0x5A, 0xA5, 0xFF; pointer fields NULL),
   and every field in turn set to each bad value of its type (a bool to the byte 2);
 - size_t: 0, 1, SIZE_MAX, SIZE_MAX / 2; uint32_t: 7, 99, 2^31, UINT32_MAX;
@@ -105,7 +106,20 @@ BASELINE = {
     "sg_surface_free": ["NULL"],
 }
 
-# Pointer fields of input structs: what they point to in the baseline (set in the prelude).
+# Pointer fields of input structs: the baseline array each points to and its length (set in
+# base_sg_grid_inputs and base_sg_constraints), for the poisoned copies.
+STRUCT_ARRAYS = {
+    ("sg_grid_inputs", "trim_points"): ("TRIM3", "12"),
+    ("sg_grid_inputs", "trim_loop_sizes"): ("LOOP_SIZES", "1"),
+    ("sg_grid_inputs", "trim_kinds"): ("LOOP_KINDS", "1"),
+    ("sg_grid_inputs", "anchor_points"): ("ANCHOR", "3"),
+    ("sg_grid_inputs", "anchor_nodes"): ("ANCHOR_NODES", "2"),
+    ("sg_constraints", "curve_points"): ("CURVE", "6"),
+    ("sg_constraints", "curve_point_counts"): ("CURVE_COUNTS", "1"),
+    ("sg_constraints", "node_curve"): ("NODE_CURVE", "GN"),
+    ("sg_constraints", "point_nodes"): ("POINT_NODES", "1"),
+    ("sg_constraints", "point_targets"): ("POINT_TARGETS", "3"),
+}
 SIZE_BAD = ["0", "1", "SIZE_MAX", "SIZE_MAX / 2"]
 U32_BAD = ["7", "99", "0x80000000u", "UINT32_MAX"]
 F64_BAD = ["NAN", "INFINITY", "-INFINITY", "-1.0", "1e308"]
@@ -473,6 +487,15 @@ class Gen:
         self.emit("}")
         self.emit("")
 
+    @staticmethod
+    def poison(elem, n):
+        """(index, value) of the poisoned copies of an array of `n` elements."""
+        if elem == "double":
+            return [("0", "NAN"), (f"({n}) / 2", "INFINITY"), (f"({n}) - 1", "-INFINITY")]
+        if elem == "uint32_t":
+            return [("0", "UINT32_MAX"), ("0", "0x80000000u")]
+        return [("0", "SIZE_MAX"), ("0", "SIZE_MAX / 2")]
+
     def variants(self, ptype, pname, b, i):
         """(argument, setup, cleanup) for each bad value of parameter i."""
         if ptype == "sg_progress_fn":
@@ -490,6 +513,13 @@ class Gen:
                 s += [f"g{i}.{f} = NULL;" for f in ptrs]
                 out.append((f"&g{i}", s, []))
             for path, ftype in leaves(self.structs, st):
+                if ftype.endswith("*"):
+                    arr, n = STRUCT_ARRAYS[(st, path)]
+                    elem = re.sub(r"\bconst\b", "", ftype).rstrip("*").strip()
+                    for at, v in self.poison(elem, n):
+                        d = {"double": "dup_d", "uint32_t": "dup_u", "size_t": "dup_z"}[elem]
+                        out.append((f"&s{i}", [f"{elem} *p{i} = {d}({arr}, {n}, {at}, {v});",
+                                               f"s{i}.{path} = p{i};"], [f"free(p{i});"]))
                 if ftype == "bool":
                     out.append((f"&s{i}", [f"((unsigned char *)&s{i})[offsetof({st}, {path})] = 2;"], []))
                 for v in bad_values(ftype):
@@ -499,13 +529,10 @@ class Gen:
             _, arr, n = b.split(":")
             elem = re.sub(r"\bconst\b", "", ptype).rstrip("*").strip()
             out = [("NULL", [], [])]
-            if elem == "double":
-                for at, v in [("0", "NAN"), ("(" + n + ") / 2", "INFINITY"), ("(" + n + ") - 1", "-INFINITY")]:
-                    out.append((f"c{i}", [f"double *c{i} = dup_d({arr}, {n}, {at}, {v});"], [f"free(c{i});"]))
-            elif elem == "uint32_t":
-                out.append((f"c{i}", [f"uint32_t *c{i} = dup_u({arr}, {n}, 0, UINT32_MAX);"], [f"free(c{i});"]))
-            elif elem == "size_t":
-                out.append((f"c{i}", [f"size_t *c{i} = dup_z({arr}, {n}, 0, SIZE_MAX);"], [f"free(c{i});"]))
+            d = {"double": "dup_d", "uint32_t": "dup_u", "size_t": "dup_z"}[elem]
+            for at, v in self.poison(elem, n):
+                out.append((f"c{i}", [f"{elem} *c{i} = {d}({arr}, {n}, {at}, {v});"],
+                            [f"free(c{i});"]))
             return out
         if ptype.endswith("*") or b in ("OUT", "BUF"):
             return [] if b == "NULL" else [("NULL", [], [])]
