@@ -168,6 +168,20 @@ fn warning_numbers_and_names_are_the_cores() {
 }
 
 #[test]
+fn sg_max_count_is_the_pipelines_limit() {
+    let mesh = Example::Patch.mesh(6, 4);
+    let with = |n| GridOptions {
+        size: GridSize::Counts { n, m: 1 },
+        ..GridOptions::DEFAULT
+    };
+    let refused = generate(&mesh, &with(SG_MAX_COUNT + 1), &mut |_, _, _| true).unwrap_err();
+    assert!(refused.to_string().contains("5000"), "{refused}");
+    // SG_MAX_COUNT itself passes the count check (cancelled at the first stage: no work).
+    let at_limit = generate(&mesh, &with(SG_MAX_COUNT), &mut |_, _, _| false).unwrap_err();
+    assert_eq!(at_limit, springgrid::GridError::Cancelled);
+}
+
+#[test]
 fn the_last_error_is_per_thread() {
     let status = ffi_boundary!({ Err(Error::invalid("main thread")) });
     assert_eq!(status, SG_INVALID_ARGUMENT);
