@@ -156,15 +156,15 @@ internal static class BindingTests
         var want = Environment.GetEnvironmentVariable("SPRINGGRID_EXPECTED_VERSION");
         if (!string.IsNullOrEmpty(want)) Equal(want, Library.Version, "version");
         Equal(Library.ExpectedAbiVersion, Library.AbiVersion, "ABI version");
-        Equal(2u, Library.ExpectedAbiVersion, "binding's ABI version");
+        Equal(3u, Library.ExpectedAbiVersion, "binding's ABI version");
     }
 
     private static void TestAbiMismatchIsAClearError()
     {
         var e = Throws<InvalidOperationException>(() => Library.CheckAbi(1), "ABI 1");
-        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 2"), e.Message);
-        Throws<InvalidOperationException>(() => Library.CheckAbi(3), "ABI 3");
-        Library.CheckAbi(2);
+        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 3"), e.Message);
+        Throws<InvalidOperationException>(() => Library.CheckAbi(2), "ABI 2");
+        Library.CheckAbi(3);
     }
 
     private static void TestStatusNames()
