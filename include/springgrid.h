@@ -632,8 +632,10 @@ typedef struct {
    */
   uint32_t lines;
   /**
-   * Grid size control (paper section 6, Eqs. 15-17): true grades the cells with the
-   * surface. Default false.
+   * Grid size control (paper section 6, Eqs. 15-17): true always grades the cells with the
+   * surface (Eqs. 15-17 as published); false (the default) is automatic: on where the
+   * surface narrows (its grid curves differ in length by more than 1.5 times) with an
+   * edge-length request, off otherwise.
    */
   bool size_control;
   /**

@@ -202,8 +202,10 @@ pub struct sg_generate_options {
     pub rho: f64,
     /// `SG_LINES_BLENDED` (the default) or `SG_LINES_STRAIGHT`.
     pub lines: u32,
-    /// Grid size control (paper section 6, Eqs. 15-17): true grades the cells with the
-    /// surface. Default false.
+    /// Grid size control (paper section 6, Eqs. 15-17): true always grades the cells with the
+    /// surface (Eqs. 15-17 as published); false (the default) is automatic: on where the
+    /// surface narrows (its grid curves differ in length by more than 1.5 times) with an
+    /// edge-length request, off otherwise.
     pub size_control: bool,
     /// LSCM options.
     pub lscm: sg_lscm_options,
