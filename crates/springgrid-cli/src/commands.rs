@@ -135,7 +135,10 @@ fn restate_error(e: springgrid::GridError, origin: LengthOrigin) -> String {
         return e.to_string();
     }
     let m = e.to_string();
-    let m = m.strip_prefix("request too large: ").unwrap_or(&m).to_string();
+    let m = m
+        .strip_prefix("request too large: ")
+        .unwrap_or(&m)
+        .to_string();
     let m = m.replace(
         "raise the cap with max_nodes (--max-nodes on the command line)",
         "raise the cap with --max-nodes",
