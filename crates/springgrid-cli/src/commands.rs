@@ -366,6 +366,7 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
             "step limit"
         },
     );
+    say!("chosen: {}", r.resolved.why());
     say!("{}", r.quality);
 }
 
@@ -664,11 +665,13 @@ mod tests {
 
     #[test]
     fn the_default_length_named_as_such_in_a_too_large_error() {
-        let e = springgrid::GridError::TooLarge(
-            "the edge length 0.0000742 would give n = 8225, m = 5: each must be at most 5000; \
-             choose a larger edge length"
-                .into(),
-        );
+        let e = springgrid::GridError::TooLarge {
+            edge_length: Some(0.076),
+            n: 8225,
+            m: 5,
+            nodes: 8227 * 7,
+            max_nodes: 1_000_000,
+        };
         let m = restate_error(e.clone(), LengthOrigin::FromSurface(0.076));
         assert!(
             m.contains("the default edge length 0.076000 (derived from the surface's area"),

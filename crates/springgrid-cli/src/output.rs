@@ -49,6 +49,10 @@ struct Settings<'a> {
     pattern: String,
     line_pair: springgrid::LinePair,
     phase: springgrid::DiagonalPhase,
+    /// Everything the pipeline settled on (size control, curve ratio, counts tried).
+    resolved: &'a springgrid::Resolved,
+    /// What was chosen and why, as a sentence.
+    why: String,
     node_adjustment: &'a RelaxOptions,
     relaxation: &'a RelaxOptions,
 }
@@ -105,6 +109,8 @@ pub fn write_all(
             pattern: r.resolved.pattern.to_string(),
             line_pair: r.resolved.line_pair,
             phase: r.resolved.phase,
+            resolved: &r.resolved,
+            why: r.resolved.why(),
             node_adjustment: &options.node_adjustment,
             relaxation: &options.relaxation,
         },

@@ -82,6 +82,50 @@ pub struct Resolved {
     pub counts_tried: usize,
 }
 
+impl Resolved {
+    /// A sentence saying what was chosen and why (the CLI prints it, `grid.json` keeps it).
+    pub fn why(&self) -> String {
+        let grading = if self.size_control {
+            if self.curve_ratio > GridOptions::GRADING_RATIO {
+                format!(
+                    "the grid curves differ {:.2} times in length (over {}): cells grade with \
+                     size control (Eqs. 15-17)",
+                    self.curve_ratio,
+                    GridOptions::GRADING_RATIO
+                )
+            } else {
+                "size control (Eqs. 15-17) as asked".to_string()
+            }
+        } else if self.curve_ratio > 1.0 {
+            format!(
+                "the grid curves differ {:.2} times in length (at most {}): uniform grid-edge \
+                 springs (Eq. 2)",
+                self.curve_ratio,
+                GridOptions::GRADING_RATIO
+            )
+        } else {
+            "uniform grid-edge springs (Eq. 2)".to_string()
+        };
+        let search = if self.counts_tried > 1 {
+            format!(
+                "; n = {}, m = {} the best of {} neighbouring counts",
+                self.n, self.m, self.counts_tried
+            )
+        } else {
+            String::new()
+        };
+        format!(
+            "{} topology, pattern {}, lines on the {} pair of sides; {grading}{search}",
+            self.topology.name(),
+            self.pattern,
+            match self.line_pair {
+                LinePair::First => "first",
+                LinePair::Second => "second",
+            }
+        )
+    }
+}
+
 /// Everything [`generate`] produced.
 #[derive(Debug, Clone)]
 pub struct GridResult {
