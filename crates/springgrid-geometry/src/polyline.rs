@@ -34,6 +34,12 @@ impl Polyline {
         &self.points
     }
 
+    /// `cumulative()[i]` is the arc length from the first point to point `i`: `#points`
+    /// non-decreasing values starting at 0 (what [`Polyline::locate_length`] searches).
+    pub fn cumulative(&self) -> &[f64] {
+        &self.cumulative
+    }
+
     /// Total length.
     pub fn length(&self) -> f64 {
         *self.cumulative.last().unwrap_or(&0.0)

@@ -2,7 +2,9 @@
 //! surface mesh and its LSCM parameterization to an `(m + 2) x (n + 2)` node matrix.
 #![forbid(unsafe_code)]
 
+mod global_search_reference;
 mod initial_grid;
+mod line_samples;
 mod point_location;
 mod ring_grid;
 mod side_curve;
@@ -11,8 +13,14 @@ mod triangle_lattice;
 
 pub use initial_grid::{
     InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
+    initial_grid_with_progress,
 };
 pub use point_location::{Location, PlanarLocator};
 pub use ring_grid::{LoopDivision, RingGrid, RingGridOptions, RowSpacing, ring_grid};
 pub use three_patch::three_patch_grid;
 pub use triangle_lattice::{TriangleLattice, triangle_lattice};
+
+/// Not a promise: entry points kept for the crate's tests and benchmarks.
+pub mod internals {
+    pub use crate::global_search_reference::initial_grid_by_global_search;
+}
