@@ -237,11 +237,12 @@ pub fn initial_grid_with_progress(
 }
 
 /// The checks every initial grid makes before allocating: counts (with `nodes`, the node
-/// count or `None` on overflow), `ρ`, the parameterization's length and finiteness.
+/// count or `None` on overflow), `ρ` (when the grid samples lines), the parameterization's
+/// length and finiteness.
 pub(crate) fn validate(
     (n, m): (usize, usize),
     nodes: Option<usize>,
-    rho: f64,
+    rho: Option<f64>,
     (uv_count, vertices): (usize, usize),
     mut finite: impl Iterator<Item = bool>,
 ) -> Result<(), InitialGridError> {
@@ -249,7 +250,7 @@ pub(crate) fn validate(
     if nodes.is_none_or(|count| count > limit) {
         return Err(InitialGridError::TooManyNodes { n, m, limit });
     }
-    if !(rho > 0.0 && rho < 0.2) {
+    if let Some(rho) = rho.filter(|rho| !(*rho > 0.0 && *rho < 0.2)) {
         return Err(InitialGridError::RhoOutOfRange { rho });
     }
     if uv_count != vertices {
@@ -307,7 +308,7 @@ impl Frame {
         validate(
             (n, m),
             nodes,
-            rho,
+            Some(rho),
             (uv.len(), mesh.positions().len()),
             uv.iter().map(|p| p.is_finite()),
         )?;

@@ -8,10 +8,12 @@
 
 use serde::{Deserialize, Serialize};
 use springgrid_geometry::{AnnulusMap, unwrap_near};
-use springgrid_geometry::{DVec2, DVec3, NodeMatrix, Polyline, SurfaceMesh};
+use springgrid_geometry::{DVec2, DVec3, NO_NEIGHBOUR, NodeMatrix, Polyline, SurfaceMesh};
 
 use crate::InitialGridError;
-use crate::point_location::{PlanarLocator, surface_point};
+use crate::initial_grid::{triangle_at_vertex, validate};
+use crate::line_samples::{LineBuffer, line_sample_count, mean_planar_edge};
+use crate::point_location::{Location, PlanarLocator, Walker, surface_point};
 
 /// Where the `m` interior rings sit along each line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -100,17 +102,53 @@ pub struct RingGrid {
 /// Builds the initial grid of a ring on `mesh` with its cylinder map `map`.
 ///
 /// # Runtime
-/// `O(F)` to index the cylinder plane, then `O(n m)` located points (`O(n m / ρ)` samples
-/// for [`RowSpacing::ArcLength`]).
+/// `O(F)` to lay out the cylinder plane, then `O(n m)` located points (`O(n m / ρ)` samples
+/// for [`RowSpacing::ArcLength`], capped as in [`crate::initial_grid`]), each found by walking
+/// from the previous point of its line.
 ///
 /// # Errors
 /// [`InitialGridError::TooFewLines`] for `n < 3` or `m < 1`;
-/// [`InitialGridError::UvCountMismatch`] when the map does not belong to the mesh;
-/// [`InitialGridError::RhoOutOfRange`].
+/// [`InitialGridError::TooManyNodes`] when `(m + 2) n` exceeds
+/// [`crate::InitialGridOptions::MAX_NODES`] (checked before any allocation);
+/// [`InitialGridError::RhoOutOfRange`]; [`InitialGridError::UvCountMismatch`] when the map
+/// does not belong to the mesh; [`InitialGridError::NonFiniteParameterization`].
 pub fn ring_grid(
     mesh: &SurfaceMesh,
     map: &AnnulusMap,
     options: &RingGridOptions,
+) -> Result<RingGrid, InitialGridError> {
+    ring_grid_with_progress(mesh, map, options, &mut |_, _| true)
+}
+
+/// [`ring_grid`] reporting progress: `progress(lines_done, lines_total)` after each of the
+/// `n` lines (`lines_total = n`); returning `false` stops with [`InitialGridError::Cancelled`].
+///
+/// # Errors
+/// As [`ring_grid`], and [`InitialGridError::Cancelled`].
+pub fn ring_grid_with_progress(
+    mesh: &SurfaceMesh,
+    map: &AnnulusMap,
+    options: &RingGridOptions,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<RingGrid, InitialGridError> {
+    build(mesh, map, options, Locate::Walk, progress)
+}
+
+/// How the ring's points are located: walking (the default), or a global search each (the
+/// reference the walk is tested against).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Locate {
+    Walk,
+    #[cfg(test)]
+    Global,
+}
+
+fn build(
+    mesh: &SurfaceMesh,
+    map: &AnnulusMap,
+    options: &RingGridOptions,
+    how: Locate,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<RingGrid, InitialGridError> {
     let RingGridOptions {
         n,
@@ -122,13 +160,21 @@ pub fn ring_grid(
     if n < 3 || m == 0 {
         return Err(InitialGridError::TooFewLines { n, m });
     }
-    if !(rho > 0.0 && rho < 0.2) {
-        return Err(InitialGridError::RhoOutOfRange { rho });
-    }
     let v_count = mesh.positions().len();
+    validate(
+        (n, m),
+        m.checked_add(2).and_then(|rows| rows.checked_mul(n)),
+        Some(rho),
+        (map.angular.len().min(map.radial.len()), v_count),
+        (map.angular.len() == map.radial.len())
+            .then(|| map.angular.iter().zip(&map.radial))
+            .into_iter()
+            .flatten()
+            .map(|(a, r)| a.is_finite() && r.is_finite()),
+    )?;
     if map.angular.len() != v_count || map.radial.len() != v_count {
         return Err(InitialGridError::UvCountMismatch {
-            uv: map.angular.len().min(map.radial.len()),
+            uv: map.angular.len().max(map.radial.len()),
             vertices: v_count,
         });
     }
@@ -144,11 +190,11 @@ pub fn ring_grid(
     // The cylinder plane (θ, ρ): every triangle unwrapped on its own, then copied one period
     // either side so that any θ in [0, P) falls inside a copy.
     let f_count = mesh.triangles().len();
+    let angles: Vec<[f64; 3]> = (0..f_count).map(|t| map.triangle_angles(mesh, t)).collect();
     let mut plane = Vec::with_capacity(9 * f_count);
     let mut plane_tris = Vec::with_capacity(3 * f_count);
     for shift in [-period, 0.0, period] {
-        for t in 0..f_count {
-            let th = map.triangle_angles(mesh, t);
+        for (t, th) in angles.iter().enumerate() {
             let tri = mesh.triangles()[t];
             let base = plane.len() as u32;
             for k in 0..3 {
@@ -157,11 +203,15 @@ pub fn ring_grid(
             plane_tris.push([base, base + 1, base + 2]);
         }
     }
-    let locator = PlanarLocator::new(&plane, &plane_tris);
-    let surface_point = |q: DVec2| -> DVec3 {
-        let q = DVec2::new(q.x.rem_euclid(period), q.y);
-        let loc = locator.locate(q);
-        surface_point(mesh, loc.triangle as usize % f_count, loc.barycentric)
+    let neighbours = cylinder_neighbours(mesh, &angles, period);
+    let locator = PlanarLocator::with_neighbours(&plane, &plane_tris, neighbours);
+    let wrap = |q: DVec2| DVec2::new(q.x.rem_euclid(period), q.y);
+    let lift =
+        |loc: Location| surface_point(mesh, loc.triangle as usize % f_count, loc.barycentric);
+    let locate = |walk: &mut Walker<'_, '_>, q: DVec2| match how {
+        Locate::Walk => walk.locate(wrap(q)),
+        #[cfg(test)]
+        Locate::Global => locator.locate(wrap(q)),
     };
 
     let rows = m + 2;
@@ -179,26 +229,59 @@ pub fn ring_grid(
         .map(|(p, q)| p.distance(*q))
         .fold(f64::INFINITY, f64::min);
     let eps = rho * d_min / (m + 1) as f64;
+    let mut planar_edge = None;
+    // Each line's walk starts where the previous line's first point was found; the first at a
+    // triangle of the inner loop, in the copy that holds its angle in [0, P).
+    let mut line_start = {
+        let v = loops[map.inner_loop][0];
+        let t = triangle_at_vertex(mesh, v) as usize;
+        let k = mesh.triangles()[t]
+            .iter()
+            .position(|&w| w == v)
+            .unwrap_or(0);
+        let theta = angles[t][k];
+        let copy = (1.0 + (theta.rem_euclid(period) - theta) / period).round();
+        copy.clamp(0.0, 2.0) as u32 * f_count as u32 + t as u32
+    };
+    let mut samples = LineBuffer::default();
     for (j, &(ua, ub)) in lines.iter().enumerate() {
         positions[j] = a[j].0;
         positions[(rows - 1) * n + j] = b[j].0;
-        let interior: Vec<DVec3> = match spacing {
-            RowSpacing::Conformal => (1..=m)
-                .map(|r| surface_point(ua.lerp(ub, r as f64 / (m + 1) as f64)))
-                .collect(),
-            RowSpacing::ArcLength => {
-                let count = ((ua.distance(ub) / eps).ceil() as usize).max(m + 1);
-                let mut line = vec![a[j].0];
-                line.extend(
-                    (1..count).map(|s| surface_point(ua.lerp(ub, s as f64 / count as f64))),
-                );
-                line.push(b[j].0);
-                let pts = Polyline::new(line).divide(m + 1);
-                pts[1..=m].to_vec()
+        let mut walk = locator.walker(line_start);
+        match spacing {
+            RowSpacing::Conformal => {
+                for r in 1..=m {
+                    let loc = locate(&mut walk, ua.lerp(ub, r as f64 / (m + 1) as f64));
+                    if r == 1 {
+                        line_start = loc.triangle;
+                    }
+                    positions[r * n + j] = lift(loc);
+                }
             }
-        };
-        for (r, p) in interior.into_iter().enumerate() {
-            positions[(r + 1) * n + j] = p;
+            RowSpacing::ArcLength => {
+                let count = line_sample_count(ua.distance(ub), eps, m, &mut || {
+                    *planar_edge.get_or_insert_with(|| {
+                        mean_planar_edge(&plane, &plane_tris[f_count..2 * f_count])
+                    })
+                });
+                samples.start(a[j].0);
+                for s in 1..count {
+                    let loc = locate(&mut walk, ua.lerp(ub, s as f64 / count as f64));
+                    if s == 1 {
+                        line_start = loc.triangle;
+                    }
+                    samples.push(lift(loc));
+                }
+                samples.push(b[j].0);
+                samples.divide(m + 1, |r, p| {
+                    if (1..=m).contains(&r) {
+                        positions[r * n + j] = p;
+                    }
+                });
+            }
+        }
+        if !progress(j + 1, n) {
+            return Err(InitialGridError::Cancelled);
         }
     }
     Ok(RingGrid {
@@ -210,6 +293,35 @@ pub fn ring_grid(
         },
         loops: [inner.xyz, outer.xyz],
     })
+}
+
+/// The adjacency of the cylinder plane's three copies of the mesh (copy `c` holds triangle
+/// `t` as `c F + t`): across a mesh edge, the copy of the neighbour whose shared vertices
+/// have the same unwrapped angle, or none beyond the outer copies.
+fn cylinder_neighbours(mesh: &SurfaceMesh, angles: &[[f64; 3]], period: f64) -> Vec<[u32; 3]> {
+    let f_count = mesh.triangles().len();
+    let mut neighbours = vec![[NO_NEIGHBOUR; 3]; 3 * f_count];
+    for t in 0..f_count {
+        for k in 0..3 {
+            let u = mesh.neighbours()[t][k];
+            if u == NO_NEIGHBOUR {
+                continue;
+            }
+            let v = mesh.triangles()[t][k];
+            let Some(ku) = mesh.triangles()[u as usize].iter().position(|&w| w == v) else {
+                continue;
+            };
+            // Copies differ by whole periods: the one where the shared vertex meets.
+            let dc = ((angles[t][k] - angles[u as usize][ku]) / period).round();
+            for c in 0..3i64 {
+                let cu = c + dc as i64;
+                if (0..3).contains(&cu) {
+                    neighbours[c as usize * f_count + t][k] = (cu as usize * f_count) as u32 + u;
+                }
+            }
+        }
+    }
+    neighbours
 }
 
 /// A boundary loop as a closed polyline running with decreasing `θ` (so that, with rows going
@@ -483,5 +595,68 @@ mod tests {
             ring_grid(&mesh, &short, &o),
             Err(InitialGridError::UvCountMismatch { .. })
         ));
+    }
+
+    #[test]
+    fn the_walk_gives_the_global_search_ring() {
+        for mesh in [cone(), off_centre(2.5)] {
+            let map = annulus_map(&mesh).unwrap();
+            for spacing in [RowSpacing::Conformal, RowSpacing::ArcLength] {
+                for division in [LoopDivision::Conformal, LoopDivision::ArcLength] {
+                    let o = RingGridOptions::DEFAULT
+                        .with_counts(30, 6)
+                        .with_spacing(spacing)
+                        .with_division(division);
+                    let walked = ring_grid(&mesh, &map, &o).unwrap();
+                    let searched =
+                        build(&mesh, &map, &o, Locate::Global, &mut |_, _| true).unwrap();
+                    for (p, q) in walked.nodes.positions.iter().zip(&searched.nodes.positions) {
+                        assert!(p.distance(*q) < 1e-9 * 12.0, "{p} vs {q}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn huge_counts_tiny_rho_progress_and_cancellation() {
+        let mesh = cone();
+        let map = annulus_map(&mesh).unwrap();
+        let o = RingGridOptions::DEFAULT;
+        let limit = crate::InitialGridOptions::MAX_NODES;
+        for (n, m) in [
+            (usize::MAX, usize::MAX),
+            (usize::MAX / 2, usize::MAX / 2),
+            (usize::MAX, 1),
+            (limit, 1),
+        ] {
+            assert_eq!(
+                ring_grid(&mesh, &map, &o.with_counts(n, m)).unwrap_err(),
+                InitialGridError::TooManyNodes { n, m, limit }
+            );
+        }
+        let mut nan = map.clone();
+        nan.radial[3] = f64::NAN;
+        assert_eq!(
+            ring_grid(&mesh, &nan, &o).unwrap_err(),
+            InitialGridError::NonFiniteParameterization { vertex: 3 }
+        );
+        // A tiny rho with arc-length rows: capped, and the same grid as the default rho's
+        // within a thousandth of the cone's size.
+        let arc = o.with_counts(24, 3).with_spacing(RowSpacing::ArcLength);
+        let base = ring_grid(&mesh, &map, &arc).unwrap();
+        let tiny = ring_grid(&mesh, &map, &RingGridOptions { rho: 1e-300, ..arc }).unwrap();
+        for (p, q) in base.nodes.positions.iter().zip(&tiny.nodes.positions) {
+            assert!(p.distance(*q) < 1e-2, "{p} vs {q}");
+        }
+        let mut calls = Vec::new();
+        ring_grid_with_progress(&mesh, &map, &arc, &mut |done, total| {
+            calls.push((done, total));
+            true
+        })
+        .unwrap();
+        assert_eq!(calls, (1..=24).map(|j| (j, 24)).collect::<Vec<_>>());
+        let e = ring_grid_with_progress(&mesh, &map, &arc, &mut |done, _| done < 5).unwrap_err();
+        assert_eq!(e, InitialGridError::Cancelled);
     }
 }

@@ -10,6 +10,7 @@ use std::collections::HashMap;
 
 use springgrid_geometry::{Cell, DVec2, DVec3, Grid, SurfaceMesh};
 
+use crate::initial_grid::{triangle_at_vertex, validate};
 use crate::point_location::{PlanarLocator, surface_point};
 use crate::side_curve::three_sides;
 use crate::{InitialGridError, TriangleLattice};
@@ -20,31 +21,71 @@ use crate::{InitialGridError, TriangleLattice};
 /// `(patch * (n + 1) + i, j)` per node.
 ///
 /// # Runtime
-/// `O(F)` to index the plane, `O(n²)` located points.
+/// `O(n²)` located points, each found by walking from the previous one of its patch row.
 ///
 /// # Errors
-/// [`InitialGridError::TooFewLines`] for `n < 1`; [`InitialGridError::UvCountMismatch`].
+/// [`InitialGridError::TooFewLines`] for `n < 1`; [`InitialGridError::TooManyNodes`] when
+/// `3 (n + 1)²` exceeds [`crate::InitialGridOptions::MAX_NODES`] (checked before any
+/// allocation); [`InitialGridError::UvCountMismatch`];
+/// [`InitialGridError::NonFiniteParameterization`].
 pub fn three_patch_grid(
     mesh: &SurfaceMesh,
     uv: &[DVec2],
     corners: [u32; 3],
     n: usize,
 ) -> Result<TriangleLattice, InitialGridError> {
+    three_patch_grid_with_progress(mesh, uv, corners, n, &mut |_, _| true)
+}
+
+/// [`three_patch_grid`] reporting progress: `progress(rows_done, rows_total)` after each of
+/// the `3 (n + 1)` patch rows; returning `false` stops with [`InitialGridError::Cancelled`].
+///
+/// # Errors
+/// As [`three_patch_grid`], and [`InitialGridError::Cancelled`].
+pub fn three_patch_grid_with_progress(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<TriangleLattice, InitialGridError> {
+    build(mesh, uv, corners, n, false, progress)
+}
+
+/// The three patches, their points located by walking or (`global`, the tests' reference)
+/// each by a global search.
+fn build(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+    global: bool,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<TriangleLattice, InitialGridError> {
     if n < 1 {
         return Err(InitialGridError::TooFewLines { n, m: n });
     }
-    if uv.len() != mesh.positions().len() {
-        return Err(InitialGridError::UvCountMismatch {
-            uv: uv.len(),
-            vertices: mesh.positions().len(),
-        });
-    }
+    validate(
+        (n, n),
+        n.checked_add(1)
+            .and_then(|a| a.checked_mul(a))
+            .and_then(|a| a.checked_mul(3)),
+        None,
+        (uv.len(), mesh.positions().len()),
+        uv.iter().map(|p| p.is_finite()),
+    )?;
     let sides = three_sides(mesh, uv, corners);
     // The point of side k at fraction f of its 3D length, in 3D and in the plane.
     let on_side = |k: usize, f: f64| sides[k].at_fraction(f);
-    let locator = PlanarLocator::new(uv, mesh.triangles());
-    let lift = |q: DVec2| -> DVec3 {
-        let loc = locator.locate(q);
+    let locator = PlanarLocator::for_mesh(mesh, uv);
+    // Each point walks on from the previous one located.
+    let mut walk = locator.walker(triangle_at_vertex(mesh, corners[0]));
+    let mut lift = |q: DVec2| -> DVec3 {
+        let loc = if global {
+            locator.locate(q)
+        } else {
+            walk.locate(q)
+        };
         surface_point(mesh, loc.triangle as usize, loc.barycentric)
     };
     let corner_uv = [0, 1, 2].map(|k| on_side(k, 0.0).1);
@@ -107,6 +148,9 @@ pub fn three_patch_grid(
                     (nodes.len() - 1) as u32
                 });
                 ids[k][i][j] = id;
+            }
+            if !progress(k * (n + 1) + j + 1, 3 * (n + 1)) {
+                return Err(InitialGridError::Cancelled);
             }
         }
     }
@@ -202,5 +246,75 @@ mod tests {
             DVec3::new(12.0, 0.0, 0.0)
         );
         assert_eq!(g.node_side.iter().filter(|s| s.is_some()).count(), 18);
+    }
+
+    /// The flat equilateral triangle of side 12 meshed 12 per side, with a curved
+    /// parameterization so the Coons blend's bows matter.
+    fn curved_triangle() -> (SurfaceMesh, Vec<DVec2>, [u32; 3]) {
+        let m = 12usize;
+        let (a, b, c) = (
+            DVec2::new(0.0, 0.0),
+            DVec2::new(12.0, 0.0),
+            DVec2::new(6.0, 6.0 * 3f64.sqrt()),
+        );
+        let mut idx = vec![vec![0u32; m + 1]; m + 1];
+        let mut p = Vec::new();
+        for j in 0..=m {
+            for i in 0..=m - j {
+                idx[i][j] = p.len() as u32;
+                let q = a + (b - a) * (i as f64 / m as f64) + (c - a) * (j as f64 / m as f64);
+                p.push(DVec3::new(q.x, q.y, 0.0));
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..m {
+            for i in 0..m - j {
+                t.push([idx[i][j], idx[i + 1][j], idx[i][j + 1]]);
+                if i + j + 1 < m {
+                    t.push([idx[i + 1][j], idx[i + 1][j + 1], idx[i][j + 1]]);
+                }
+            }
+        }
+        let uv = p
+            .iter()
+            .map(|q| DVec2::new(q.x + 0.02 * q.y * q.y, q.y - 0.03 * q.x * (12.0 - q.x)))
+            .collect();
+        let mesh = SurfaceMesh::new(p, t).unwrap();
+        (mesh, uv, [idx[0][0], idx[m][0], idx[0][m]])
+    }
+
+    #[test]
+    fn the_walk_gives_the_global_search_patches() {
+        let (mesh, uv, corners) = curved_triangle();
+        for n in [1, 3, 8] {
+            let walked = three_patch_grid(&mesh, &uv, corners, n).unwrap();
+            let searched = build(&mesh, &uv, corners, n, true, &mut |_, _| true).unwrap();
+            assert_eq!(walked.lattice, searched.lattice);
+            for (p, q) in walked.grid.nodes.iter().zip(&searched.grid.nodes) {
+                assert!(p.distance(*q) < 1e-9 * 12.0, "{p} vs {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn huge_counts_progress_and_cancellation() {
+        let (mesh, uv, corners) = curved_triangle();
+        let limit = crate::InitialGridOptions::MAX_NODES;
+        for n in [usize::MAX, usize::MAX / 2, usize::MAX / 3, 1 << 32, 1 << 12] {
+            assert_eq!(
+                three_patch_grid(&mesh, &uv, corners, n).unwrap_err(),
+                InitialGridError::TooManyNodes { n, m: n, limit },
+                "{n}"
+            );
+        }
+        let mut calls = Vec::new();
+        three_patch_grid_with_progress(&mesh, &uv, corners, 3, &mut |done, total| {
+            calls.push((done, total));
+            true
+        })
+        .unwrap();
+        assert_eq!(calls, (1..=12).map(|j| (j, 12)).collect::<Vec<_>>());
+        let e = three_patch_grid_with_progress(&mesh, &uv, corners, 3, &mut |d, _| d < 7);
+        assert_eq!(e.unwrap_err(), InitialGridError::Cancelled);
     }
 }

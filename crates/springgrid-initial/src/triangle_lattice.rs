@@ -10,9 +10,10 @@
 
 use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
 
-use crate::InitialGridError;
+use crate::initial_grid::{triangle_at_vertex, validate};
 use crate::point_location::{PlanarLocator, surface_point};
 use crate::side_curve::three_sides;
+use crate::InitialGridError;
 
 /// A triangular lattice on a three-sided surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,25 +38,60 @@ pub struct TriangleLattice {
 /// boundary is cut at `corners` (three boundary vertices in loop order).
 ///
 /// # Runtime
-/// `O(F)` to index the plane, then `O(N²)` blended and located points.
+/// `O(N²)` blended points, each located by walking from the previous one of its lattice row.
 ///
 /// # Errors
-/// [`InitialGridError::TooFewLines`] for `n < 2`; [`InitialGridError::UvCountMismatch`].
+/// [`InitialGridError::TooFewLines`] for `n < 2`; [`InitialGridError::TooManyNodes`] when the
+/// `(n + 1)(n + 2) / 2` nodes exceed [`crate::InitialGridOptions::MAX_NODES`] (checked before
+/// any allocation); [`InitialGridError::UvCountMismatch`];
+/// [`InitialGridError::NonFiniteParameterization`].
 pub fn triangle_lattice(
     mesh: &SurfaceMesh,
     uv: &[DVec2],
     corners: [u32; 3],
     n: usize,
 ) -> Result<TriangleLattice, InitialGridError> {
+    triangle_lattice_with_progress(mesh, uv, corners, n, &mut |_, _| true)
+}
+
+/// [`triangle_lattice`] reporting progress: `progress(rows_done, rows_total)` after each of
+/// the `n + 1` lattice rows is located; returning `false` stops with
+/// [`InitialGridError::Cancelled`].
+///
+/// # Errors
+/// As [`triangle_lattice`], and [`InitialGridError::Cancelled`].
+pub fn triangle_lattice_with_progress(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<TriangleLattice, InitialGridError> {
+    build(mesh, uv, corners, n, false, progress)
+}
+
+/// The lattice, its points located by walking or (`global`, the tests' reference) each by a
+/// global search.
+fn build(
+    mesh: &SurfaceMesh,
+    uv: &[DVec2],
+    corners: [u32; 3],
+    n: usize,
+    global: bool,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<TriangleLattice, InitialGridError> {
     if n < 2 {
         return Err(InitialGridError::TooFewLines { n, m: n });
     }
-    if uv.len() != mesh.positions().len() {
-        return Err(InitialGridError::UvCountMismatch {
-            uv: uv.len(),
-            vertices: mesh.positions().len(),
-        });
-    }
+    validate(
+        (n, n),
+        n.checked_add(1)
+            .and_then(|a| a.checked_mul(n.checked_add(2)?))
+            .map(|c| c / 2),
+        None,
+        (uv.len(), mesh.positions().len()),
+        uv.iter().map(|p| p.is_finite()),
+    )?;
     let sides = three_sides(mesh, uv, corners);
     let d = [0, 1, 2].map(|k| sides[k].divide(n));
 
@@ -112,11 +148,30 @@ pub fn triangle_lattice(
         }
         q[v] = p;
     }
-    let locator = PlanarLocator::new(uv, mesh.triangles());
+    // Row by row (the lattice's order), each point walking from the previous one; each row
+    // from the start of the row before.
+    let locator = PlanarLocator::for_mesh(mesh, uv);
+    let mut row_start = triangle_at_vertex(mesh, corners[0]);
+    let mut walk = locator.walker(row_start);
     for v in 0..count {
+        let j = lattice[v].1 as usize;
+        if lattice[v].0 == 0 {
+            walk.restart(row_start);
+        }
         if !fixed[v] {
-            let loc = locator.locate(q[v]);
+            let loc = if global {
+                locator.locate(q[v])
+            } else {
+                walk.locate(q[v])
+            };
+            if lattice[v].0 == 1 {
+                row_start = loc.triangle;
+            }
             xyz[v] = surface_point(mesh, loc.triangle as usize, loc.barycentric);
+        }
+        let row_done = v + 1 == count || lattice[v + 1].1 as usize != j;
+        if row_done && !progress(j + 1, n + 1) {
+            return Err(InitialGridError::Cancelled);
         }
     }
     // Cells, oriented like the plane map (which LSCM keeps counter-clockwise).
@@ -165,6 +220,7 @@ pub fn triangle_lattice(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::InitialGridOptions;
 
     /// A flat equilateral triangle of side 10 meshed 12 per side, parameterized by x, y.
     fn triangle() -> (SurfaceMesh, Vec<DVec2>, [u32; 3]) {
@@ -231,5 +287,45 @@ mod tests {
             triangle_lattice(&mesh, &uv, corners, 1),
             Err(InitialGridError::TooFewLines { .. })
         ));
+    }
+
+    #[test]
+    fn the_walk_gives_the_global_search_lattice() {
+        let (mesh, uv, corners) = triangle();
+        // A curved parameterization, so the blend's bows matter.
+        let uv: Vec<DVec2> = uv
+            .iter()
+            .map(|p| DVec2::new(p.x + 0.02 * p.y * p.y, p.y - 0.03 * p.x * (10.0 - p.x)))
+            .collect();
+        for n in [2, 5, 17] {
+            let walked = triangle_lattice(&mesh, &uv, corners, n).unwrap();
+            let searched = build(&mesh, &uv, corners, n, true, &mut |_, _| true).unwrap();
+            assert_eq!(walked.lattice, searched.lattice);
+            for (p, q) in walked.grid.nodes.iter().zip(&searched.grid.nodes) {
+                assert!(p.distance(*q) < 1e-9 * 10.0, "{p} vs {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn huge_counts_progress_and_cancellation() {
+        let (mesh, uv, corners) = triangle();
+        let limit = InitialGridOptions::MAX_NODES;
+        for n in [usize::MAX, usize::MAX - 1, usize::MAX / 2, 1 << 40, 1 << 13] {
+            assert_eq!(
+                triangle_lattice(&mesh, &uv, corners, n).unwrap_err(),
+                InitialGridError::TooManyNodes { n, m: n, limit },
+                "{n}"
+            );
+        }
+        let mut calls = Vec::new();
+        triangle_lattice_with_progress(&mesh, &uv, corners, 5, &mut |done, total| {
+            calls.push((done, total));
+            true
+        })
+        .unwrap();
+        assert_eq!(calls, (1..=6).map(|j| (j, 6)).collect::<Vec<_>>());
+        let e = triangle_lattice_with_progress(&mesh, &uv, corners, 5, &mut |d, _| d < 2);
+        assert_eq!(e.unwrap_err(), InitialGridError::Cancelled);
     }
 }
