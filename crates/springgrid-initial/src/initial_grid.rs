@@ -438,7 +438,7 @@ fn build(
         let count = line_sample_count(ua.distance(ub), frame.eps, m, &mut || {
             *planar_edge.get_or_insert_with(|| mean_planar_edge(uv, mesh.triangles()))
         });
-        line.start(pa);
+        line.start(pa, count);
         let (mut first_seg, mut last_seg) = (0, 0);
         let mut walk = locator.walker(line_start);
         for s in 1..count {

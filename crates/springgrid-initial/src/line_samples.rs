@@ -67,10 +67,12 @@ pub(crate) struct LineBuffer {
 }
 
 impl LineBuffer {
-    /// Empties the buffer and starts a line at `p`.
-    pub(crate) fn start(&mut self, p: DVec3) {
+    /// Empties the buffer and starts a line at `p` that will hold `count + 1` points.
+    pub(crate) fn start(&mut self, p: DVec3, count: usize) {
         self.points.clear();
         self.cumulative.clear();
+        self.points.reserve(count + 1);
+        self.cumulative.reserve(count + 1);
         self.points.push(p);
         self.cumulative.push(0.0);
     }
@@ -126,8 +128,8 @@ mod tests {
             })
             .collect();
         let mut buf = LineBuffer::default();
-        buf.start(DVec3::X * 9.0);
-        buf.start(pts[0]);
+        buf.start(DVec3::X * 9.0, 1);
+        buf.start(pts[0], pts.len());
         for &p in &pts[1..] {
             buf.push(p);
         }

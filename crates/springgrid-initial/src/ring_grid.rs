@@ -264,7 +264,7 @@ fn build(
                         mean_planar_edge(&plane, &plane_tris[f_count..2 * f_count])
                     })
                 });
-                samples.start(a[j].0);
+                samples.start(a[j].0, count);
                 for s in 1..count {
                     let loc = locate(&mut walk, ua.lerp(ub, s as f64 / count as f64));
                     if s == 1 {

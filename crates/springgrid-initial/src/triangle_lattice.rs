@@ -10,10 +10,10 @@
 
 use springgrid_geometry::{Cell, DVec2, DVec3, Grid, Polyline, SurfaceMesh};
 
+use crate::InitialGridError;
 use crate::initial_grid::{triangle_at_vertex, validate};
 use crate::point_location::{PlanarLocator, surface_point};
 use crate::side_curve::three_sides;
-use crate::InitialGridError;
 
 /// A triangular lattice on a three-sided surface.
 #[derive(Debug, Clone, PartialEq)]
