@@ -45,6 +45,9 @@ impl From<LscmError> for Error {
 
 impl From<InitialGridError> for Error {
     fn from(e: InitialGridError) -> Self {
+        if e == InitialGridError::Cancelled {
+            return Error::cancelled();
+        }
         let status = match e {
             InitialGridError::DegenerateLine { .. } => SG_INVALID_GEOMETRY,
             _ => SG_INVALID_ARGUMENT,

@@ -28,6 +28,11 @@ impl Progress {
         let mut err = std::io::stderr().lock();
         if iteration == 0 {
             let _ = writeln!(err, "[{t:6.2}s] {}", stage.name());
+        } else if stage == Stage::InitialGrid {
+            // The third argument is the fraction of lines placed.
+            if iteration % 500 == 0 {
+                let _ = writeln!(err, "[{t:6.2}s]   initial grid {:.0}%", 100.0 * residual);
+            }
         } else if iteration % 50 == 0 {
             let _ = writeln!(
                 err,

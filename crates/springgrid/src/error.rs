@@ -123,5 +123,15 @@ macro_rules! from_stage {
     )*};
 }
 
-from_stage!(SurfaceError => Surface, SidesError => Sides, LscmError => Lscm, InitialGridError => InitialGrid,
+from_stage!(SurfaceError => Surface, SidesError => Sides, LscmError => Lscm,
     RelaxError => Relax, ConnectError => Connect);
+
+impl From<InitialGridError> for GridError {
+    fn from(e: InitialGridError) -> Self {
+        match e {
+            // The progress callback asked to stop inside the sampling loop.
+            InitialGridError::Cancelled => GridError::Cancelled,
+            e => GridError::InitialGrid(e),
+        }
+    }
+}

@@ -7,8 +7,8 @@ use springgrid_geometry::{
     CornerSpec, DVec2, NodeMatrix, PatchSides, Polyline, SurfaceIndex, SurfaceMesh, curve_vertices,
 };
 use springgrid_initial::{
-    InitialGridOptions, LinePair, LoopDivision, RingGridOptions, RowSpacing, initial_grid,
-    ring_grid,
+    InitialGridOptions, LinePair, LoopDivision, RingGridOptions, RowSpacing,
+    initial_grid_with_progress, ring_grid_with_progress,
 };
 use springgrid_lscm::{annulus_map, lscm};
 
@@ -260,7 +260,7 @@ pub(crate) fn patch_layout(
         _ => m_ideal.round().max(1.0) as usize,
     };
     let m = pick_m(m_ideal);
-    let build = |n: usize, m: usize| {
+    let mut build = |n: usize, m: usize| {
         check_counts(
             n,
             m,
@@ -274,7 +274,13 @@ pub(crate) fn patch_layout(
             line_pair,
             lines: options.lines,
         };
-        Ok::<_, GridError>(initial_grid(mesh, &param.uv, &sides, &init_opts)?)
+        Ok::<_, GridError>(initial_grid_with_progress(
+            mesh,
+            &param.uv,
+            &sides,
+            &init_opts,
+            &mut line_progress(progress),
+        )?)
     };
     let mut initial = build(n, m)?;
     let (mut n, mut m) = (n, m);
@@ -361,8 +367,8 @@ pub(crate) fn ring_layout(
             n
         }
     };
-    let build = |n: usize, m: usize| {
-        ring_grid(
+    let mut build = |n: usize, m: usize| {
+        ring_grid_with_progress(
             mesh,
             &map,
             &RingGridOptions {
@@ -372,6 +378,7 @@ pub(crate) fn ring_layout(
                 division: LoopDivision::Conformal,
                 rho: options.rho,
             },
+            &mut line_progress(progress),
         )
     };
     let (n, m, ring) = match options.size {
@@ -454,6 +461,14 @@ pub(crate) fn ring_layout(
         },
         distortion: None,
     })
+}
+
+/// The initial grid's per-line progress as the pipeline reports it: `(Stage::InitialGrid,
+/// lines done, fraction done)`.
+pub(crate) fn line_progress<'a>(
+    progress: &'a mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> impl FnMut(usize, usize) -> bool + 'a {
+    move |done, total| progress(Stage::InitialGrid, done, done as f64 / total.max(1) as f64)
 }
 
 /// The most lines, polylines or nodes around a size request may give (as for explicit counts).

@@ -199,8 +199,10 @@ pub fn generate(
 
 /// Runs the whole method with trims and anchors.
 ///
-/// `progress(stage, iteration, residual)` is called at each stage start (iteration 0) and
-/// after each relaxation step; returning `false` cancels with [`GridError::Cancelled`].
+/// `progress(stage, iteration, residual)` is called at each stage start (iteration 0), after
+/// each line of the initial grid (iteration: lines done; the third argument: the fraction
+/// done) and after each relaxation step (the residual); returning `false` cancels with
+/// [`GridError::Cancelled`].
 ///
 /// # Errors
 /// [`GridError`] naming the stage that refused, or the input (a trim off the surface, an
@@ -526,9 +528,21 @@ fn three_sided_lattice(
     let side = n.saturating_add(1);
     crate::layout::check_counts(n, n, side.saturating_mul(side).saturating_mul(3), options)?;
     let lattice = if quads {
-        springgrid_initial::three_patch_grid(mesh, &param.uv, corners, n)?
+        springgrid_initial::three_patch_grid_with_progress(
+            mesh,
+            &param.uv,
+            corners,
+            n,
+            &mut crate::layout::line_progress(progress),
+        )?
     } else {
-        springgrid_initial::triangle_lattice(mesh, &param.uv, corners, n)?
+        springgrid_initial::triangle_lattice_with_progress(
+            mesh,
+            &param.uv,
+            corners,
+            n,
+            &mut crate::layout::line_progress(progress),
+        )?
     };
     go(progress, Stage::NodeAdjustment)?;
     go(progress, Stage::Connection)?;
