@@ -5,19 +5,23 @@
 //! grid size; each cell's edges face-edge springs (Eq. 5) and each quad's diagonals visual
 //! springs (Eq. 6) that regularise the cell; constraint springs or strict projections keep the
 //! nodes on the surface (Eq. 9), boundary nodes on their curves (Eq. 10) and corners or anchors
-//! on their points (Eq. 11); drag (Eq. 12) dissipates the motion. The resultant (Eq. 13) is
-//! integrated by the Verlet algorithm.
+//! on their points (Eq. 11); drag (Eq. 12) dissipates the motion. The equilibrium of the
+//! resultant (Eq. 13) is found by the paper's Verlet integration ([`Solver::Verlet`], the
+//! default) or by a preconditioned descent with one prefactored sparse solve per step
+//! ([`Solver::Projective`], experimental), both stopping on the same residual.
 #![forbid(unsafe_code)]
 
 mod constraints;
 mod forces;
 mod options;
+mod projective;
 mod relax;
 mod size_control;
 mod spring_net;
+mod verlet;
 
 pub use constraints::{Constraints, PointConstraint};
-pub use options::{RelaxOptions, SpringCoefficients, Strictness};
+pub use options::{RelaxOptions, Solver, SpringCoefficients, Strictness};
 pub use relax::{RelaxError, RelaxReport, relax};
 pub use size_control::{eq16_slack_lengths, eq17_coefficients, size_control_springs};
 pub use spring_net::SpringNet;
@@ -70,12 +74,107 @@ mod tests {
     }
 
     fn run(grid: &mut Grid, c: &Constraints, coeff: SpringCoefficients) -> RelaxReport {
+        run_with(grid, c, coeff, Solver::Verlet)
+    }
+
+    fn run_with(
+        grid: &mut Grid,
+        c: &Constraints,
+        coeff: SpringCoefficients,
+        solver: Solver,
+    ) -> RelaxReport {
         let opts = RelaxOptions::DEFAULT
             .with_coefficients(coeff)
+            .with_solver(solver)
             .with_tolerance(1e-12)
             .with_max_iterations(100_000);
         let net = SpringNet::new(grid);
         relax(grid, &net, &plane(), c, &opts, &mut |_, _| true).unwrap()
+    }
+
+    #[test]
+    fn every_solver_settles_where_statics_says() {
+        // As `grid_edge_springs_settle_where_statics_says`, for each solver.
+        for solver in Solver::ALL {
+            let (mut g, c) = triangle(DVec3::new(1.2, 0.4, 0.0));
+            let rep = run_with(
+                &mut g,
+                &c,
+                SpringCoefficients::DEFAULT.with_k_f(0.0).with_k_v(0.0),
+                solver,
+            );
+            assert!(rep.converged && !rep.hit_step_limit, "{solver}: {rep:?}");
+            assert_eq!(rep.solver, solver);
+            let d = 2.4 / 1.4;
+            let h = (d * d - 1.5f64 * 1.5).sqrt();
+            assert!(
+                g.nodes[2].distance(DVec3::new(1.5, h, 0.0)) < 1e-6,
+                "{solver}: {}",
+                g.nodes[2]
+            );
+        }
+    }
+
+    #[test]
+    fn the_step_limit_is_reported() {
+        let (mut g, c) = triangle(DVec3::new(1.2, 0.4, 0.0));
+        let net = SpringNet::new(&g);
+        let opts = RelaxOptions::DEFAULT
+            .with_tolerance(1e-12)
+            .with_max_iterations(5);
+        let rep = relax(&mut g, &net, &plane(), &c, &opts, &mut |_, _| true).unwrap();
+        assert_eq!(rep.iterations, 5);
+        assert!(rep.hit_step_limit && !rep.converged, "{rep:?}");
+        assert!(rep.residual > 1e-12);
+    }
+
+    #[test]
+    fn f_g_outside_zero_one_and_huge_step_limits_are_refused() {
+        // Issue 12 items 3 and 4: f_g of 1, 1.5 and 10 and a step limit of usize::MAX
+        // were accepted.
+        let (mut g, c) = triangle(DVec3::new(1.0, 1.0, 0.0));
+        let before = g.clone();
+        let net = SpringNet::new(&g);
+        for f_g in [0.0, 1.0, 1.5, 10.0] {
+            let opts =
+                RelaxOptions::DEFAULT.with_coefficients(SpringCoefficients::DEFAULT.with_f_g(f_g));
+            let err = relax(&mut g, &net, &plane(), &c, &opts, &mut |_, _| true);
+            assert!(
+                matches!(&err, Err(RelaxError::InvalidInput(m)) if m.contains("f_g")),
+                "{f_g}: {err:?}"
+            );
+        }
+        for limit in [usize::MAX, RelaxOptions::MAX_ITERATIONS_CAP + 1] {
+            let opts = RelaxOptions::DEFAULT.with_max_iterations(limit);
+            let err = relax(&mut g, &net, &plane(), &c, &opts, &mut |_, _| true);
+            assert!(
+                matches!(&err, Err(RelaxError::InvalidInput(m)) if m.contains("step limit")),
+                "{limit}: {err:?}"
+            );
+        }
+        assert_eq!(g, before);
+        let opts = RelaxOptions::DEFAULT.with_max_iterations(RelaxOptions::MAX_ITERATIONS_CAP);
+        assert!(relax(&mut g, &net, &plane(), &c, &opts, &mut |_, _| true).is_ok());
+    }
+
+    #[test]
+    fn solver_names_round_trip() {
+        for s in Solver::ALL {
+            assert_eq!(s.name().parse::<Solver>(), Ok(s));
+            assert_eq!(s.to_string().to_uppercase().parse::<Solver>(), Ok(s));
+        }
+        assert!("newton".parse::<Solver>().is_err());
+        assert_eq!(RelaxOptions::DEFAULT.solver, Solver::Verlet);
+    }
+
+    #[test]
+    fn options_without_a_solver_deserialize_to_the_default() {
+        let mut v =
+            serde_json::to_value(RelaxOptions::DEFAULT.with_solver(Solver::Projective)).unwrap();
+        assert_eq!(v["solver"], "projective");
+        v.as_object_mut().unwrap().remove("solver");
+        let back: RelaxOptions = serde_json::from_value(v).unwrap();
+        assert_eq!(back, RelaxOptions::DEFAULT);
     }
 
     #[test]

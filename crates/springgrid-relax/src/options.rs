@@ -24,7 +24,8 @@ pub struct SpringCoefficients {
     pub k_p: f64,
     /// Drag (resistance) coefficient `k_ve` (Eq. 12). Default value: [`SpringCoefficients::DEFAULT_DRAG`].
     pub drag: f64,
-    /// Slack factor `f_g` of the grid-edge springs, `e_g = f_g l̄` (Eq. 2), below 1.
+    /// Slack factor `f_g` of the grid-edge springs, `e_g = f_g l̄` (Eq. 2), in `(0, 1)` (the
+    /// paper: "smaller than 1.0"; at 1 or more the grid-edge springs no longer hold the net taut).
     /// Default value: [`SpringCoefficients::DEFAULT_F_G`].
     pub f_g: f64,
     /// Fairness springs (beyond the paper): through every interior node and each pair of
@@ -138,6 +139,58 @@ impl Default for Strictness {
     }
 }
 
+/// How the equilibrium of the spring net is found.
+///
+/// Every solver stops on the same residual (see [`RelaxOptions::tolerance`]), so their
+/// iteration counts and results compare directly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Solver {
+    /// The paper's dynamic relaxation (section 4.3): explicit Verlet integration of the
+    /// resultant force with drag (Eqs. 12-13), strict constraints by projection after each
+    /// step. Its step count grows with the node count (about with its square root).
+    #[default]
+    Verlet,
+    /// Preconditioned descent with one prefactored sparse solve per step, in the manner of
+    /// projective dynamics' global step: the step is the spring force in the directions the
+    /// strict constraints leave free (the surface's tangent plane, a curve's tangent), divided
+    /// by the constant stiffness matrix of the net (the springs' coefficients as a weighted
+    /// graph Laplacian, factored once by sparse Cholesky), then projected back onto the
+    /// constraints, with heavy-ball momentum. Experimental: it converges in tens of steps on
+    /// the node adjustment of grids up to 16k nodes, but not yet on every connected grid.
+    Projective,
+}
+
+impl Solver {
+    /// Both solvers.
+    pub const ALL: [Solver; 2] = [Solver::Verlet, Solver::Projective];
+
+    /// The solver's lower-case name: `verlet` or `projective`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Solver::Verlet => "verlet",
+            Solver::Projective => "projective",
+        }
+    }
+}
+
+impl std::str::FromStr for Solver {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "verlet" => Ok(Solver::Verlet),
+            "projective" => Ok(Solver::Projective),
+            _ => Err(format!("unknown solver '{s}': use verlet or projective")),
+        }
+    }
+}
+
+impl std::fmt::Display for Solver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// Options of one relaxation run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RelaxOptions {
@@ -145,10 +198,22 @@ pub struct RelaxOptions {
     pub coefficients: SpringCoefficients,
     /// Which constraints are strict.
     pub strict: Strictness,
-    /// Maximum number of Verlet steps. Default value: [`RelaxOptions::DEFAULT_MAX_ITERATIONS`].
+    /// The solver. Default value: [`Solver::Verlet`], the paper's.
+    /// Absent from a serialized options object, it takes the default.
+    #[serde(default)]
+    pub solver: Solver,
+    /// Step limit: a guard against a run that does not converge, reported by
+    /// [`RelaxReport::hit_step_limit`](crate::RelaxReport::hit_step_limit). At most
+    /// [`RelaxOptions::MAX_ITERATIONS_CAP`]. Default value: [`RelaxOptions::DEFAULT_MAX_ITERATIONS`].
     pub max_iterations: usize,
-    /// Stop when the largest node displacement of a step falls below this fraction of the
-    /// mean edge length. Default value: [`RelaxOptions::DEFAULT_TOLERANCE`].
+    /// Stop when the residual falls below this value. The residual, the same for every
+    /// solver, is the largest displacement a Jacobi step would make, relative to the mean
+    /// edge length `l̄`: `max_i |Π_i(x_i + F_i / K_i) - x_i| / l̄`, where `F_i` is the
+    /// resultant force on node `i` (Eq. 13 without the drag), `K_i` the sum of the
+    /// coefficients of the springs on it, and `Π_i` its strict projection (onto the surface,
+    /// its boundary curve or its point). It is zero exactly at an equilibrium, and does not
+    /// depend on a solver's step length, mass or time step.
+    /// Default value: [`RelaxOptions::DEFAULT_TOLERANCE`].
     pub tolerance: f64,
     /// Lumped mass of every particle, kg. `None` (the default) chooses it so that the slowest
     /// mode of the net is about critically damped by the drag, which converges in the fewest
@@ -160,14 +225,18 @@ pub struct RelaxOptions {
 }
 
 impl RelaxOptions {
-    /// Default maximum number of steps.
-    pub const DEFAULT_MAX_ITERATIONS: usize = 300;
-    /// Default displacement tolerance (relative to the mean edge length).
+    /// Default step limit: a guard only; grids of 16k nodes converge in under 1,000 Verlet
+    /// steps at the default tolerance.
+    pub const DEFAULT_MAX_ITERATIONS: usize = 10_000;
+    /// The largest step limit accepted.
+    pub const MAX_ITERATIONS_CAP: usize = 1_000_000;
+    /// Default residual tolerance (relative to the mean edge length).
     pub const DEFAULT_TOLERANCE: f64 = 1e-4;
     /// All defaults.
     pub const DEFAULT: Self = Self {
         coefficients: SpringCoefficients::DEFAULT,
         strict: Strictness::ALL,
+        solver: Solver::Verlet,
         max_iterations: Self::DEFAULT_MAX_ITERATIONS,
         tolerance: Self::DEFAULT_TOLERANCE,
         mass: None,
@@ -177,6 +246,11 @@ impl RelaxOptions {
     /// Sets the coefficients.
     pub const fn with_coefficients(mut self, c: SpringCoefficients) -> Self {
         self.coefficients = c;
+        self
+    }
+    /// Sets the solver.
+    pub const fn with_solver(mut self, solver: Solver) -> Self {
+        self.solver = solver;
         self
     }
     /// Sets the maximum number of steps.

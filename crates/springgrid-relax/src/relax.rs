@@ -1,6 +1,7 @@
-//! Dynamic relaxation of the spring net (paper sections 4.2, 4.3 and 5.2): Verlet integration
-//! of the resultant force of Eq. (13), strict constraints by projection after each step,
-//! stopping on the largest displacement of a step or the iteration limit.
+//! Relaxation of the spring net (paper sections 4.2, 4.3 and 5.2) to the equilibrium of the
+//! resultant force of Eq. (13) with strict constraints by projection, by the solver the
+//! options name, stopping on the residual or at the step limit. This file holds what the
+//! solvers share: validation, the force evaluation, the projections and the report.
 
 use std::fmt;
 
@@ -9,8 +10,9 @@ use springgrid_geometry::{DVec3, Grid, SurfaceIndex};
 
 use crate::constraints::Constraints;
 use crate::forces;
-use crate::options::RelaxOptions;
+use crate::options::{RelaxOptions, Solver};
 use crate::spring_net::SpringNet;
+use crate::{projective, verlet};
 
 /// Why relaxation could not run.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,34 +41,158 @@ impl std::error::Error for RelaxError {}
 /// How a relaxation run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct RelaxReport {
-    /// Verlet steps taken.
+    /// Steps (iterations) taken.
     pub iterations: usize,
-    /// Largest node displacement of the last step, relative to the mean edge length.
+    /// The residual after the last step (see [`RelaxOptions::tolerance`]): the largest
+    /// Jacobi displacement, relative to the mean edge length.
     pub residual: f64,
     /// Whether the residual fell below the tolerance.
     pub converged: bool,
+    /// Whether the run stopped at the step limit [`RelaxOptions::max_iterations`] before
+    /// converging: the grid is not finished; raise the limit or the tolerance.
+    #[serde(default)]
+    pub hit_step_limit: bool,
     /// Whether the progress callback asked to stop.
     pub cancelled: bool,
-    /// The particle mass used, kg.
+    /// The solver used.
+    #[serde(default)]
+    pub solver: Solver,
+    /// The particle mass used, kg ([`Solver::Verlet`]; 0 for the other solvers).
     pub mass: f64,
-    /// The time step used, s.
+    /// The time step used, s ([`Solver::Verlet`]; 0 for the other solvers).
     pub time_step: f64,
 }
 
 /// Per-node warm-start state of the closest-point queries.
 #[derive(Debug, Clone)]
-struct Hints {
+pub(crate) struct Hints {
     triangle: Vec<Option<u32>>,
     arc: Vec<f64>,
+}
+
+/// What a solver works on: the net, its constraints and per-node constants.
+pub(crate) struct Model<'a> {
+    pub(crate) net: &'a SpringNet,
+    pub(crate) surface: &'a SurfaceIndex,
+    pub(crate) constraints: &'a Constraints,
+    pub(crate) options: &'a RelaxOptions,
+    /// Per node, the sum of the coefficients of its springs ([`node_stiffness`]).
+    pub(crate) stiffness: Vec<f64>,
+    /// Per node, whether a point constraint holds it.
+    pub(crate) pointed: Vec<bool>,
+}
+
+/// A solver's evolving state; every buffer is allocated once per run.
+pub(crate) struct State {
+    /// Node positions.
+    pub(crate) x: Vec<DVec3>,
+    /// Resultant force at `x` (springs and soft constraints; Eq. 13 without the drag).
+    pub(crate) f: Vec<DVec3>,
+    /// The force at `x` as the strict constraints let it act (see [`Model::evaluate`]).
+    pub(crate) g: Vec<DVec3>,
+    /// Mean edge length at `x`.
+    pub(crate) l_mean: f64,
+    hints: Hints,
+    scratch: forces::Scratch,
+}
+
+impl Model<'_> {
+    /// Evaluates the forces at `st.x`; returns the residual of
+    /// [`RelaxOptions::tolerance`].
+    pub(crate) fn evaluate(&self, st: &mut State) -> f64 {
+        let c = &self.options.coefficients;
+        st.f.iter_mut().for_each(|v| *v = DVec3::ZERO);
+        st.l_mean = forces::edge_springs(&st.x, &mut st.f, self.net, c, &mut st.scratch);
+        if c.k_fair > 0.0 {
+            forces::fairness_springs(&st.x, &mut st.f, &self.net.lines, c.k_fair);
+        }
+        constraint_springs(
+            &st.x,
+            &mut st.f,
+            self.surface,
+            self.constraints,
+            self.options,
+            &mut st.hints,
+        );
+        self.residual(st)
+    }
+
+    /// The Jacobi displacement `|Π_i(x_i + F_i / K_i) - x_i|`, largest over the nodes,
+    /// relative to the mean edge: `Π_i` is node `i`'s strict projection, so a node pressed
+    /// against its constraint (into the surface, outward at a kink of its boundary polyline)
+    /// counts as balanced. Infinity when a force or position is not finite.
+    ///
+    /// Also stores `g_i = K_i (Π_i(x_i + F_i / K_i) - x_i)` in `st.g`: the force as the strict
+    /// constraints let it act, which [`Solver::Projective`] steps along.
+    fn residual(&self, st: &mut State) -> f64 {
+        let strict = self.options.strict;
+        let mut max = 0.0f64;
+        let mut finite = true;
+        for i in 0..st.x.len() {
+            let k = self.stiffness[i];
+            let x = st.x[i];
+            finite &= st.f[i].is_finite() && x.is_finite();
+            if k <= 0.0 || !finite {
+                st.g[i] = DVec3::ZERO;
+                continue;
+            }
+            let y = x + st.f[i] / k;
+            let q = if strict.points && self.pointed[i] {
+                x
+            } else if let (true, Some(c)) = (strict.curves, self.constraints.node_curve[i]) {
+                self.constraints.curves[c as usize]
+                    .closest_point_near(y, st.hints.arc[i])
+                    .0
+            } else if strict.surface {
+                self.surface.closest_point(y, st.hints.triangle[i]).point
+            } else {
+                y
+            };
+            max = max.max(q.distance(x));
+            st.g[i] = (q - x) * k;
+        }
+        if !finite {
+            f64::INFINITY
+        } else if st.l_mean > 0.0 {
+            max / st.l_mean
+        } else {
+            0.0
+        }
+    }
+
+    /// Projects `st.x` onto the strict constraints (`all`: onto every constraint).
+    pub(crate) fn project(&self, st: &mut State, all: bool) {
+        project(
+            &mut st.x,
+            self.surface,
+            self.constraints,
+            self.options.strict,
+            &mut st.hints,
+            all,
+        );
+    }
+}
+
+/// A solver's outcome before the report is completed.
+pub(crate) enum Outcome {
+    /// Converged, cancelled or at the step limit: `(iterations, residual, converged, cancelled)`.
+    Stopped(usize, f64, bool, bool),
+    /// A position became non-finite at this iteration.
+    Diverged(usize),
 }
 
 /// Relaxes `grid` in place on the surface indexed by `surface`.
 ///
 /// `progress(iteration, residual)` is called after every step; returning `false` stops the
 /// run at once with `cancelled` set (the grid keeps the last completed step's positions).
+/// The run stops when the residual (see [`RelaxOptions::tolerance`]) falls below the
+/// tolerance, or at the step limit, reported as [`RelaxReport::hit_step_limit`].
 ///
 /// Cost per step: `O(E + C + L)` for the springs plus one warm-started closest-point query
-/// per node; typically a few hundred steps (see [`RelaxOptions::mass`]).
+/// per node; [`Solver::Projective`] adds one sparse triangular solve pair per step and one
+/// sparse Cholesky factorization per run (`O(N^1.5)` for a grid of `N` nodes). Steps to
+/// converge: tens for [`Solver::Projective`] at any size, hundreds to thousands growing with
+/// the node count for [`Solver::Verlet`] (see the benchmarks).
 ///
 /// # Errors
 /// [`RelaxError::InvalidInput`] when the net, constraints or options do not fit the grid
@@ -82,77 +208,56 @@ pub fn relax(
 ) -> Result<RelaxReport, RelaxError> {
     validate(grid, net, constraints, options)?;
     let n = grid.nodes.len();
-    let c = options.coefficients;
-    let strict = options.strict;
-    let input = grid.nodes.clone();
-
-    let stiffness = node_stiffness(n, net, constraints, options);
-    let (mass, dt) = integration_constants(&stiffness, options);
-
-    let mut hints = Hints {
-        triangle: vec![None; n],
-        arc: vec![0.0; n],
+    let mut pointed = vec![false; n];
+    for p in &constraints.points {
+        pointed[p.node as usize] = true;
+    }
+    let model = Model {
+        net,
+        surface,
+        constraints,
+        options,
+        stiffness: node_stiffness(n, net, constraints, options),
+        pointed,
+    };
+    let mut st = State {
+        x: grid.nodes.clone(),
+        f: vec![DVec3::ZERO; n],
+        g: vec![DVec3::ZERO; n],
+        l_mean: 0.0,
+        hints: Hints {
+            triangle: vec![None; n],
+            arc: vec![0.0; n],
+        },
+        scratch: forces::Scratch::default(),
     };
     // Start on the constraints so the first step measures only the springs' motion.
-    let mut x = grid.nodes.clone();
-    project(&mut x, surface, constraints, strict, &mut hints, true);
-    let mut prev = x.clone();
-    let mut f = vec![DVec3::ZERO; n];
-    let mut is_pointed = vec![false; n];
-    for p in &constraints.points {
-        is_pointed[p.node as usize] = true;
-    }
-    let dt2_m = dt * dt / mass;
-    let mut scratch = forces::Scratch::default();
+    model.project(&mut st, true);
     let mut report = RelaxReport {
-        iterations: 0,
-        residual: f64::INFINITY,
-        converged: false,
-        cancelled: false,
-        mass,
-        time_step: dt,
+        solver: options.solver,
+        ..RelaxReport::default()
     };
-    for it in 1..=options.max_iterations {
-        f.iter_mut().for_each(|v| *v = DVec3::ZERO);
-        let l_mean = forces::edge_springs(&x, &mut f, net, &c, &mut scratch);
-        if c.k_fair > 0.0 {
-            forces::fairness_springs(&x, &mut f, &net.lines, c.k_fair);
+    let outcome = match options.solver {
+        Solver::Verlet => {
+            let (mass, dt) = integration_constants(&model.stiffness, options);
+            report.mass = mass;
+            report.time_step = dt;
+            verlet::run(&model, &mut st, mass, dt, progress)
         }
-        constraint_springs(&x, &mut f, surface, constraints, options, &mut hints);
-        // Verlet step with drag (Eqs. 12-13): v = (x - x_prev) / dt.
-        let mut max_step = 0.0f64;
-        for i in 0..n {
-            if strict.points && is_pointed[i] {
-                continue;
-            }
-            let v = (x[i] - prev[i]) / dt;
-            let force = f[i] - v * c.drag;
-            let next = x[i] + (x[i] - prev[i]) + force * dt2_m;
-            prev[i] = x[i];
-            x[i] = next;
-        }
-        project(&mut x, surface, constraints, strict, &mut hints, false);
-        for i in 0..n {
-            max_step = max_step.max(x[i].distance(prev[i]));
-        }
-        if !max_step.is_finite() {
-            grid.nodes = input;
-            return Err(RelaxError::Diverged { iteration: it });
-        }
-        let residual = if l_mean > 0.0 { max_step / l_mean } else { 0.0 };
-        report.iterations = it;
-        report.residual = residual;
-        if !progress(it, residual) {
-            report.cancelled = true;
-            break;
-        }
-        if residual < options.tolerance {
-            report.converged = true;
-            break;
+        Solver::Projective => projective::run(&model, &mut st, progress)?,
+    };
+    match outcome {
+        Outcome::Diverged(iteration) => Err(RelaxError::Diverged { iteration }),
+        Outcome::Stopped(iterations, residual, converged, cancelled) => {
+            report.iterations = iterations;
+            report.residual = residual;
+            report.converged = converged;
+            report.cancelled = cancelled;
+            report.hit_step_limit = !converged && !cancelled;
+            grid.nodes = st.x;
+            Ok(report)
         }
     }
-    grid.nodes = x;
-    Ok(report)
 }
 
 fn validate(
@@ -190,6 +295,20 @@ fn validate(
         return Err(RelaxError::InvalidInput(
             "every spring coefficient must be finite and non-negative".into(),
         ));
+    }
+    if !(c.f_g > 0.0 && c.f_g < 1.0) {
+        return Err(RelaxError::InvalidInput(format!(
+            "the grid-edge slack factor f_g must lie strictly between 0 and 1 (paper Eq. 2; default {}), not {}",
+            crate::SpringCoefficients::DEFAULT_F_G,
+            c.f_g
+        )));
+    }
+    if options.max_iterations > RelaxOptions::MAX_ITERATIONS_CAP {
+        return Err(RelaxError::InvalidInput(format!(
+            "the step limit must be at most {}, not {}",
+            RelaxOptions::MAX_ITERATIONS_CAP,
+            options.max_iterations
+        )));
     }
     if !(options.tolerance.is_finite() && options.tolerance >= 0.0) {
         return Err(RelaxError::InvalidInput(
@@ -269,7 +388,7 @@ fn node_stiffness(
 /// `c` is `c² / (4 K_low)`. The step is half the explicit stability limit `2 / ω_max`, with
 /// `ω_max² = 2 K_max / m` (Gershgorin), and never more than `m / c`, where explicit drag
 /// would overshoot.
-fn integration_constants(stiffness: &[f64], options: &RelaxOptions) -> (f64, f64) {
+pub(crate) fn integration_constants(stiffness: &[f64], options: &RelaxOptions) -> (f64, f64) {
     let n = stiffness.len().max(1) as f64;
     let k_max = stiffness.iter().copied().fold(0.0, f64::max).max(1e-12);
     let k_mean = stiffness.iter().sum::<f64>() / n;
@@ -296,7 +415,7 @@ fn integration_constants(stiffness: &[f64], options: &RelaxOptions) -> (f64, f64
 }
 
 /// Constraint springs (Eqs. 9-11) for the constraints that are not strict.
-fn constraint_springs(
+pub(crate) fn constraint_springs(
     x: &[DVec3],
     f: &mut [DVec3],
     surface: &SurfaceIndex,

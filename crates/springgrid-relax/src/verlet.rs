@@ -1,0 +1,55 @@
+//! The paper's dynamic relaxation (section 4.3): Verlet integration of the resultant force
+//! with drag (Eqs. 12-13), each particle of mass `m` moved by `x + (x - x_prev) + F dt² / m`,
+//! then the strict constraints met by projection.
+
+use springgrid_geometry::DVec3;
+
+use crate::relax::{Model, Outcome, State};
+
+/// Runs Verlet steps from `st` (projected and evaluated by the caller's setup) until the
+/// residual falls below the tolerance, the step limit, or a cancel.
+pub(crate) fn run(
+    model: &Model<'_>,
+    st: &mut State,
+    mass: f64,
+    dt: f64,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Outcome {
+    let options = model.options;
+    let drag = options.coefficients.drag;
+    let strict_points = options.strict.points;
+    let dt2_m = dt * dt / mass;
+    let mut prev = st.x.clone();
+    let mut next = vec![DVec3::ZERO; st.x.len()];
+    let mut residual = model.evaluate(st);
+    if residual < options.tolerance {
+        return Outcome::Stopped(0, residual, true, false);
+    }
+    for it in 1..=options.max_iterations {
+        // Verlet step with drag (Eqs. 12-13): v = (x - x_prev) / dt.
+        for i in 0..st.x.len() {
+            let x = st.x[i];
+            next[i] = if strict_points && model.pointed[i] {
+                x
+            } else {
+                let v = (x - prev[i]) / dt;
+                let force = st.f[i] - v * drag;
+                x + (x - prev[i]) + force * dt2_m
+            };
+        }
+        std::mem::swap(&mut prev, &mut st.x);
+        std::mem::swap(&mut st.x, &mut next);
+        model.project(st, false);
+        residual = model.evaluate(st);
+        if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
+            return Outcome::Diverged(it);
+        }
+        if !progress(it, residual) {
+            return Outcome::Stopped(it, residual, false, true);
+        }
+        if residual < options.tolerance {
+            return Outcome::Stopped(it, residual, true, false);
+        }
+    }
+    Outcome::Stopped(options.max_iterations, residual, false, false)
+}
