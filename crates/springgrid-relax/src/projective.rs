@@ -17,6 +17,12 @@
 //! measures. `L` bounds the springs' Hessian from above, which makes the full step safe;
 //! it captures the net's slow, long-wavelength modes that explicit integration takes
 //! hundreds of steps to move, so the step count hardly grows with the node count.
+//!
+//! Status (measured on the patch, M4, tolerance 1e-4): node adjustment converges in 22 to
+//! 135 steps from 1k to 16k nodes; the relaxation of the connected M4 grid reaches the
+//! converged Verlet grid's quality but its residual stalls at 1e-3 to 1e-2, and a step costs
+//! five to ten Verlet steps (the triangular solves with three right-hand sides), so it is not
+//! yet faster than [`Solver::Verlet`](crate::Solver::Verlet), which stays the default.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -49,6 +55,11 @@ impl Factor {
 /// Momentum of the heavy-ball step on the last displacement: measured best on the patch at
 /// 2k and 16k nodes among 0, 0.4, 0.5, 0.6, 0.8, 0.9.
 const MOMENTUM: f64 = 0.5;
+
+/// The largest move of a node per step, as a fraction of the mean edge: without it the
+/// connected M4 grid's first steps (its rows shifting by half a cell) overshoot by one or two
+/// edges and fold cells; 0.1, 0.25 and 0.5 gave the same grid, 0.25 the fewest steps.
+const TRUST_REGION: f64 = 0.25;
 
 /// A strictly held curve node's extra diagonal, as a fraction of `k_c`: the scalar matrix
 /// cannot hold a node on its curve's tangent only, and a node free in every direction lets
@@ -210,17 +221,33 @@ pub(crate) fn run(
             rhs[(i, 2)] = g.z;
         }
         factor.solve(&mut rhs);
+        // Trust region: the linear model holds for small moves only (springs turn as the net
+        // shears), so the step is scaled to move no node more than a fraction of an edge.
+        let mut dmax = 0.0f64;
+        for i in 0..n {
+            let d =
+                DVec3::new(rhs[(i, 0)], rhs[(i, 1)], rhs[(i, 2)]) + (st.x[i] - prev[i]) * MOMENTUM;
+            dmax = dmax.max(d.length());
+        }
+        let cap = TRUST_REGION * st.l_mean;
+        let scale = if dmax > cap { cap / dmax } else { 1.0 };
         for i in 0..n {
             let d = DVec3::new(rhs[(i, 0)], rhs[(i, 1)], rhs[(i, 2)]);
             let x = st.x[i];
             // Heavy-ball momentum on the last (projected) displacement.
-            st.x[i] = x + d + (x - prev[i]) * MOMENTUM;
+            st.x[i] = x + (d + (x - prev[i]) * MOMENTUM) * scale;
             prev[i] = x;
         }
         model.project(st, false);
+        let last = residual;
         residual = model.evaluate(st);
         if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
             return Ok(Outcome::Diverged(it));
+        }
+        if residual > last {
+            // Adaptive restart (O'Donoghue and Candès 2015): momentum that raised the
+            // residual is dropped.
+            prev.copy_from_slice(&st.x);
         }
         if !progress(it, residual) {
             return Ok(Outcome::Stopped(it, residual, false, true));

@@ -100,6 +100,12 @@ impl Model<'_> {
     /// Evaluates the forces at `st.x`; returns the residual of
     /// [`RelaxOptions::tolerance`].
     pub(crate) fn evaluate(&self, st: &mut State) -> f64 {
+        self.forces(st);
+        self.residual(st)
+    }
+
+    /// Evaluates the forces `st.f` and the mean edge `st.l_mean` at `st.x`.
+    pub(crate) fn forces(&self, st: &mut State) {
         let c = &self.options.coefficients;
         st.f.iter_mut().for_each(|v| *v = DVec3::ZERO);
         st.l_mean = forces::edge_springs(&st.x, &mut st.f, self.net, c, &mut st.scratch);
@@ -114,7 +120,6 @@ impl Model<'_> {
             self.options,
             &mut st.hints,
         );
-        self.residual(st)
     }
 
     /// The Jacobi displacement `|Π_i(x_i + F_i / K_i) - x_i|`, largest over the nodes,
@@ -124,7 +129,7 @@ impl Model<'_> {
     ///
     /// Also stores `g_i = K_i (Π_i(x_i + F_i / K_i) - x_i)` in `st.g`: the force as the strict
     /// constraints let it act, which [`Solver::Projective`] steps along.
-    fn residual(&self, st: &mut State) -> f64 {
+    pub(crate) fn residual(&self, st: &mut State) -> f64 {
         let strict = self.options.strict;
         let mut max = 0.0f64;
         let mut finite = true;

@@ -6,8 +6,13 @@ use springgrid_geometry::DVec3;
 
 use crate::relax::{Model, Outcome, State};
 
-/// Runs Verlet steps from `st` (projected and evaluated by the caller's setup) until the
-/// residual falls below the tolerance, the step limit, or a cancel.
+/// Steps between two residual evaluations: the residual costs one closest-point query per
+/// node, as much as the step's own projection, and a Verlet step changes it little.
+const RESIDUAL_INTERVAL: usize = 8;
+
+/// Runs Verlet steps from `st` (projected by the caller) until the residual, evaluated every
+/// [`RESIDUAL_INTERVAL`] steps and at the step limit, falls below the tolerance, the step
+/// limit, or a cancel. `progress` gets the last evaluated residual.
 pub(crate) fn run(
     model: &Model<'_>,
     st: &mut State,
@@ -40,14 +45,18 @@ pub(crate) fn run(
         std::mem::swap(&mut prev, &mut st.x);
         std::mem::swap(&mut st.x, &mut next);
         model.project(st, false);
-        residual = model.evaluate(st);
+        model.forces(st);
+        let check = it % RESIDUAL_INTERVAL == 0 || it == options.max_iterations;
+        if check {
+            residual = model.residual(st);
+        }
         if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
             return Outcome::Diverged(it);
         }
         if !progress(it, residual) {
             return Outcome::Stopped(it, residual, false, true);
         }
-        if residual < options.tolerance {
+        if check && residual < options.tolerance {
             return Outcome::Stopped(it, residual, true, false);
         }
     }
