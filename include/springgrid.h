@@ -550,12 +550,13 @@ typedef struct {
    */
   sg_strictness strict;
   /**
-   * Maximum number of Verlet steps, at most `SG_MAX_ITERATIONS`. Default 300.
+   * Step limit (a guard: runs stop on their residual), at most `SG_MAX_ITERATIONS`.
+   * Default 10,000 (the pipeline's node adjustment: 100).
    */
   size_t max_iterations;
   /**
    * Stop when the largest step of a node falls below this fraction of the mean edge
-   * length; finite, non-negative. Default 1e-4.
+   * length (the residual); finite, non-negative. Default 3e-4.
    */
   double tolerance;
   /**
@@ -1456,7 +1457,7 @@ sg_spring_coefficients sg_spring_coefficients_default(void);
 
 /**
  * The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
- * 300 steps, tolerance 1e-4, automatic mass and time step. Never fails.
+ * 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step. Never fails.
  */
 sg_relax_options sg_relax_options_default(void);
 

@@ -115,10 +115,11 @@ pub struct sg_relax_options {
     pub coefficients: sg_spring_coefficients,
     /// Which constraints are strict.
     pub strict: sg_strictness,
-    /// Maximum number of Verlet steps, at most `SG_MAX_ITERATIONS`. Default 300.
+    /// Step limit (a guard: runs stop on their residual), at most `SG_MAX_ITERATIONS`.
+    /// Default 10,000 (the pipeline's node adjustment: 100).
     pub max_iterations: usize,
     /// Stop when the largest step of a node falls below this fraction of the mean edge
-    /// length; finite, non-negative. Default 1e-4.
+    /// length (the residual); finite, non-negative. Default 3e-4.
     pub tolerance: f64,
     /// Particle mass, kg; 0 (the default) chooses it so the drag critically damps the net.
     pub mass: f64,
@@ -746,7 +747,7 @@ pub extern "C" fn sg_spring_coefficients_default() -> sg_spring_coefficients {
 }
 
 /// The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
-/// 300 steps, tolerance 1e-4, automatic mass and time step. Never fails.
+/// 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step. Never fails.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_relax_options_default() -> sg_relax_options {
     ffi_boundary!(value Default::default(), { RelaxOptions::DEFAULT.into() })

@@ -230,8 +230,11 @@ impl RelaxOptions {
     pub const DEFAULT_MAX_ITERATIONS: usize = 10_000;
     /// The largest step limit accepted.
     pub const MAX_ITERATIONS_CAP: usize = 1_000_000;
-    /// Default residual tolerance (relative to the mean edge length).
-    pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+    /// Default residual tolerance (relative to the mean edge length): 3e-4. Measured with the
+    /// paper's Verlet on the built-in examples (README "Defaults and why"): 1e-4 lowers the
+    /// Sun Valley's M4 mean q from 0.9992 to 0.9989 and costs up to 2,800 steps; 1e-3 costs
+    /// the patch's M3 0.003 of mean q; 3e-3 leaves M3 short of equilibrium by 0.015.
+    pub const DEFAULT_TOLERANCE: f64 = 3e-4;
     /// All defaults.
     pub const DEFAULT: Self = Self {
         coefficients: SpringCoefficients::DEFAULT,

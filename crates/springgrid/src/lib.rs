@@ -35,7 +35,10 @@ pub use examples::Example;
 pub use inputs::{Anchor, GridInputs, Trim};
 pub use layout::MAX_COUNT;
 pub use options::{GridOptions, GridSize, SizeControl, Topology};
-pub use pipeline::{GridResult, Resolved, Stage, generate, generate_with};
+pub use pipeline::{
+    COUNT_SEARCH_MAX_NODES, GridResult, Resolved, STEP_LIMIT_RESIDUAL, Stage, generate,
+    generate_with,
+};
 pub use warnings::{
     EDGE_LENGTH_MISMATCH, GridWarning, OFF_SURFACE_RELATIVE, POOR_CELL_Q, WarningKind,
 };

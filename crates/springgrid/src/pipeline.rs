@@ -237,9 +237,10 @@ pub fn generate_with(
         corners_given: options.corners != CornerSpec::Auto,
     });
     // Node adjustment's step limit is by design (the connected grid is relaxed again with
-    // its own cells); the final relaxation's is a grid that did not finish.
+    // its own cells); the final relaxation's, with nodes still moving by more than
+    // STEP_LIMIT_RESIDUAL of an edge per step, is a grid that did not finish.
     for (stage, report) in [(Stage::Relaxation, &result.relaxation)] {
-        if report.iterations > 0 && !report.converged && !report.cancelled {
+        if report.hit_step_limit && report.residual > STEP_LIMIT_RESIDUAL {
             warnings.push(GridWarning {
                 kind: WarningKind::StepLimit,
                 message: format!(
@@ -259,6 +260,10 @@ pub fn generate_with(
     result.warnings = warnings;
     Ok(result)
 }
+
+/// Residual (relative to the mean edge) above which a relaxation stopped by its step limit is
+/// warned of as unfinished ([`WarningKind::StepLimit`]).
+pub const STEP_LIMIT_RESIDUAL: f64 = 1e-2;
 
 /// Graded grids of at most this many nodes try their neighbouring counts (see [`run`]).
 pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
