@@ -265,7 +265,8 @@ pub fn generate_with(
 /// warned of as unfinished ([`WarningKind::StepLimit`]).
 pub const STEP_LIMIT_RESIDUAL: f64 = 1e-2;
 
-/// Graded grids of at most this many nodes try their neighbouring counts (see [`run`]).
+/// Graded grids of at most this many nodes try their eight neighbouring counts and keep the
+/// best (README, "Grading by default").
 pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
 
 /// The pipeline in the working frame; the quality and warnings are the caller's.
