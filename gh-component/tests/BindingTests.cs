@@ -230,10 +230,10 @@ internal static class BindingTests
         Equal(0.1, o.Rho, "rho"); Equal(false, o.SizeControl, "size control");
         True(o.Corners == null && o.LscmPins == null, "corners and pins detected");
         Equal(100L, o.NodeAdjustment.MaxIterations, "node adjustment steps");
-        Equal(300L, o.Relaxation.MaxIterations, "relaxation steps");
+        Equal(10000L, o.Relaxation.MaxIterations, "relaxation steps (a guard)");
         Equal(280.0, o.Relaxation.Coefficients.Kg, "k_g"); Equal(9000.0, o.Relaxation.Coefficients.Kp, "k_p");
         Equal(27.0, o.Relaxation.Coefficients.Drag, "drag"); Equal(0.8, o.Relaxation.Coefficients.Fg, "f_g");
-        Equal(1e-4, o.Relaxation.Tolerance, "tolerance");
+        Equal(3e-4, o.Relaxation.Tolerance, "tolerance");
         True(o.Relaxation.StrictSurface && o.Relaxation.StrictCurves && o.Relaxation.StrictPoints, "strict");
         // ABI 2
         Equal(Topology.Auto, o.Topology, "topology");

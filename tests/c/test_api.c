@@ -595,7 +595,7 @@ static void test_relax(void) {
     sg_constraints con = {curve_points, counts, 4, node_curve, gn, point_nodes, point_targets, points};
 
     sg_relax_options ro = sg_relax_options_default();
-    CHECK(ro.max_iterations == 300 && ro.tolerance == 1e-4 && ro.mass == 0 && ro.time_step == 0 &&
+    CHECK(ro.max_iterations == 10000 && ro.tolerance == 3e-4 && ro.mass == 0 && ro.time_step == 0 &&
           ro.strict.surface && ro.strict.curves && ro.strict.points);
     sg_spring_coefficients k = sg_spring_coefficients_default();
     CHECK(k.k_g == 280 && k.k_f == 280 && k.k_v == 280 && k.k_s == 3000 && k.k_c == 3000 &&
@@ -832,7 +832,7 @@ static void test_generate(void) {
     CHECK(o.size == SG_SIZE_COUNTS && o.n == 20 && o.m == 20 && o.pattern == SG_PATTERN_M4 &&
           o.phase == SG_PHASE_AUTO && o.line_pair == SG_LINE_PAIR_AUTO && o.rho == 0.1 &&
           !o.corners.given && !o.lscm.pins_given && o.node_adjustment.max_iterations == 100 &&
-          o.relaxation.max_iterations == 300 && o.lines == SG_LINES_BLENDED && !o.size_control);
+          o.relaxation.max_iterations == 10000 && o.lines == SG_LINES_BLENDED && !o.size_control);
     o.n = 8;
     o.m = 6;
     sg_grid_result *r = UNTOUCHED;

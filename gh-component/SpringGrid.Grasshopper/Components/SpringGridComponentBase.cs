@@ -84,7 +84,7 @@ namespace SpringGrid.Grasshopper.Components
             AddNumber(p, "k_v", "kv", "Visual springs on quad diagonals, N/m (Eq. 6); paper 260-300", Rules.Kv);
             AddNumber(p, "Drag", "D", "Drag coefficient k_ve, kg/s (Eq. 12); paper 25-30", Rules.Drag);
             AddNumber(p, "k_fair", "kF", "Fairness springs along grid lines, N/m; 0 turns them off", Rules.KFair);
-            int i = p.AddIntegerParameter("Max iterations", "It", "Most Verlet steps of the relaxation (1-100000)", GH_ParamAccess.item, Rules.RelaxationSteps.Default);
+            int i = p.AddIntegerParameter("Max iterations", "It", "Step limit of the relaxation, a guard: it stops on its residual (1-1000000)", GH_ParamAccess.item, Rules.RelaxationSteps.Default);
             p[i].Optional = true;
         }
 
