@@ -11,7 +11,7 @@
 //! closes the fan. That costs nothing, because Eqs. (25-27) pair opposite edges and opposite
 //! angles, which reversing the cycle leaves unchanged.
 
-use springgrid_geometry::Grid;
+use springgrid_geometry::{Cell, Grid};
 
 use crate::regularity::corners;
 
@@ -29,10 +29,13 @@ pub(crate) enum FanShape {
 }
 
 /// Every vertex's fan: `shape[v]`, and for closed fans the neighbours in cyclic order,
-/// `ring[ring_start[v]..ring_start[v + 1]]` (empty for other shapes).
+/// `ring[ring_start[v]..ring_start[v + 1]]` (empty for other shapes). `triangles[v]` counts
+/// the usable triangles at `v`; in a closed fan every cell gives one link, so the fan has
+/// `ring(v).len() - triangles[v]` quadrilaterals.
 #[derive(Debug, Clone)]
 pub(crate) struct VertexFans {
     pub shape: Vec<FanShape>,
+    pub triangles: Vec<u32>,
     pub ring_start: Vec<usize>,
     pub ring: Vec<u32>,
 }
@@ -53,8 +56,9 @@ impl VertexFans {
 pub(crate) fn vertex_fans(grid: &Grid) -> VertexFans {
     let n = grid.nodes.len();
     let mut tainted = vec![false; n];
+    let mut triangles = vec![0u32; n];
     let mut count = vec![0usize; n + 1];
-    let usable = |c: &springgrid_geometry::Cell| {
+    let usable = |c: &Cell| {
         let v = c.nodes();
         corners(grid, c).is_some() && (0..v.len()).all(|i| (i + 1..v.len()).all(|j| v[i] != v[j]))
     };
@@ -62,6 +66,9 @@ pub(crate) fn vertex_fans(grid: &Grid) -> VertexFans {
         if usable(cell) {
             for &v in cell.nodes() {
                 count[v as usize + 1] += 1;
+                if matches!(cell, Cell::Tri(_)) {
+                    triangles[v as usize] += 1;
+                }
             }
         } else {
             for &v in cell.nodes() {
@@ -106,6 +113,7 @@ pub(crate) fn vertex_fans(grid: &Grid) -> VertexFans {
     ring_start.push(ring.len());
     VertexFans {
         shape,
+        triangles,
         ring_start,
         ring,
     }

@@ -34,21 +34,23 @@ pub enum VertexClass {
     /// the vertex, an edge shared by three cells), or one of its cells repeats a node or names a
     /// missing or non-finite node.
     NonManifold,
-    /// Interior (closed fan) with a valence other than 4 or 6. Counted in
-    /// [`crate::QualityReport::singular_vertices`], excluded from the mean `δ`: Eqs. (25-27)
-    /// need opposite edges, which valence 4 and 6 alone pair the way the paper intends.
+    /// Interior (closed fan) whose valence is not the regular valence of its own cells (see
+    /// [`regular_valence`]): a valence-4 or valence-5 vertex of a triangular grid, a valence-6
+    /// vertex among quadrilaterals, or any fan mixing triangles and quadrilaterals. Counted in
+    /// [`crate::QualityReport::singular_vertices`], excluded from the mean `δ`.
     Singular {
         /// Number of edges at the vertex.
         valence: usize,
     },
-    /// Interior with valence 4 or 6, but an edge is shorter than
-    /// [`springgrid_geometry::tolerance::COINCIDENT_RELATIVE`] times the mean edge length, so
-    /// its angles are undefined.
+    /// Interior with its regular valence (6 triangles or 4 quadrilaterals), but an edge is
+    /// shorter than [`springgrid_geometry::tolerance::COINCIDENT_RELATIVE`] times the mean edge
+    /// length, so its angles are undefined.
     Degenerate {
         /// Number of edges at the vertex.
         valence: usize,
     },
-    /// Interior with valence 4 or 6 and a fluency index.
+    /// Interior with its regular valence (six triangles or four quadrilaterals, see
+    /// [`regular_valence`]) and a fluency index.
     Regular,
 }
 
@@ -108,13 +110,43 @@ pub fn vertex_fluency(edges: &[DVec3]) -> Option<VertexFluency> {
     })
 }
 
+/// The regular valence `d` of an interior vertex whose closed fan has `triangles` triangles and
+/// `quads` quadrilaterals, decided from the vertex's own cells: `Some(6)` for a fan of
+/// triangles only, `Some(4)` for quadrilaterals only, `None` for a mixed fan (and for no cells).
+///
+/// Section 8.2 defines Eqs. (25-27) for a structured grid, `d = 6` for triangles and `d = 4`
+/// for quadrilaterals, so a vertex is evaluated only when its valence equals this `d`. The
+/// rule behind it: a fan is regular when its ideal cells (60° triangles, 90° squares) close
+/// flat, `60° t + 90° q = 360°`. Its only solutions are six triangles, four quadrilaterals,
+/// and three triangles with two quadrilaterals (the 3.3.3.4.4 vertex of the elongated
+/// triangular tiling). That last has valence 5: with `r = d / 2` not whole there are no
+/// opposite edges or angles to pair, so Eqs. (25-27) say nothing and a mixed fan is never
+/// evaluated; it counts as singular, as every other fan whose valence is not its regular one.
+///
+/// ```
+/// use springgrid_quality::regular_valence;
+/// assert_eq!(regular_valence(6, 0), Some(6));
+/// assert_eq!(regular_valence(4, 0), Some(6)); // a valence-4 triangle fan is singular
+/// assert_eq!(regular_valence(0, 4), Some(4));
+/// assert_eq!(regular_valence(3, 2), None); // flat, but no opposite edges to pair
+/// ```
+pub fn regular_valence(triangles: usize, quads: usize) -> Option<usize> {
+    match (triangles, quads) {
+        (0, 0) => None,
+        (_, 0) => Some(6),
+        (0, _) => Some(4),
+        _ => None,
+    }
+}
+
 /// The 3D angle between two vectors, degrees, in `[0, 180]`.
 #[inline]
 fn angle_deg(a: DVec3, b: DVec3) -> f64 {
     a.cross(b).length().atan2(a.dot(b)).to_degrees()
 }
 
-/// Classifies every node and evaluates the fluency of the regular interior ones.
+/// Classifies every node and evaluates the fluency of the regular interior ones: a closed fan
+/// is [`VertexClass::Regular`] only when its valence is its [`regular_valence`].
 ///
 /// `min_edge` is the length at or below which an edge counts as coincident (model units).
 /// Cost `O(N + Σd) = O(N + C)`.
@@ -137,7 +169,10 @@ pub(crate) fn grid_fluency(
                 edges.clear();
                 edges.extend(fans.ring(v).iter().map(|&w| grid.nodes[w as usize] - p));
                 let valence = edges.len();
-                if !(valence == 4 || valence == 6) {
+                // A closed fan has one link per cell: `valence` cells, of which these triangles.
+                let triangles = fans.triangles[v] as usize;
+                let quads = valence.saturating_sub(triangles);
+                if regular_valence(triangles, quads) != Some(valence) {
                     (VertexClass::Singular { valence }, None)
                 } else if edges.iter().any(|e| e.length() <= min_edge) {
                     (VertexClass::Degenerate { valence }, None)

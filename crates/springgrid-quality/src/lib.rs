@@ -4,7 +4,8 @@
 //! - Regularity (section 8.1): each cell's shape quality `q` in `[0, 1]`, Eq. (21) for
 //!   triangles and Eq. (22) for quadrilaterals, and over the grid the mean `q̄` (Eq. 23) and the
 //!   sample standard deviation `s` (Eq. 24). See `regularity.rs`.
-//! - Fluency (section 8.2): at each interior vertex of valence 6 or 4, `σ` (opposite edges
+//! - Fluency (section 8.2): at each interior vertex whose valence is the regular valence of
+//!   its own cells (six triangles or four quadrilaterals, [`regular_valence`]), `σ` (opposite edges
 //!   straight), `τ` (opposite angles equal) and `δ = √(σ² + τ²)` in degrees, Eqs. (25-27), with
 //!   the edges taken in cyclic order from the fan of cells around the vertex. See `fan.rs`
 //!   and `fluency.rs`.
@@ -35,7 +36,7 @@ mod report;
 mod test_meshes;
 mod validate;
 
-pub use fluency::{VertexClass, VertexFluency, vertex_fluency};
+pub use fluency::{VertexClass, VertexFluency, regular_valence, vertex_fluency};
 pub use regularity::{cell_is_folded, cell_q, mean_std, q_qua, q_tri, quad_is_folded};
 pub use report::{QualityReport, evaluate, try_evaluate};
 pub use validate::{QualityError, validate};

@@ -210,10 +210,167 @@ fn singular_vertex_is_counted_and_excluded() {
 }
 
 #[test]
+fn valence_four_triangle_vertex_is_singular() {
+    // fan4: four triangles around the centre, a straight cross of edges (δ would be 0). Six is
+    // the regular valence of a triangle fan (section 8.2), so the centre is singular.
+    let g = fan(4);
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 4 });
+    assert_eq!(
+        (r.interior_vertices, r.singular_vertices, r.regular_vertices),
+        (1, 1, 0)
+    );
+    assert_eq!((r.delta_mean, r.delta_max), (None, None));
+}
+
+/// A right-triangulated square lattice, `n x n` nodes of spacing 1, every square split along
+/// its rising diagonal, except square `(k, k)-(k+1, k+1)`, which gets a centre node at
+/// `(k + t, k + t)` on that diagonal joined to its four corners (four triangles). The
+/// returned index is the centre's.
+fn lattice_with_a_four_triangle_vertex(n: usize, k: usize, t: f64) -> (Grid, u32) {
+    let mut g = square_lattice(n, n, 1.0);
+    let p = |r, c| at(n, r, c);
+    let centre = g.nodes.len() as u32;
+    g.nodes.push(DVec3::new(k as f64 + t, k as f64 + t, 0.0));
+    g.cells = Vec::new();
+    for r in 0..n - 1 {
+        for c in 0..n - 1 {
+            let (a, b, cc, d) = (p(r, c), p(r, c + 1), p(r + 1, c + 1), p(r + 1, c));
+            if (r, c) == (k, k) {
+                for (x, y) in [(a, b), (b, cc), (cc, d), (d, a)] {
+                    g.cells.push(Cell::Tri([x, y, centre]));
+                }
+            } else {
+                g.cells.push(Cell::Tri([a, b, cc]));
+                g.cells.push(Cell::Tri([a, cc, d]));
+            }
+        }
+    }
+    (g, centre)
+}
+
+#[test]
+fn gmsh_like_grid_mean_delta_is_over_valence_six_only() {
+    // The gmsh case in small: an all-triangle grid with one valence-4 interior vertex.
+    // At every valence-6 vertex of the right-triangulated lattice the edges run at 0°, 45°,
+    // 90°, 180°, 225°, 270°: opposite edges straight (σ = 0) and angles 45, 45, 90 twice
+    // (τ = 0), so δ = 0 by hand. The centre sits on the diagonal, so the diagonal corners keep
+    // straight edges; the two other corners gain an edge (valence 7).
+    let n = 6;
+    let (g, centre) = lattice_with_a_four_triangle_vertex(n, 2, 0.3);
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    let p = |r, c| at(n, r, c) as usize;
+    assert_eq!(
+        r.vertex_class[centre as usize],
+        VertexClass::Singular { valence: 4 }
+    );
+    assert_eq!(
+        r.vertex_class[p(2, 3)],
+        VertexClass::Singular { valence: 7 }
+    );
+    assert_eq!(
+        r.vertex_class[p(3, 2)],
+        VertexClass::Singular { valence: 7 }
+    );
+    // 16 lattice interior nodes plus the centre; 3 singular, the other 14 of valence 6.
+    assert_eq!(
+        (r.interior_vertices, r.singular_vertices, r.regular_vertices),
+        (17, 3, 14)
+    );
+    assert!(r.vertex_fluency.iter().flatten().all(|f| f.valence == 6));
+    assert!(r.delta_mean.unwrap().abs() < EPS, "{:?}", r.delta_mean);
+    assert!(r.delta_max.unwrap().abs() < EPS);
+    // Counting the centre (as before the fix) would have raised the mean by δ_centre / 15.
+    let c = g.nodes[centre as usize];
+    let ring: Vec<DVec3> = [p(2, 2), p(2, 3), p(3, 3), p(3, 2)]
+        .iter()
+        .map(|&v| g.nodes[v] - c)
+        .collect();
+    let centre_delta = crate::vertex_fluency(&ring).unwrap().delta;
+    assert!(centre_delta > 10.0, "{centre_delta}");
+}
+
+#[test]
+fn mixed_fans_are_singular() {
+    // Two quads and two triangles around the origin: a straight cross of valence 4, but a
+    // quad grid's regular valence is not that of a mixed fan.
+    let nodes = vec![
+        DVec3::ZERO,
+        DVec3::X,
+        DVec3::new(1.0, 1.0, 0.0),
+        DVec3::Y,
+        DVec3::new(-1.0, 1.0, 0.0),
+        -DVec3::X,
+        -DVec3::Y,
+    ];
+    let cells = vec![
+        Cell::Quad([0, 1, 2, 3]),
+        Cell::Quad([0, 3, 4, 5]),
+        Cell::Tri([0, 5, 6]),
+        Cell::Tri([0, 6, 1]),
+    ];
+    let r = report(&Grid { nodes, cells });
+    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 4 });
+    assert_eq!((r.singular_vertices, r.regular_vertices), (1, 0));
+
+    // fan6 with one triangle widened into a quad: valence 6, five triangles and a quad.
+    let mut g = fan(6);
+    let (a, b) = (g.nodes[1], g.nodes[2]);
+    g.nodes.push((a + b) * 1.2);
+    g.cells[0] = Cell::Quad([0, 1, 7, 2]);
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 6 });
+    assert_eq!(r.delta_mean, None);
+}
+
+#[test]
+fn elongated_triangular_tiling_is_singular_everywhere() {
+    // Rows y = 0, 1 (a row of unit squares), y = 1 + H (a row of unit triangles, its nodes
+    // shifted by ½), y = 2 + H (squares again, shifted). Every interior vertex is 3.3.3.4.4:
+    // flat (3 · 60° + 2 · 90° = 360°) but of valence 5, with no opposite edges for Eqs. (25-27).
+    let cols = 7;
+    let ys = [0.0, 1.0, 1.0 + H, 2.0 + H];
+    let shift = [0.0, 0.0, 0.5, 0.5];
+    let mut nodes = Vec::new();
+    for (y, s) in ys.iter().zip(shift) {
+        nodes.extend((0..cols).map(|c| DVec3::new(c as f64 + s, *y, 0.0)));
+    }
+    let p = |r: usize, c: usize| at(cols, r, c);
+    let mut cells = Vec::new();
+    for c in 0..cols - 1 {
+        cells.push(Cell::Quad([p(0, c), p(0, c + 1), p(1, c + 1), p(1, c)]));
+        cells.push(Cell::Tri([p(1, c), p(1, c + 1), p(2, c)]));
+        cells.push(Cell::Quad([p(2, c), p(2, c + 1), p(3, c + 1), p(3, c)]));
+    }
+    for c in 0..cols - 1 {
+        cells.push(Cell::Tri([p(1, c + 1), p(2, c + 1), p(2, c)]));
+    }
+    let g = Grid { nodes, cells };
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert!(r.cell_q.iter().all(|q| (q - 1.0).abs() < EPS));
+    // Rows 1 and 2 without their end nodes.
+    assert_eq!(r.interior_vertices, 2 * (cols - 2));
+    for row in [1, 2] {
+        for c in 1..cols - 1 {
+            assert_eq!(
+                r.vertex_class[p(row, c) as usize],
+                VertexClass::Singular { valence: 5 }
+            );
+        }
+    }
+    assert_eq!(r.singular_vertices, r.interior_vertices);
+    assert_eq!(r.delta_mean, None);
+}
+
+#[test]
 fn mixed_triangles_and_quads() {
     // A 5 x 5 square lattice with quad (1,1)-(2,2) split along its diagonal into two right
-    // isosceles triangles. Nodes (1,1) and (2,2) gain the diagonal: valence 5, singular. The
-    // other 7 interior vertices keep a straight cross: δ = 0.
+    // isosceles triangles. Nodes (1,1) and (2,2) gain the diagonal: valence 5, singular. Nodes
+    // (1,2) and (2,1) keep valence 4 but now mix three quads with a triangle: singular too
+    // (`regular_valence`). The other 5 interior vertices keep a straight cross: δ = 0.
     let mut g = square_lattice(5, 5, 1.0);
     let p = |r, c| at(5, r, c);
     let split = g
@@ -243,9 +400,15 @@ fn mixed_triangles_and_quads() {
         r.vertex_class[p(2, 2) as usize],
         VertexClass::Singular { valence: 5 }
     );
+    for (row, col) in [(1, 2), (2, 1)] {
+        assert_eq!(
+            r.vertex_class[p(row, col) as usize],
+            VertexClass::Singular { valence: 4 }
+        );
+    }
     assert_eq!(
         (r.interior_vertices, r.singular_vertices, r.regular_vertices),
-        (9, 2, 7)
+        (9, 4, 5)
     );
     assert_eq!(r.delta_mean, Some(0.0));
     // Edges: 40 lattice edges of length 1 plus one diagonal √2.
