@@ -36,20 +36,20 @@ pub enum VertexClass {
     NonManifold,
     /// Interior (closed fan) whose valence is not the regular valence of its own cells (see
     /// [`regular_valence`]): a valence-4 or valence-5 vertex of a triangular grid, a valence-6
-    /// vertex among quadrilaterals, or any fan mixing triangles and quadrilaterals. Counted in
+    /// vertex among quadrilaterals, a mixed fan of the wrong valence. Counted in
     /// [`crate::QualityReport::singular_vertices`], excluded from the mean `δ`.
     Singular {
         /// Number of edges at the vertex.
         valence: usize,
     },
-    /// Interior with its regular valence (6 triangles or 4 quadrilaterals), but an edge is
+    /// Interior with its regular valence ([`regular_valence`]), but an edge is
     /// shorter than [`springgrid_geometry::tolerance::COINCIDENT_RELATIVE`] times the mean edge
     /// length, so its angles are undefined.
     Degenerate {
         /// Number of edges at the vertex.
         valence: usize,
     },
-    /// Interior with its regular valence (six triangles or four quadrilaterals, see
+    /// Interior with its regular valence (6 among triangles, 4 among quadrilaterals, see
     /// [`regular_valence`]) and a fluency index.
     Regular,
 }
@@ -111,31 +111,34 @@ pub fn vertex_fluency(edges: &[DVec3]) -> Option<VertexFluency> {
 }
 
 /// The regular valence `d` of an interior vertex whose closed fan has `triangles` triangles and
-/// `quads` quadrilaterals, decided from the vertex's own cells: `Some(6)` for a fan of
-/// triangles only, `Some(4)` for quadrilaterals only, `None` for a mixed fan (and for no cells).
+/// `quads` quadrilaterals, decided from the vertex's own cells: 6 for a fan of triangles only,
+/// 4 for quadrilaterals only; `None` for no cells.
 ///
-/// Section 8.2 defines Eqs. (25-27) for a structured grid, `d = 6` for triangles and `d = 4`
-/// for quadrilaterals, so a vertex is evaluated only when its valence equals this `d`. The
-/// rule behind it: a fan is regular when its ideal cells (60° triangles, 90° squares) close
-/// flat, `60° t + 90° q = 360°`. Its only solutions are six triangles, four quadrilaterals,
-/// and three triangles with two quadrilaterals (the 3.3.3.4.4 vertex of the elongated
-/// triangular tiling). That last has valence 5: with `r = d / 2` not whole there are no
-/// opposite edges or angles to pair, so Eqs. (25-27) say nothing and a mixed fan is never
-/// evaluated; it counts as singular, as every other fan whose valence is not its regular one.
+/// Section 8.2 defines Eqs. (25-27) for a structured grid, `d = 6` for a triangular grid and
+/// `d = 4` for a quadrilateral one, so a vertex is evaluated only when its valence equals its
+/// `d`; a valence-4 vertex among triangles is singular. A mixed fan (the boundary row of the
+/// M2 diagrid, the seam between a triangle and a quad region) is judged by the ideal corner
+/// angle of its cells, 60° for a triangle and 90° for a quadrilateral: `d` is the valence
+/// whose ideal angle `360° / d` (60° or 90°) is nearer the fan's mean ideal corner angle
+/// `(60° t + 90° q) / (t + q)`, which is 4 when `q >= t` (ties go to the quadrilaterals) and
+/// 6 otherwise. So three quads and a triangle around a valence-4 vertex are regular, and the
+/// 3.3.3.4.4 vertex of the elongated triangular tiling (valence 5, which Eqs. 25-27 cannot
+/// pair) is singular, as is every vertex whose valence is not its `d`.
 ///
 /// ```
 /// use springgrid_quality::regular_valence;
 /// assert_eq!(regular_valence(6, 0), Some(6));
-/// assert_eq!(regular_valence(4, 0), Some(6)); // a valence-4 triangle fan is singular
+/// assert_eq!(regular_valence(4, 0), Some(6)); // so a valence-4 triangle fan is singular
 /// assert_eq!(regular_valence(0, 4), Some(4));
-/// assert_eq!(regular_valence(3, 2), None); // flat, but no opposite edges to pair
+/// assert_eq!(regular_valence(1, 3), Some(4)); // the M2 diagrid's boundary row
+/// assert_eq!(regular_valence(3, 2), Some(6)); // valence 5: singular
+/// assert_eq!(regular_valence(0, 0), None);
 /// ```
 pub fn regular_valence(triangles: usize, quads: usize) -> Option<usize> {
     match (triangles, quads) {
         (0, 0) => None,
-        (_, 0) => Some(6),
-        (0, _) => Some(4),
-        _ => None,
+        (t, q) if q >= t => Some(4),
+        _ => Some(6),
     }
 }
 

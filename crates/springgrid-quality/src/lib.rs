@@ -5,7 +5,8 @@
 //!   triangles and Eq. (22) for quadrilaterals, and over the grid the mean `q̄` (Eq. 23) and the
 //!   sample standard deviation `s` (Eq. 24). See `regularity.rs`.
 //! - Fluency (section 8.2): at each interior vertex whose valence is the regular valence of
-//!   its own cells (six triangles or four quadrilaterals, [`regular_valence`]), `σ` (opposite edges
+//!   its own cells (6 among triangles, 4 among quadrilaterals, [`regular_valence`]), `σ`
+//!   (opposite edges
 //!   straight), `τ` (opposite angles equal) and `δ = √(σ² + τ²)` in degrees, Eqs. (25-27), with
 //!   the edges taken in cyclic order from the fan of cells around the vertex. See `fan.rs`
 //!   and `fluency.rs`.

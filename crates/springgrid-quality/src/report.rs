@@ -46,15 +46,15 @@ pub struct QualityReport {
     /// Class of each node, in `grid.nodes` order.
     pub vertex_class: Vec<VertexClass>,
     /// Fluency of each node, Eqs. (25-27), in `grid.nodes` order: `Some` exactly for the
-    /// [`VertexClass::Regular`] nodes (interior, six triangles or four quadrilaterals around
-    /// them, [`crate::regular_valence`]), `None` for every other class.
+    /// [`VertexClass::Regular`] nodes (interior, with the valence of their own cells,
+    /// [`crate::regular_valence`]), `None` for every other class.
     pub vertex_fluency: Vec<Option<VertexFluency>>,
     /// Nodes whose fan of cells closes ([`VertexClass::is_interior`]).
     pub interior_vertices: usize,
     /// Interior vertices with their regular valence and a fluency index.
     pub regular_vertices: usize,
     /// Interior vertices whose valence is not the [`crate::regular_valence`] of their own cells
-    /// (a valence-4 vertex among triangles, any mixed fan: [`VertexClass::Singular`]).
+    /// (a valence-4 vertex among triangles: [`VertexClass::Singular`]).
     pub singular_vertices: usize,
     /// Nodes on the boundary or on a hole ([`VertexClass::Boundary`]).
     pub boundary_vertices: usize,

@@ -291,34 +291,60 @@ fn gmsh_like_grid_mean_delta_is_over_valence_six_only() {
     assert!(centre_delta > 10.0, "{centre_delta}");
 }
 
-#[test]
-fn mixed_fans_are_singular() {
-    // Two quads and two triangles around the origin: a straight cross of valence 4, but a
-    // quad grid's regular valence is not that of a mixed fan.
-    let nodes = vec![
-        DVec3::ZERO,
-        DVec3::X,
-        DVec3::new(1.0, 1.0, 0.0),
-        DVec3::Y,
-        DVec3::new(-1.0, 1.0, 0.0),
-        -DVec3::X,
-        -DVec3::Y,
-    ];
-    let cells = vec![
-        Cell::Quad([0, 1, 2, 3]),
-        Cell::Quad([0, 3, 4, 5]),
-        Cell::Tri([0, 5, 6]),
-        Cell::Tri([0, 6, 1]),
-    ];
-    let r = report(&Grid { nodes, cells });
-    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 4 });
-    assert_eq!((r.singular_vertices, r.regular_vertices), (1, 0));
+/// A straight cross around the origin, valence 4: `quads` of its four quadrants are squares
+/// (corner at `(±1, ±1)`), the others right triangles.
+fn cross_fan(quads: usize) -> Grid {
+    let mut nodes = vec![DVec3::ZERO, DVec3::X, DVec3::Y, -DVec3::X, -DVec3::Y];
+    let mut cells = Vec::new();
+    for k in 0..4u32 {
+        let (a, b) = (1 + k, 1 + (k + 1) % 4);
+        if (k as usize) < quads {
+            let corner = nodes[a as usize] + nodes[b as usize];
+            nodes.push(corner);
+            cells.push(Cell::Quad([0, a, nodes.len() as u32 - 1, b]));
+        } else {
+            cells.push(Cell::Tri([0, a, b]));
+        }
+    }
+    Grid { nodes, cells }
+}
 
-    // fan6 with one triangle widened into a quad: valence 6, five triangles and a quad.
+#[test]
+fn mixed_fans_take_the_valence_of_their_cells() {
+    // Valence 4 is regular with at least as many quads as triangles (the M2 diagrid's
+    // boundary row has three quads and a triangle), singular with more triangles.
+    for (quads, class) in [
+        (4, VertexClass::Regular),
+        (3, VertexClass::Regular),
+        (2, VertexClass::Regular),
+        (1, VertexClass::Singular { valence: 4 }),
+        (0, VertexClass::Singular { valence: 4 }),
+    ] {
+        let g = cross_fan(quads);
+        g.check_invariants().unwrap();
+        let r = report(&g);
+        assert_eq!(r.vertex_class[0], class, "{quads} quads");
+        if class == VertexClass::Regular {
+            assert!(delta(&r, 0).abs() < EPS);
+        }
+    }
+
+    // fan6 with one triangle widened into a quad: valence 6 among five triangles and a quad,
+    // regular; the same with three quads of six, singular.
     let mut g = fan(6);
     let (a, b) = (g.nodes[1], g.nodes[2]);
     g.nodes.push((a + b) * 1.2);
     g.cells[0] = Cell::Quad([0, 1, 7, 2]);
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Regular);
+    assert!(delta(&r, 0).abs() < EPS);
+    for k in [2usize, 4] {
+        let (a, b) = (g.nodes[1 + k], g.nodes[1 + (k + 1) % 6]);
+        g.nodes.push((a + b) * 1.2);
+        let far = g.nodes.len() as u32 - 1;
+        g.cells[k] = Cell::Quad([0, 1 + k as u32, far, 1 + (k as u32 + 1) % 6]);
+    }
     g.check_invariants().unwrap();
     let r = report(&g);
     assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 6 });
@@ -329,7 +355,8 @@ fn mixed_fans_are_singular() {
 fn elongated_triangular_tiling_is_singular_everywhere() {
     // Rows y = 0, 1 (a row of unit squares), y = 1 + H (a row of unit triangles, its nodes
     // shifted by ½), y = 2 + H (squares again, shifted). Every interior vertex is 3.3.3.4.4:
-    // flat (3 · 60° + 2 · 90° = 360°) but of valence 5, with no opposite edges for Eqs. (25-27).
+    // three triangles and two quads, so of regular valence 6 by `regular_valence`, but of
+    // valence 5, with no opposite edges for Eqs. (25-27).
     let cols = 7;
     let ys = [0.0, 1.0, 1.0 + H, 2.0 + H];
     let shift = [0.0, 0.0, 0.5, 0.5];
@@ -369,8 +396,8 @@ fn elongated_triangular_tiling_is_singular_everywhere() {
 fn mixed_triangles_and_quads() {
     // A 5 x 5 square lattice with quad (1,1)-(2,2) split along its diagonal into two right
     // isosceles triangles. Nodes (1,1) and (2,2) gain the diagonal: valence 5, singular. Nodes
-    // (1,2) and (2,1) keep valence 4 but now mix three quads with a triangle: singular too
-    // (`regular_valence`). The other 5 interior vertices keep a straight cross: δ = 0.
+    // (1,2) and (2,1) keep valence 4 among three quads and a triangle, their regular valence
+    // (`regular_valence`). The 7 regular vertices keep a straight cross: δ = 0.
     let mut g = square_lattice(5, 5, 1.0);
     let p = |r, c| at(5, r, c);
     let split = g
@@ -401,14 +428,11 @@ fn mixed_triangles_and_quads() {
         VertexClass::Singular { valence: 5 }
     );
     for (row, col) in [(1, 2), (2, 1)] {
-        assert_eq!(
-            r.vertex_class[p(row, col) as usize],
-            VertexClass::Singular { valence: 4 }
-        );
+        assert_eq!(r.vertex_class[p(row, col) as usize], VertexClass::Regular);
     }
     assert_eq!(
         (r.interior_vertices, r.singular_vertices, r.regular_vertices),
-        (9, 4, 5)
+        (9, 2, 7)
     );
     assert_eq!(r.delta_mean, Some(0.0));
     // Edges: 40 lattice edges of length 1 plus one diagonal √2.
