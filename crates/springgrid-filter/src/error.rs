@@ -53,6 +53,14 @@ pub enum FilterError {
         /// The period given.
         period: f64,
     },
+    /// The period is so small against the `u` values that unwrapping a cell across it is
+    /// meaningless: `|u| / period` reaches 2^52, beyond which `u` cannot tell the copies apart.
+    PeriodTooSmall {
+        /// The period given.
+        period: f64,
+        /// The largest `|u|` of the nodes and loop points.
+        largest_u: f64,
+    },
     /// A trim loop spans a whole period or more in `u`, so it would overlap itself on the
     /// ring.
     ExtentExceedsPeriod {
@@ -149,6 +157,12 @@ impl std::fmt::Display for FilterError {
                 "the period {period} is not a finite positive number; pass the surface's \
                  u-period, or None for a plane that does not wrap"
             ),
+            Self::PeriodTooSmall { period, largest_u } => write!(
+                f,
+                "the period {period} is too small for u values up to {largest_u}: the plane \
+                 would wrap more than 2^52 times; pass the surface's u-period (in the same \
+                 units as node_uv), or None for a plane that does not wrap"
+            ),
             Self::ExtentExceedsPeriod {
                 loop_index,
                 extent,
@@ -199,3 +213,47 @@ impl std::fmt::Display for FilterError {
 }
 
 impl std::error::Error for FilterError {}
+
+impl FilterError {
+    /// The error with its parameter-plane values (points, extents, periods) multiplied by
+    /// `factor`: [`crate::filter`] works on a scaled plane and reports in the caller's.
+    pub(crate) fn unscaled(self, factor: f64) -> Self {
+        match self {
+            Self::SelfCrossing {
+                loop_index,
+                edges,
+                near,
+            } => Self::SelfCrossing {
+                loop_index,
+                edges,
+                near: near * factor,
+            },
+            Self::LoopsCross {
+                first,
+                second,
+                near,
+            } => Self::LoopsCross {
+                first,
+                second,
+                near: near * factor,
+            },
+            Self::InvalidPeriod { period } => Self::InvalidPeriod {
+                period: period * factor,
+            },
+            Self::PeriodTooSmall { period, largest_u } => Self::PeriodTooSmall {
+                period: period * factor,
+                largest_u: largest_u * factor,
+            },
+            Self::ExtentExceedsPeriod {
+                loop_index,
+                extent,
+                period,
+            } => Self::ExtentExceedsPeriod {
+                loop_index,
+                extent: extent * factor,
+                period: period * factor,
+            },
+            e => e,
+        }
+    }
+}

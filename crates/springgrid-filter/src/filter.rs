@@ -103,7 +103,8 @@ impl Filtered {
 /// # Errors
 /// Bad options ([`FilterError::InvalidOption`]), any [`crate::validate_trims`] error, an
 /// input grid failing its invariants, a `node_uv` of the wrong length or with a non-finite
-/// point, [`FilterError::NothingLeft`] when every cell goes, and [`FilterError::Internal`]
+/// point, [`FilterError::PeriodTooSmall`] for a period below the resolution of the `u`
+/// values, [`FilterError::NothingLeft`] when every cell goes, and [`FilterError::Internal`]
 /// should the output break an invariant (a bug). On error nothing is returned.
 ///
 /// ```
@@ -134,6 +135,51 @@ pub fn filter(
     period: Option<f64>,
     options: &FilterOptions,
 ) -> Result<Filtered, FilterError> {
+    // Eqs. (18-19) compare areas, so the plane may be scaled freely. Scaling by a power of
+    // two is exact, so bringing the largest coordinate near 1 changes no decision at an
+    // ordinary scale and keeps the products of coordinates from overflowing (a plane at
+    // 1e214 gave a NaN area and a panic) or underflowing at extreme ones.
+    let Some(s) = plane_scale(node_uv, trims, period) else {
+        return filter_scaled(grid, node_uv, trims, period, options);
+    };
+    let uv: Vec<DVec2> = node_uv.iter().map(|&p| p * s).collect();
+    let trims: Vec<TrimLoop> = trims
+        .iter()
+        .map(|t| TrimLoop {
+            points: t.points.iter().map(|&p| p * s).collect(),
+            kind: t.kind,
+        })
+        .collect();
+    filter_scaled(grid, &uv, &trims, period.map(|p| p * s), options)
+        .map_err(|e| e.unscaled(1.0 / s))
+}
+
+/// The power of two that brings the largest finite coordinate of the plane (node points, loop
+/// points, period) into `[1, 2)`, or `None` when there is nothing to scale or it is 1.
+fn plane_scale(node_uv: &[DVec2], trims: &[TrimLoop], period: Option<f64>) -> Option<f64> {
+    let largest = node_uv
+        .iter()
+        .chain(trims.iter().flat_map(|t| &t.points))
+        .flat_map(|p| [p.x.abs(), p.y.abs()])
+        .chain(period.map(f64::abs))
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    if largest == 0.0 {
+        return None;
+    }
+    // Within ±1020 so that both the factor and its inverse are normal powers of two.
+    let e = (largest.log2().floor() as i32).clamp(-1020, 1020);
+    (e != 0).then(|| 2f64.powi(-e))
+}
+
+/// [`filter`] on a plane already scaled.
+fn filter_scaled(
+    grid: &Grid,
+    node_uv: &[DVec2],
+    trims: &[TrimLoop],
+    period: Option<f64>,
+    options: &FilterOptions,
+) -> Result<Filtered, FilterError> {
     options.validate()?;
     let loops = prepare_trims(trims, period)?;
     grid.check_invariants()
@@ -146,6 +192,19 @@ pub fn filter(
     }
     if let Some(node) = node_uv.iter().position(|p| !p.is_finite()) {
         return Err(FilterError::NonFiniteUv { node });
+    }
+    if let Some(period) = period {
+        // Unwrapping rounds `du / period`: beyond 2^52 windings that is noise (and at a
+        // subnormal period, infinity and NaN areas).
+        let largest_u = node_uv
+            .iter()
+            .chain(trims.iter().flat_map(|t| &t.points))
+            .map(|p| p.x.abs())
+            .fold(0.0, f64::max);
+        // `period` is finite and positive here (`prepare_trims`), so the ratio is not NaN.
+        if largest_u / period >= 2f64.powi(52) {
+            return Err(FilterError::PeriodTooSmall { period, largest_u });
+        }
     }
     let region = Region::new(loops, period);
 

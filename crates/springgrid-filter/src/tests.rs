@@ -656,6 +656,86 @@ fn input_problems_are_reported() {
     assert!(f.trim_node.iter().all(Option::is_none));
 }
 
+/// The fuzz find `sg_filter` on a 2 x 3 triangle lattice at 1e214 with no loops
+/// (springgrid-fuzz): the cell areas overflowed to NaN and `clamp` panicked.
+#[test]
+fn test_filter_fuzz_1_huge_plane_no_loops() {
+    let (g, uv) = tri_grid(2);
+    let s = 1.007_570_366_125_207_1e214;
+    let big: Vec<DVec2> = uv.iter().map(|&p| p * s).collect();
+    let f = filter(&g, &big, &[], None, &FilterOptions::DEFAULT).unwrap();
+    assert_eq!(f.grid, g);
+}
+
+/// The fuzz find `sg_filter` on a 2 x 2 lattice with the period 5e-324 (springgrid-fuzz):
+/// the unwrapping divided by a subnormal period, and `clamp` panicked on the NaN area.
+#[test]
+fn test_filter_fuzz_2_subnormal_period() {
+    let (g, uv) = tri_grid(1);
+    let e = filter(&g, &uv, &[], Some(5e-324), &FilterOptions::DEFAULT).unwrap_err();
+    assert_eq!(
+        e,
+        FilterError::PeriodTooSmall {
+            period: 5e-324,
+            largest_u: 1.0
+        }
+    );
+    assert!(
+        e.to_string().contains("too small for u values up to 1"),
+        "{e}"
+    );
+    // A period of 1e-10 on a plane of u up to 1e9 is too small too; 1e-3 is not.
+    let big: Vec<DVec2> = uv.iter().map(|&p| p * 1e9).collect();
+    assert!(matches!(
+        filter(&g, &big, &[], Some(1e-10), &FilterOptions::DEFAULT),
+        Err(FilterError::PeriodTooSmall { .. })
+    ));
+    assert!(filter(&g, &big, &[], Some(1e-3), &FilterOptions::DEFAULT).is_ok());
+}
+
+/// The filter is scale-free: a hole at 1e214, 1e-200 or 3 times the unit plane (a period
+/// too) gives the same fates, ratios and trim nodes as at 1, and errors report the caller's
+/// values.
+#[test]
+fn same_result_at_any_scale() {
+    let (g, uv) = quad_grid(10);
+    let trims = [TrimLoop::hole(circle(DVec2::new(4.7, 5.2), 2.6, 96))];
+    let o = FilterOptions::DEFAULT;
+    let want = filter(&g, &uv, &trims, None, &o).unwrap();
+    for s in [1e214, 1e-200, 3.0, 1e-300] {
+        let uv_s: Vec<DVec2> = uv.iter().map(|&p| p * s).collect();
+        let trims_s: Vec<TrimLoop> = trims
+            .iter()
+            .map(|t| TrimLoop::hole(t.points.iter().map(|&p| p * s).collect()))
+            .collect();
+        let f = filter(&g, &uv_s, &trims_s, None, &o).unwrap();
+        assert_eq!(f.cell_fate, want.cell_fate, "scale {s}");
+        assert_eq!(f.trim_node, want.trim_node, "scale {s}");
+        for (a, b) in f.ratios.iter().zip(&want.ratios) {
+            assert!(
+                a == b || (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+                "scale {s}: {a} vs {b}"
+            );
+        }
+    }
+    // A loop wider than the period, at 1e200: the error names the caller's numbers.
+    let (g, uv) = ring(16, 6);
+    let s = 1e200;
+    let uv_s: Vec<DVec2> = uv.iter().map(|&p| p * s).collect();
+    let wide = TrimLoop::hole(circle(DVec2::new(8.0, 3.0), 9.0, 24))
+        .points
+        .iter()
+        .map(|&p| p * s)
+        .collect();
+    match filter(&g, &uv_s, &[TrimLoop::hole(wide)], Some(16.0 * s), &o) {
+        Err(FilterError::ExtentExceedsPeriod { extent, period, .. }) => {
+            assert!((period / (16.0 * s) - 1.0).abs() < 1e-12, "{period}");
+            assert!(extent > period, "{extent}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
 /// Timing check for the documented cost; run with
 /// `cargo test -p springgrid-filter --release -- --ignored`.
 #[test]
