@@ -1,0 +1,43 @@
+//! Target (b): `sg_surface_new`, `sg_generate_with` and `sg_filter` of the C ABI.
+
+use proptest::prelude::*;
+use proptest::test_runner::TestRunner;
+use springgrid_fuzz::abi::{FilterCase, GenerateCase};
+use springgrid_fuzz::{Counter, KnownIssues, config};
+
+static GENERATE: Counter = Counter::new("abi sg_surface_new + sg_generate_with");
+static GENERATE_KNOWN: KnownIssues = KnownIssues::new();
+static FILTER: Counter = Counter::new("abi sg_filter");
+static FILTER_KNOWN: KnownIssues = KnownIssues::new();
+
+#[test]
+fn fuzz_sg_surface_new_and_sg_generate_with() {
+    let mut runner = TestRunner::new(config(300));
+    let result = runner.run(&GenerateCase::strategy(), |case| {
+        GENERATE.tick();
+        GENERATE_KNOWN
+            .judge(case.run().map(|_| ()), &case)
+            .map_err(TestCaseError::fail)
+    });
+    GENERATE.report();
+    GENERATE_KNOWN.report("abi sg_generate_with");
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+}
+
+#[test]
+fn fuzz_sg_filter() {
+    let mut runner = TestRunner::new(config(3_000));
+    let result = runner.run(&FilterCase::strategy(), |case| {
+        FILTER.tick();
+        FILTER_KNOWN
+            .judge(case.run().map(|_| ()), &case)
+            .map_err(TestCaseError::fail)
+    });
+    FILTER.report();
+    FILTER_KNOWN.report("abi sg_filter");
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+}
