@@ -134,23 +134,28 @@ impl SurfaceMesh {
                 return Err(SurfaceError::RepeatedVertex { triangle: t });
             }
         }
+        // Lengths and areas on the points scaled by a power of two (exact) that brings the
+        // largest coordinate near 1: a squared length underflows below about 1e-154 and
+        // overflows above 1e154, so a mesh at 1e-90 had zero-area triangles and one at 1e200
+        // infinite ones. The check is relative, so the scale does not change its answer.
+        let factor = unit_factor(&positions);
+        let at = |v: u32| positions[v as usize] * factor;
         let mut edge_sum = 0.0;
         for tri in &triangles {
             for k in 0..3 {
-                edge_sum +=
-                    positions[tri[k] as usize].distance(positions[tri[(k + 1) % 3] as usize]);
+                edge_sum += at(tri[k]).distance(at(tri[(k + 1) % 3]));
             }
         }
-        let mean_edge = edge_sum / (3 * triangles.len()) as f64;
-        let min_area = tolerance::DEGENERATE_AREA_RELATIVE * mean_edge * mean_edge;
+        let mean_edge_scaled = edge_sum / (3 * triangles.len()) as f64;
+        let mean_edge = mean_edge_scaled / factor;
+        let min_area = tolerance::DEGENERATE_AREA_RELATIVE * mean_edge_scaled * mean_edge_scaled;
         for (t, tri) in triangles.iter().enumerate() {
-            let area = triangle_area(
-                positions[tri[0] as usize],
-                positions[tri[1] as usize],
-                positions[tri[2] as usize],
-            );
+            let area = triangle_area(at(tri[0]), at(tri[1]), at(tri[2]));
             if area.is_nan() || area <= min_area {
-                return Err(SurfaceError::DegenerateTriangle { triangle: t, area });
+                return Err(SurfaceError::DegenerateTriangle {
+                    triangle: t,
+                    area: area / factor / factor,
+                });
             }
         }
         let neighbours = build_neighbours(&triangles)?;
@@ -253,6 +258,21 @@ impl SurfaceMesh {
         }
         (lo, hi)
     }
+}
+
+/// The power of two that brings the largest finite coordinate of `points` into `[1, 2)`
+/// (1 for none), kept within the normal range of the factor and its inverse.
+fn unit_factor(points: &[DVec3]) -> f64 {
+    let largest = points
+        .iter()
+        .flat_map(|p| p.to_array())
+        .map(f64::abs)
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    if largest == 0.0 {
+        return 1.0;
+    }
+    2f64.powi(-(largest.log2().floor() as i32).clamp(-1020, 1020))
 }
 
 /// Area of the triangle `abc`.
@@ -451,6 +471,33 @@ mod tests {
             matches!(err, SurfaceError::DegenerateTriangle { .. }),
             "{err}"
         );
+    }
+
+    /// The fuzz find (springgrid-fuzz): a mesh at 1e-90 was refused as degenerate (its
+    /// squared lengths underflowed to 0) and one at 1e300 as "area NaN". The check is
+    /// relative, so both now pass as at unit size, and a sliver is refused at every scale.
+    #[test]
+    fn test_surface_fuzz_1_degeneracy_is_scale_free() {
+        let (p, t) = square(3);
+        let unit = SurfaceMesh::new(p.clone(), t.clone()).unwrap();
+        for s in [1e-90, 1e-150, 1e-300, 1e200, 1e300] {
+            let m = SurfaceMesh::new(p.iter().map(|&q| q * s).collect(), t.clone())
+                .unwrap_or_else(|e| panic!("scale {s:e}: {e}"));
+            assert!(
+                (m.mean_edge() / s / unit.mean_edge() - 1.0).abs() < 1e-12,
+                "{s:e}"
+            );
+        }
+        let (mut p, t) = square(2);
+        p[1] = DVec3::new(0.5, 0.0, 0.0);
+        p[4] = DVec3::new(0.5, 0.0, 0.0);
+        for s in [1e-90, 1e300] {
+            let err = SurfaceMesh::new(p.iter().map(|&q| q * s).collect(), t.clone());
+            assert!(
+                matches!(err, Err(SurfaceError::DegenerateTriangle { .. })),
+                "{s:e}: {err:?}"
+            );
+        }
     }
 
     #[test]

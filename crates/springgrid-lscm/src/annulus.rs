@@ -23,6 +23,7 @@ use faer::{Mat, Side};
 use springgrid_geometry::{AnnulusMap, DVec3, SurfaceMesh};
 
 use crate::LscmError;
+use crate::unit_scale::unit_scaled;
 
 /// Maps a ringed surface onto a cylinder (see the module docs).
 ///
@@ -35,6 +36,10 @@ use crate::LscmError;
 /// Two sparse Cholesky factorisations of `V`-square cotangent Laplacians (about the cost of
 /// one LSCM solve), plus `O(V + F)` for the cut.
 pub fn annulus_map(mesh: &SurfaceMesh) -> Result<AnnulusMap, LscmError> {
+    // The map is dimensionless: a mesh near 1e100 or 1e-80 maps as its exact unit-size copy.
+    if let Some((scaled, _)) = unit_scaled(mesh) {
+        return annulus_map(&scaled);
+    }
     let loops = mesh.boundary_loops();
     if loops.len() != 2 {
         return Err(LscmError::NotARing { loops: loops.len() });

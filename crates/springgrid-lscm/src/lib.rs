@@ -45,6 +45,7 @@ mod pins;
 mod system;
 #[cfg(test)]
 mod test_meshes;
+mod unit_scale;
 
 pub use annulus::annulus_map;
 pub use distortion::{AngleDistortion, angle_distortion};

@@ -7,6 +7,7 @@ use springgrid_geometry::{DVec2, SurfaceMesh};
 use crate::orientation::{flipped_triangles, signed_areas};
 use crate::pins::validate_pins;
 use crate::system::LscmSystem;
+use crate::unit_scale::unit_scaled;
 use crate::{LscmError, LscmOptions};
 
 /// A planar map of a surface mesh.
@@ -40,6 +41,14 @@ pub struct Parameterization {
 /// build; `benches/lscm.rs`, results in `benches/README.md`). Memory: the Cholesky factor,
 /// a few tens of MB at that size.
 pub fn lscm(mesh: &SurfaceMesh, options: &LscmOptions) -> Result<Parameterization, LscmError> {
+    // A mesh near 1e100 or 1e-80 is solved at unit size, exactly, and its map scaled back.
+    if let Some((scaled, factor)) = unit_scaled(mesh) {
+        let mut p = lscm(&scaled, options)?;
+        for q in &mut p.uv {
+            *q /= factor;
+        }
+        return Ok(p);
+    }
     let pins = options.resolve_pins(mesh);
     validate_pins(mesh, pins)?;
     let positions = mesh.positions();
