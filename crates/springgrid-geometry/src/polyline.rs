@@ -23,7 +23,7 @@ impl Polyline {
         let mut s = 0.0;
         cumulative.push(0.0);
         for w in points.windows(2) {
-            s += w[0].distance(w[1]);
+            s += segment_length(w[0], w[1]);
             cumulative.push(s);
         }
         Self { points, cumulative }
@@ -60,8 +60,12 @@ impl Polyline {
 
     /// Segment index and local parameter in `[0, 1]` of arc length `s` (clamped to
     /// `[0, length]`): the lookup every other point-at-length query uses.
+    ///
+    /// Never panics: a NaN `s` (or a polyline through non-finite points, whose length is NaN)
+    /// gives segment 0 and a NaN or 0 parameter, which the callers' finite checks catch.
     pub fn locate_length(&self, s: f64) -> (usize, f64) {
-        let s = s.clamp(0.0, self.length());
+        // `max`/`min` rather than `clamp`, which panics on a NaN bound.
+        let s = s.min(self.length()).max(0.0);
         let seg = match self.cumulative.binary_search_by(|c| c.total_cmp(&s)) {
             Ok(i) => i.min(self.points.len() - 2),
             Err(i) => (i.max(1) - 1).min(self.points.len() - 2),
@@ -132,6 +136,19 @@ impl Polyline {
     }
 }
 
+/// `|b - a|` without overflow or underflow in the squares: a segment 1e200 long is 1e200,
+/// not infinity (whose differences then made a NaN length), and one 1e-170 long is not 0.
+fn segment_length(a: DVec3, b: DVec3) -> f64 {
+    let d = b - a;
+    let m = d.abs().max_element();
+    if m > 0.0 && m.is_finite() {
+        m * (d / m).length()
+    } else {
+        // 0, infinite or NaN, as `length` would say.
+        d.length()
+    }
+}
+
 /// Closest point on segment `ab` to `p`, and its parameter in `[0, 1]`.
 pub fn closest_on_segment(p: DVec3, a: DVec3, b: DVec3) -> (DVec3, f64) {
     let ab = b - a;
@@ -176,6 +193,36 @@ mod tests {
         // An open polyline's ends do not join.
         let (q, s) = open.closest_point_near(DVec3::new(-0.5, -0.1, 0.0), 0.2);
         assert_eq!((q, s), (DVec3::ZERO, 0.0));
+    }
+
+    /// The fuzz find (springgrid-fuzz): the pipeline on a patch at 1e156 panicked in
+    /// `locate_length` ("min > max, or either was NaN"): a side through points whose squared
+    /// distances overflowed had a NaN length, a bound of `clamp`.
+    #[test]
+    fn test_polyline_fuzz_1_no_panic_on_huge_or_nan_points() {
+        for s in [1e200, 1e-170, 1e300] {
+            let pl = Polyline::new(vec![
+                DVec3::ZERO,
+                DVec3::X * 3.0 * s,
+                DVec3::new(3.0, 4.0, 0.0) * s,
+            ]);
+            assert!(
+                (pl.length() / (7.0 * s) - 1.0).abs() < 1e-12,
+                "{s:e}: {}",
+                pl.length()
+            );
+            let d = pl.divide(7);
+            assert!((d[3] / s).distance(DVec3::X * 3.0) <= 1e-12, "{s:e}");
+        }
+        let nan = Polyline::new(vec![DVec3::ZERO, DVec3::NAN, DVec3::X]);
+        assert!(nan.length().is_nan());
+        let d = nan.divide(4);
+        assert_eq!(d.len(), 5);
+        let (seg, _) = nan.locate_length(f64::NAN);
+        assert_eq!(seg, 0);
+        let inf = Polyline::new(vec![DVec3::ZERO, DVec3::X * f64::INFINITY, DVec3::X]);
+        let _ = inf.divide(3);
+        let _ = inf.point_at_length(f64::NAN);
     }
 
     #[test]
