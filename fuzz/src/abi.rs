@@ -23,6 +23,8 @@ pub const SG_OK: u32 = 0;
 pub const SG_CANCELLED: u32 = 5;
 /// `SG_PANIC`.
 pub const SG_PANIC: u32 = 7;
+/// Not a status: the call was not made.
+pub const NOT_CALLED: u32 = u32::MAX;
 
 /// What went wrong in one call, in words a regression test can assert on.
 pub type Verdict = Result<u32, String>;
@@ -456,10 +458,11 @@ impl GenerateCase {
     }
 
     /// Runs the case. `Ok(status)` of the last call made, or the broken invariant.
+    /// [`NOT_CALLED`] when `sg_surface_new` refused (rightly) and `sg_generate_with` was not called.
     pub fn run(&self) -> Verdict {
         let args = SurfaceArgs::new(&self.mesh, &self.surface_faults);
         let Some(surface) = args.call()? else {
-            return Ok(SG_OK);
+            return Ok(NOT_CALLED);
         };
         let r = self.generate(surface, args.vertex_count);
         ffi::sg_surface_free(surface);

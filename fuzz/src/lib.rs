@@ -93,6 +93,12 @@ impl Counter {
     pub fn tick(&self) {
         self.count.fetch_add(1, Ordering::Relaxed);
     }
+    /// One more execution when `yes`.
+    pub fn tick_if(&self, yes: bool) {
+        if yes {
+            self.tick();
+        }
+    }
     /// Executions so far.
     pub fn get(&self) -> u64 {
         self.count.load(Ordering::Relaxed)
@@ -113,11 +119,11 @@ pub const STRICT_VAR: &str = "SPRINGGRID_FUZZ_STRICT";
 pub const KNOWN_ISSUES: &[(&str, &str)] = &[
     (
         "nodes not finite",
-        "issue 12 item 2: NaN nodes reported as success (relaxation at scales near 1e-80)",
+        "issue 12 item 2: NaN nodes reported as success (the relaxation: scales near 1e-80, subnormal spring coefficients)",
     ),
     (
         "SG_OK with a non-finite coordinate",
-        "issue 12 item 2: NaN nodes reported as success (relaxation at scales near 1e-80)",
+        "issue 12 item 2: NaN nodes reported as success (the relaxation: scales near 1e-80, subnormal spring coefficients)",
     ),
     (
         "min > max, or either was NaN",

@@ -16,7 +16,7 @@ fn fuzz_mesh_readers() {
         springgrid_io::read_surface_from_bytes(&s.bytes, s.format)
             .unwrap_or_else(|e| panic!("seed {}: {e}", s.name));
     }
-    let mut runner = TestRunner::new(config(20_000));
+    let mut runner = TestRunner::new(config(100_000));
     let strategy = (0..seeds.len(), mutate::mutations(6));
     let result = runner.run(&strategy, |(seed, mutations)| {
         READS.tick();

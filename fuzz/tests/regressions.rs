@@ -139,3 +139,84 @@ mod abi {
         );
     }
 }
+
+mod pipeline {
+    use springgrid_fuzz::meshes::{MeshSpec, OptionSpec, Shape, SizeSpec};
+
+    use super::generate_checked;
+
+    fn options(
+        size: SizeSpec,
+        pattern: usize,
+        size_control: bool,
+        strict: [bool; 3],
+    ) -> OptionSpec {
+        OptionSpec {
+            size,
+            pattern,
+            topology: 0,
+            phase: 0,
+            line_pair: 1,
+            straight: false,
+            rho: 0.1,
+            size_control,
+            corners: None,
+            iterations: (5, 5),
+            tolerance: 1e-4,
+            coefficients: (1.0, 0.8),
+            ring_grid_edge: 0.05,
+            trims: Vec::new(),
+            anchors: Vec::new(),
+            strict,
+        }
+    }
+
+    /// The patch at 1.6e94: LSCM called it "numerically singular" (products of four
+    /// coordinates overflowed). Fixed in springgrid-lscm; the pipeline now gets past the
+    /// parameterization (and any error it gives is another stage's, with a message).
+    #[test]
+    fn test_generate_fuzz_1_lscm_at_1e94() {
+        let spec = MeshSpec {
+            shape: Shape::Example(0),
+            nu: 7,
+            nv: 4,
+            scale: 1.622_617_610_307_935e94,
+            stretch: [1.0; 3],
+            rotate: [0.0, 0.0],
+            offset: 0.0,
+        };
+        let o = options(SizeSpec::Counts(4, 4), 3, false, [true; 3]);
+        assert!(generate_checked(&spec, &o).is_ok());
+        let mesh = spec.mesh().unwrap();
+        let p = springgrid::lscm::lscm(&mesh, &springgrid::LscmOptions::DEFAULT).unwrap();
+        assert!(p.uv.iter().all(|q| q.is_finite()));
+    }
+
+    /// A flat square stretched a million times and scaled by 1e150, off the origin: the
+    /// initial grid panicked in Polyline::locate_length ("min > max, or either was NaN").
+    /// Fixed in springgrid-geometry.
+    #[test]
+    fn test_generate_fuzz_2_polyline_at_1e156() {
+        let spec = MeshSpec {
+            shape: Shape::Warped {
+                a: 0.0,
+                f: 0.0,
+                g: 0.0,
+                b: 0.0,
+                jitter: 0.0,
+            },
+            nu: 2,
+            nv: 2,
+            scale: 1e150,
+            stretch: [1e6, 1.0, 1.0],
+            rotate: [1.287_890_359_440_863_3, 4.746_289_028_610_05],
+            offset: 1000.0,
+        };
+        for o in [
+            options(SizeSpec::Counts(4, 3), 1, true, [false, false, true]),
+            options(SizeSpec::Counts(4, 3), 3, false, [true; 3]),
+        ] {
+            assert!(generate_checked(&spec, &o).is_ok(), "{o:?}");
+        }
+    }
+}
