@@ -219,4 +219,31 @@ mod pipeline {
             assert!(generate_checked(&spec, &o).is_ok(), "{o:?}");
         }
     }
+
+    /// A flat square at 1.8e155 gridded 1 x 2 with M1 and no relaxation: Ok with an infinite
+    /// mean edge length (squared lengths overflowed in the quality report). Fixed in
+    /// springgrid-quality.
+    #[test]
+    fn test_generate_fuzz_3_quality_at_1e155() {
+        let spec = MeshSpec {
+            shape: Shape::Warped {
+                a: 0.0,
+                f: 0.0,
+                g: 0.0,
+                b: 0.0,
+                jitter: 0.0,
+            },
+            nu: 2,
+            nv: 2,
+            scale: 1.794_228_553_043_436e155,
+            stretch: [1.0; 3],
+            rotate: [0.0, 0.0],
+            offset: 0.0,
+        };
+        let mut o = options(SizeSpec::Counts(1, 2), 0, false, [true; 3]);
+        o.iterations = (0, 0);
+        let r = generate_checked(&spec, &o).unwrap().expect("a grid");
+        let l = r.quality.edge_length_mean.unwrap();
+        assert!(l.is_finite() && l > 1e154, "{l}");
+    }
 }

@@ -110,6 +110,58 @@ pub struct QualityReport {
 /// assert_eq!(report.delta_mean, None);
 /// ```
 pub fn evaluate(grid: &Grid) -> QualityReport {
+    // q and δ are dimensionless, but their squared lengths and cross products overflow above
+    // about 1e154 and underflow below 1e-154 (a grid at 1.8e155 had an infinite mean edge
+    // length). Such a grid is evaluated as its copy scaled by a power of two, which is exact,
+    // and only the lengths are scaled back.
+    if let Some(factor) = unit_factor(grid) {
+        let scaled = Grid {
+            nodes: grid.nodes.iter().map(|&p| p * factor).collect(),
+            cells: grid.cells.clone(),
+        };
+        let mut r = evaluate_as_is(&scaled);
+        for x in [
+            &mut r.edge_length_mean,
+            &mut r.edge_length_std,
+            &mut r.edge_length_min,
+            &mut r.edge_length_max,
+        ]
+        .into_iter()
+        .flatten()
+        {
+            *x /= factor;
+        }
+        return r;
+    }
+    evaluate_as_is(grid)
+}
+
+/// Largest binary exponent of the coordinates evaluated as they are: `2^±100 ≈ 1e±30`.
+const EXPONENT_EVALUATED_AS_IS: i32 = 100;
+
+/// The power of two with an even exponent that brings the largest finite coordinate into
+/// `[1, 4)`, when that coordinate is beyond `2^±`[`EXPONENT_EVALUATED_AS_IS`]; else `None`.
+fn unit_factor(grid: &Grid) -> Option<f64> {
+    let largest = grid
+        .nodes
+        .iter()
+        .flat_map(|p| p.to_array())
+        .map(f64::abs)
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    if largest == 0.0 {
+        return None;
+    }
+    let e = largest.log2().floor() as i32;
+    if e.abs() <= EXPONENT_EVALUATED_AS_IS {
+        return None;
+    }
+    let e = (e - e.rem_euclid(2)).clamp(-1020, 1020);
+    Some(2f64.powi(-e))
+}
+
+/// [`evaluate`] on coordinates of ordinary size.
+fn evaluate_as_is(grid: &Grid) -> QualityReport {
     let cell_count = grid.cells.len();
     let triangle_count = grid
         .cells

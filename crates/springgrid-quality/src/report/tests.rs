@@ -209,6 +209,37 @@ fn singular_vertex_is_counted_and_excluded() {
     assert!(r.cell_q.iter().all(|x| (x - q).abs() < EPS));
 }
 
+/// The fuzz find (springgrid-fuzz): a grid at 1.8e155 had an infinite mean edge length
+/// (squared lengths overflowed), and angles from overflowing cross products. At any scale
+/// the report is the unit grid's, lengths scaled.
+#[test]
+fn test_quality_fuzz_1_extreme_scales() {
+    let mut g = tri_lattice(6, 6, 1.0);
+    // Perturb one interior vertex so δ and q are not trivially 0 and 1.
+    g.nodes[at(6, 2, 2) as usize] += DVec3::new(0.13, -0.07, 0.05);
+    let unit = report(&g);
+    for s in [1.794_228_553_043_436e155, 1e300, 1e-160, 1e-300] {
+        let big = Grid {
+            nodes: g.nodes.iter().map(|&p| p * s).collect(),
+            cells: g.cells.clone(),
+        };
+        let r = report(&big);
+        assert_eq!(r.vertex_class, unit.vertex_class, "{s:e}");
+        let rel = |a: Option<f64>, b: Option<f64>, scale: f64| {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            (a / scale - b).abs() <= 1e-9 * b.abs().max(1e-300)
+        };
+        assert!(rel(r.q_mean, unit.q_mean, 1.0), "{s:e}: {:?}", r.q_mean);
+        assert!(rel(r.q_min, unit.q_min, 1.0), "{s:e}");
+        assert!(
+            (r.delta_mean.unwrap() - unit.delta_mean.unwrap()).abs() < 1e-6,
+            "{s:e}"
+        );
+        assert!(rel(r.edge_length_mean, unit.edge_length_mean, s), "{s:e}");
+        assert!(rel(r.edge_length_max, unit.edge_length_max, s), "{s:e}");
+    }
+}
+
 #[test]
 fn valence_four_triangle_vertex_is_singular() {
     // fan4: four triangles around the centre, a straight cross of edges (δ would be 0). Six is
