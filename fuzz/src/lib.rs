@@ -190,3 +190,14 @@ impl KnownIssues {
         seen.iter().map(|(_, n, _)| n).sum()
     }
 }
+
+/// The environment variable naming a file that receives each input before it runs: after a
+/// crash that no test harness survives (an abort, the OOM killer), it holds the culprit.
+pub const TRACE_VAR: &str = "SPRINGGRID_FUZZ_TRACE";
+
+/// Writes `input` to the [`TRACE_VAR`] file, if set (a no-op otherwise).
+pub fn trace(input: &dyn std::fmt::Debug) {
+    if let Some(path) = std::env::var_os(TRACE_VAR) {
+        let _ = std::fs::write(path, format!("{input:#?}\n"));
+    }
+}

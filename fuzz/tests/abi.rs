@@ -3,7 +3,7 @@
 use proptest::prelude::*;
 use proptest::test_runner::TestRunner;
 use springgrid_fuzz::abi::{FilterCase, GenerateCase, SG_OK};
-use springgrid_fuzz::{Counter, KnownIssues, config};
+use springgrid_fuzz::{Counter, KnownIssues, config, trace};
 
 static GENERATE: Counter = Counter::new("abi sg_surface_new + sg_generate_with");
 static GENERATE_OK: Counter = Counter::new("abi sg_generate_with SG_OK (a result checked)");
@@ -17,6 +17,7 @@ fn fuzz_sg_surface_new_and_sg_generate_with() {
     let mut runner = TestRunner::new(config(1_500));
     let result = runner.run(&GenerateCase::strategy(), |case| {
         GENERATE.tick();
+        trace(&case);
         GENERATE_KNOWN
             .judge(case.run().map(|s| GENERATE_OK.tick_if(s == SG_OK)), &case)
             .map_err(TestCaseError::fail)
@@ -34,6 +35,7 @@ fn fuzz_sg_filter() {
     let mut runner = TestRunner::new(config(15_000));
     let result = runner.run(&FilterCase::strategy(), |case| {
         FILTER.tick();
+        trace(&case);
         FILTER_KNOWN
             .judge(case.run().map(|s| FILTER_OK.tick_if(s == SG_OK)), &case)
             .map_err(TestCaseError::fail)

@@ -3,7 +3,7 @@
 use proptest::prelude::*;
 use proptest::test_runner::TestRunner;
 use springgrid_fuzz::meshes::{MeshSpec, OptionSpec};
-use springgrid_fuzz::{Counter, KnownIssues, config};
+use springgrid_fuzz::{Counter, KnownIssues, config, trace};
 
 use crate::regressions::generate_checked;
 
@@ -17,6 +17,7 @@ fn fuzz_generate_with() {
     let strategy = (MeshSpec::strategy(), OptionSpec::strategy());
     let result = runner.run(&strategy, |(spec, options)| {
         RUNS.tick();
+        trace(&(&spec, &options));
         let verdict = generate_checked(&spec, &options).map(|r| {
             if r.is_some() {
                 GRIDS.tick();
