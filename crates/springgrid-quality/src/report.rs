@@ -46,13 +46,15 @@ pub struct QualityReport {
     /// Class of each node, in `grid.nodes` order.
     pub vertex_class: Vec<VertexClass>,
     /// Fluency of each node, Eqs. (25-27), in `grid.nodes` order: `Some` exactly for the
-    /// [`VertexClass::Regular`] nodes (interior, valence 4 or 6), `None` for every other class.
+    /// [`VertexClass::Regular`] nodes (interior, with the valence of their own cells,
+    /// [`crate::regular_valence`]), `None` for every other class.
     pub vertex_fluency: Vec<Option<VertexFluency>>,
     /// Nodes whose fan of cells closes ([`VertexClass::is_interior`]).
     pub interior_vertices: usize,
-    /// Interior vertices of valence 4 or 6 with a fluency index.
+    /// Interior vertices with their regular valence and a fluency index.
     pub regular_vertices: usize,
-    /// Interior vertices with a valence other than 4 or 6 ([`VertexClass::Singular`]).
+    /// Interior vertices whose valence is not the [`crate::regular_valence`] of their own cells
+    /// (a valence-4 vertex among triangles: [`VertexClass::Singular`]).
     pub singular_vertices: usize,
     /// Nodes on the boundary or on a hole ([`VertexClass::Boundary`]).
     pub boundary_vertices: usize,
@@ -108,6 +110,58 @@ pub struct QualityReport {
 /// assert_eq!(report.delta_mean, None);
 /// ```
 pub fn evaluate(grid: &Grid) -> QualityReport {
+    // q and δ are dimensionless, but their squared lengths and cross products overflow above
+    // about 1e154 and underflow below 1e-154 (a grid at 1.8e155 had an infinite mean edge
+    // length). Such a grid is evaluated as its copy scaled by a power of two, which is exact,
+    // and only the lengths are scaled back.
+    if let Some(factor) = unit_factor(grid) {
+        let scaled = Grid {
+            nodes: grid.nodes.iter().map(|&p| p * factor).collect(),
+            cells: grid.cells.clone(),
+        };
+        let mut r = evaluate_as_is(&scaled);
+        for x in [
+            &mut r.edge_length_mean,
+            &mut r.edge_length_std,
+            &mut r.edge_length_min,
+            &mut r.edge_length_max,
+        ]
+        .into_iter()
+        .flatten()
+        {
+            *x /= factor;
+        }
+        return r;
+    }
+    evaluate_as_is(grid)
+}
+
+/// Largest binary exponent of the coordinates evaluated as they are: `2^±100 ≈ 1e±30`.
+const EXPONENT_EVALUATED_AS_IS: i32 = 100;
+
+/// The power of two with an even exponent that brings the largest finite coordinate into
+/// `[1, 4)`, when that coordinate is beyond `2^±`[`EXPONENT_EVALUATED_AS_IS`]; else `None`.
+fn unit_factor(grid: &Grid) -> Option<f64> {
+    let largest = grid
+        .nodes
+        .iter()
+        .flat_map(|p| p.to_array())
+        .map(f64::abs)
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    if largest == 0.0 {
+        return None;
+    }
+    let e = largest.log2().floor() as i32;
+    if e.abs() <= EXPONENT_EVALUATED_AS_IS {
+        return None;
+    }
+    let e = (e - e.rem_euclid(2)).clamp(-1020, 1020);
+    Some(2f64.powi(-e))
+}
+
+/// [`evaluate`] on coordinates of ordinary size.
+fn evaluate_as_is(grid: &Grid) -> QualityReport {
     let cell_count = grid.cells.len();
     let triangle_count = grid
         .cells

@@ -209,11 +209,226 @@ fn singular_vertex_is_counted_and_excluded() {
     assert!(r.cell_q.iter().all(|x| (x - q).abs() < EPS));
 }
 
+/// The fuzz find (springgrid-fuzz): a grid at 1.8e155 had an infinite mean edge length
+/// (squared lengths overflowed), and angles from overflowing cross products. At any scale
+/// the report is the unit grid's, lengths scaled.
+#[test]
+fn test_quality_fuzz_1_extreme_scales() {
+    let mut g = tri_lattice(6, 6, 1.0);
+    // Perturb one interior vertex so δ and q are not trivially 0 and 1.
+    g.nodes[at(6, 2, 2) as usize] += DVec3::new(0.13, -0.07, 0.05);
+    let unit = report(&g);
+    for s in [1.794_228_553_043_436e155, 1e300, 1e-160, 1e-300] {
+        let big = Grid {
+            nodes: g.nodes.iter().map(|&p| p * s).collect(),
+            cells: g.cells.clone(),
+        };
+        let r = report(&big);
+        assert_eq!(r.vertex_class, unit.vertex_class, "{s:e}");
+        let rel = |a: Option<f64>, b: Option<f64>, scale: f64| {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            (a / scale - b).abs() <= 1e-9 * b.abs().max(1e-300)
+        };
+        assert!(rel(r.q_mean, unit.q_mean, 1.0), "{s:e}: {:?}", r.q_mean);
+        assert!(rel(r.q_min, unit.q_min, 1.0), "{s:e}");
+        assert!(
+            (r.delta_mean.unwrap() - unit.delta_mean.unwrap()).abs() < 1e-6,
+            "{s:e}"
+        );
+        assert!(rel(r.edge_length_mean, unit.edge_length_mean, s), "{s:e}");
+        assert!(rel(r.edge_length_max, unit.edge_length_max, s), "{s:e}");
+    }
+}
+
+#[test]
+fn valence_four_triangle_vertex_is_singular() {
+    // fan4: four triangles around the centre, a straight cross of edges (δ would be 0). Six is
+    // the regular valence of a triangle fan (section 8.2), so the centre is singular.
+    let g = fan(4);
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 4 });
+    assert_eq!(
+        (r.interior_vertices, r.singular_vertices, r.regular_vertices),
+        (1, 1, 0)
+    );
+    assert_eq!((r.delta_mean, r.delta_max), (None, None));
+}
+
+/// A right-triangulated square lattice, `n x n` nodes of spacing 1, every square split along
+/// its rising diagonal, except square `(k, k)-(k+1, k+1)`, which gets a centre node at
+/// `(k + t, k + t)` on that diagonal joined to its four corners (four triangles). The
+/// returned index is the centre's.
+fn lattice_with_a_four_triangle_vertex(n: usize, k: usize, t: f64) -> (Grid, u32) {
+    let mut g = square_lattice(n, n, 1.0);
+    let p = |r, c| at(n, r, c);
+    let centre = g.nodes.len() as u32;
+    g.nodes.push(DVec3::new(k as f64 + t, k as f64 + t, 0.0));
+    g.cells = Vec::new();
+    for r in 0..n - 1 {
+        for c in 0..n - 1 {
+            let (a, b, cc, d) = (p(r, c), p(r, c + 1), p(r + 1, c + 1), p(r + 1, c));
+            if (r, c) == (k, k) {
+                for (x, y) in [(a, b), (b, cc), (cc, d), (d, a)] {
+                    g.cells.push(Cell::Tri([x, y, centre]));
+                }
+            } else {
+                g.cells.push(Cell::Tri([a, b, cc]));
+                g.cells.push(Cell::Tri([a, cc, d]));
+            }
+        }
+    }
+    (g, centre)
+}
+
+#[test]
+fn gmsh_like_grid_mean_delta_is_over_valence_six_only() {
+    // The gmsh case in small: an all-triangle grid with one valence-4 interior vertex.
+    // At every valence-6 vertex of the right-triangulated lattice the edges run at 0°, 45°,
+    // 90°, 180°, 225°, 270°: opposite edges straight (σ = 0) and angles 45, 45, 90 twice
+    // (τ = 0), so δ = 0 by hand. The centre sits on the diagonal, so the diagonal corners keep
+    // straight edges; the two other corners gain an edge (valence 7).
+    let n = 6;
+    let (g, centre) = lattice_with_a_four_triangle_vertex(n, 2, 0.3);
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    let p = |r, c| at(n, r, c) as usize;
+    assert_eq!(
+        r.vertex_class[centre as usize],
+        VertexClass::Singular { valence: 4 }
+    );
+    assert_eq!(
+        r.vertex_class[p(2, 3)],
+        VertexClass::Singular { valence: 7 }
+    );
+    assert_eq!(
+        r.vertex_class[p(3, 2)],
+        VertexClass::Singular { valence: 7 }
+    );
+    // 16 lattice interior nodes plus the centre; 3 singular, the other 14 of valence 6.
+    assert_eq!(
+        (r.interior_vertices, r.singular_vertices, r.regular_vertices),
+        (17, 3, 14)
+    );
+    assert!(r.vertex_fluency.iter().flatten().all(|f| f.valence == 6));
+    assert!(r.delta_mean.unwrap().abs() < EPS, "{:?}", r.delta_mean);
+    assert!(r.delta_max.unwrap().abs() < EPS);
+    // Counting the centre (as before the fix) would have raised the mean by δ_centre / 15.
+    let c = g.nodes[centre as usize];
+    let ring: Vec<DVec3> = [p(2, 2), p(2, 3), p(3, 3), p(3, 2)]
+        .iter()
+        .map(|&v| g.nodes[v] - c)
+        .collect();
+    let centre_delta = crate::vertex_fluency(&ring).unwrap().delta;
+    assert!(centre_delta > 10.0, "{centre_delta}");
+}
+
+/// A straight cross around the origin, valence 4: `quads` of its four quadrants are squares
+/// (corner at `(±1, ±1)`), the others right triangles.
+fn cross_fan(quads: usize) -> Grid {
+    let mut nodes = vec![DVec3::ZERO, DVec3::X, DVec3::Y, -DVec3::X, -DVec3::Y];
+    let mut cells = Vec::new();
+    for k in 0..4u32 {
+        let (a, b) = (1 + k, 1 + (k + 1) % 4);
+        if (k as usize) < quads {
+            let corner = nodes[a as usize] + nodes[b as usize];
+            nodes.push(corner);
+            cells.push(Cell::Quad([0, a, nodes.len() as u32 - 1, b]));
+        } else {
+            cells.push(Cell::Tri([0, a, b]));
+        }
+    }
+    Grid { nodes, cells }
+}
+
+#[test]
+fn mixed_fans_take_the_valence_of_their_cells() {
+    // Valence 4 is regular with at least as many quads as triangles (the M2 diagrid's
+    // boundary row has three quads and a triangle), singular with more triangles.
+    for (quads, class) in [
+        (4, VertexClass::Regular),
+        (3, VertexClass::Regular),
+        (2, VertexClass::Regular),
+        (1, VertexClass::Singular { valence: 4 }),
+        (0, VertexClass::Singular { valence: 4 }),
+    ] {
+        let g = cross_fan(quads);
+        g.check_invariants().unwrap();
+        let r = report(&g);
+        assert_eq!(r.vertex_class[0], class, "{quads} quads");
+        if class == VertexClass::Regular {
+            assert!(delta(&r, 0).abs() < EPS);
+        }
+    }
+
+    // fan6 with one triangle widened into a quad: valence 6 among five triangles and a quad,
+    // regular; the same with three quads of six, singular.
+    let mut g = fan(6);
+    let (a, b) = (g.nodes[1], g.nodes[2]);
+    g.nodes.push((a + b) * 1.2);
+    g.cells[0] = Cell::Quad([0, 1, 7, 2]);
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Regular);
+    assert!(delta(&r, 0).abs() < EPS);
+    for k in [2usize, 4] {
+        let (a, b) = (g.nodes[1 + k], g.nodes[1 + (k + 1) % 6]);
+        g.nodes.push((a + b) * 1.2);
+        let far = g.nodes.len() as u32 - 1;
+        g.cells[k] = Cell::Quad([0, 1 + k as u32, far, 1 + (k as u32 + 1) % 6]);
+    }
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert_eq!(r.vertex_class[0], VertexClass::Singular { valence: 6 });
+    assert_eq!(r.delta_mean, None);
+}
+
+#[test]
+fn elongated_triangular_tiling_is_singular_everywhere() {
+    // Rows y = 0, 1 (a row of unit squares), y = 1 + H (a row of unit triangles, its nodes
+    // shifted by ½), y = 2 + H (squares again, shifted). Every interior vertex is 3.3.3.4.4:
+    // three triangles and two quads, so of regular valence 6 by `regular_valence`, but of
+    // valence 5, with no opposite edges for Eqs. (25-27).
+    let cols = 7;
+    let ys = [0.0, 1.0, 1.0 + H, 2.0 + H];
+    let shift = [0.0, 0.0, 0.5, 0.5];
+    let mut nodes = Vec::new();
+    for (y, s) in ys.iter().zip(shift) {
+        nodes.extend((0..cols).map(|c| DVec3::new(c as f64 + s, *y, 0.0)));
+    }
+    let p = |r: usize, c: usize| at(cols, r, c);
+    let mut cells = Vec::new();
+    for c in 0..cols - 1 {
+        cells.push(Cell::Quad([p(0, c), p(0, c + 1), p(1, c + 1), p(1, c)]));
+        cells.push(Cell::Tri([p(1, c), p(1, c + 1), p(2, c)]));
+        cells.push(Cell::Quad([p(2, c), p(2, c + 1), p(3, c + 1), p(3, c)]));
+    }
+    for c in 0..cols - 1 {
+        cells.push(Cell::Tri([p(1, c + 1), p(2, c + 1), p(2, c)]));
+    }
+    let g = Grid { nodes, cells };
+    g.check_invariants().unwrap();
+    let r = report(&g);
+    assert!(r.cell_q.iter().all(|q| (q - 1.0).abs() < EPS));
+    // Rows 1 and 2 without their end nodes.
+    assert_eq!(r.interior_vertices, 2 * (cols - 2));
+    for row in [1, 2] {
+        for c in 1..cols - 1 {
+            assert_eq!(
+                r.vertex_class[p(row, c) as usize],
+                VertexClass::Singular { valence: 5 }
+            );
+        }
+    }
+    assert_eq!(r.singular_vertices, r.interior_vertices);
+    assert_eq!(r.delta_mean, None);
+}
+
 #[test]
 fn mixed_triangles_and_quads() {
     // A 5 x 5 square lattice with quad (1,1)-(2,2) split along its diagonal into two right
-    // isosceles triangles. Nodes (1,1) and (2,2) gain the diagonal: valence 5, singular. The
-    // other 7 interior vertices keep a straight cross: δ = 0.
+    // isosceles triangles. Nodes (1,1) and (2,2) gain the diagonal: valence 5, singular. Nodes
+    // (1,2) and (2,1) keep valence 4 among three quads and a triangle, their regular valence
+    // (`regular_valence`). The 7 regular vertices keep a straight cross: δ = 0.
     let mut g = square_lattice(5, 5, 1.0);
     let p = |r, c| at(5, r, c);
     let split = g
@@ -243,6 +458,9 @@ fn mixed_triangles_and_quads() {
         r.vertex_class[p(2, 2) as usize],
         VertexClass::Singular { valence: 5 }
     );
+    for (row, col) in [(1, 2), (2, 1)] {
+        assert_eq!(r.vertex_class[p(row, col) as usize], VertexClass::Regular);
+    }
     assert_eq!(
         (r.interior_vertices, r.singular_vertices, r.regular_vertices),
         (9, 2, 7)
