@@ -418,7 +418,7 @@ impl GenerateCase {
             ffi::SG_LINES_BLENDED
         };
         c.rho = o.rho;
-        c.size_control = o.size_control;
+        c.size_control = o.size_control == springgrid::SizeControl::On;
         if let springgrid::CornerSpec::Vertices(v) = o.corners {
             c.corners.given = true;
             c.corners.vertices = v;
