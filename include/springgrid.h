@@ -198,6 +198,19 @@
 #define SG_LINES_BLENDED 1
 
 /**
+ * Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag
+ * (the default). (ABI 3.)
+ */
+#define SG_SOLVER_VERLET 0
+
+/**
+ * Relaxation solver: preconditioned descent with one prefactored sparse solve per step
+ * (projective dynamics' global step). Experimental: it does not yet converge on every
+ * connected grid. (ABI 3.)
+ */
+#define SG_SOLVER_PROJECTIVE 1
+
+/**
  * Stage reported to the progress callback: LSCM parameterization.
  */
 #define SG_STAGE_PARAMETERIZATION 0
@@ -567,6 +580,11 @@ typedef struct {
    * Time step, s; 0 (the default) takes half the explicit stability limit.
    */
   double time_step;
+  /**
+   * `SG_SOLVER_VERLET` (the default, the paper's) or `SG_SOLVER_PROJECTIVE`
+   * (experimental). Every solver stops on the same residual.
+   */
+  uint32_t solver;
 } sg_relax_options;
 
 /**
@@ -794,7 +812,7 @@ typedef struct {
  */
 typedef struct {
   /**
-   * Verlet steps taken.
+   * Steps taken by the solver.
    */
   size_t iterations;
   /**
@@ -813,6 +831,11 @@ typedef struct {
    * The time step used, s.
    */
   double time_step;
+  /**
+   * Whether the run stopped at `max_iterations` (the guard) before its residual fell
+   * below the tolerance. (ABI 3.)
+   */
+  bool hit_step_limit;
 } sg_relax_report;
 
 /**
@@ -1457,7 +1480,8 @@ sg_spring_coefficients sg_spring_coefficients_default(void);
 
 /**
  * The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
- * 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step. Never fails.
+ * 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the Verlet solver.
+ * Never fails.
  */
 sg_relax_options sg_relax_options_default(void);
 

@@ -9,7 +9,7 @@
 use springgrid::{
     ConnectOptions, CornerSpec, DiagonalPhase, FilterOptions, GridOptions, GridSize,
     InitialGridOptions, LinePair, LineShape, LscmOptions, Pattern, RelaxOptions,
-    SpringCoefficients, Strictness, Topology,
+    SpringCoefficients, Strictness, Topology, relaxation::Solver,
 };
 
 use std::mem::offset_of;
@@ -69,6 +69,14 @@ pub const SG_LINES_STRAIGHT: u32 = 0;
 /// Initial lines: bent like the two sides they run between (the default).
 pub const SG_LINES_BLENDED: u32 = 1;
 
+/// Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag
+/// (the default). (ABI 3.)
+pub const SG_SOLVER_VERLET: u32 = 0;
+/// Relaxation solver: preconditioned descent with one prefactored sparse solve per step
+/// (projective dynamics' global step). Experimental: it does not yet converge on every
+/// connected grid. (ABI 3.)
+pub const SG_SOLVER_PROJECTIVE: u32 = 1;
+
 /// Elastic coefficients of the springs (paper section 4.3), N/m, and the drag, kg/s.
 /// The paper's ranges: `k_s`, `k_c` 2800-3200; `k_p` 8000-10000; `k_g`, `k_f`, `k_v` 260-300;
 /// drag 25-30. Each must be finite and non-negative.
@@ -125,6 +133,9 @@ pub struct sg_relax_options {
     pub mass: f64,
     /// Time step, s; 0 (the default) takes half the explicit stability limit.
     pub time_step: f64,
+    /// `SG_SOLVER_VERLET` (the default, the paper's) or `SG_SOLVER_PROJECTIVE`
+    /// (experimental). Every solver stops on the same residual.
+    pub solver: u32,
 }
 
 /// Options of the LSCM parameterization.
@@ -417,14 +428,32 @@ impl From<RelaxOptions> for sg_relax_options {
             tolerance: o.tolerance,
             mass: o.mass.unwrap_or(0.0),
             time_step: o.time_step.unwrap_or(0.0),
+            solver: solver_to(o.solver),
         }
+    }
+}
+
+fn solver_from(v: u32, what: &str) -> Result<Solver> {
+    match v {
+        SG_SOLVER_VERLET => Ok(Solver::Verlet),
+        SG_SOLVER_PROJECTIVE => Ok(Solver::Projective),
+        v => Err(Error::invalid(format!(
+            "{what}.solver is {v}: it must be SG_SOLVER_VERLET (0) or SG_SOLVER_PROJECTIVE (1)"
+        ))),
+    }
+}
+
+fn solver_to(s: Solver) -> u32 {
+    match s {
+        Solver::Verlet => SG_SOLVER_VERLET,
+        Solver::Projective => SG_SOLVER_PROJECTIVE,
     }
 }
 
 impl sg_relax_options {
     /// The Rust options, every value checked first: finite non-negative coefficients,
     /// `f_g` in (0, 1), at most [`SG_MAX_ITERATIONS`] steps, finite non-negative tolerance,
-    /// mass and time step (0 for automatic). `what` names the struct in messages.
+    /// mass and time step (0 for automatic), a known solver. `what` names the struct in messages.
     pub(crate) fn to_rust(self, what: &str) -> Result<RelaxOptions> {
         let c = &self.coefficients;
         for (name, v) in [
@@ -455,6 +484,7 @@ impl sg_relax_options {
         non_negative(self.tolerance, &format!("{what}.tolerance"))?;
         non_negative(self.mass, &format!("{what}.mass"))?;
         non_negative(self.time_step, &format!("{what}.time_step"))?;
+        let solver = solver_from(self.solver, what)?;
         let auto = |v: f64| (v != 0.0).then_some(v);
         Ok(RelaxOptions {
             coefficients: self.coefficients.into(),
@@ -467,6 +497,7 @@ impl sg_relax_options {
             tolerance: self.tolerance,
             mass: auto(self.mass),
             time_step: auto(self.time_step),
+            solver,
             ..RelaxOptions::DEFAULT
         })
     }
@@ -747,7 +778,8 @@ pub extern "C" fn sg_spring_coefficients_default() -> sg_spring_coefficients {
 }
 
 /// The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
-/// 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step. Never fails.
+/// 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the Verlet solver.
+/// Never fails.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_relax_options_default() -> sg_relax_options {
     ffi_boundary!(value Default::default(), { RelaxOptions::DEFAULT.into() })

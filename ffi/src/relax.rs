@@ -88,7 +88,7 @@ pub struct sg_constraints {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct sg_relax_report {
-    /// Verlet steps taken.
+    /// Steps taken by the solver.
     pub iterations: usize,
     /// Largest node step of the last step, over the mean edge length.
     pub residual: f64,
@@ -98,6 +98,9 @@ pub struct sg_relax_report {
     pub mass: f64,
     /// The time step used, s.
     pub time_step: f64,
+    /// Whether the run stopped at `max_iterations` (the guard) before its residual fell
+    /// below the tolerance. (ABI 3.)
+    pub hit_step_limit: bool,
 }
 
 impl From<RelaxReport> for sg_relax_report {
@@ -108,6 +111,7 @@ impl From<RelaxReport> for sg_relax_report {
             converged: r.converged,
             mass: r.mass,
             time_step: r.time_step,
+            hit_step_limit: r.hit_step_limit,
         }
     }
 }
