@@ -595,7 +595,7 @@ static void test_relax(void) {
     sg_constraints con = {curve_points, counts, 4, node_curve, gn, point_nodes, point_targets, points};
 
     sg_relax_options ro = sg_relax_options_default();
-    CHECK(ro.max_iterations == 300 && ro.tolerance == 1e-4 && ro.mass == 0 && ro.time_step == 0 &&
+    CHECK(ro.max_iterations == 10000 && ro.tolerance == 3e-4 && ro.mass == 0 && ro.time_step == 0 &&
           ro.strict.surface && ro.strict.curves && ro.strict.points);
     sg_spring_coefficients k = sg_spring_coefficients_default();
     CHECK(k.k_g == 280 && k.k_f == 280 && k.k_v == 280 && k.k_s == 3000 && k.k_c == 3000 &&
@@ -604,7 +604,7 @@ static void test_relax(void) {
     ro.max_iterations = 60;
 
     sg_grid *out = UNTOUCHED;
-    sg_relax_report rep = {12345, 0, false, 0, 0};
+    sg_relax_report rep = {12345, 0, false, 0, 0, false};
     EXPECT(sg_relax(NULL, g, &con, &ro, NULL, NULL, &out, &rep), SG_NULL_POINTER);
     EXPECT(sg_relax(s, NULL, &con, &ro, NULL, NULL, &out, &rep), SG_NULL_POINTER);
     EXPECT(sg_relax(s, g, &con, &ro, NULL, NULL, NULL, &rep), SG_NULL_POINTER);
@@ -825,6 +825,50 @@ static void *run_job(void *arg) {
     return NULL;
 }
 
+/* The solver choice: an unknown value is refused naming the field; the projective solver
+ * runs the patch example end to end and reports how each relaxation ended. */
+static void test_solver(void) {
+    sg_relax_options ro = sg_relax_options_default();
+    CHECK(ro.solver == SG_SOLVER_VERLET);
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &s), SG_OK);
+    sg_generate_options o = sg_generate_options_default();
+    CHECK(o.node_adjustment.solver == SG_SOLVER_VERLET && o.relaxation.solver == SG_SOLVER_VERLET);
+    o.n = 8;
+    o.m = 6;
+    sg_grid_result *r = UNTOUCHED;
+    sg_generate_options bad = o;
+    bad.relaxation.solver = 2;
+    EXPECT(sg_generate(s, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("relaxation.solver") && error_contains("SG_SOLVER_PROJECTIVE"));
+    bad = o;
+    bad.node_adjustment.solver = UINT32_MAX;
+    EXPECT(sg_generate(s, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("node_adjustment.solver"));
+    CHECK(r == UNTOUCHED);
+
+    sg_generate_report verlet, projective;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    EXPECT(sg_grid_result_get_report(r, &verlet), SG_OK);
+    sg_grid_result_free(r);
+    o.node_adjustment.solver = SG_SOLVER_PROJECTIVE;
+    o.relaxation.solver = SG_SOLVER_PROJECTIVE;
+    r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    CHECK(r != UNTOUCHED && r != NULL);
+    EXPECT(sg_grid_result_get_report(r, &projective), SG_OK);
+    CHECK(projective.relaxation.iterations > 0 && projective.node_adjustment.iterations > 0);
+    CHECK(isfinite(projective.relaxation.residual));
+    /* The report is consistent: a run that stopped on its residual did not hit the guard. */
+    CHECK(!(projective.relaxation.converged && projective.relaxation.hit_step_limit));
+    CHECK(!(verlet.relaxation.converged && verlet.relaxation.hit_step_limit));
+    /* The choice reached the library: the two solvers take different step counts. */
+    CHECK(projective.node_adjustment.iterations != verlet.node_adjustment.iterations ||
+          projective.relaxation.iterations != verlet.relaxation.iterations);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+}
+
 static void test_generate(void) {
     sg_surface *s = NULL;
     EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &s), SG_OK);
@@ -832,7 +876,7 @@ static void test_generate(void) {
     CHECK(o.size == SG_SIZE_COUNTS && o.n == 20 && o.m == 20 && o.pattern == SG_PATTERN_M4 &&
           o.phase == SG_PHASE_AUTO && o.line_pair == SG_LINE_PAIR_AUTO && o.rho == 0.1 &&
           !o.corners.given && !o.lscm.pins_given && o.node_adjustment.max_iterations == 100 &&
-          o.relaxation.max_iterations == 300 && o.lines == SG_LINES_BLENDED && !o.size_control);
+          o.relaxation.max_iterations == 10000 && o.lines == SG_LINES_BLENDED && !o.size_control);
     o.n = 8;
     o.m = 6;
     sg_grid_result *r = UNTOUCHED;
@@ -1643,6 +1687,7 @@ int main(int argc, char **argv) {
     test_grid_and_quality();
     test_relax();
     test_generate();
+    test_solver();
     test_rings_trims_anchors();
     test_counts_checked_before_reading();
     test_options_refused();
