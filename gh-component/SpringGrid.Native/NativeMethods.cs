@@ -56,6 +56,7 @@ namespace SpringGrid.Native
         public double tolerance;
         public double mass;
         public double time_step;
+        public uint solver; // ABI 3
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -152,6 +153,7 @@ namespace SpringGrid.Native
         public byte converged;
         public double mass;
         public double time_step;
+        public byte hit_step_limit; // ABI 3
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -30,6 +30,10 @@ namespace SpringGrid.Native
 
     /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: two boundary loops are a
     /// ring, one loop with three corners is three-sided, else a patch.</summary>
+    /// <summary>Relaxation solver (SG_SOLVER_*): Verlet is the paper's dynamic relaxation (the
+    /// default); Projective a prefactored sparse solve per step (experimental).</summary>
+    public enum Solver : uint { Verlet = 0, Projective = 1 }
+
     public enum Topology : uint { Auto = 0, Patch = 1, Ring = 2, ThreeSided = 3 }
 
     /// <summary>What a trim loop does (SG_TRIM_*, ABI 2): a hole removes the grid inside it
@@ -97,13 +101,15 @@ namespace SpringGrid.Native
     {
         public SpringCoefficients Coefficients;
         public bool StrictSurface, StrictCurves, StrictPoints;
-        /// <summary>Maximum number of Verlet steps.</summary>
+        /// <summary>Step limit: a guard only, runs stop on their residual.</summary>
         public long MaxIterations;
         public double Tolerance;
         /// <summary>Particle mass, kg; 0 = automatic.</summary>
         public double Mass;
         /// <summary>Time step, s; 0 = automatic.</summary>
         public double TimeStep;
+        /// <summary>The solver; an undefined value gives InvalidArgument from the library.</summary>
+        public Solver Solver;
 
         /// <summary>The library's defaults (sg_relax_options_default).</summary>
         public static RelaxOptions Default()
@@ -118,6 +124,7 @@ namespace SpringGrid.Native
             StrictSurface = o.strict.surface != 0; StrictCurves = o.strict.curves != 0; StrictPoints = o.strict.points != 0;
             MaxIterations = (long)o.max_iterations.ToUInt64();
             Tolerance = o.tolerance; Mass = o.mass; TimeStep = o.time_step;
+            Solver = (Solver)o.solver;
         }
 
         internal SgRelaxOptions ToNative()
@@ -130,6 +137,7 @@ namespace SpringGrid.Native
                 strict = new SgStrictness { surface = B(StrictSurface), curves = B(StrictCurves), points = B(StrictPoints) },
                 max_iterations = (UIntPtr)(ulong)MaxIterations,
                 tolerance = Tolerance, mass = Mass, time_step = TimeStep,
+                solver = (uint)Solver,
             };
         }
 

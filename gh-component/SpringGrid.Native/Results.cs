@@ -39,11 +39,13 @@ namespace SpringGrid.Native
         public double Residual;
         public bool Converged;
         public double Mass, TimeStep;
+        /// <summary>Whether the run stopped at its step limit (the guard) before converging.</summary>
+        public bool HitStepLimit;
 
         internal RelaxReport(SgRelaxReport r)
         {
             Iterations = QualitySummary.L(r.iterations); Residual = r.residual; Converged = r.converged != 0;
-            Mass = r.mass; TimeStep = r.time_step;
+            Mass = r.mass; TimeStep = r.time_step; HitStepLimit = r.hit_step_limit != 0;
         }
     }
 

@@ -230,10 +230,11 @@ internal static class BindingTests
         Equal(0.1, o.Rho, "rho"); Equal(false, o.SizeControl, "size control");
         True(o.Corners == null && o.LscmPins == null, "corners and pins detected");
         Equal(100L, o.NodeAdjustment.MaxIterations, "node adjustment steps");
-        Equal(300L, o.Relaxation.MaxIterations, "relaxation steps");
+        Equal(10000L, o.Relaxation.MaxIterations, "relaxation steps");
         Equal(280.0, o.Relaxation.Coefficients.Kg, "k_g"); Equal(9000.0, o.Relaxation.Coefficients.Kp, "k_p");
         Equal(27.0, o.Relaxation.Coefficients.Drag, "drag"); Equal(0.8, o.Relaxation.Coefficients.Fg, "f_g");
-        Equal(1e-4, o.Relaxation.Tolerance, "tolerance");
+        Equal(3e-4, o.Relaxation.Tolerance, "tolerance");
+        Equal(Solver.Verlet, o.NodeAdjustment.Solver, "node adjustment solver");
         True(o.Relaxation.StrictSurface && o.Relaxation.StrictCurves && o.Relaxation.StrictPoints, "strict");
         // ABI 2
         Equal(Topology.Auto, o.Topology, "topology");
@@ -428,6 +429,27 @@ internal static class BindingTests
         True(r.VertexDelta.Any(double.IsNaN) && r.VertexDelta.Any(d => !double.IsNaN(d)), "delta NaN on the boundary only");
         Equal(0, r.Lines.Length % 3, "lines");
         True(r.Lines.Length > 0, "grid lines");
+    }
+
+    private static void TestSolverReachesTheLibrary()
+    {
+        Equal(Solver.Verlet, RelaxOptions.Default().Solver, "default solver");
+        using (var s = Surface.FromExample(Example.Patch, 30, 20))
+        {
+            var o = GenerateOptions.Default();
+            o.N = 8; o.M = 6;
+            Equal(Solver.Verlet, o.Relaxation.Solver, "default relaxation solver");
+            var v = GridGenerator.Generate(s, o).Report;
+            o.NodeAdjustment.Solver = Solver.Projective;
+            o.Relaxation.Solver = Solver.Projective;
+            var p = GridGenerator.Generate(s, o).Report;
+            True(p.Relaxation.Iterations > 0 && p.NodeAdjustment.Iterations > 0, "projective ran");
+            True(p.NodeAdjustment.Iterations != v.NodeAdjustment.Iterations
+                 || p.Relaxation.Iterations != v.Relaxation.Iterations, "the solvers take different step counts");
+            True(!(p.Relaxation.Converged && p.Relaxation.HitStepLimit), "converged runs did not hit the guard");
+            o.Relaxation.Solver = (Solver)7;
+            Fails(Status.InvalidArgument, "relaxation.solver", () => GridGenerator.Generate(s, o), "unknown solver");
+        }
     }
 
     private static void TestGenerateQuadPattern()

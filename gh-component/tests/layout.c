@@ -16,6 +16,7 @@ int main(void) {
     SIZE(sg_strictness); OFF(sg_strictness, points);
     SIZE(sg_relax_options); OFF(sg_relax_options, strict); OFF(sg_relax_options, max_iterations);
     OFF(sg_relax_options, tolerance); OFF(sg_relax_options, mass); OFF(sg_relax_options, time_step);
+    OFF(sg_relax_options, solver); /* ABI 3 */
     SIZE(sg_generate_options); OFF(sg_generate_options, size); OFF(sg_generate_options, n);
     OFF(sg_generate_options, m); OFF(sg_generate_options, edge_length); OFF(sg_generate_options, corners);
     OFF(sg_generate_options, line_pair); OFF(sg_generate_options, pattern); OFF(sg_generate_options, phase);
@@ -38,7 +39,7 @@ int main(void) {
     SIZE(sg_quality_summary); OFF(sg_quality_summary, q_mean); OFF(sg_quality_summary, interior_vertices);
     OFF(sg_quality_summary, delta_mean); OFF(sg_quality_summary, edge_count); OFF(sg_quality_summary, edge_length_max);
     SIZE(sg_relax_report); OFF(sg_relax_report, residual); OFF(sg_relax_report, converged);
-    OFF(sg_relax_report, mass); OFF(sg_relax_report, time_step);
+    OFF(sg_relax_report, mass); OFF(sg_relax_report, time_step); OFF(sg_relax_report, hit_step_limit); /* ABI 3 */
     SIZE(sg_generate_report); OFF(sg_generate_report, line_pair); OFF(sg_generate_report, pattern);
     OFF(sg_generate_report, node_adjustment); OFF(sg_generate_report, relaxation);
     OFF(sg_generate_report, lscm_angle_distortion); OFF(sg_generate_report, topology);

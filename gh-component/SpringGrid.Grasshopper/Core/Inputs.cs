@@ -88,7 +88,7 @@ namespace SpringGrid.Grasshopper.Core
         public static readonly NumberRule Kv = new NumberRule("k_v (visual springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
         public static readonly NumberRule Drag = new NumberRule("Drag", 27, 0, 1e9, paperMin: 25, paperMax: 30);
         public static readonly NumberRule KFair = new NumberRule("k_fair (fairness springs)", 100, 0, 1e9);
-        public static readonly IntRule RelaxationSteps = new IntRule("Max iterations", 300, 1, 100000);
+        public static readonly IntRule RelaxationSteps = new IntRule("Max iterations", 10000, 1, 100000);
 
         /// <summary>Grid Quality / false colour: 0 colours cells by q, 1 vertices by delta.</summary>
         public static readonly IntRule ColourBy = new IntRule("Colour by", 0, 0, 1);
