@@ -47,6 +47,7 @@ PHASES = {"auto": 0, "rising": 1, "falling": 2}
 LINE_PAIRS = {"auto": 0, "first": 1, "second": 2}
 SIZES = {"counts": 0, "edge_length": 1}
 LINES = {"straight": 0, "blended": 1}
+SOLVERS = {"verlet": 0, "projective": 1}  # ABI 3
 STAGES = {
     0: "parameterization",
     1: "initial_grid",
@@ -138,6 +139,7 @@ class sg_relax_options(Structure):
         ("tolerance", c_double),
         ("mass", c_double),
         ("time_step", c_double),
+        ("solver", c_uint32),  # ABI 3
     ]
 
 
@@ -200,6 +202,7 @@ class sg_relax_report(Structure):
         ("converged", c_bool),
         ("mass", c_double),
         ("time_step", c_double),
+        ("hit_step_limit", c_bool),  # ABI 3
     ]
 
 

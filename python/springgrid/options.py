@@ -59,6 +59,7 @@ def relax_kwargs(r):
         strict_curves=r.strict.curves,
         strict_points=r.strict.points,
         max_iterations=r.max_iterations,
+        solver=_name(_lib.SOLVERS, r.solver),
     )
     d.update({k: getattr(r, k) for k in _RELAX_SCALARS})
     return d
@@ -174,6 +175,8 @@ def fill_relax(r, base, kw):
             setattr(r.strict, k, bool(kw["strict_" + k]))
     if kw["max_iterations"] != base["max_iterations"]:
         r.max_iterations = _count(kw["max_iterations"], "max_iterations")
+    if kw["solver"] != base["solver"]:
+        r.solver = enum(_lib.SOLVERS, kw["solver"], "solver")
     for k in _RELAX_SCALARS:
         if kw[k] != base[k]:
             setattr(r, k, float(kw[k]))

@@ -72,7 +72,7 @@ class GridResult(Handle):
 def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
              phase, rho, lscm_pins, node_adjustment_iterations, topology, ring_grid_edge, sides, k_g,
              k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
-             strict_points, max_iterations, tolerance, mass, time_step, remove_at_most,
+             strict_points, max_iterations, tolerance, mass, time_step, solver, remove_at_most,
              keep_above, triangle_keep_above, remove_ears, ear_keep_above, cut_corners, trims,
              anchors, input_tolerance, progress=None):
     """Runs the whole method on a four-sided patch or a ring (`sg_generate_with`); returns a
@@ -88,7 +88,8 @@ def generate(surface, *, pattern, n, m, edge_length, corners, size_control, line
     on `k_g` of a ring's uniform-length pull. `sides` groups the boundary curves into four
     sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. The spring
     coefficients, strictness,
-    `tolerance`, `mass` and `time_step` apply to both relaxations; `max_iterations` is the
+    `tolerance`, `mass`, `time_step` and `solver` ("verlet", the paper's, or "projective",
+    experimental) apply to both relaxations; `max_iterations` is the
     final relaxation's step limit and `node_adjustment_iterations` the first's.
 
     `trims`: Trim loops on the untrimmed surface (a bare list of points is a hole). The grid
@@ -144,11 +145,12 @@ def _curves(curves):
 
 def relax(surface, grid, *, curves=None, node_curve=None, points=None, progress=None, k_g,
           k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
-          strict_points, max_iterations, tolerance, mass, time_step):
+          strict_points, max_iterations, tolerance, mass, time_step, solver):
     """Relaxes a copy of `grid` as a spring net on `surface` (`sg_relax`).
 
     `curves`: polylines (lists of (x, y, z)); `node_curve`: per node the index of its curve
     or None (all nodes, or None for no curve constraints); `points`: {node: (x, y, z)}.
+    `solver`: "verlet" (the paper's) or "projective" (experimental).
     Keyword defaults are `sg_relax_options_default()`'s. Returns (Grid, RelaxReport).
     """
     kw = {k: v for k, v in locals().items()

@@ -59,10 +59,11 @@ class RelaxReport:
     converged: bool
     mass: float
     time_step: float
+    hit_step_limit: bool
 
     @classmethod
     def _from(cls, r):
-        return cls(r.iterations, r.residual, r.converged, r.mass, r.time_step)
+        return cls(r.iterations, r.residual, r.converged, r.mass, r.time_step, r.hit_step_limit)
 
 
 @dataclass(frozen=True)

@@ -76,6 +76,20 @@ def test_options_are_passed(patch):
     assert c.quality.node_count == 56
 
 
+def test_solver_reaches_the_library(patch):
+    assert sg.defaults()["solver"] == "verlet" and sg.defaults("relax")["solver"] == "verlet"
+    v = sg.generate(patch, n=8, m=6).report
+    p = sg.generate(patch, n=8, m=6, solver="Projective").report
+    assert p.relaxation.iterations > 0 and p.node_adjustment.iterations > 0
+    # Different solvers take different step counts to the same residual.
+    assert ((p.node_adjustment.iterations, p.relaxation.iterations)
+            != (v.node_adjustment.iterations, v.relaxation.iterations))
+    for r in (v.relaxation, p.relaxation):
+        assert not (r.converged and r.hit_step_limit)
+    with pytest.raises(sg.InvalidArgument, match="solver"):
+        sg.generate(patch, n=8, m=6, solver="jacobi")
+
+
 @pytest.mark.parametrize("kw", [
     dict(rho=0.5), dict(rho=0.0), dict(n=0), dict(m=6000), dict(edge_length=-1.0),
     dict(edge_length=math.nan), dict(k_g=-1.0), dict(drag=math.inf),
