@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use springgrid::relaxation::Solver;
 use springgrid::{Example, Pattern, SpringCoefficients};
 
 /// Regular, fluent grids on free-form surfaces for grid shells (the spring net-like method).
@@ -201,10 +202,15 @@ pub struct SpringArgs {
     /// Point constraint spring coefficient k_p (with --soft-constraints; paper 8000-10000).
     #[arg(long, default_value_t = SpringCoefficients::DEFAULT_K_P, value_parser = positive)]
     pub k_p: f64,
-    /// Maximum Verlet steps of the final relaxation, 1 to 1,000,000.
+    /// Step limit of the final relaxation, 1 to 1,000,000: a guard only, runs stop when
+    /// their residual falls below the tolerance; a run that reaches it is reported.
     #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS,
           value_parser = iterations)]
     pub max_iterations: usize,
+    /// Solver of both relaxations (node adjustment and final): `verlet`, the paper's dynamic
+    /// relaxation, or `projective`, a prefactored sparse solve per step (experimental).
+    #[arg(long, default_value_t = Solver::Verlet)]
+    pub solver: Solver,
 }
 
 /// The caps of the surface mesh reader (they bound memory and time whatever the file holds).

@@ -497,6 +497,42 @@ fn max_nodes_sets_the_cap() {
 }
 
 #[test]
+fn the_solver_reaches_both_relaxations() {
+    let out = temp_dir("solver");
+    let o = run(bin()
+        .args([
+            "generate",
+            "--quiet",
+            "--n",
+            "8",
+            "--m",
+            "6",
+            "--solver",
+            "projective",
+            "--out",
+        ])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    let json = json_of(&out);
+    for stage in ["node_adjustment", "relaxation"] {
+        assert_eq!(json[stage]["solver"], "projective", "{stage}");
+        assert!(json[stage]["iterations"].as_u64().unwrap() > 0, "{stage}");
+    }
+    let o = run(bin()
+        .args(["generate", "--quiet", "--n", "8", "--m", "6", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(json_of(&out)["relaxation"]["solver"], "verlet");
+    let o = run(bin().args(["generate", "--quiet", "--solver", "jacobi"]));
+    assert!(!o.status.success());
+    assert!(
+        text(&o).contains("use verlet or projective"),
+        "{}",
+        text(&o)
+    );
+}
+
+#[test]
 fn out_of_range_options_are_refused_at_parse_time() {
     let cases: &[(&[&str], &str)] = &[
         (&["--f-g", "1.0"], "between 0 and 1"),
