@@ -604,7 +604,7 @@ static void test_relax(void) {
     ro.max_iterations = 60;
 
     sg_grid *out = UNTOUCHED;
-    sg_relax_report rep = {12345, 0, false, 0, 0};
+    sg_relax_report rep = {12345, 0, false, 0, 0, false};
     EXPECT(sg_relax(NULL, g, &con, &ro, NULL, NULL, &out, &rep), SG_NULL_POINTER);
     EXPECT(sg_relax(s, NULL, &con, &ro, NULL, NULL, &out, &rep), SG_NULL_POINTER);
     EXPECT(sg_relax(s, g, &con, &ro, NULL, NULL, NULL, &rep), SG_NULL_POINTER);
@@ -823,6 +823,50 @@ static void *run_job(void *arg) {
     }
     job->error_isolated = error_contains("out is NULL");
     return NULL;
+}
+
+/* The solver choice: an unknown value is refused naming the field; the projective solver
+ * runs the patch example end to end and reports how each relaxation ended. */
+static void test_solver(void) {
+    sg_relax_options ro = sg_relax_options_default();
+    CHECK(ro.solver == SG_SOLVER_VERLET);
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &s), SG_OK);
+    sg_generate_options o = sg_generate_options_default();
+    CHECK(o.node_adjustment.solver == SG_SOLVER_VERLET && o.relaxation.solver == SG_SOLVER_VERLET);
+    o.n = 8;
+    o.m = 6;
+    sg_grid_result *r = UNTOUCHED;
+    sg_generate_options bad = o;
+    bad.relaxation.solver = 2;
+    EXPECT(sg_generate(s, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("relaxation.solver") && error_contains("SG_SOLVER_PROJECTIVE"));
+    bad = o;
+    bad.node_adjustment.solver = UINT32_MAX;
+    EXPECT(sg_generate(s, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(error_contains("node_adjustment.solver"));
+    CHECK(r == UNTOUCHED);
+
+    sg_generate_report verlet, projective;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    EXPECT(sg_grid_result_get_report(r, &verlet), SG_OK);
+    sg_grid_result_free(r);
+    o.node_adjustment.solver = SG_SOLVER_PROJECTIVE;
+    o.relaxation.solver = SG_SOLVER_PROJECTIVE;
+    r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    CHECK(r != UNTOUCHED && r != NULL);
+    EXPECT(sg_grid_result_get_report(r, &projective), SG_OK);
+    CHECK(projective.relaxation.iterations > 0 && projective.node_adjustment.iterations > 0);
+    CHECK(isfinite(projective.relaxation.residual));
+    /* The report is consistent: a run that stopped on its residual did not hit the guard. */
+    CHECK(!(projective.relaxation.converged && projective.relaxation.hit_step_limit));
+    CHECK(!(verlet.relaxation.converged && verlet.relaxation.hit_step_limit));
+    /* The choice reached the library: the two solvers take different step counts. */
+    CHECK(projective.node_adjustment.iterations != verlet.node_adjustment.iterations ||
+          projective.relaxation.iterations != verlet.relaxation.iterations);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
 }
 
 static void test_generate(void) {
@@ -1643,6 +1687,7 @@ int main(int argc, char **argv) {
     test_grid_and_quality();
     test_relax();
     test_generate();
+    test_solver();
     test_rings_trims_anchors();
     test_counts_checked_before_reading();
     test_options_refused();
