@@ -117,18 +117,9 @@ pub const STRICT_VAR: &str = "SPRINGGRID_FUZZ_STRICT";
 /// The targets count these and go on, unless [`STRICT_VAR`] is `1`; every other failure
 /// fails the run. Remove an entry when its fix lands.
 pub const KNOWN_ISSUES: &[(&str, &str)] = &[
-    (
-        "nodes not finite",
-        "issue 12 item 2: NaN nodes reported as success (the relaxation: scales near 1e-80, subnormal spring coefficients)",
-    ),
-    (
-        "SG_OK with a non-finite coordinate",
-        "issue 12 item 2: NaN nodes reported as success (the relaxation: scales near 1e-80, subnormal spring coefficients)",
-    ),
-    (
-        "min > max, or either was NaN",
-        "issue 12 item 1: a panic at scales near 1e-80",
-    ),
+    // Empty: the issue-12 findings once listed here (NaN successes near 1e-80, the
+    // "min > max" panic) are fixed by the pipeline's working frame and finite checks; a
+    // symptom that is not yet fixed goes here with its finding until it is.
 ];
 
 /// The known issue a failure message shows, if any (never in strict mode).
