@@ -137,7 +137,13 @@ mod tests {
             let want = Polyline::new(pts.clone()).divide(count);
             let mut got = vec![DVec3::NAN; count + 1];
             buf.divide(count, |i, p| got[i] = p);
-            assert_eq!(got, want, "{count}");
+            // The same points up to rounding (Polyline's lookup clamps its parameter).
+            for (g, w) in got.iter().zip(&want) {
+                assert!(
+                    (*g - *w).length() < 1e-12 * (1.0 + w.length()),
+                    "{count}: {g} vs {w}"
+                );
+            }
         }
     }
 
