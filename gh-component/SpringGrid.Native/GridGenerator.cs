@@ -1,4 +1,7 @@
 using System;
+using System.Collections.Generic;
+using System.Runtime.InteropServices;
+using System.Text;
 
 namespace SpringGrid.Native
 {
@@ -90,7 +93,32 @@ namespace SpringGrid.Native
             SgGenerateReport rep;
             Interop.Check(NativeMethods.sg_grid_result_get_report(h, out rep), "sg_grid_result_get_report");
             r.Report = new GenerateReport(rep);
+            r.Warnings = ReadWarnings(h);
             return r;
+        }
+
+        private static IReadOnlyList<GridWarning> ReadWarnings(GridResultHandle h)
+        {
+            var count = checked((int)NativeMethods.sg_grid_result_warning_count(h).ToUInt64());
+            var warnings = new List<GridWarning>(count);
+            for (int i = 0; i < count; i++)
+            {
+                uint code;
+                UIntPtr needed;
+                Interop.Check(NativeMethods.sg_grid_result_warning(h, (UIntPtr)i, out code, null, UIntPtr.Zero, out needed), "sg_grid_result_warning");
+                var buf = new byte[checked((int)needed.ToUInt64())];
+                Interop.Check(NativeMethods.sg_grid_result_warning(h, (UIntPtr)i, out code, buf, (UIntPtr)buf.Length, out needed), "sg_grid_result_warning");
+                int n = Array.IndexOf(buf, (byte)0);
+                var message = Encoding.UTF8.GetString(buf, 0, n < 0 ? buf.Length : n);
+                warnings.Add(new GridWarning((WarningKind)code, WarningName(code), message));
+            }
+            return warnings.AsReadOnly();
+        }
+
+        /// <summary>The library's short name of an SG_WARNING_* number (sg_warning_name).</summary>
+        internal static string WarningName(uint code)
+        {
+            return Marshal.PtrToStringAnsi(NativeMethods.sg_warning_name(code));
         }
     }
 

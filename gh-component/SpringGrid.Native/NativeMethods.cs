@@ -301,6 +301,10 @@ namespace SpringGrid.Native
         internal static extern Status sg_grid_result_get_report(GridResultHandle r, out SgGenerateReport report);
         [DllImport(Lib, CallingConvention = Cc)]
         internal static extern Status sg_grid_result_grid(GridResultHandle r, out GridHandle grid);
+        [DllImport(Lib, CallingConvention = Cc)] internal static extern UIntPtr sg_grid_result_warning_count(GridResultHandle r); // ABI 3
+        [DllImport(Lib, CallingConvention = Cc)] // ABI 3
+        internal static extern Status sg_grid_result_warning(GridResultHandle r, UIntPtr index, out uint code, byte[] buf, UIntPtr len, out UIntPtr needed);
+        [DllImport(Lib, CallingConvention = Cc)] internal static extern IntPtr sg_warning_name(uint code); // ABI 3, static
         [DllImport(Lib, CallingConvention = Cc)] internal static extern void sg_grid_result_free(IntPtr r);
     }
 }

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 
 namespace SpringGrid.Native
 {
@@ -62,6 +63,9 @@ namespace SpringGrid.Native
         public double LscmAngleDistortion;
         /// <summary>Patch or Ring: what the surface was gridded as (never Auto). ABI 2.</summary>
         public Topology Topology;
+        /// <summary>How many warnings the result has (sg_generate_report.warnings, ABI 3); they are
+        /// <see cref="GridResult.Warnings"/>.</summary>
+        public long WarningCount;
 
         internal GenerateReport(SgGenerateReport r)
         {
@@ -70,6 +74,7 @@ namespace SpringGrid.Native
             NodeAdjustment = new RelaxReport(r.node_adjustment); Relaxation = new RelaxReport(r.relaxation);
             LscmAngleDistortion = r.lscm_angle_distortion;
             Topology = (Topology)r.topology;
+            WarningCount = QualitySummary.L(r.warnings);
         }
     }
 
@@ -100,9 +105,34 @@ namespace SpringGrid.Native
         public double[] VertexDelta;
         public QualitySummary Summary;
         public GenerateReport Report;
+        /// <summary>What is worth a look on this grid (folded or poor cells, nodes off the surface, a
+        /// missed edge length, a step limit; ABI 3), in the library's order; empty for a clean grid.
+        /// A grid with warnings is still a result, not an error.</summary>
+        public IReadOnlyList<GridWarning> Warnings;
 
         public int NodeCount { get { return Nodes.Length / 3; } }
         public int CellCount { get { return Cells.Length / 4; } }
+    }
+
+    /// <summary>One warning of a grid result (sg_grid_result_warning, ABI 3).</summary>
+    public sealed class GridWarning
+    {
+        /// <summary>The SG_WARNING_* number.</summary>
+        public readonly WarningKind Code;
+        /// <summary>The library's short name of <see cref="Code"/> ("folded-cells", "poor-cells",
+        /// "off-surface", "edge-length", "step-limit", as in grid.json; "unknown" for another number).</summary>
+        public readonly string Name;
+        /// <summary>The library's sentence about it, with its figures.</summary>
+        public readonly string Message;
+
+        public GridWarning(WarningKind code, string name, string message)
+        {
+            Code = code;
+            Name = name;
+            Message = message;
+        }
+
+        public override string ToString() { return Name + ": " + Message; }
     }
 
     /// <summary>What <see cref="Filtering"/>.Filter

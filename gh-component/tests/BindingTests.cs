@@ -431,6 +431,37 @@ internal static class BindingTests
         True(r.Lines.Length > 0, "grid lines");
     }
 
+    private static void TestCleanGridHasNoQualityWarnings()
+    {
+        // the default patch grid: no folded or poor cells, on the surface, at its edge length (a
+        // step limit, StepLimit, would not be a fault of the grid)
+        var r = PatchResult();
+        True(r.Warnings != null, "warnings list");
+        True(!r.Warnings.Any(w => w.Code != WarningKind.StepLimit), string.Join("; ", r.Warnings));
+        Equal((long)r.Warnings.Count, r.Report.WarningCount, "report's warning count");
+    }
+
+    private static void TestUnreachableEdgeLengthWarns()
+    {
+        using (var s = Surface.FromExample(Example.Patch, 30, 20))
+        {
+            var o = GenerateOptions.Default();
+            o.Size = SizeMode.EdgeLength;
+            o.EdgeLength = 1e9;
+            var r = GridGenerator.Generate(s, o);
+            var found = r.Warnings.Where(w => w.Code == WarningKind.EdgeLength).ToList();
+            Equal(1, found.Count, "one edge-length warning among: " + string.Join("; ", r.Warnings));
+            Equal("edge-length", found[0].Name, "name");
+            True(found[0].Message.Trim().Length > 0, "message");
+            Equal("edge-length: " + found[0].Message, found[0].ToString(), "ToString");
+            Equal((long)r.Warnings.Count, r.Report.WarningCount, "report's warning count");
+            True(r.NodeCount > 0, "still a result, not an error");
+        }
+        Equal("folded-cells", GridGenerator.WarningName((uint)WarningKind.FoldedCells), "name 1");
+        Equal("step-limit", GridGenerator.WarningName((uint)WarningKind.StepLimit), "name 5");
+        Equal("unknown", GridGenerator.WarningName(99), "unknown name");
+    }
+
     private static void TestSolverReachesTheLibrary()
     {
         Equal(Solver.Verlet, RelaxOptions.Default().Solver, "default solver");

@@ -274,6 +274,48 @@ internal static class CoreTests
         Throws<ArgumentNullException>(() => RuntimeMessages.FromException(null), "null");
     }
 
+    private static void TestGridWarningsBecomeRuntimeWarnings()
+    {
+        var made = new GridResult
+        {
+            Warnings = new[]
+            {
+                new GridWarning(WarningKind.FoldedCells, "folded-cells", "3 cells are folded"),
+                new GridWarning((WarningKind)42, "unknown", "something new"),
+            },
+        };
+        var ms = RuntimeMessages.FromResult(made);
+        Equal(2, ms.Count, "one message per warning");
+        True(ms.All(m => m.Level == Level.Warning), string.Join("; ", ms));
+        Equal("3 cells are folded", ms[0].Text, "first text");
+        Equal("something new", ms[1].Text, "unknown kind kept");
+        Equal(0, RuntimeMessages.FromResult(new GridResult()).Count, "no warnings, no report");
+        Throws<ArgumentNullException>(() => RuntimeMessages.FromResult(null), "null");
+
+        using (var s = Surface.FromExample(Example.Patch, 30, 20))
+        {
+            var o = GenerateOptions.Default();
+            o.Size = SizeMode.EdgeLength;
+            o.EdgeLength = 3.0;
+            var clean = GridGenerator.Generate(s, o);
+            True(!RuntimeMessages.FromResult(clean).Any(m => m.Level != Level.Remark), "clean grid: " + string.Join("; ", RuntimeMessages.FromResult(clean)));
+
+            o.EdgeLength = 1e9;
+            var far = GridGenerator.Generate(s, o);
+            var edge = far.Warnings.Single(w => w.Code == WarningKind.EdgeLength);
+            True(RuntimeMessages.FromResult(far).Any(m => m.Level == Level.Warning && m.Text == edge.Message), "edge-length warning shown");
+
+            o.EdgeLength = 3.0;
+            o.Relaxation.MaxIterations = 2;
+            var cut = GridGenerator.Generate(s, o);
+            True(!cut.Report.Relaxation.Converged, "2 steps do not converge");
+            var shown = RuntimeMessages.FromResult(cut);
+            bool limit = cut.Warnings.Any(w => w.Code == WarningKind.StepLimit);
+            Equal(limit ? 0 : 1, shown.Count(m => m.Level == Level.Remark && m.Text == RuntimeMessages.NotConverged), "not-converged Remark only without a StepLimit warning");
+            Equal(cut.Warnings.Count, shown.Count(m => m.Level == Level.Warning), "every warning shown");
+        }
+    }
+
     private static void TestRealFailuresBecomeRuntimeMessages()
     {
         using (var s = Surface.FromExample(Example.Patch, 12, 8))

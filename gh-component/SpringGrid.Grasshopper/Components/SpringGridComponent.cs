@@ -123,8 +123,7 @@ namespace SpringGrid.Grasshopper.Components
                 }
             });
             if (result == null) return;
-            if (!result.Report.Relaxation.Converged)
-                AddRuntimeMessage(GH_RuntimeMessageLevel.Remark, "The relaxation stopped at its step limit before converging; raise Max iterations");
+            foreach (var m in Core.RuntimeMessages.FromResult(result)) Report(m);
 
             // The kernel's nodes lie on the surface mesh; pull them onto the exact surface and
             // evaluate the quality of what is output.

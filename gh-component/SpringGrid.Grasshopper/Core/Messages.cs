@@ -73,6 +73,30 @@ namespace SpringGrid.Grasshopper.Core
             return new Message(Level.Error, e.GetType().Name + ": " + e.Message);
         }
 
+        /// <summary>The text of the Remark for a relaxation that stopped at its step limit when the
+        /// library gave no StepLimit warning for it.</summary>
+        public const string NotConverged = "The relaxation stopped at its step limit before converging; raise Max iterations";
+
+        /// <summary>The runtime messages for what a grid result is worth a look for: each of its
+        /// warnings (folded or poor cells, nodes off the surface, a missed edge length, a step
+        /// limit; ABI 3) becomes a Warning with the library's message, in the library's order; a
+        /// relaxation that did not converge without a StepLimit warning saying so stays a Remark.</summary>
+        public static List<Message> FromResult(GridResult result)
+        {
+            if (result == null) throw new ArgumentNullException("result");
+            var messages = new List<Message>();
+            var warnings = result.Warnings ?? (IReadOnlyList<GridWarning>)new GridWarning[0];
+            bool stepLimit = false;
+            foreach (var w in warnings)
+            {
+                messages.Add(new Message(Level.Warning, w.Message));
+                stepLimit |= w.Code == WarningKind.StepLimit;
+            }
+            if (!stepLimit && result.Report != null && !result.Report.Relaxation.Converged)
+                messages.Add(new Message(Level.Remark, NotConverged));
+            return messages;
+        }
+
         private static string Text(SpringGridException e)
         {
             return string.IsNullOrEmpty(e.NativeMessage) ? e.Function + " failed" : e.NativeMessage;
