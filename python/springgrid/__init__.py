@@ -29,7 +29,7 @@ from .filtering import FilterResult, filter_grid
 from .inputs import Anchor, Trim
 from .options import defaults, options_defaults
 from .pipeline import GridResult, generate, relax
-from .quality import Quality, RelaxReport, Report
+from .quality import GridWarning, Quality, RelaxReport, Report
 from .surface import ExampleInfo, Parameterization, Surface, angle_distortion, example_info, flatten
 
 __version__ = "0.1.0"
@@ -56,6 +56,6 @@ __all__ = [
     "ClosedError", "last_error_message", "status_name", "Surface", "Parameterization",
     "ExampleInfo", "example_info", "flatten", "angle_distortion", "InitialGrid", "initial_grid",
     "Grid", "connect", "evaluate", "GridResult", "generate", "relax", "Trim", "Anchor",
-    "FilterResult", "filter_grid", "Quality", "Report",
+    "FilterResult", "filter_grid", "Quality", "Report", "GridWarning",
     "RelaxReport", "defaults", "options_defaults", "library_version", "abi_version", "library_path",
 ]

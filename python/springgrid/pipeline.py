@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import ctypes
-from ctypes import byref, c_double, c_size_t, c_uint32
+from ctypes import byref, c_double, c_size_t, c_uint32, create_string_buffer
 
 from . import _arrays, _lib
 from ._handle import Handle, out_handle
@@ -13,7 +13,7 @@ from .grid import Grid
 from .inputs import GridInputs
 from .options import generate_kwargs, relax_kwargs, relax_struct
 from .options import generate_struct as _generate_struct
-from .quality import Quality, RelaxReport, Report
+from .quality import GridWarning, Quality, RelaxReport, Report
 
 
 class GridResult(Handle):
@@ -24,7 +24,10 @@ class GridResult(Handle):
     - `cells`: lists of 3 or 4 node indices, counter-clockwise;
     - `lines`: triples `a v b` of grid lines;
     - `cell_q`: q per cell; `vertex_delta`: delta per node, degrees, None where undefined;
-    - `quality`: the summary (Quality); `report`: the counts and relaxations (Report).
+    - `quality`: the summary (Quality); `report`: the counts and relaxations (Report);
+    - `warnings`: what is worth a look (folded or poor cells, nodes off the surface, a missed
+      edge length, a step limit), a list of GridWarning (`kind`, `code`, `message`); empty for a
+      clean grid. A grid with warnings is still a result, not an error.
     """
 
     _free_name = "sg_grid_result_free"
@@ -46,6 +49,7 @@ class GridResult(Handle):
         r = _lib.sg_generate_report()
         check(lib.sg_grid_result_get_report(p, byref(r)))
         self.report = Report._from(r)
+        self.warnings = _warnings(lib, p)
         assert lib.sg_grid_result_node_count(p) == len(self.nodes)
         assert lib.sg_grid_result_cell_count(p) == len(self.cells)
 
@@ -67,6 +71,19 @@ class GridResult(Handle):
         q = self.quality
         return (f"<springgrid.GridResult {q.node_count} nodes, {q.cell_count} cells, "
                 f"q_mean {q.q_mean}, delta_mean {q.delta_mean}>")
+
+
+def _warnings(lib, p):
+    """The result's warnings, each message read with the two-call pattern."""
+    out = []
+    for i in range(lib.sg_grid_result_warning_count(p)):
+        code, needed = c_uint32(), c_size_t()
+        check(lib.sg_grid_result_warning(p, i, byref(code), None, 0, byref(needed)))
+        buf = create_string_buffer(needed.value)
+        check(lib.sg_grid_result_warning(p, i, byref(code), buf, needed.value, byref(needed)))
+        kind = lib.sg_warning_name(code.value).decode()
+        out.append(GridWarning(kind, code.value, buf.value.decode("utf-8", "replace")))
+    return out
 
 
 def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,

@@ -72,7 +72,8 @@ class Report:
 
     `iterations` and `residual` are those of the final relaxation. `topology` is what the
     surface was gridded as, "patch", "ring" or "three-sided"; `lscm_angle_distortion` (radians) is NaN for a
-    ring, which uses its cylinder map rather than LSCM.
+    ring, which uses its cylinder map rather than LSCM. `warnings` is how many warnings the
+    result has (ABI 3); they are `GridResult.warnings`.
     """
 
     n: int
@@ -84,6 +85,7 @@ class Report:
     relaxation: RelaxReport
     lscm_angle_distortion: float
     topology: str
+    warnings: int = 0
 
     @property
     def iterations(self):
@@ -103,4 +105,22 @@ class Report:
         return cls(r.n, r.m, name(_lib.LINE_PAIRS, r.line_pair), name(_lib.PHASES, r.phase),
                    name(_lib.PATTERNS, r.pattern), RelaxReport._from(r.node_adjustment),
                    RelaxReport._from(r.relaxation), r.lscm_angle_distortion,
-                   name(_lib.TOPOLOGIES, r.topology))
+                   name(_lib.TOPOLOGIES, r.topology), r.warnings)
+
+
+@dataclass(frozen=True)
+class GridWarning:
+    """One warning of a grid result (`sg_grid_result_warning`, ABI 3): the grid is there, but
+    worth a look.
+
+    `kind` is the library's short name (`sg_warning_name`: "folded-cells", "poor-cells",
+    "off-surface", "edge-length", "step-limit", as in grid.json; "unknown" for a number this
+    library does not name), `code` the `SG_WARNING_*` number, `message` the library's sentence.
+    """
+
+    kind: str
+    code: int
+    message: str
+
+    def __str__(self):
+        return f"{self.kind}: {self.message}"

@@ -55,6 +55,27 @@ def test_result_contents(result):
         assert again.q_mean == pytest.approx(q.q_mean, rel=1e-12)
 
 
+def test_clean_grid_has_no_quality_warnings(result):
+    # the default patch grid: no folded or poor cells, on the surface, at its edge length (a
+    # step limit, kind 5, would not be a fault of the grid)
+    assert [w for w in result.warnings if w.code in (1, 2, 3, 4)] == []
+    assert len(result.warnings) == result.report.warnings
+
+
+def test_unreachable_edge_length_warns(patch):
+    r = sg.generate(patch, edge_length=1e9)
+    found = [w for w in r.warnings if w.kind == "edge-length"]
+    assert len(found) == 1, r.warnings
+    w = found[0]
+    assert isinstance(w, sg.GridWarning)
+    assert w.code == _lib.WARNINGS["edge-length"] == 4
+    assert w.message.strip() and str(w) == "edge-length: " + w.message
+    assert len(r.warnings) == r.report.warnings
+    assert len(r.nodes) > 0  # still a result, not an error
+    names = {_lib.lib().sg_warning_name(c).decode(): c for c in _lib.WARNINGS.values()}
+    assert names == _lib.WARNINGS
+
+
 @pytest.mark.parametrize("pattern", ["m1", "m2", "m3", "m4"])
 def test_patterns_and_counts(patch, pattern):
     with sg.generate(patch, pattern=pattern, n=6, m=5, max_iterations=20,
