@@ -12,6 +12,7 @@ mod grid;
 mod polyline;
 mod surface_mesh;
 pub mod tolerance;
+mod unit_scale;
 
 pub use annulus_map::{AnnulusMap, unwrap_near};
 pub use boundary::{CornerSpec, PatchSides, SidesError, curve_vertices};
@@ -20,3 +21,4 @@ pub use glam::{DVec2, DVec3};
 pub use grid::{Cell, Edge, Grid, NodeMatrix};
 pub use polyline::{Polyline, closest_on_segment, divide_segment_2d};
 pub use surface_mesh::{NO_NEIGHBOUR, SurfaceError, SurfaceMesh, triangle_area};
+pub use unit_scale::{largest_exponent, power_of_two};

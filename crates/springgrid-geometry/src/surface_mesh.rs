@@ -261,18 +261,9 @@ impl SurfaceMesh {
 }
 
 /// The power of two that brings the largest finite coordinate of `points` into `[1, 2)`
-/// (1 for none), kept within the normal range of the factor and its inverse.
+/// (1 for none).
 fn unit_factor(points: &[DVec3]) -> f64 {
-    let largest = points
-        .iter()
-        .flat_map(|p| p.to_array())
-        .map(f64::abs)
-        .filter(|x| x.is_finite())
-        .fold(0.0, f64::max);
-    if largest == 0.0 {
-        return 1.0;
-    }
-    2f64.powi(-(largest.log2().floor() as i32).clamp(-1020, 1020))
+    crate::largest_exponent(points).map_or(1.0, |e| crate::power_of_two(-e))
 }
 
 /// Area of the triangle `abc`.

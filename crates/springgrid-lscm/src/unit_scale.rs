@@ -17,23 +17,12 @@ const EXPONENT_SOLVED_AS_IS: i32 = 100;
 /// that brings the largest coordinate into `[1, 4)`. `None` otherwise (and for a mesh
 /// without a finite non-zero coordinate). Cost `O(V)` plus the mesh check, `O(F log F)`.
 pub(crate) fn unit_scaled(mesh: &SurfaceMesh) -> Option<(SurfaceMesh, f64)> {
-    let largest = mesh
-        .positions()
-        .iter()
-        .flat_map(|p| p.to_array())
-        .map(f64::abs)
-        .filter(|x| x.is_finite())
-        .fold(0.0, f64::max);
-    if largest == 0.0 {
-        return None;
-    }
-    let e = largest.log2().floor() as i32;
+    let e = springgrid_geometry::largest_exponent(mesh.positions())?;
     if e.abs() <= EXPONENT_SOLVED_AS_IS {
         return None;
     }
     // Even, and within the normal range of both the factor and its inverse.
-    let e = (e - e.rem_euclid(2)).clamp(-1020, 1020);
-    let factor = 2f64.powi(-e);
+    let factor = springgrid_geometry::power_of_two(-(e - e.rem_euclid(2)));
     let positions = mesh.positions().iter().map(|&p| p * factor).collect();
     // The same triangles on exactly scaled points pass the same checks.
     let scaled = SurfaceMesh::new(positions, mesh.triangles().to_vec()).ok()?;

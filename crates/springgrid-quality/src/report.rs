@@ -142,22 +142,11 @@ const EXPONENT_EVALUATED_AS_IS: i32 = 100;
 /// The power of two with an even exponent that brings the largest finite coordinate into
 /// `[1, 4)`, when that coordinate is beyond `2^±`[`EXPONENT_EVALUATED_AS_IS`]; else `None`.
 fn unit_factor(grid: &Grid) -> Option<f64> {
-    let largest = grid
-        .nodes
-        .iter()
-        .flat_map(|p| p.to_array())
-        .map(f64::abs)
-        .filter(|x| x.is_finite())
-        .fold(0.0, f64::max);
-    if largest == 0.0 {
-        return None;
-    }
-    let e = largest.log2().floor() as i32;
+    let e = springgrid_geometry::largest_exponent(&grid.nodes)?;
     if e.abs() <= EXPONENT_EVALUATED_AS_IS {
         return None;
     }
-    let e = (e - e.rem_euclid(2)).clamp(-1020, 1020);
-    Some(2f64.powi(-e))
+    Some(springgrid_geometry::power_of_two(-(e - e.rem_euclid(2))))
 }
 
 /// [`evaluate`] on coordinates of ordinary size.
