@@ -189,33 +189,9 @@ mod tests {
     #[test]
     fn a_flat_triangle_splits_into_three_patches() {
         // An equilateral triangle of side 12 meshed 12 per side, parameterized by x, y.
-        let m = 12usize;
-        let (a, b, c) = (
-            DVec2::new(0.0, 0.0),
-            DVec2::new(12.0, 0.0),
-            DVec2::new(6.0, 6.0 * 3f64.sqrt()),
-        );
-        let mut idx = vec![vec![0u32; m + 1]; m + 1];
-        let mut p = Vec::new();
-        for j in 0..=m {
-            for i in 0..=m - j {
-                idx[i][j] = p.len() as u32;
-                let q = a + (b - a) * (i as f64 / m as f64) + (c - a) * (j as f64 / m as f64);
-                p.push(DVec3::new(q.x, q.y, 0.0));
-            }
-        }
-        let mut t = Vec::new();
-        for j in 0..m {
-            for i in 0..m - j {
-                t.push([idx[i][j], idx[i + 1][j], idx[i][j + 1]]);
-                if i + j + 1 < m {
-                    t.push([idx[i + 1][j], idx[i + 1][j + 1], idx[i][j + 1]]);
-                }
-            }
-        }
-        let uv: Vec<DVec2> = p.iter().map(|q| q.truncate()).collect();
-        let mesh = SurfaceMesh::new(p, t).unwrap();
-        let g = three_patch_grid(&mesh, &uv, [idx[0][0], idx[m][0], idx[0][m]], 3).unwrap();
+        let (mesh, corners) = flat_triangle();
+        let uv: Vec<DVec2> = mesh.positions().iter().map(|q| q.truncate()).collect();
+        let g = three_patch_grid(&mesh, &uv, corners, 3).unwrap();
         // 3 patches of 3 x 3 quads; nodes: 3 * 16 minus the shared ones (3 curves of 4 nodes
         // each counted twice, the centre three times): 48 - 3 * 4 - ... = 37.
         assert_eq!(g.grid.cells.len(), 27);
@@ -248,9 +224,8 @@ mod tests {
         assert_eq!(g.node_side.iter().filter(|s| s.is_some()).count(), 18);
     }
 
-    /// The flat equilateral triangle of side 12 meshed 12 per side, with a curved
-    /// parameterization so the Coons blend's bows matter.
-    fn curved_triangle() -> (SurfaceMesh, Vec<DVec2>, [u32; 3]) {
+    /// The flat equilateral triangle of side 12 meshed 12 per side, and its corners.
+    fn flat_triangle() -> (SurfaceMesh, [u32; 3]) {
         let m = 12usize;
         let (a, b, c) = (
             DVec2::new(0.0, 0.0),
@@ -275,12 +250,21 @@ mod tests {
                 }
             }
         }
-        let uv = p
+        (
+            SurfaceMesh::new(p, t).unwrap(),
+            [idx[0][0], idx[m][0], idx[0][m]],
+        )
+    }
+
+    /// [`flat_triangle`] with a curved parameterization so the Coons blend's bows matter.
+    fn curved_triangle() -> (SurfaceMesh, Vec<DVec2>, [u32; 3]) {
+        let (mesh, corners) = flat_triangle();
+        let uv = mesh
+            .positions()
             .iter()
             .map(|q| DVec2::new(q.x + 0.02 * q.y * q.y, q.y - 0.03 * q.x * (12.0 - q.x)))
             .collect();
-        let mesh = SurfaceMesh::new(p, t).unwrap();
-        (mesh, uv, [idx[0][0], idx[m][0], idx[0][m]])
+        (mesh, uv, corners)
     }
 
     #[test]
