@@ -8,6 +8,7 @@ mod patch;
 mod pipeline_errors;
 mod reliability;
 mod ring;
+mod schedule;
 mod stages;
 mod three_sided;
 mod trims;

@@ -28,6 +28,7 @@ mod inputs;
 mod layout;
 mod options;
 mod pipeline;
+mod schedule;
 mod warnings;
 
 pub use error::GridError;
@@ -52,3 +53,4 @@ pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair, Line
 pub use springgrid_lscm::{self as lscm, LscmOptions};
 pub use springgrid_quality::{self as quality, QualityReport};
 pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};
+pub use springgrid_schedule::{self as scheduling, Schedule, ScheduleError, ScheduleOptions};
