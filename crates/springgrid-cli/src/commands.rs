@@ -336,10 +336,14 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
     };
-    write_all(&a.out, &name, &options, &result, colour)?;
+    let schedule = result
+        .schedule(&springgrid::ScheduleOptions::DEFAULT)
+        .map_err(|e| e.to_string())?;
+    write_all(&a.out, &name, &options, &result, &schedule, colour)?;
     print_result(&name, &result, start.elapsed().as_secs_f64());
+    say!("{}", crate::schedule_output::summary_line(&schedule));
     say!(
-        "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg",
+        "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg, {0}/schedule.csv, {0}/nodes.csv, {0}/lengths.svg",
         a.out.display()
     );
     for w in &result.warnings {

@@ -21,6 +21,7 @@ mod commands;
 mod inputs;
 mod output;
 mod progress;
+mod schedule_output;
 
 use clap::Parser;
 

@@ -5,7 +5,7 @@ use std::io::BufWriter;
 use std::path::Path;
 
 use serde::Serialize;
-use springgrid::{GridOptions, GridResult, QualityReport, RelaxOptions};
+use springgrid::{GridOptions, GridResult, QualityReport, RelaxOptions, Schedule};
 use springgrid_io::{ColourBy, SvgOptions, View, grid_svg, write_grid_obj};
 
 /// The headline numbers of a quality report.
@@ -82,14 +82,18 @@ struct GridJson<'a> {
     node_adjustment: springgrid::relaxation::RelaxReport,
     relaxation: springgrid::relaxation::RelaxReport,
     lscm_angle_distortion_max_deg: Option<f64>,
+    /// The member and node schedule (`schedule_output.rs`).
+    schedule: crate::schedule_output::ScheduleJson<'a>,
 }
 
-/// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`.
+/// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`, and the schedule's
+/// `schedule.csv`, `nodes.csv` and `lengths.svg`.
 pub fn write_all(
     dir: &Path,
     input: &str,
     options: &GridOptions,
     r: &GridResult,
+    schedule: &Schedule,
     colour: ColourBy,
 ) -> Result<(), String> {
     fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -137,6 +141,7 @@ pub fn write_all(
         node_adjustment: r.node_adjustment,
         relaxation: r.relaxation,
         lscm_angle_distortion_max_deg: r.lscm_angle_distortion.map(f64::to_degrees),
+        schedule: schedule.into(),
     };
     let json_path = dir.join("grid.json");
     let text = serde_json::to_string_pretty(&json)
@@ -145,6 +150,12 @@ pub fn write_all(
         .map_err(|e| format!("cannot write {}: {e}", json_path.display()))?;
 
     let title = format!("springgrid {} {}", r.resolved.pattern, input);
+    crate::schedule_output::write_schedule(
+        dir,
+        schedule,
+        &r.grid.nodes,
+        &format!("member lengths, {} {}", r.resolved.pattern, input),
+    )?;
     write_svg(&dir.join("grid.svg"), &r.grid, &r.quality, colour, &title)
 }
 

@@ -745,3 +745,46 @@ fn an_example_surface_exported_and_read_back() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o).contains("patch"), "{}", text(&o));
 }
+
+#[test]
+fn generate_writes_the_schedule() {
+    let out = temp_dir("schedule");
+    let o = run(bin()
+        .args(["generate", "--example", "three-sided", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("distinct lengths"), "{}", text(&o));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("grid.json")).unwrap()).unwrap();
+    let s = &json["schedule"];
+    let edges = json["edges"].as_array().unwrap();
+    assert_eq!(s["member_count"].as_u64().unwrap() as usize, edges.len());
+    let bins: u64 = s["length_histogram"]["counts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_u64().unwrap())
+        .sum();
+    assert_eq!(bins as usize, edges.len());
+    let d = s["distinct_lengths"].as_array().unwrap();
+    assert_eq!(d.len(), 2);
+    assert!(d[1]["distinct"].as_u64() <= d[0]["distinct"].as_u64());
+    // schedule.csv: a header and one row per member, matching grid.json's edges.
+    let csv = std::fs::read_to_string(out.join("schedule.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        rows[0],
+        "member,node_a,node_b,length,group_0.001,group_0.005"
+    );
+    assert_eq!(rows.len(), edges.len() + 1);
+    let first: Vec<&str> = rows[1].split(',').collect();
+    assert_eq!(first[1], edges[0][0].to_string());
+    assert_eq!(first[2], edges[0][1].to_string());
+    let nodes = std::fs::read_to_string(out.join("nodes.csv")).unwrap();
+    assert_eq!(
+        nodes.lines().count(),
+        json["nodes"].as_array().unwrap().len() + 1
+    );
+    let svg = std::fs::read_to_string(out.join("lengths.svg")).unwrap();
+    assert_eq!(svg.matches("class=\"bar\"").count(), 20);
+}

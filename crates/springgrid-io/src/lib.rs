@@ -24,6 +24,7 @@
 
 mod colormap;
 mod error;
+mod histogram_svg;
 mod limits;
 mod obj;
 mod ply;
@@ -39,6 +40,7 @@ pub use colormap::{
     viridis,
 };
 pub use error::IoError;
+pub use histogram_svg::histogram_svg;
 pub use limits::ReadLimits;
 pub use obj::{
     read_grid, read_grid_from_str, read_points_obj, read_points_obj_from_str, read_polylines_obj,

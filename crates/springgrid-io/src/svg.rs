@@ -473,7 +473,7 @@ fn caption(r: &QualityReport) -> String {
 
 /// A pixel coordinate rounded to 0.1 px, printed without a trailing `.0`.
 #[derive(Debug, Clone, Copy)]
-struct Px(f64);
+pub(crate) struct Px(pub(crate) f64);
 
 impl fmt::Display for Px {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -491,7 +491,7 @@ impl fmt::Display for Px {
 
 /// Text escaped for XML content and attributes; control characters XML forbids become spaces.
 #[derive(Debug, Clone, Copy)]
-struct Escaped<'a>(&'a str);
+pub(crate) struct Escaped<'a>(pub(crate) &'a str);
 
 impl fmt::Display for Escaped<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
