@@ -360,6 +360,12 @@ typedef struct sg_parameterization sg_parameterization;
 typedef struct sg_quality sg_quality;
 
 /**
+ * A grid's schedule (opaque). Immutable after creation; shareable across threads. Free with
+ * `sg_schedule_free`.
+ */
+typedef struct sg_schedule sg_schedule;
+
+/**
  * A validated surface mesh (opaque). Immutable after creation: one surface may be used by
  * several threads at once. Free with `sg_surface_free`.
  */
@@ -959,6 +965,123 @@ typedef struct {
    */
   size_t point_count;
 } sg_constraints;
+
+/**
+ * Options of `sg_schedule_new` (the tolerances are an argument of their own).
+ */
+typedef struct {
+  /**
+   * Equal bins of the member-length histogram over `[min, max]`, at least 1. Default 20.
+   */
+  size_t length_bins;
+  /**
+   * Equal bins of the angle histogram over `[0, 180]` degrees, at least 1. Default 36.
+   */
+  size_t angle_bins;
+} sg_schedule_options;
+
+/**
+ * The numbers of a schedule. Lengths and areas in model units, angles in degrees. A
+ * statistic with no samples (no members, no angles, no quads) is NaN.
+ */
+typedef struct {
+  /**
+   * Number of members (unique cell edges).
+   */
+  size_t member_count;
+  /**
+   * Shortest member.
+   */
+  double length_min;
+  /**
+   * Mean member length.
+   */
+  double length_mean;
+  /**
+   * Longest member.
+   */
+  double length_max;
+  /**
+   * Sample standard deviation of the member lengths.
+   */
+  double length_std;
+  /**
+   * Coefficient of variation of the member lengths, std / mean.
+   */
+  double length_cv;
+  /**
+   * Number of bins of the member-length histogram (over `[length_min, length_max]`).
+   */
+  size_t length_bins;
+  /**
+   * Number of tolerances the distinct lengths were counted at.
+   */
+  size_t tolerance_count;
+  /**
+   * Number of nodes.
+   */
+  size_t node_count;
+  /**
+   * Smallest valence of a node.
+   */
+  uint32_t valence_min;
+  /**
+   * Largest valence of a node.
+   */
+  uint32_t valence_max;
+  /**
+   * Number of angles between consecutive members (cell corners).
+   */
+  size_t angle_count;
+  /**
+   * Smallest angle.
+   */
+  double angle_min;
+  /**
+   * Mean angle.
+   */
+  double angle_mean;
+  /**
+   * Largest angle.
+   */
+  double angle_max;
+  /**
+   * Number of bins of the angle histogram (over `[0, 180]`).
+   */
+  size_t angle_bins;
+  /**
+   * Number of cells.
+   */
+  size_t cell_count;
+  /**
+   * Sum of the cell areas.
+   */
+  double area_total;
+  /**
+   * Smallest cell area.
+   */
+  double area_min;
+  /**
+   * Mean cell area.
+   */
+  double area_mean;
+  /**
+   * Largest cell area.
+   */
+  double area_max;
+  /**
+   * Number of quads with a planarity.
+   */
+  size_t planarity_count;
+  /**
+   * Mean quad planarity (distance between the diagonals over their mean length).
+   */
+  double planarity_mean;
+  /**
+   * Largest quad planarity.
+   */
+  double planarity_max;
+} sg_schedule_summary;
 
 /**
  * Facts about a built-in example surface.
@@ -1571,6 +1694,165 @@ sg_status sg_relax(const sg_surface *surface,
                    void *user_data,
                    sg_grid **out_grid,
                    sg_relax_report *out_report);
+
+/**
+ * The default schedule options.
+ */
+sg_schedule_options sg_schedule_options_default(void);
+
+/**
+ * Computes the schedule of `grid`. `options` NULL means the defaults. `tolerances` holds
+ * `tolerance_count` fabrication tolerances (model units, each finite and `>= 0`) at which
+ * distinct member lengths are counted; NULL means the defaults 0.001 and 0.005 (1 mm and
+ * 5 mm in metres) and then `tolerance_count` must be 0. On success `*out` receives a
+ * schedule the caller frees with `sg_schedule_free`. Cost `O(E log E + C)`.
+ *
+ * "Distinct lengths at tolerance t": the sorted lengths are grouped greedily, the shortest
+ * ungrouped member opening a group that takes every length up to its own plus t; the count
+ * never grows with t. The angles at a node are its cells' corner angles (between two
+ * consecutive members).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `grid` or `out`; `SG_INVALID_ARGUMENT` for a
+ * negative or non-finite tolerance, zero bins, or a NULL `tolerances` with a non-zero count.
+ */
+sg_status sg_schedule_new(const sg_grid *grid,
+                          const sg_schedule_options *options,
+                          const double *tolerances,
+                          size_t tolerance_count,
+                          sg_schedule **out);
+
+/**
+ * Writes the schedule's numbers to `*out`.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL argument.
+ */
+sg_status sg_schedule_get_summary(const sg_schedule *schedule, sg_schedule_summary *out);
+
+/**
+ * Copies the members out, `2 * member_count` node indices `a b` (`a < b`, sorted), the
+ * order of every per-member array (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_members(const sg_schedule *schedule,
+                              uint32_t *buf,
+                              size_t len,
+                              size_t *needed);
+
+/**
+ * Copies each member's length out, `member_count` doubles (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_member_lengths(const sg_schedule *schedule,
+                                     double *buf,
+                                     size_t len,
+                                     size_t *needed);
+
+/**
+ * Copies the member-length histogram out, `length_bins` counts over
+ * `[length_min, length_max]` in equal bins, summing to `member_count` (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_length_histogram(const sg_schedule *schedule,
+                                       size_t *buf,
+                                       size_t len,
+                                       size_t *needed);
+
+/**
+ * Copies the tolerances out, `tolerance_count` doubles, in the order given (two-call
+ * pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_tolerances(const sg_schedule *schedule,
+                                 double *buf,
+                                 size_t len,
+                                 size_t *needed);
+
+/**
+ * Copies the number of distinct member lengths at each tolerance out, `tolerance_count`
+ * counts (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_distinct_lengths(const sg_schedule *schedule,
+                                       size_t *buf,
+                                       size_t len,
+                                       size_t *needed);
+
+/**
+ * Copies each node's valence out, `node_count` counts of members (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_node_valence(const sg_schedule *schedule,
+                                   uint32_t *buf,
+                                   size_t len,
+                                   size_t *needed);
+
+/**
+ * Copies each node's smallest angle between consecutive members out, `node_count`
+ * doubles, degrees; NaN for a node no cell uses (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_node_min_angle(const sg_schedule *schedule,
+                                     double *buf,
+                                     size_t len,
+                                     size_t *needed);
+
+/**
+ * Copies the angle histogram out, `angle_bins` counts over `[0, 180]` degrees in equal
+ * bins, summing to `angle_count` (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_angle_histogram(const sg_schedule *schedule,
+                                      size_t *buf,
+                                      size_t len,
+                                      size_t *needed);
+
+/**
+ * Copies each cell's area out, `cell_count` doubles (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_cell_area(const sg_schedule *schedule,
+                                double *buf,
+                                size_t len,
+                                size_t *needed);
+
+/**
+ * Copies each cell's planarity out, `cell_count` doubles: for a quad the distance
+ * between its diagonals over their mean length, NaN for a triangle or a collapsed quad
+ * (two-call pattern).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`.
+ */
+sg_status sg_schedule_cell_planarity(const sg_schedule *schedule,
+                                     double *buf,
+                                     size_t len,
+                                     size_t *needed);
+
+/**
+ * Copies each member's length group at tolerance number `tolerance_index` out,
+ * `member_count` group indices (group 0 the shortest), two-call pattern.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `schedule` or `needed`; `SG_INVALID_ARGUMENT` for
+ * `tolerance_index >= tolerance_count`.
+ */
+sg_status sg_schedule_member_groups(const sg_schedule *schedule,
+                                    size_t tolerance_index,
+                                    uint32_t *buf,
+                                    size_t len,
+                                    size_t *needed);
+
+/**
+ * Frees a schedule. NULL is fine.
+ */
+void sg_schedule_free(sg_schedule *schedule);
 
 /**
  * Builds a surface from mesh arrays, validated as `SurfaceMesh::new` does.

@@ -28,6 +28,7 @@ mod options;
 mod ptr;
 mod quality;
 mod relax;
+mod schedule;
 mod stage_errors;
 mod surface;
 #[cfg(test)]
@@ -46,6 +47,7 @@ pub use lscm::*;
 pub use options::*;
 pub use quality::*;
 pub use relax::*;
+pub use schedule::*;
 pub use surface::*;
 
 /// Major version of the library: the workspace version, also as the string `SPRINGGRID_VERSION`

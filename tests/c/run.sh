@@ -25,6 +25,8 @@ cflags=(-std=c11 -Wall -Wextra -Werror -pedantic -g -I include)
 
 gcc "${cflags[@]}" tests/c/test_api.c -o "$out/test_api" \
     -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm -lpthread
+gcc "${cflags[@]}" tests/c/test_schedule.c -o "$out/test_schedule" \
+    -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm
 python3 tests/c/storm.py include/springgrid.h "$out/storm.c"
 gcc "${cflags[@]}" "$out/storm.c" -o "$out/storm" \
     -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm
@@ -33,6 +35,8 @@ g++ -std=c++17 -Wall -Wextra -Werror -pedantic -fsyntax-only -I include tests/c/
 
 echo "--- test_api"
 "$out/test_api" "$out/c_dump.txt"
+echo "--- test_schedule"
+"$out/test_schedule"
 echo "--- example"
 "$out/example"
 echo "--- storm"
@@ -47,6 +51,8 @@ if [ "$valgrind" = 1 ]; then
         --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect)
     echo "--- valgrind test_api"
     "${vg[@]}" "$out/test_api"
+    echo "--- valgrind test_schedule"
+    "${vg[@]}" "$out/test_schedule"
     echo "--- valgrind example"
     "${vg[@]}" "$out/example"
     echo "--- valgrind storm"

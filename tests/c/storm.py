@@ -104,6 +104,21 @@ BASELINE = {
     "sg_surface_triangles": ["S", "BUF", "BUFLEN", "&needed"],
     "sg_surface_patch_corners": ["S", "STRUCT", "BUF"],
     "sg_surface_free": ["NULL"],
+    "sg_schedule_options_default": [],
+    "sg_schedule_new": ["G", "STRUCT", "ARR:TOLS:2", "2", "OUT"],
+    "sg_schedule_get_summary": ["SCH", "OUT"],
+    "sg_schedule_members": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_member_lengths": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_length_histogram": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_tolerances": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_distinct_lengths": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_node_valence": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_node_min_angle": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_angle_histogram": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_cell_area": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_cell_planarity": ["SCH", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_member_groups": ["SCH", "0", "BUF", "BUFLEN", "&needed"],
+    "sg_schedule_free": ["NULL"],
 }
 
 # Pointer fields of input structs: the baseline array each points to and its length (set in
@@ -203,6 +218,8 @@ static sg_grid *G;
 static sg_quality *Q;
 static sg_grid_result *R;
 static sg_filter_result *F;
+static sg_schedule *SCH;
+static double TOLS[2] = {0.001, 0.005};
 static double LOOP2[8], TRIM3[12], ANCHOR[3], CURVE[6], POINT_TARGETS[3];
 static uint32_t LOOP_SIZES[1] = {4}, LOOP_KINDS[1] = {SG_TRIM_HOLE};
 static uint32_t ANCHOR_NODES[2] = {SG_NO_NODE, SG_NO_NODE}, POINT_NODES[1] = {0};
@@ -299,6 +316,7 @@ static sg_relax_options base_sg_relax_options(void) {
 static sg_connect_options base_sg_connect_options(void) { return sg_connect_options_default(); }
 static sg_lscm_options base_sg_lscm_options(void) { return sg_lscm_options_default(); }
 static sg_filter_options base_sg_filter_options(void) { return sg_filter_options_default(); }
+static sg_schedule_options base_sg_schedule_options(void) { return sg_schedule_options_default(); }
 static sg_corners base_sg_corners(void) {
     sg_corners c;
     memset(&c, 0, sizeof c);
@@ -377,6 +395,7 @@ static int setup(void) {
         sg_filter(G, GUV, GN, NULL, 0, NULL, NULL, 0, 0.0, NULL, &F) != SG_OK)
         return 0;
     if (sg_evaluate(G, &Q) != SG_OK) return 0;
+    if (sg_schedule_new(G, NULL, NULL, 0, &SCH) != SG_OK) return 0;
     sg_generate_options go = base_sg_generate_options();
     if (sg_generate(S, &go, NULL, NULL, &R) != SG_OK) return 0;
     /* A trim through four surface vertices around the middle (mesh 7 x 5 vertices), an
@@ -392,6 +411,7 @@ static int setup(void) {
 }
 
 static void teardown(void) {
+    sg_schedule_free(SCH);
     sg_grid_result_free(R);
     sg_filter_result_free(F);
     sg_quality_free(Q);

@@ -25,10 +25,13 @@ pub enum ScheduleError {
         /// The value given.
         value: f64,
     },
-    /// A histogram was asked for with no bins. How to fix: ask for at least one.
-    NoBins {
+    /// A histogram was asked for with no bins or more than
+    /// [`crate::ScheduleOptions::MAX_BINS`]. How to fix: ask for `1..=MAX_BINS`.
+    BadBins {
         /// Which histogram ("length" or "angle").
         which: &'static str,
+        /// The number asked for.
+        bins: usize,
     },
 }
 
@@ -50,7 +53,11 @@ impl fmt::Display for ScheduleError {
                 f,
                 "the length tolerance {value} is not a finite number >= 0 (model units)"
             ),
-            Self::NoBins { which } => write!(f, "the {which} histogram needs at least one bin"),
+            Self::BadBins { which, bins } => write!(
+                f,
+                "the {which} histogram cannot have {bins} bins: give 1 to {}",
+                crate::ScheduleOptions::MAX_BINS
+            ),
         }
     }
 }

@@ -13,11 +13,13 @@ pub struct ScheduleOptions {
     /// Default value: [`ScheduleOptions::DEFAULT_TOLERANCES`], 1 mm and 5 mm for a model in
     /// metres (as every built-in example is).
     pub tolerances: Cow<'static, [f64]>,
-    /// Number of equal bins of the member-length histogram, over `[min, max]`; at least 1.
+    /// Number of equal bins of the member-length histogram, over `[min, max]`; `1..=`
+    /// [`ScheduleOptions::MAX_BINS`].
     ///
     /// Default value: [`ScheduleOptions::DEFAULT_LENGTH_BINS`] (20).
     pub length_bins: usize,
-    /// Number of equal bins of the angle histogram, over `[0°, 180°]`; at least 1.
+    /// Number of equal bins of the angle histogram, over `[0°, 180°]`; `1..=`
+    /// [`ScheduleOptions::MAX_BINS`].
     ///
     /// Default value: [`ScheduleOptions::DEFAULT_ANGLE_BINS`] (36, 5° each).
     pub angle_bins: usize,
@@ -30,6 +32,9 @@ impl ScheduleOptions {
     pub const DEFAULT_LENGTH_BINS: usize = 20;
     /// Default number of angle bins.
     pub const DEFAULT_ANGLE_BINS: usize = 36;
+    /// The most bins a histogram may have (a bin count is a picture's resolution, not a
+    /// memory request).
+    pub const MAX_BINS: usize = 100_000;
 
     /// The default options.
     pub const DEFAULT: Self = Self {

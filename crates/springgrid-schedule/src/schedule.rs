@@ -63,7 +63,7 @@ pub struct Schedule {
 ///
 /// # Errors
 /// [`ScheduleError`] for a cell naming a missing node, a non-finite coordinate, a negative or
-/// non-finite tolerance, or zero bins; nothing is computed then.
+/// non-finite tolerance, or a bin count outside `1..=MAX_BINS`; nothing is computed then.
 ///
 /// # Runtime
 /// `O(E log E + C)` for `E` members and `C` cells: a few milliseconds for 10,000 nodes.
@@ -172,11 +172,13 @@ pub fn validate(grid: &Grid, options: &ScheduleOptions) -> Result<(), ScheduleEr
     {
         return Err(ScheduleError::BadTolerance { value });
     }
-    if options.length_bins == 0 {
-        return Err(ScheduleError::NoBins { which: "length" });
-    }
-    if options.angle_bins == 0 {
-        return Err(ScheduleError::NoBins { which: "angle" });
+    for (which, bins) in [
+        ("length", options.length_bins),
+        ("angle", options.angle_bins),
+    ] {
+        if !(1..=ScheduleOptions::MAX_BINS).contains(&bins) {
+            return Err(ScheduleError::BadBins { which, bins });
+        }
     }
     if let Some(node) = grid.nodes.iter().position(|p| !p.is_finite()) {
         return Err(ScheduleError::NonFiniteNode { node });

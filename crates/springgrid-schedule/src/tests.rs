@@ -154,6 +154,21 @@ fn bad_input_is_refused() {
     assert!(schedule(&grid, &ScheduleOptions::DEFAULT).is_err());
 }
 
+/// Found by the C ABI storm (tests/c/storm.py): `SIZE_MAX` bins asked for an allocation of
+/// that many counts and aborted.
+#[test]
+fn storm_find_huge_bin_count() {
+    let grid = lattice(2, 2, 1.0, 1.0);
+    let huge = ScheduleOptions::DEFAULT.with_length_bins(usize::MAX);
+    let e = schedule(&grid, &huge).unwrap_err();
+    assert!(e.to_string().contains("give 1 to 100000"), "{e}");
+    let most = ScheduleOptions::DEFAULT.with_angle_bins(ScheduleOptions::MAX_BINS);
+    assert_eq!(
+        schedule(&grid, &most).unwrap().angle_histogram.counts.len(),
+        100_000
+    );
+}
+
 /// A jittered lattice of quads and triangles.
 fn random_grid() -> impl Strategy<Value = Grid> {
     (
