@@ -30,6 +30,7 @@ from .inputs import Anchor, Trim
 from .options import defaults, options_defaults
 from .pipeline import GridResult, generate, relax
 from .quality import GridWarning, Quality, RelaxReport, Report
+from .schedule import Schedule, schedule
 from .surface import ExampleInfo, Parameterization, Surface, angle_distortion, example_info, flatten
 
 __version__ = "0.1.0"
@@ -56,6 +57,6 @@ __all__ = [
     "ClosedError", "last_error_message", "status_name", "Surface", "Parameterization",
     "ExampleInfo", "example_info", "flatten", "angle_distortion", "InitialGrid", "initial_grid",
     "Grid", "connect", "evaluate", "GridResult", "generate", "relax", "Trim", "Anchor",
-    "FilterResult", "filter_grid", "Quality", "Report", "GridWarning",
+    "FilterResult", "filter_grid", "Quality", "Report", "GridWarning", "Schedule", "schedule",
     "RelaxReport", "defaults", "options_defaults", "library_version", "abi_version", "library_path",
 ]

@@ -398,6 +398,11 @@ PROTOTYPES = {
     "sg_filter_result_free": (None, [_H]),
 }
 
+# The schedule (`sg_schedule_*`): its structs and prototypes live in `_schedule_lib.py`.
+from ._schedule_lib import SCHEDULE_PROTOTYPES, sg_schedule_options, sg_schedule_summary  # noqa: E402,F401
+
+PROTOTYPES.update(SCHEDULE_PROTOTYPES)
+
 
 def _names():
     if sys.platform == "darwin":

@@ -42,5 +42,5 @@ bare=python/.venv-bare
 PYTHONPATH=python run_pytest "$bare/bin/python" -m pytest -q -rs -p no:cacheprovider \
     python/tests/test_surface.py python/tests/test_generate.py python/tests/test_no_numpy.py \
     python/tests/test_handles.py python/tests/test_c_dump.py python/tests/test_rings_trims.py \
-    python/tests/test_abi_layout.py python/tests/test_library.py "$@"
+    python/tests/test_abi_layout.py python/tests/test_library.py python/tests/test_schedule.py "$@"
 echo "Python tests passed"
