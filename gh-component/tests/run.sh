@@ -64,6 +64,15 @@ SPRINGGRID_LAYOUT="$out/layout.txt" SPRINGGRID_CS_DUMP="$out/cs_dump.txt" \
     SPRINGGRID_EXPECTED_VERSION="$version" LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
     mono --debug "$out/SpringGrid.Native.Tests.exe"
 
+echo "--- ScheduleTests (the schedule binding; named SpringGrid.Native.Tests for InternalsVisibleTo)"
+mkdir -p "$out/schedule"
+"${csc[@]}" -out:"$out/schedule/SpringGrid.Native.Tests.exe" -r:"$out/SpringGrid.Native.dll" gh-component/tests/ScheduleTests.cs
+cp "$out/SpringGrid.Native.dll" "$out/schedule/"
+gcc -std=c11 -Wall -Wextra -Werror -pedantic -I include gh-component/tests/layout_schedule.c -o "$out/layout_schedule"
+"$out/layout_schedule" > "$out/layout_schedule.txt"
+SPRINGGRID_SCHEDULE_LAYOUT="$out/layout_schedule.txt" LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+    mono --debug "$out/schedule/SpringGrid.Native.Tests.exe"
+
 echo "--- the C# binding's result equals the Rust API's"
 SPRINGGRID_C_DUMP="$out/cs_dump.txt" cargo test --release --locked --quiet -p springgrid-ffi \
     --lib -- --exact tests::c_dump::c_dump_matches_rust_api
