@@ -177,7 +177,7 @@ internal static class StubRunTests
             { new RelaxGridComponent(), new[] { 3 + 6, 7 } },
             { new TrimGridComponent(), new[] { 5, 4 } },
             { new FlattenComponent(), new[] { 2, 4 } },
-            { new GridQualityComponent(), new[] { 3, 8 } },
+            { new GridQualityComponent(), new[] { 4, 8 + 10 } },
         };
         var guids = new HashSet<Guid>();
         foreach (var kv in expected)
@@ -218,7 +218,7 @@ internal static class StubRunTests
         var c = new GridQualityComponent();
         var da = Solve(c, new Dictionary<int, object> { { 0, Lattice(2, false) }, { 1, 0 }, { 2, new Interval(0, 1) } });
         Equal("", Messages(c), "runtime messages");
-        Equal(8, da.Outputs.Count, "every output set");
+        Equal(18, da.Outputs.Count, "every output set");
         // A square is a perfectly regular quad (q = 1, Eq. 23); the one interior node has four
         // straight grid lines through it (delta = 0); boundary nodes have no delta (NaN).
         var q = Numbers(da.Outputs[0]);
@@ -238,6 +238,37 @@ internal static class StubRunTests
         Equal(coloured.Vertices.Count, coloured.Normals.Count, "normals computed");
         for (int i = 0; i < coloured.VertexColors.Count; i++)
             Equal(Color.FromArgb(unchecked((int)0xFF2C7BB6)).ToArgb(), coloured.VertexColors[i].ToArgb(), "colour " + i);
+    }
+
+    public static void TestGridQualityScheduleOnUnitSquares()
+    {
+        // 3 x 3 nodes of unit squares: 12 members of length 1, one length at any tolerance,
+        // valence 4 in the middle, right angles, unit areas, planar quads.
+        var c = new GridQualityComponent();
+        var da = Solve(c, new Dictionary<int, object> { { 0, Lattice(2, false) }, { 3, new List<double> { 0.001, 0.005, 0.1 } } });
+        Equal("", Messages(c), "runtime messages");
+        var lines = ((System.Collections.IEnumerable)da.Outputs[8]).Cast<Line>().ToList();
+        var lengths = Numbers(da.Outputs[9]);
+        Equal(12, lines.Count, "member lines");
+        Equal(12, lengths.Count, "member lengths");
+        for (int i = 0; i < 12; i++)
+        {
+            Near(1, lengths[i], 1e-12, "unit member");
+            Near(lengths[i], lines[i].Length, 1e-12, "the line of member " + i);
+        }
+        var stats = Numbers(da.Outputs[10]);
+        Near(1, stats[0], 1e-12, "min"); Near(1, stats[2], 1e-12, "max"); Near(0, stats[3], 1e-12, "cv");
+        var distinct = ((System.Collections.IEnumerable)da.Outputs[12]).Cast<int>().ToList();
+        True(distinct.SequenceEqual(new[] { 1, 1, 1 }), "one distinct length per tolerance");
+        Equal(12, ((System.Collections.IEnumerable)da.Outputs[13]).Cast<int>().Sum(), "histogram sums to the members");
+        Equal(4, ((System.Collections.IEnumerable)da.Outputs[14]).Cast<int>().Max(), "valence in the middle");
+        foreach (var a in Numbers(da.Outputs[15])) Near(90, a, 1e-12, "right angle");
+        foreach (var a in Numbers(da.Outputs[16])) Near(1, a, 1e-12, "unit area");
+        foreach (var p in Numbers(da.Outputs[17])) Near(0, p, 1e-12, "planar");
+
+        da = Solve(c, new Dictionary<int, object> { { 0, Lattice(2, false) }, { 3, new List<double> { -1.0 } } });
+        Equal(GH_RuntimeMessageLevel.Error, c.RuntimeMessageLevel, "a negative tolerance is an Error");
+        True(Messages(c).Contains("Tolerances"), "names the input: " + Messages(c));
     }
 
     public static void TestGridQualityAgreesWithTheBinding()

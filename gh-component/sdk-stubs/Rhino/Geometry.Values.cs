@@ -1,5 +1,5 @@
 // Compile-time stand-ins for RhinoCommon value types (see Rhino.cs for what these files are and
-// are not). Point3d, Interval and MeshFace carry their fields so the run test can use them.
+// are not). Point3d, Interval, MeshFace and Line carry their fields so the run test can use them.
 using System;
 
 namespace Rhino.Geometry
@@ -32,7 +32,13 @@ namespace Rhino.Geometry
 
     public struct Line
     {
-        public Line(double x0, double y0, double z0, double x1, double y1, double z1) { throw null; }
+        // Runnable, for Grid Quality's Members output in the run test.
+        private Point3d from, to;
+        public Line(double x0, double y0, double z0, double x1, double y1, double z1)
+        {
+            from = new Point3d(x0, y0, z0); to = new Point3d(x1, y1, z1);
+        }
+        public double Length { get { return from.DistanceTo(to); } }
     }
 
     public struct MeshFace
