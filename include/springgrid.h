@@ -971,11 +971,11 @@ typedef struct {
  */
 typedef struct {
   /**
-   * Equal bins of the member-length histogram over `[min, max]`, at least 1. Default 20.
+   * Equal bins of the member-length histogram over `[min, max]`, 1 to 100000. Default 20.
    */
   size_t length_bins;
   /**
-   * Equal bins of the angle histogram over `[0, 180]` degrees, at least 1. Default 36.
+   * Equal bins of the angle histogram over `[0, 180]` degrees, 1 to 100000. Default 36.
    */
   size_t angle_bins;
 } sg_schedule_options;
@@ -1713,7 +1713,8 @@ sg_schedule_options sg_schedule_options_default(void);
  * consecutive members).
  *
  * Returns `SG_NULL_POINTER` for a NULL `grid` or `out`; `SG_INVALID_ARGUMENT` for a
- * negative or non-finite tolerance, zero bins, or a NULL `tolerances` with a non-zero count.
+ * negative or non-finite tolerance, a bin count outside 1..100000; `SG_NULL_POINTER` for a
+ * NULL `tolerances` with a non-zero count.
  */
 sg_status sg_schedule_new(const sg_grid *grid,
                           const sg_schedule_options *options,

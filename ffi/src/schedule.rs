@@ -14,9 +14,9 @@ use crate::ptr::{self, InputStruct, Out};
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct sg_schedule_options {
-    /// Equal bins of the member-length histogram over `[min, max]`, at least 1. Default 20.
+    /// Equal bins of the member-length histogram over `[min, max]`, 1 to 100000. Default 20.
     pub length_bins: usize,
-    /// Equal bins of the angle histogram over `[0, 180]` degrees, at least 1. Default 36.
+    /// Equal bins of the angle histogram over `[0, 180]` degrees, 1 to 100000. Default 36.
     pub angle_bins: usize,
 }
 
@@ -157,7 +157,8 @@ impl From<Schedule> for sg_schedule {
 /// consecutive members).
 ///
 /// Returns `SG_NULL_POINTER` for a NULL `grid` or `out`; `SG_INVALID_ARGUMENT` for a
-/// negative or non-finite tolerance, zero bins, or a NULL `tolerances` with a non-zero count.
+/// negative or non-finite tolerance, a bin count outside 1..100000; `SG_NULL_POINTER` for a
+/// NULL `tolerances` with a non-zero count.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_schedule_new(
     grid: *const sg_grid,
