@@ -72,6 +72,70 @@ impl Pattern {
         [rising_first, !rising_first, rising_last, !rising_last]
     }
 
+    /// Whether the pattern is the diagrid (M2), whose edges are the matrix cells' diagonals.
+    pub fn is_diagrid(self) -> bool {
+        self == Pattern::M2
+    }
+
+    /// The steps of the node matrix, along its rows and across them, that give the pattern's
+    /// ideal cells an edge length `l`: `l` both ways for M1 squares, `l/√2` both ways for the
+    /// M2 diagrid (its edge is a cell diagonal), `l` along and `√3/2 l` across for the
+    /// equilateral rows of M3 and M4.
+    ///
+    /// ```
+    /// use springgrid_connect::Pattern;
+    /// assert_eq!(Pattern::M1.cell_steps(2.0), (2.0, 2.0));
+    /// let (along, across) = Pattern::M4.cell_steps(2.0);
+    /// assert_eq!(along, 2.0);
+    /// assert!((across - 3f64.sqrt()).abs() < 1e-15);
+    /// ```
+    pub fn cell_steps(self, l: f64) -> (f64, f64) {
+        match self {
+            Pattern::M1 => (l, l),
+            Pattern::M2 => (l / std::f64::consts::SQRT_2, l / std::f64::consts::SQRT_2),
+            Pattern::M3 | Pattern::M4 => (l, l * 3f64.sqrt() / 2.0),
+        }
+    }
+
+    /// Rows per column of the pattern's ideal cells in the node matrix: its cell width over
+    /// its height, 1 for the squares of M1 and the diagonal squares of M2, `2/√3` for the
+    /// equilateral rows of M3 and M4.
+    pub fn rows_per_column(self) -> f64 {
+        match self {
+            Pattern::M1 | Pattern::M2 => 1.0,
+            Pattern::M3 | Pattern::M4 => 2.0 / 3f64.sqrt(),
+        }
+    }
+
+    /// The relaxed pattern's mean edge per side of the node matrix's cells, when a cell `w`
+    /// wide and `h = w / `[`Pattern::rows_per_column`] high relaxes into the pattern's ideal
+    /// cells: squares of side `w` (1), diamonds of side `√2 w` (√2), or equilateral
+    /// triangles of side `w`, whose matrix quad has the mean side `(w + h) / 2`.
+    pub fn relaxed_edge_per_matrix_edge(self) -> f64 {
+        match self {
+            Pattern::M1 => 1.0,
+            Pattern::M2 => std::f64::consts::SQRT_2,
+            Pattern::M3 | Pattern::M4 => 2.0 / (1.0 + 3f64.sqrt() / 2.0),
+        }
+    }
+
+    /// The count of nodes around a periodic node matrix (a ring) nearest `n` from above that
+    /// the pattern closes on: the diagrid alternates kept and left-out nodes along a row, so it
+    /// needs an even count; the other patterns take any.
+    ///
+    /// ```
+    /// use springgrid_connect::Pattern;
+    /// assert_eq!(Pattern::M2.periodic_count(7), 8);
+    /// assert_eq!(Pattern::M4.periodic_count(7), 7);
+    /// ```
+    pub fn periodic_count(self, n: usize) -> usize {
+        if self.is_diagrid() && n % 2 == 1 {
+            n + 1
+        } else {
+            n
+        }
+    }
+
     /// The pattern's lower-case name, `m1` to `m4`.
     pub fn name(self) -> &'static str {
         match self {
@@ -112,4 +176,37 @@ pub enum DiagonalPhase {
     Rising,
     /// Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\"): splits corner `(0,n+1)`.
     Falling,
+}
+
+#[cfg(test)]
+mod cell_geometry_tests {
+    use super::Pattern;
+
+    #[test]
+    fn the_cell_steps_agree_with_rows_per_column_and_the_relaxed_edge() {
+        let l = 2.5;
+        for p in Pattern::ALL {
+            let (along, across) = p.cell_steps(l);
+            assert!((along / across - p.rows_per_column()).abs() < 1e-12, "{p}");
+            // A matrix cell `along` by `across` relaxes into cells of edge l: the matrix quad's
+            // mean side times the factor is l (the diagrid's edge is the cell diagonal).
+            let mean_side = 0.5 * (along + across);
+            assert!(
+                (mean_side * p.relaxed_edge_per_matrix_edge() - l).abs() < 1e-12,
+                "{p}: {}",
+                mean_side * p.relaxed_edge_per_matrix_edge()
+            );
+        }
+    }
+
+    #[test]
+    fn only_the_diagrid_needs_an_even_count_around() {
+        for p in Pattern::ALL {
+            for n in 3..12 {
+                let k = p.periodic_count(n);
+                assert!(k == n || (p.is_diagrid() && k == n + 1), "{p} {n} {k}");
+                assert!(!p.is_diagrid() || k % 2 == 0, "{p} {n} {k}");
+            }
+        }
+    }
 }
