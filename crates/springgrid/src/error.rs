@@ -102,8 +102,8 @@ impl fmt::Display for GridError {
                          nodes (about {:.1} GB and {:.0} s on one core), above the cap of \
                          {max_nodes} nodes: {fix}, or raise the cap with max_nodes \
                          (--max-nodes on the command line)",
-                        *nodes as f64 * crate::layout::BYTES_PER_NODE / 1e9,
-                        *nodes as f64 * crate::layout::SECONDS_PER_NODE,
+                        *nodes as f64 * crate::limits::BYTES_PER_NODE / 1e9,
+                        *nodes as f64 * crate::limits::SECONDS_PER_NODE,
                     )
                 }
             }

@@ -6,7 +6,7 @@ use springgrid_filter::{TrimKind, TrimLoop};
 use springgrid_geometry::{DVec2, DVec3, Polyline, SurfaceIndex, SurfaceMesh, unwrap_near};
 
 use crate::error::GridError;
-use crate::layout::Plane;
+use crate::plane::Plane;
 
 /// A closed trim curve on the untrimmed surface: a hole (paper 7.3) or the outline to keep
 /// (7.4).

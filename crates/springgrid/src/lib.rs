@@ -26,19 +26,23 @@ mod examples;
 mod frame;
 mod inputs;
 mod layout;
+mod limits;
 mod options;
 mod pipeline;
+mod plane;
+mod progress;
+mod stage;
 mod warnings;
 
 pub use error::GridError;
 pub use examples::Example;
 pub use inputs::{Anchor, GridInputs, Trim};
-pub use layout::MAX_COUNT;
+pub use limits::MAX_COUNT;
 pub use options::{GridOptions, GridSize, SizeControl, Topology};
 pub use pipeline::{
-    COUNT_SEARCH_MAX_NODES, GridResult, Resolved, STEP_LIMIT_RESIDUAL, Stage, generate,
-    generate_with,
+    COUNT_SEARCH_MAX_NODES, GridResult, STEP_LIMIT_RESIDUAL, generate, generate_with,
 };
+pub use stage::{Resolved, Stage};
 pub use warnings::{
     EDGE_LENGTH_MISMATCH, GridWarning, OFF_SURFACE_RELATIVE, POOR_CELL_Q, WarningKind,
 };

@@ -2,13 +2,11 @@
 //! grid -> node adjustment -> node connection -> (filtering) -> relaxation -> quality, on a
 //! four-sided patch or a ring.
 
-use serde::{Deserialize, Serialize};
-use springgrid_connect::{ConnectOptions, ConnectedGrid, DiagonalPhase, Pattern, connect};
+use springgrid_connect::{ConnectOptions, ConnectedGrid, Pattern, connect};
 use springgrid_filter::filter;
 use springgrid_geometry::{
     CornerSpec, DVec3, Grid, NodeMatrix, Polyline, SurfaceIndex, SurfaceMesh,
 };
-use springgrid_initial::LinePair;
 use springgrid_quality::{QualityReport, evaluate};
 use springgrid_relax::{
     Constraints, PointConstraint, RelaxReport, SpringNet, relax, size_control_springs,
@@ -17,114 +15,11 @@ use springgrid_relax::{
 use crate::error::GridError;
 use crate::frame::Frame;
 use crate::inputs::{Anchor, GridInputs};
-use crate::layout::{Layout, patch_layout, resolve_topology, ring_layout};
+use crate::layout::{Hold, Layout, lay_out, resolve_topology};
 use crate::options::{GridOptions, GridSize, SizeControl, Topology};
+use crate::progress::go;
+use crate::stage::{Resolved, Stage};
 use crate::warnings::{Checked, GridWarning, WarningKind, check};
-
-/// A pipeline stage, as reported to the progress callback.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Stage {
-    /// LSCM parameterization.
-    Parameterization,
-    /// The initial structured grid.
-    InitialGrid,
-    /// Relaxation of the initial quad grid.
-    NodeAdjustment,
-    /// Node connection into the pattern.
-    Connection,
-    /// Filtering against the trim curves (only with trims).
-    Filtering,
-    /// Relaxation of the connected grid.
-    Relaxation,
-    /// Quality indexes.
-    Quality,
-}
-
-impl Stage {
-    /// A short name for messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Stage::Parameterization => "parameterization",
-            Stage::InitialGrid => "initial grid",
-            Stage::NodeAdjustment => "node adjustment",
-            Stage::Connection => "connection",
-            Stage::Filtering => "filtering",
-            Stage::Relaxation => "relaxation",
-            Stage::Quality => "quality",
-        }
-    }
-}
-
-/// The counts and choices the pipeline settled on.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Resolved {
-    /// Patch or ring.
-    pub topology: Topology,
-    /// Interior lines `n` (a ring: nodes around; three-sided: divisions per side of the
-    /// triangle lattice, or per half side of the three quad patches).
-    pub n: usize,
-    /// Interior polylines `m` (a ring: interior rings; three-sided: equal to `n`).
-    pub m: usize,
-    /// The divided pair of sides.
-    pub line_pair: LinePair,
-    /// The diagonal phase.
-    pub phase: DiagonalPhase,
-    /// The pattern.
-    pub pattern: Pattern,
-    /// Whether the grid-edge springs follow their grid curves (Eqs. 15-17).
-    pub size_control: bool,
-    /// Longest over shortest grid curve of the first initial grid, across and along (the
-    /// larger); beyond [`GridOptions::GRADING_RATIO`] automatic size control grades the
-    /// cells. 1 where it was not measured (rings, three-sided lattices).
-    pub curve_ratio: f64,
-    /// How many `(n, m)` were run to choose these (1: the formula's alone; more when a
-    /// graded grid searched its neighbouring counts).
-    pub counts_tried: usize,
-}
-
-impl Resolved {
-    /// A sentence saying what was chosen and why (the CLI prints it, `grid.json` keeps it).
-    pub fn why(&self) -> String {
-        let grading = if self.size_control {
-            if self.curve_ratio > GridOptions::GRADING_RATIO {
-                format!(
-                    "the grid curves differ {:.2} times in length (over {}): cells grade with \
-                     size control (Eqs. 15-17)",
-                    self.curve_ratio,
-                    GridOptions::GRADING_RATIO
-                )
-            } else {
-                "size control (Eqs. 15-17) as asked".to_string()
-            }
-        } else if self.curve_ratio > 1.0 {
-            format!(
-                "the grid curves differ {:.2} times in length (at most {}): uniform grid-edge \
-                 springs (Eq. 2)",
-                self.curve_ratio,
-                GridOptions::GRADING_RATIO
-            )
-        } else {
-            "uniform grid-edge springs (Eq. 2)".to_string()
-        };
-        let search = if self.counts_tried > 1 {
-            format!(
-                "; n = {}, m = {} the best of {} neighbouring counts",
-                self.n, self.m, self.counts_tried
-            )
-        } else {
-            String::new()
-        };
-        format!(
-            "{} topology, pattern {}, lines on the {} pair of sides; {grading}{search}",
-            self.topology.name(),
-            self.pattern,
-            match self.line_pair {
-                LinePair::First => "first",
-                LinePair::Second => "second",
-            }
-        )
-    }
-}
 
 /// Everything [`generate`] produced.
 #[derive(Debug, Clone)]
@@ -339,7 +234,9 @@ fn run(
     Ok(best)
 }
 
-/// One run of the pipeline at the options' counts.
+/// One run of the pipeline at the options' counts: the topology's layout, then the same later
+/// stages for every topology (node adjustment and connection unless the layout is connected
+/// already, filtering with trims, relaxation, quality).
 fn run_once(
     mesh: &SurfaceMesh,
     inputs: &GridInputs,
@@ -349,82 +246,47 @@ fn run_once(
     let topology = resolve_topology(mesh, options.topology, options.corners)?;
     let surface = SurfaceIndex::new(mesh);
     let anchors = inputs.validated_anchors(mesh, &surface)?;
-    let layout = match topology {
-        Topology::Ring => ring_layout(mesh, options, progress)?,
-        Topology::ThreeSided if options.pattern != Pattern::M2 => {
-            if !inputs.trims.is_empty() {
-                return Err(GridError::InvalidOptions(
-                    "trims on a three-sided surface are not supported yet (its triangle lattice \
-                     and three-patch quads): trim a four-sided base surface, or use pattern m2"
-                        .into(),
-                ));
-            }
-            refuse_unhonoured_by_lattice(options)?;
-            return three_sided_lattice(mesh, &surface, &anchors, options, progress);
-        }
-        t => patch_layout(mesh, options, t, progress)?,
-    };
+    let layout = lay_out(mesh, topology, inputs, options, progress)?;
     finite(Stage::InitialGrid, &layout.nodes.positions)?;
     let trims = inputs.plane_trims(mesh, &surface, &layout.plane)?;
     let Layout {
         nodes: initial,
         mut curves,
-        sides,
-        fixed_corners,
-        side_points,
+        hold,
+        connected,
         resolved,
         plane,
         distortion,
     } = layout;
 
     go(progress, Stage::NodeAdjustment)?;
-    let mut quad = initial.quad_grid();
-    let quad_lines = connect(&initial, &ConnectOptions::DEFAULT.with_pattern(Pattern::M1))?.lines;
-    let all = initial.coordinates();
-    let boundary = MatrixBoundary {
-        matrix: &initial,
-        sides,
-        fixed_corners,
-        side_points: &side_points,
-    };
-    let mut constraints = boundary.constraints(&all, &curves);
-    anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors)?;
-    let mut net = SpringNet::new(&quad).with_lines(quad_lines);
-    if resolved.size_control {
-        let c = &options.node_adjustment.coefficients;
-        let (slack, k) = size_control_springs(&initial, &all, net.edges(), c.f_g, c.k_g, false);
-        net = net
-            .with_edge_springs(slack, k)
-            .map_err(GridError::InvalidOptions)?;
-    }
-    let adjustment_options = options.stage_relax_options(topology, options.node_adjustment);
-    let node_adjustment = relax_stage(
-        Stage::NodeAdjustment,
-        &mut quad,
-        &net,
-        &surface,
-        &constraints,
-        &adjustment_options,
-        progress,
-    )?;
-
-    finite(Stage::NodeAdjustment, &quad.nodes)?;
-    go(progress, Stage::Connection)?;
-    let adjusted = NodeMatrix {
-        positions: quad.nodes,
-        ..initial.clone()
+    let (node_adjustment, adjusted, connected) = match connected {
+        // Already the connected grid, relaxed once with its own cells.
+        Some(c) => {
+            go(progress, Stage::Connection)?;
+            (RelaxReport::default(), None, c)
+        }
+        None => {
+            let (report, adjusted) = adjust_nodes(
+                &initial, &hold, &curves, &anchors, &resolved, topology, &surface, options,
+                progress,
+            )?;
+            go(progress, Stage::Connection)?;
+            let c = connect(
+                &adjusted,
+                &ConnectOptions {
+                    pattern: options.pattern,
+                    phase: resolved.phase,
+                },
+            )?;
+            (report, Some(adjusted), c)
+        }
     };
     let ConnectedGrid {
         mut grid,
         mut matrix_node,
         mut lines,
-    } = connect(
-        &adjusted,
-        &ConnectOptions {
-            pattern: options.pattern,
-            phase: resolved.phase,
-        },
-    )?;
+    } = connected;
     let mut trim_node = Vec::new();
     if !trims.is_empty() {
         go(progress, Stage::Filtering)?;
@@ -451,7 +313,7 @@ fn run_once(
 
     finite(Stage::Connection, &grid.nodes)?;
     go(progress, Stage::Relaxation)?;
-    let mut constraints = boundary.constraints(&matrix_node, &curves);
+    let mut constraints = hold.constraints(&initial, &matrix_node, &curves);
     for (i, t) in trim_node.iter().enumerate() {
         // A node on a created boundary follows its trim; one still on the surface's own
         // boundary keeps that curve.
@@ -461,11 +323,18 @@ fn run_once(
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
     let mut net = SpringNet::new(&grid).with_lines(lines.clone());
-    if resolved.size_control {
+    // Size control follows the adjusted node matrix's grid curves; a connected layout has
+    // none, and refuses size control (its `resolved.size_control` is false).
+    if let (true, Some(adjusted)) = (resolved.size_control, &adjusted) {
         let c = &options.relaxation.coefficients;
-        let diagrid = options.pattern == Pattern::M2;
-        let (slack, k) =
-            size_control_springs(&adjusted, &matrix_node, net.edges(), c.f_g, c.k_g, diagrid);
+        let (slack, k) = size_control_springs(
+            adjusted,
+            &matrix_node,
+            net.edges(),
+            c.f_g,
+            c.k_g,
+            options.pattern.is_diagrid(),
+        );
         net = net
             .with_edge_springs(slack, k)
             .map_err(GridError::InvalidOptions)?;
@@ -500,167 +369,51 @@ fn run_once(
     })
 }
 
-/// A three-sided surface (paper 7.2 done without a degenerate corner): the triangular lattice
-/// for triangle patterns, three quad patches meeting at the centre for M1; relaxed once with
-/// its own cells, no node adjustment, since either is already the connected grid.
-fn three_sided_lattice(
-    mesh: &SurfaceMesh,
-    surface: &SurfaceIndex,
+/// Node adjustment (paper 5.2): the initial node matrix relaxed as a quad grid, its boundary
+/// held as `hold` says; returns the report and the adjusted matrix.
+#[allow(clippy::too_many_arguments)]
+fn adjust_nodes(
+    initial: &NodeMatrix,
+    hold: &Hold,
+    curves: &[Polyline],
     anchors: &[Anchor],
+    resolved: &Resolved,
+    topology: Topology,
+    surface: &SurfaceIndex,
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
-) -> Result<GridResult, GridError> {
-    let corners = springgrid_geometry::curve_vertices(mesh);
-    let corners: [u32; 3] = corners.try_into().map_err(|c: Vec<u32>| {
-        GridError::InvalidInput(format!(
-            "a three-sided surface has three corners (boundary turns over 15°), this one has {}",
-            c.len()
-        ))
-    })?;
-    go(progress, Stage::Parameterization)?;
-    let param = springgrid_lscm::lscm(mesh, &options.lscm)?;
-    let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
-    go(progress, Stage::InitialGrid)?;
-    let perimeter = mesh.loop_length(0);
-    let quads = !options.pattern.is_triangular();
-    // Divisions per side (the lattice) or per half side (the three patches).
-    // A patch's sides are half a side and a middle-to-centre curve, about 3/4 of that on average.
-    let per = if quads { 8.0 } else { 3.0 };
-    let n = match options.size {
-        GridSize::Counts { n, .. } => n + 1,
-        GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
-    };
-    // The lattice has (n+1)(n+2)/2 nodes; the three patches 3 (n+1)^2 at most.
-    let side = n.saturating_add(1);
-    crate::layout::check_counts(n, n, side.saturating_mul(side).saturating_mul(3), options)?;
-    let lattice = if quads {
-        springgrid_initial::three_patch_grid_with_progress(
-            mesh,
-            &param.uv,
-            corners,
-            n,
-            &mut crate::layout::line_progress(progress),
-        )?
-    } else {
-        springgrid_initial::triangle_lattice_with_progress(
-            mesh,
-            &param.uv,
-            corners,
-            n,
-            &mut crate::layout::line_progress(progress),
-        )?
-    };
-    go(progress, Stage::NodeAdjustment)?;
-    go(progress, Stage::Connection)?;
-    go(progress, Stage::Relaxation)?;
-    finite(Stage::InitialGrid, &lattice.grid.nodes)?;
-    let mut grid = lattice.grid.clone();
-    let curves = lattice.sides.to_vec();
-    let mut constraints = Constraints {
-        curves: curves.clone(),
-        node_curve: lattice.node_side.clone(),
-        points: lattice
-            .corners
-            .iter()
-            .map(|&c| PointConstraint {
-                node: c,
-                target: grid.nodes[c as usize],
-            })
-            .collect(),
-    };
-    // Row j, column i, as a node matrix would name them.
-    let lattice_node: Vec<(u32, u32)> = lattice.lattice.iter().map(|&(i, j)| (j, i)).collect();
-    anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors)?;
-    let net = SpringNet::new(&grid).with_lines(lattice.lines.clone());
-    let relaxation = relax_stage(
-        Stage::Relaxation,
-        &mut grid,
+) -> Result<(RelaxReport, NodeMatrix), GridError> {
+    let mut quad = initial.quad_grid();
+    let quad_lines = connect(initial, &ConnectOptions::DEFAULT.with_pattern(Pattern::M1))?.lines;
+    let all = initial.coordinates();
+    let mut constraints = hold.constraints(initial, &all, curves);
+    anchor_nodes(&mut constraints, &quad.nodes, &all, anchors)?;
+    let mut net = SpringNet::new(&quad).with_lines(quad_lines);
+    if resolved.size_control {
+        let c = &options.node_adjustment.coefficients;
+        let (slack, k) = size_control_springs(initial, &all, net.edges(), c.f_g, c.k_g, false);
+        net = net
+            .with_edge_springs(slack, k)
+            .map_err(GridError::InvalidOptions)?;
+    }
+    let adjustment_options = options.stage_relax_options(topology, options.node_adjustment);
+    let report = relax_stage(
+        Stage::NodeAdjustment,
+        &mut quad,
         &net,
         surface,
         &constraints,
-        &options.relaxation,
+        &adjustment_options,
         progress,
     )?;
-    finite(Stage::Relaxation, &grid.nodes)?;
-    go(progress, Stage::Quality)?;
-    let quality = evaluate(&grid);
-    // The initial nodes laid out by their lattice coordinates (unused slots stay at zero:
-    // a lattice is not a full matrix).
-    let rows = lattice
-        .lattice
-        .iter()
-        .map(|&(_, j)| j as usize + 1)
-        .max()
-        .unwrap_or(1);
-    let cols = lattice
-        .lattice
-        .iter()
-        .map(|&(i, _)| i as usize + 1)
-        .max()
-        .unwrap_or(1);
-    let mut initial = NodeMatrix {
-        rows,
-        cols,
-        periodic: false,
-        positions: vec![DVec3::ZERO; rows * cols],
-    };
-    for (k, &(i, j)) in lattice.lattice.iter().enumerate() {
-        initial.positions[j as usize * cols + i as usize] = lattice.grid.nodes[k];
-    }
-    Ok(GridResult {
-        grid,
-        quality,
-        lines: lattice.lines,
-        matrix_node: lattice_node,
-        resolved: Resolved {
-            topology: Topology::ThreeSided,
-            n,
-            m: n,
-            line_pair: LinePair::First,
-            phase: DiagonalPhase::Rising,
-            pattern: options.pattern,
-            size_control: false,
-            curve_ratio: 1.0,
-            counts_tried: 1,
+    finite(Stage::NodeAdjustment, &quad.nodes)?;
+    Ok((
+        report,
+        NodeMatrix {
+            positions: quad.nodes,
+            ..initial.clone()
         },
-        initial,
-        curves,
-        constraints,
-        node_adjustment: RelaxReport::default(),
-        relaxation,
-        lscm_angle_distortion: Some(distortion),
-        warnings: Vec::new(),
-    })
-}
-
-/// The three-sided lattice and three-patch layouts are already the connected grid: options
-/// about the lines of a node matrix, its node adjustment or its size control cannot be
-/// honoured there, and are refused rather than ignored.
-fn refuse_unhonoured_by_lattice(o: &GridOptions) -> Result<(), GridError> {
-    let d = GridOptions::DEFAULT;
-    let unhonoured = [
-        ("size_control on", o.size_control == SizeControl::On),
-        ("line_pair", o.line_pair.is_some()),
-        ("phase", o.phase.is_some()),
-        ("lines", o.lines != d.lines),
-        ("rho", o.rho != d.rho),
-        ("node_adjustment", o.node_adjustment != d.node_adjustment),
-    ];
-    let names: Vec<&str> = unhonoured
-        .iter()
-        .filter(|(_, set)| *set)
-        .map(|(n, _)| *n)
-        .collect();
-    if names.is_empty() {
-        return Ok(());
-    }
-    Err(GridError::InvalidOptions(format!(
-        "a three-sided surface in pattern {} is laid out as a triangular lattice (or three \
-         quad patches) with no node matrix: {} cannot be honoured there. Leave them at their \
-         defaults, or use pattern m2 (a patch with its longest side split)",
-        o.pattern,
-        names.join(", ")
-    )))
+    ))
 }
 
 /// One relaxation run reported to `progress` as `stage`; cancelling it is
@@ -743,76 +496,6 @@ fn validate_options(o: &GridOptions) -> Result<(), GridError> {
     }
 }
 
-/// What holds a node matrix's boundary: curves per side, fixed corners.
-#[derive(Clone, Copy)]
-struct MatrixBoundary<'a> {
-    matrix: &'a NodeMatrix,
-    /// Curve of row 0, the last column, the last row, column 0.
-    sides: [Option<u32>; 4],
-    fixed_corners: bool,
-    /// Vertices inside merged sides, each holding its nearest boundary node.
-    side_points: &'a [DVec3],
-}
-
-impl MatrixBoundary<'_> {
-    /// Constraints of a grid whose nodes sit at `matrix_node` in the node matrix: boundary
-    /// rows and columns on their curves, the corners (of a patch) on their points.
-    fn constraints(&self, matrix_node: &[(u32, u32)], curves: &[Polyline]) -> Constraints {
-        let (rows, cols) = (self.matrix.rows as u32, self.matrix.cols as u32);
-        let periodic = self.matrix.periodic;
-        let mut node_curve = Vec::with_capacity(matrix_node.len());
-        let mut points = Vec::new();
-        for (i, &(r, c)) in matrix_node.iter().enumerate() {
-            let curve = if r == 0 {
-                self.sides[0]
-            } else if r == rows - 1 {
-                self.sides[2]
-            } else if !periodic && c == 0 {
-                self.sides[3]
-            } else if !periodic && c == cols - 1 {
-                self.sides[1]
-            } else {
-                None
-            };
-            node_curve.push(curve);
-            let corner = (r == 0 || r == rows - 1) && (c == 0 || c == cols - 1) && !periodic;
-            if corner && self.fixed_corners {
-                points.push(PointConstraint {
-                    node: i as u32,
-                    target: self.matrix.at(r as usize, c as usize),
-                });
-            }
-        }
-        // Paper 7.2: "point constraint springs that only work on the boundary vertices of
-        // the grid are set at the vertices of each merged boundary curve".
-        for &p in self.side_points {
-            let nearest = (0..matrix_node.len())
-                .filter(|&i| node_curve[i].is_some() && points.iter().all(|q| q.node as usize != i))
-                .min_by(|&i, &j| {
-                    let d = |k: usize| {
-                        self.matrix.positions[self
-                            .matrix
-                            .index(matrix_node[k].0 as usize, matrix_node[k].1 as usize)
-                            as usize]
-                            .distance_squared(p)
-                    };
-                    d(i).total_cmp(&d(j))
-                });
-            if let Some(i) = nearest {
-                points.push(PointConstraint {
-                    node: i as u32,
-                    target: p,
-                });
-            }
-        }
-        Constraints {
-            curves: curves.to_vec(),
-            node_curve,
-            points,
-        }
-    }
-}
-
 /// Turns a non-finite coordinate left by `stage` into an error naming the stage, so that no
 /// NaN grid is ever returned as a success.
 fn finite(stage: Stage, points: &[DVec3]) -> Result<(), GridError> {
@@ -823,16 +506,5 @@ fn finite(stage: Stage, points: &[DVec3]) -> Result<(), GridError> {
             node: i,
             count: points.iter().filter(|p| !p.is_finite()).count(),
         }),
-    }
-}
-
-pub(crate) fn go(
-    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
-    stage: Stage,
-) -> Result<(), GridError> {
-    if progress(stage, 0, 0.0) {
-        Ok(())
-    } else {
-        Err(GridError::Cancelled)
     }
 }

@@ -1,0 +1,249 @@
+//! A four-sided patch (paper 5.1): the LSCM map, then the initial node matrix between its four
+//! sides, with counts from the side lengths and the pattern's cells (graded where the surface
+//! narrows), the divided pair of sides and the diagonal phase chosen from the corner angles.
+
+use springgrid_connect::{DiagonalPhase, Pattern};
+use springgrid_geometry::{CornerSpec, NodeMatrix, PatchSides, SurfaceMesh};
+use springgrid_initial::{InitialGridOptions, LinePair, initial_grid_with_progress};
+use springgrid_lscm::lscm;
+
+use super::{Hold, Layout, check_counts, refuse_unhonoured};
+use crate::error::GridError;
+use crate::options::{GridOptions, GridSize, SizeControl, Topology};
+use crate::plane::Plane;
+use crate::progress::{go, line_progress};
+use crate::stage::{Resolved, Stage};
+
+/// Refuses the options a patch cannot honour: [`GridOptions::ring_grid_edge`], a factor of
+/// rings only. Everything else shapes the patch's node matrix or its relaxations.
+///
+/// # Errors
+/// [`GridError::InvalidOptions`] naming the options and the topology.
+pub(super) fn refuse(options: &GridOptions) -> Result<(), GridError> {
+    refuse_unhonoured(
+        Topology::Patch,
+        "a patch has no ring's grid-edge factor",
+        &[(
+            "ring_grid_edge",
+            options.ring_grid_edge != GridOptions::DEFAULT.ring_grid_edge,
+        )],
+        "leave ring_grid_edge at its default on a patch",
+    )
+}
+
+/// The four-sided patch cut at `corners`: LSCM, then the initial grid of section 5.1.
+/// `topology` is what [`Resolved`] reports: a three-sided surface in pattern M2 is this patch
+/// with its longest side split at its middle (see [`super::three_sided`]).
+pub(super) fn layout(
+    mesh: &SurfaceMesh,
+    options: &GridOptions,
+    corners: CornerSpec,
+    topology: Topology,
+    progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
+) -> Result<Layout, GridError> {
+    let sides = PatchSides::new(mesh, corners)?;
+    go(progress, Stage::Parameterization)?;
+    let param = lscm(mesh, &options.lscm)?;
+    let distortion = springgrid_lscm::angle_distortion(mesh, &param.uv).max_abs;
+
+    go(progress, Stage::InitialGrid)?;
+    let side_len: Vec<f64> = sides
+        .sides
+        .iter()
+        .map(|s| {
+            s.windows(2)
+                .map(|w| mesh.positions()[w[0] as usize].distance(mesh.positions()[w[1] as usize]))
+                .sum()
+        })
+        .collect();
+    let line_pair =
+        options
+            .line_pair
+            .unwrap_or(if side_len[0] + side_len[2] >= side_len[1] + side_len[3] {
+                LinePair::First
+            } else {
+                LinePair::Second
+            });
+    let k = if line_pair == LinePair::First { 0 } else { 1 };
+    // Corner angles, in matrix orientation: (0,0), (0,n+1), (m+1,n+1), (m+1,0).
+    let sums = mesh.angle_sums();
+    let angle = |j: usize| sums[sides.corners[(k + j) % 4] as usize];
+    let (row_len, col_len) = (
+        (side_len[k] + side_len[k + 2]) / 2.0,
+        (side_len[(k + 1) % 4] + side_len[(k + 3) % 4]) / 2.0,
+    );
+    let (n, m_ideal) = counts(options.size, options.pattern, row_len, col_len);
+    let phase = options.phase.unwrap_or(match options.pattern {
+        // One diagonal direction splits two opposite corners: split the pair that leaves the
+        // smaller corner angle unsplit (an obtuse corner in one triangle is a sliver).
+        Pattern::M3 => {
+            let unsplit = |phase| {
+                let split = Pattern::M3.split_corners(phase, 0);
+                (0..4).filter(|&j| !split[j]).map(angle).fold(0.0, f64::max)
+            };
+            if unsplit(DiagonalPhase::Rising) <= unsplit(DiagonalPhase::Falling) {
+                DiagonalPhase::Rising
+            } else {
+                DiagonalPhase::Falling
+            }
+        }
+        _ if angle(0) >= angle(1) => DiagonalPhase::Rising,
+        _ => DiagonalPhase::Falling,
+    });
+    let pick_m = |m_ideal: f64| match (options.size, options.pattern, options.phase) {
+        (GridSize::EdgeLength(_), Pattern::M4, None) => {
+            // Row m (the last cell row) is rising when m is even and row 0 rises (M4
+            // alternates); rising splits corner (m+1, n+1), falling splits (m+1, 0).
+            let want_rising_last = angle(2) >= angle(3);
+            let parity_ok = |m: usize| Pattern::M4.split_corners(phase, m)[2] == want_rising_last;
+            let base = m_ideal.round().max(1.0) as usize;
+            if parity_ok(base) {
+                base
+            } else if (m_ideal - (base as f64 - 1.0)).abs() < (m_ideal - (base as f64 + 1.0)).abs()
+                && base > 1
+            {
+                base - 1
+            } else {
+                base + 1
+            }
+        }
+        _ => m_ideal.round().max(1.0) as usize,
+    };
+    let m = pick_m(m_ideal);
+    let mut build = |n: usize, m: usize| {
+        check_counts(
+            n,
+            m,
+            n.saturating_add(2).saturating_mul(m.saturating_add(2)),
+            options,
+        )?;
+        let init_opts = InitialGridOptions {
+            n,
+            m,
+            rho: options.rho,
+            line_pair,
+            lines: options.lines,
+        };
+        Ok::<_, GridError>(initial_grid_with_progress(
+            mesh,
+            &param.uv,
+            &sides,
+            &init_opts,
+            &mut line_progress(progress),
+        )?)
+    };
+    let mut initial = build(n, m)?;
+    let (mut n, mut m) = (n, m);
+    // Counts from the surface (issue: grids that grade): the first grid's curves measure how
+    // the surface narrows; beyond the grading ratio the cells grade with it (Eqs. 15-17) and
+    // the counts follow the harmonic mean of the curve lengths, which keeps the mean edge at
+    // the request when cell size follows the local width.
+    let curves = CurveLengths::of(&initial.nodes);
+    let ratio = curves.ratio();
+    let size_control = match (options.size_control, options.size) {
+        (SizeControl::On, _) => true,
+        (SizeControl::Auto, GridSize::EdgeLength(_)) => ratio > GridOptions::GRADING_RATIO,
+        _ => false,
+    };
+    if size_control {
+        if let GridSize::EdgeLength(l) = options.size {
+            let (along, across) = options.pattern.cell_steps(l);
+            let graded_n = ((curves.rows_harmonic / along).round() as usize)
+                .saturating_sub(1)
+                .max(1);
+            let graded_m = pick_m((curves.columns_harmonic / across - 1.0).max(1.0));
+            if (graded_n, graded_m) != (n, m) {
+                (n, m) = (graded_n, graded_m);
+                initial = build(n, m)?;
+            }
+        }
+    }
+    Ok(Layout {
+        nodes: initial.nodes,
+        curves: initial.sides.to_vec(),
+        hold: Hold::Matrix {
+            sides: [Some(0), Some(1), Some(2), Some(3)],
+            fixed_corners: true,
+            side_points: sides
+                .merged
+                .iter()
+                .map(|&v| mesh.positions()[v as usize])
+                .collect(),
+        },
+        connected: None,
+        resolved: Resolved {
+            topology,
+            n,
+            m,
+            line_pair,
+            phase,
+            pattern: options.pattern,
+            size_control,
+            curve_ratio: ratio,
+            counts_tried: 1,
+        },
+        plane: Plane {
+            uv: param.uv,
+            period: None,
+        },
+        distortion: Some(distortion),
+    })
+}
+
+/// The lengths of a node matrix's grid curves: its columns (the `n + 2` curves across the
+/// divided pair of sides) and its rows (the `m + 2` curves along them).
+struct CurveLengths {
+    rows: Vec<f64>,
+    columns: Vec<f64>,
+    rows_harmonic: f64,
+    columns_harmonic: f64,
+}
+
+impl CurveLengths {
+    fn of(m: &NodeMatrix) -> Self {
+        let row = |r: usize| {
+            (1..m.cols)
+                .map(|c| m.at(r, c).distance(m.at(r, c - 1)))
+                .sum::<f64>()
+        };
+        let column = |c: usize| {
+            (1..m.rows)
+                .map(|r| m.at(r, c).distance(m.at(r - 1, c)))
+                .sum::<f64>()
+        };
+        let rows: Vec<f64> = (0..m.rows).map(row).collect();
+        let columns: Vec<f64> = (0..m.cols).map(column).collect();
+        let harmonic = |v: &[f64]| v.len() as f64 / v.iter().map(|x| 1.0 / x).sum::<f64>();
+        Self {
+            rows_harmonic: harmonic(&rows),
+            columns_harmonic: harmonic(&columns),
+            rows,
+            columns,
+        }
+    }
+
+    /// Longest over shortest curve, across or along, whichever is larger.
+    fn ratio(&self) -> f64 {
+        let r = |v: &[f64]| {
+            let max = v.iter().copied().fold(0.0, f64::max);
+            let min = v.iter().copied().fold(f64::INFINITY, f64::min);
+            if min > 0.0 { max / min } else { 1.0 }
+        };
+        r(&self.rows).max(r(&self.columns))
+    }
+}
+
+/// `(n, m)` for a size request: `n` from the row sides, `m` (unrounded) from the column sides.
+fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usize, f64) {
+    match size {
+        GridSize::Counts { n, m } => (n, m as f64),
+        GridSize::EdgeLength(l) => {
+            let (along, across) = pattern.cell_steps(l);
+            let n = ((row_len / along).round() as usize)
+                .saturating_sub(1)
+                .max(1);
+            let m = (col_len / across - 1.0).max(1.0);
+            (n, m)
+        }
+    }
+}
