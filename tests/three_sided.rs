@@ -138,8 +138,24 @@ fn options_the_lattice_cannot_honour_are_refused() {
     ] {
         let err = springgrid::generate(&mesh, &o, &mut |_, _, _| true).unwrap_err();
         assert!(matches!(err, GridError::InvalidOptions(_)), "{err}");
-        assert!(err.to_string().contains(name), "{name}: {err}");
+        assert!(
+            err.to_string().contains(&format!(
+                "{name} cannot be honoured on a three-sided surface"
+            )),
+            "{name}: {err}"
+        );
     }
+    // Trims too: the lattice is not filtered.
+    let inputs = springgrid::GridInputs {
+        trims: Example::PatchHole.trims(),
+        ..Default::default()
+    };
+    let err = springgrid::generate_with(&mesh, &inputs, &base, &mut |_, _, _| true).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("trims cannot be honoured on a three-sided surface in pattern m4"),
+        "{err}"
+    );
     // The same options in pattern m2 (a patch) are honoured.
     let ok = base
         .with_size_control(true)
