@@ -1,6 +1,7 @@
 //! The whole spring net-like method (paper sections 5.1-5.3, 7): parameterization -> initial
-//! grid -> node adjustment -> node connection -> (filtering) -> relaxation -> quality, on a
-//! four-sided patch or a ring.
+//! grid -> node adjustment -> node connection -> (filtering) -> relaxation -> quality. The
+//! first two stages are the topology's [`crate::layout`] (a four-sided patch, a ring or a
+//! three-sided surface); every later stage is this module's, the same for all of them.
 
 use springgrid_connect::{ConnectOptions, ConnectedGrid, Pattern, connect};
 use springgrid_filter::filter;
@@ -79,8 +80,8 @@ impl GridResult {
     }
 }
 
-/// Runs the whole method: a four-sided patch or a ring, as the surface's boundary (or
-/// [`GridOptions::topology`]) says, with no trims or anchors. See [`generate_with`].
+/// Runs the whole method: a four-sided patch, a ring or a three-sided surface, as the
+/// surface's boundary (or [`GridOptions::topology`]) says, with no trims or anchors. See [`generate_with`].
 ///
 /// # Errors
 /// [`GridError`] naming the stage that refused; no partial result.
@@ -101,7 +102,9 @@ pub fn generate(
 ///
 /// # Errors
 /// [`GridError`] naming the stage that refused, or the input (a trim off the surface, an
-/// anchor far from it); no partial result.
+/// anchor far from it); [`GridError::InvalidOptions`] naming an option (or the trims) the
+/// surface's topology cannot honour, and the topology, before any stage runs; no partial
+/// result.
 pub fn generate_with(
     mesh: &SurfaceMesh,
     inputs: &GridInputs,
