@@ -2,7 +2,8 @@
 //! narrowing surfaces made here, none of them a built-in example (kept aside from tuning).
 
 use springgrid::{
-    DVec3, GridOptions, GridSize, Pattern, SizeControl, SurfaceMesh, WarningKind, generate,
+    DVec3, GridOptions, GridSize, LinePair, Pattern, SizeControl, SurfaceMesh, WarningKind,
+    generate,
 };
 
 /// `f` over `[0, 1]²` meshed into `2 nu nv` triangles.
@@ -145,6 +146,48 @@ fn the_count_rule_is_near_the_best_of_a_sweep() {
             q_pick >= best - 0.005,
             "{name}: pick ({n0}, {m0}) q {q_pick} vs best {best}"
         );
+    }
+}
+
+/// Which pair of sides carries the lines: the rule (the longer pair, so rows run along the longer
+/// sides) against the other pair on the held-out surfaces, the turned copy included so that the
+/// rule has to pick each pair once. Measured on the built-in examples too (README): the other
+/// pair never beats the rule by more than 0.001 in mean q.
+#[test]
+fn the_line_pair_rule_picks_the_better_pair() {
+    let turned = mesh_of(
+        |u, v| {
+            let half = 12.0 * (1.0 - (1.0 - 1.0 / 3.0) * v);
+            let t = 2.0 * u - 1.0;
+            DVec3::new(40.0 * v, t * half, 6.0 * (1.0 - t * t) * (1.0 - 0.4 * v))
+        },
+        40,
+        80,
+    );
+    for (name, mesh) in [
+        ("narrowing 1:3", narrowing(3.0)),
+        ("tapering 1:3", tapering(3.0)),
+        ("tapering 1:3 turned", turned),
+    ] {
+        for pattern in [Pattern::M1, Pattern::M4] {
+            let options = GridOptions::DEFAULT
+                .with_size(GridSize::EdgeLength(2.5))
+                .with_pattern(pattern);
+            let rule = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
+            let other_pair = match rule.resolved.line_pair {
+                LinePair::First => LinePair::Second,
+                LinePair::Second => LinePair::First,
+            };
+            let mut other = options;
+            other.line_pair = Some(other_pair);
+            let other = generate(&mesh, &other, &mut |_, _, _| true).unwrap();
+            let (q_rule, q_other) = (rule.quality.q_mean.unwrap(), other.quality.q_mean.unwrap());
+            assert!(
+                q_rule >= q_other - 0.005,
+                "{name} {pattern}: rule {:?} q {q_rule} against {other_pair:?} q {q_other}",
+                rule.resolved.line_pair
+            );
+        }
     }
 }
 

@@ -171,8 +171,8 @@ pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
 ///
 /// Where automatic size control graded the cells (a narrowing surface, an edge-length
 /// request), the counts of the formula are a starting point: the eight neighbouring
-/// `(n ± 1, m ± δ)` (δ = 2 for M4, which keeps its corner parity, else 1) are run too, and
-/// the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
+/// `(n ± 1, m ± 1)` are run too (with the first run's phase and line pair, so M4 keeps the
+/// corner split it chose), and the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
 /// the nearest in edge length when none is). Skipped above [`COUNT_SEARCH_MAX_NODES`].
 fn run(
     mesh: &SurfaceMesh,
@@ -192,7 +192,6 @@ fn run(
     {
         return Ok(first);
     }
-    let step = 1;
     let fixed = GridOptions {
         size_control: SizeControl::On,
         phase: Some(r.phase),
@@ -214,7 +213,7 @@ fn run(
     let mut best = first;
     let mut tried = 1;
     for dn in [-1i64, 0, 1] {
-        for dm in [-step, 0, step] {
+        for dm in [-1i64, 0, 1] {
             let (n, m) = (r.n as i64 + dn, r.m as i64 + dm);
             if (dn, dm) == (0, 0) || n < 1 || m < 1 {
                 continue;
