@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # The Python binding's tests: builds libspringgrid in release, makes a venv under python/.venv
 # with pytest, numpy and rhino3dm (a failed rhino3dm install skips the .3dm tests with the
-# reason), installs the package editable, and runs pytest with SPRINGGRID_LIB set. The no-numpy
-# path runs inside the same session (tests/test_no_numpy.py hides numpy), and once more in a
-# venv without numpy at all.
+# reason), installs the package editable,
+# and runs pytest with SPRINGGRID_LIB set. The no-numpy path runs inside the same session
+# (tests/test_no_numpy.py hides numpy), and once more in a venv without numpy at all. Last,
+# the wheel: python/packaging/build_wheel.sh builds it, a fresh venv in a temporary folder
+# installs it offline (--no-index --no-deps), and tests/wheel_check.py runs from another
+# folder with SPRINGGRID_LIB and LD_LIBRARY_PATH unset; its grids must equal, bit for bit,
+# those of the checkout's package on target/release.
 #
 # Usage: bash python/tests/run.sh [pytest args]
 set -euo pipefail
@@ -43,4 +47,32 @@ PYTHONPATH=python run_pytest "$bare/bin/python" -m pytest -q -rs -p no:cacheprov
     python/tests/test_surface.py python/tests/test_generate.py python/tests/test_no_numpy.py \
     python/tests/test_handles.py python/tests/test_c_dump.py python/tests/test_rings_trims.py \
     python/tests/test_abi_layout.py python/tests/test_library.py "$@"
+echo "--- the wheel: built, installed into a fresh venv, run from elsewhere with no variable set"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bash python/packaging/build_wheel.sh --out "$tmp/dist" | tail -n 1 >"$tmp/wheel.txt"
+wheel=$(cat "$tmp/wheel.txt")
+case "$wheel" in
+    */springgrid-*-py3-none-manylinux_*_x86_64.whl|*/springgrid-*-py3-none-manylinux_*_aarch64.whl) ;;
+    *) echo "the wheel is not a py3-none-manylinux platform wheel: $wheel"; exit 1 ;;
+esac
+"$python" - "$wheel" <<'PY'
+import sys, zipfile
+names = zipfile.ZipFile(sys.argv[1]).namelist()
+assert "springgrid/libspringgrid.so" in names, names
+wheel_info = [n for n in names if n.endswith(".dist-info/WHEEL")][0]
+assert "Root-Is-Purelib: false" in zipfile.ZipFile(sys.argv[1]).read(wheel_info).decode()
+PY
+"$python" -m venv "$tmp/venv"
+"$tmp/venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-index --no-deps "$wheel"
+mkdir "$tmp/elsewhere"
+repo=$PWD
+(cd "$tmp/elsewhere" && env -u SPRINGGRID_LIB -u LD_LIBRARY_PATH -u PYTHONPATH \
+    "$tmp/venv/bin/python" - wheel "$repo" <"$repo/python/tests/wheel_check.py") >"$tmp/wheel.json"
+(cd "$tmp/elsewhere" && PYTHONPATH="$repo/python" \
+    "$repo/$venv/bin/python" - source "$repo" <"$repo/python/tests/wheel_check.py") >"$tmp/source.json"
+diff "$tmp/source.json" "$tmp/wheel.json" \
+    || { echo "the installed wheel's grids differ from target/release's"; exit 1; }
+echo "wheel ok: $(basename "$wheel") installs and gives target/release's grids bit for bit"
+
 echo "Python tests passed"
