@@ -2,7 +2,9 @@
 
 `write_3dm` stores a GridResult as points (nodes), line curves (edges) and a mesh (faces)
 with false-colour vertex colours, one layer each; `read_3dm_mesh` makes a Surface of the
-first mesh of a file and `read_3dm_curves` reads its curves as polylines (trim curves).
+first mesh of a file and `read_3dm_curves` reads its curves as polylines (trim curves);
+`surface_from_mesh` and `grid_mesh` convert between rhino3dm meshes and springgrid (the Hops
+endpoint, springgrid.hops, uses them).
 """
 
 from __future__ import annotations
@@ -96,11 +98,7 @@ def to_model(result, colour_by="q"):
     for a, b in unique_edges(result.cells):
         line = rhino3dm.LineCurve(rhino3dm.Point3d(*nodes[a]), rhino3dm.Point3d(*nodes[b]))
         model.Objects.AddCurve(line, a_edges)
-    mesh = rhino3dm.Mesh()
-    for p in nodes:
-        mesh.Vertices.Add(*p)
-    for c in result.cells:
-        mesh.Faces.AddFace(*[int(v) for v in c])
+    mesh = grid_mesh(nodes, result.cells)
     for v in values:
         mesh.VertexColors.Add(*false_colour(v))
     mesh.Normals.ComputeNormals()
@@ -126,18 +124,32 @@ def _read(path):
 def read_3dm_mesh(path):
     """A Surface from the first mesh object of the .3dm file `path` (quads split in two)."""
     for obj in _read(path).Objects:
-        g = obj.Geometry
-        if isinstance(g, rhino3dm.Mesh):
-            v = g.Vertices
-            positions = [(v[i].X, v[i].Y, v[i].Z) for i in range(len(v))]
-            triangles = []
-            for i in range(g.Faces.Count):
-                a, b, c, d = g.Faces[i]
-                triangles.append((a, b, c))
-                if c != d:
-                    triangles.append((a, c, d))
-            return Surface.from_mesh(positions, triangles)
+        if isinstance(obj.Geometry, rhino3dm.Mesh):
+            return surface_from_mesh(obj.Geometry)
     raise invalid(f"{path} has no mesh object")
+
+
+def surface_from_mesh(mesh):
+    """A Surface from a rhino3dm.Mesh (quads split in two along their first diagonal)."""
+    v = mesh.Vertices
+    positions = [(v[i].X, v[i].Y, v[i].Z) for i in range(len(v))]
+    triangles = []
+    for i in range(mesh.Faces.Count):
+        a, b, c, d = mesh.Faces[i]
+        triangles.append((a, b, c))
+        if c != d:
+            triangles.append((a, c, d))
+    return Surface.from_mesh(positions, triangles)
+
+
+def grid_mesh(nodes, cells):
+    """A rhino3dm.Mesh with a vertex per node ((x, y, z)) and a face per cell (3 or 4 indices)."""
+    mesh = rhino3dm.Mesh()
+    for p in nodes:
+        mesh.Vertices.Add(*(float(x) for x in p))
+    for c in cells:
+        mesh.Faces.AddFace(*[int(v) for v in c])
+    return mesh
 
 
 def read_3dm_curves(path, samples=64):

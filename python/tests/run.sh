@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Python binding's tests: builds libspringgrid in release, makes a venv under python/.venv
-# with pytest, numpy and rhino3dm (a failed rhino3dm install skips the .3dm tests with the
-# reason), installs the package editable,
+# with pytest, numpy, rhino3dm and the Hops endpoint's ghhops-server and flask (a failed
+# rhino3dm or Hops install skips those tests with the reason), installs the package editable,
 # and runs pytest with SPRINGGRID_LIB set. The no-numpy path runs inside the same session
 # (tests/test_no_numpy.py hides numpy), and once more in a venv without numpy at all. Last,
 # the wheel: python/packaging/build_wheel.sh builds it, a fresh venv in a temporary folder
@@ -25,6 +25,12 @@ venv=python/.venv
 pip=("$venv/bin/python" -m pip install --quiet --disable-pip-version-check)
 "${pip[@]}" pytest numpy
 "${pip[@]}" rhino3dm || echo "warning: pip could not install rhino3dm; the .3dm tests will be skipped"
+# the Hops endpoint's packages (springgrid[hops]); once installed, tests/test_hops.py must run
+if "${pip[@]}" "ghhops-server>=1.5" "flask>=2"; then
+    export SPRINGGRID_REQUIRE_HOPS=1
+else
+    echo "warning: pip could not install ghhops-server and flask; the Hops tests will be skipped"
+fi
 "${pip[@]}" --no-build-isolation -e python 2>/dev/null || "${pip[@]}" -e python
 
 run_pytest() {
