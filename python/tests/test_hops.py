@@ -213,3 +213,20 @@ def test_main_help(capsys):
         hops.main(["--help"])
     assert e.value.code == 0
     assert "/generate" in capsys.readouterr().out
+
+
+def test_sweep_example_matches_direct_calls(capsys):
+    # examples/hops_sweep.py: a Hops-style parallel sweep of edge lengths x patterns
+    import runpy
+
+    path = os.path.join(os.path.dirname(__file__), "..", "examples", "hops_sweep.py")
+    mod = runpy.run_path(path, run_name="example")
+    rows = mod["main"](["--edge-lengths", "2,3", "--patterns", "m1,m4", "--workers", "2"])
+    assert "4 options in" in capsys.readouterr().out
+    assert sorted((e, p) for e, p, *_ in rows) == [(2.0, "m1"), (2.0, "m4"), (3.0, "m1"),
+                                                   (3.0, "m4")]
+    assert [r[3] for r in rows] == sorted((r[3] for r in rows), reverse=True)
+    for e, pattern, nodes, q, d in rows:
+        with sg.Surface.example("patch") as s:
+            r = sg.generate(s, edge_length=e, pattern=pattern)
+        assert (nodes, q, d) == (len(r.nodes), r.quality.q_mean, r.quality.delta_mean)
