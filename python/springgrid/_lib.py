@@ -458,7 +458,8 @@ def load(env=None, package_dir=None, find_library=None, system_names=None):
         return lib
     raise LibraryNotFound(
         "libspringgrid not found; build it with `cargo build --release -p springgrid-ffi` and "
-        "set SPRINGGRID_LIB to target/release/" + _names()[0] + ". Looked in:\n  "
+        "set SPRINGGRID_LIB to target/release/" + _names()[0] + ", or install a springgrid "
+        "wheel, which carries the library (python/packaging/build_wheel.sh). Looked in:\n  "
         + "\n  ".join(tried)
     )
 
