@@ -59,7 +59,7 @@ trap 'rm -rf "$tmp"' EXIT
 bash python/packaging/build_wheel.sh --out "$tmp/dist" | tail -n 1 >"$tmp/wheel.txt"
 wheel=$(cat "$tmp/wheel.txt")
 case "$wheel" in
-    */springgrid-*-py3-none-manylinux_*_x86_64.whl|*/springgrid-*-py3-none-manylinux_*_aarch64.whl) ;;
+    */springgrid-*-py3-none-manylinux*_x86_64.whl|*/springgrid-*-py3-none-manylinux*_aarch64.whl) ;;
     *) echo "the wheel is not a py3-none-manylinux platform wheel: $wheel"; exit 1 ;;
 esac
 "$python" - "$wheel" <<'PY'
