@@ -3,6 +3,7 @@
     pip install 'springgrid[hops]'           # ghhops-server, rhino3dm, flask
     python -m springgrid.hops --port 5000    # then, in Grasshopper: Hops, path
                                              # http://127.0.0.1:5000/generate
+    python -m springgrid.hops --processes 4  # 4 requests at once (a parallel sweep)
 
 The component `generate` takes a mesh (one or two boundary loops; quads are split) or, with
 no mesh, the name of a built-in example; an edge length (0: the example's default, or for a
@@ -179,12 +180,19 @@ def main(argv=None):
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (0.0.0.0: every interface; default %(default)s)")
     p.add_argument("--port", type=int, default=5000, help="default %(default)s")
+    p.add_argument("--processes", type=int, default=1,
+                   help="serve N requests at once in N forked processes (not on Windows); "
+                   "default 1: one process, a thread per request")
     p.add_argument("--debug", action="store_true", help="Flask's debug mode")
     args = p.parse_args(argv)
+    if args.processes < 1:
+        p.error("--processes must be at least 1")
     app, _ = create_app()
-    # threaded: each request its own thread; the library's handles and last-error text are
-    # per call and per thread, and ctypes releases the GIL while a grid is generated
-    app.run(host=args.host, port=args.port, debug=args.debug, threaded=True)
+    # threads: the library's handles and last-error text are per call and per thread, and
+    # ctypes releases the GIL during the native call, but the progress callback takes it
+    # back at every relaxation step; processes share nothing, so a sweep scales with cores
+    app.run(host=args.host, port=args.port, debug=args.debug, threaded=args.processes == 1,
+            processes=args.processes)
 
 
 if __name__ == "__main__":

@@ -230,3 +230,52 @@ def test_sweep_example_matches_direct_calls(capsys):
         with sg.Surface.example("patch") as s:
             r = sg.generate(s, edge_length=e, pattern=pattern)
         assert (nodes, q, d) == (len(r.nodes), r.quality.q_mean, r.quality.delta_mean)
+
+
+def test_command_line_server_in_processes(tmp_path):
+    # `python -m springgrid.hops --processes 2` on a free port of 127.0.0.1, two requests at
+    # once, then the server is stopped (by its own pid)
+    import socket
+    import subprocess
+    import sys
+    import time
+    from concurrent.futures import ThreadPoolExecutor
+
+    if sys.platform == "win32":
+        pytest.skip("werkzeug forks for --processes")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    base = f"http://127.0.0.1:{port}"
+    log = open(tmp_path / "server.log", "w")
+    server = subprocess.Popen(
+        [sys.executable, "-m", "springgrid.hops", "--port", str(port), "--processes", "2"],
+        stdout=log, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                with urllib.request.urlopen(base + "/generate", timeout=5) as r:
+                    assert json.loads(r.read())["Uri"] == "/generate"
+                break
+            except (urllib.error.URLError, ConnectionError):
+                assert server.poll() is None, (tmp_path / "server.log").read_text()
+                assert time.monotonic() < deadline, "the server did not start in 60 s"
+                time.sleep(0.2)
+
+        def post(pattern):
+            body = json.dumps(hops_request(example="patch", edge_length=2.5, pattern=pattern))
+            req = urllib.request.Request(base + "/solve", data=body.encode(),
+                                         headers={"Content-Type": "application/json"})
+            with urllib.request.urlopen(req, timeout=120) as r:
+                return outputs(json.loads(r.read()))
+
+        with ThreadPoolExecutor(2) as pool:
+            answers = list(pool.map(post, ["m1", "m4"]))
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+        log.close()
+    for pattern, out in zip(["m1", "m4"], answers):
+        with sg.Surface.example("patch") as s:
+            check_against(out, sg.generate(s, edge_length=2.5, pattern=pattern))
