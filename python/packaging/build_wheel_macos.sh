@@ -61,7 +61,8 @@ install_name_tool -id "@loader_path/libspringgrid.dylib" "$universal"
 info="$(lipo -info "$universal")"
 [[ "$info" == *x86_64* && "$info" == *arm64* ]] || die "lipo output is not universal: $info"
 # every dependency must be the system's (libSystem, libiconv, ...): nothing to bundle
-foreign="$(otool -L "$universal" | tail -n +2 | awk '{print $1}' \
+# (otool -L prints a header line per architecture of a fat file; dependencies are tab-indented)
+foreign="$(otool -L "$universal" | grep $'^\t' | awk '{print $1}' \
     | grep -v -e '^/usr/lib/' -e '^/System/' -e '^@loader_path/libspringgrid.dylib$' || true)"
 [ -z "$foreign" ] || die "libspringgrid.dylib depends on non-system libraries: $foreign"
 if [ "$dylib_only" = 1 ]; then
