@@ -79,6 +79,11 @@ repo=$PWD
     "$repo/$venv/bin/python" - source "$repo" <"$repo/python/tests/wheel_check.py") >"$tmp/source.json"
 diff "$tmp/source.json" "$tmp/wheel.json" \
     || { echo "the installed wheel's grids differ from target/release's"; exit 1; }
+# the README's example, as a user would run it against the installed wheel (no rhino3dm there)
+(cd "$tmp/elsewhere" && env -u SPRINGGRID_LIB -u LD_LIBRARY_PATH -u PYTHONPATH \
+    "$tmp/venv/bin/python" "$repo/python/examples/generate_patch.py" "$tmp/elsewhere/patch.3dm") \
+    | tee "$tmp/example.txt"
+grep -q "mean q" "$tmp/example.txt" || { echo "generate_patch.py printed no quality"; exit 1; }
 echo "wheel ok: $(basename "$wheel") installs and gives target/release's grids bit for bit"
 
 echo "Python tests passed"
