@@ -20,14 +20,13 @@ from concurrent.futures import ThreadPoolExecutor
 
 
 def request(example, edge_length, pattern):
-    """The /solve body Hops sends for these inputs (the Mesh input left unconnected)."""
+    """The /solve body Hops sends to the component /generate_example for these inputs."""
     def item(type_name, value):
         return {"{0}": [{"type": type_name, "data": json.dumps(value)}]}
 
     return {
-        "pointer": "generate",
+        "pointer": "generate_example",
         "values": [
-            {"ParamName": "Mesh", "InnerTree": {}},
             {"ParamName": "Example", "InnerTree": item("System.String", example)},
             {"ParamName": "EdgeLength", "InnerTree": item("System.Double", edge_length)},
             {"ParamName": "Pattern", "InnerTree": item("System.String", pattern)},

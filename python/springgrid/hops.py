@@ -1,21 +1,27 @@
 """A Hops endpoint: Grasshopper's Hops component (or Rhino.Compute) calls `generate` over HTTP.
 
     pip install 'springgrid[hops]'           # ghhops-server, rhino3dm, flask
-    python -m springgrid.hops --port 5000    # then, in Grasshopper: Hops, path
-                                             # http://127.0.0.1:5000/generate
+    python -m springgrid.hops --port 5000    # then, in Grasshopper: a Hops component with
+                                             # path http://127.0.0.1:5000/generate
     python -m springgrid.hops --processes 4  # 4 requests at once (a parallel sweep)
 
-The component `generate` takes a mesh (one or two boundary loops; quads are split) or, with
-no mesh, the name of a built-in example; an edge length (0: the example's default, or for a
-mesh the library's default counts n = m); and a pattern ("m1".."m4", empty: the library's
-default). It returns the nodes (points), the grid edges (lines), the cells (one mesh of
-triangles and quads), q per cell, the mean q and delta and a text report. A library error
+Two components, the same outputs:
+- `/generate`: a Mesh (one or two boundary loops; quads are split), an EdgeLength (0: the
+  library's default counts n = m) and a Pattern ("m1".."m4"; empty: the library's default);
+- `/generate_example`: the same with the name of a built-in Example instead of the mesh
+  (EdgeLength 0: the example's own default edge length).
+(Two, not one with an optional mesh: Hops makes every input it creates required, so
+Grasshopper would not solve a component whose Mesh input is left empty.)
+Outputs: the nodes (points), the grid edges (lines), the cells (one mesh of triangles and
+quads), q per cell, the mean q and delta, and a one-line report. A library error
 (`InvalidGeometry`, `InvalidArgument`, ...) comes back as the Hops component's error message.
 
 The server is McNeel's ghhops-server on Flask: GET /generate describes the component, POST
 /solve (what Hops sends, the Resthopper schema with `"pointer": "generate"`) or POST /generate
 solves it. `--host 0.0.0.0` serves other machines (there is no authentication: keep it on a
-trusted network, or behind Rhino.Compute's own front end).
+trusted network, or behind Rhino.Compute's own front end). A mesh from Grasshopper arrives
+with single-precision vertices (as Rhino keeps them unless double precision is on); the grid
+is generated on those.
 """
 
 from __future__ import annotations
@@ -35,8 +41,9 @@ from .pipeline import generate as _generate
 from .rhino import grid_mesh, surface_from_mesh, unique_edges
 from .surface import Surface, example_info
 
-#: The component's URI (the Hops path is http://HOST:PORT/generate).
+#: The components' URIs (the Hops paths are http://HOST:PORT/generate and .../generate_example).
 URI = "/generate"
+EXAMPLE_URI = "/generate_example"
 
 
 class _Optional:
@@ -66,16 +73,26 @@ class _NumberIn(_Optional, hs.HopsNumber):
     missing = 0.0
 
 
-INPUTS = [
-    _MeshIn("Mesh", "M", "The surface: a mesh with one boundary loop (a patch) or two (a "
-            "ring). Leave empty to use Example.", optional=True),
-    _TextIn("Example", "E", "A built-in example used when Mesh is empty: "
-            + ", ".join(_lib.EXAMPLES), optional=True),
-    _NumberIn("EdgeLength", "L", "Target mean edge length, model units (0: the example's "
-              "default; for a mesh, the library's default counts)", optional=True),
-    _TextIn("Pattern", "P", "Connection pattern m1, m2, m3 or m4 (empty: the library's "
-            "default)", optional=True),
-]
+def _options():
+    return [
+        _NumberIn("EdgeLength", "L", "Target mean edge length, model units (0: the default: "
+                  "the example's own, or the library's counts for a mesh)", optional=True),
+        _TextIn("Pattern", "P", "Connection pattern m1, m2, m3 or m4 (empty: the library's "
+                "default)", optional=True),
+    ]
+
+
+def mesh_inputs():
+    """The inputs of /generate: Mesh, EdgeLength, Pattern."""
+    return [_MeshIn("Mesh", "M", "The surface: a mesh with one boundary loop (a patch) or "
+                    "two (a ring)")] + _options()
+
+
+def example_inputs():
+    """The inputs of /generate_example: Example, EdgeLength, Pattern."""
+    return [_TextIn("Example", "E", "A built-in example: " + ", ".join(_lib.EXAMPLES),
+                    optional=True)] + _options()
+
 
 OUTPUTS = [
     hs.HopsPoint("Nodes", "N", "The grid nodes", hs.HopsParamAccess.LIST),
@@ -90,7 +107,8 @@ OUTPUTS = [
 
 
 def solve(mesh=None, example="", edge_length=0.0, pattern=""):
-    """The component's body: the GridResult of `springgrid.generate` for the Hops inputs."""
+    """The components' body: the GridResult of `springgrid.generate` on `mesh` (a
+    rhino3dm.Mesh) or, when it is None, on the built-in `example`."""
     kwargs = {}
     if pattern:
         kwargs["pattern"] = pattern
@@ -146,36 +164,41 @@ def _fmt(v):
 
 
 def create_app():
-    """A Flask app serving the `generate` component through ghhops-server; returns (app, hops)."""
+    """A Flask app serving both components through ghhops-server; returns (app, hops)."""
     app = Flask(__name__)
     hops = hs.Hops(app)
+    common = dict(category="SpringGrid", subcategory="Hops", outputs=OUTPUTS)
 
-    @hops.component(
-        URI,
-        name="SpringGrid",
-        nickname="SpringGrid",
-        description="Regular, fluent grid on a surface mesh (springgrid.generate)",
-        category="SpringGrid",
-        subcategory="Hops",
-        inputs=INPUTS,
-        outputs=OUTPUTS,
-    )
-    def generate(mesh, example="patch", edge_length=0.0, pattern=""):
-        # the defaults become the Hops inputs' defaults (ghhops-server reads the signature)
-        result = solve(mesh, example, edge_length, pattern)
-        try:
-            return outputs(result)
-        finally:
-            result.close()
+    # the functions' defaults become the Hops inputs' defaults (ghhops-server reads them)
+    @hops.component(URI, name="SpringGrid", nickname="SpringGrid",
+                    description="Regular, fluent grid on a surface mesh (springgrid.generate)",
+                    inputs=mesh_inputs(), **common)
+    def generate(mesh, edge_length=0.0, pattern=""):
+        if mesh is None:
+            raise ValueError("Mesh is empty: connect a mesh, or use " + EXAMPLE_URI)
+        return _answer(solve(mesh, "", edge_length, pattern))
+
+    @hops.component(EXAMPLE_URI, name="SpringGridExample", nickname="SpringGridEx",
+                    description="Regular, fluent grid on a built-in example surface "
+                    "(springgrid.generate)", inputs=example_inputs(), **common)
+    def generate_example(example="patch", edge_length=0.0, pattern=""):
+        return _answer(solve(None, example, edge_length, pattern))
 
     return app, hops
+
+
+def _answer(result):
+    try:
+        return outputs(result)
+    finally:
+        result.close()
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(
         prog="python -m springgrid.hops",
         description="Serve springgrid.generate to Grasshopper's Hops component "
-        "(path http://HOST:PORT/generate)",
+        "(paths http://HOST:PORT/generate and http://HOST:PORT/generate_example)",
     )
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (0.0.0.0: every interface; default %(default)s)")

@@ -1,11 +1,11 @@
 """The Hops endpoint (springgrid.hops): requests as Grasshopper's Hops component sends them.
 
-Hops first GETs the component's path (http://HOST:PORT/generate) for its inputs and outputs,
-then POSTs the Resthopper schema to http://HOST:PORT/solve with `"pointer": "generate"` and one
-data tree per input: `{"ParamName", "InnerTree": {"{0}": [{"type", "data"}]}}`, each `data`
-the JSON of the value (a number "2.4", a string "\\"m4\\"", a mesh its
-CommonObject.ToJSON dictionary), an unconnected input an empty tree. The answers are checked
-against `springgrid.generate` called directly on the same surface and options.
+Hops first GETs the component's path (http://HOST:PORT/generate or .../generate_example) for
+its inputs and outputs, then POSTs the Resthopper schema to http://HOST:PORT/solve with
+`"pointer": "generate"` (the path's last segment) and one data tree per input:
+`{"ParamName", "InnerTree": {"{0}": [{"type", "data"}]}}`, each `data` the JSON of the value
+(a number "2.4", a string "\\"m4\\"", a mesh its CommonObject.ToJSON dictionary). The answers
+are checked against `springgrid.generate` called directly on the same surface and options.
 
 tests/run.sh installs ghhops-server and flask and sets SPRINGGRID_REQUIRE_HOPS=1, so there a
 missing package fails instead of skipping.
@@ -45,10 +45,12 @@ def tree(type_name=None, value=None, data=None):
 
 
 def hops_request(mesh=None, example=None, edge_length=None, pattern=None):
-    """The body Hops posts to /solve (Resthopper.IO.Schema as serialized by Hops)."""
+    """The body Hops posts to /solve (Resthopper.IO.Schema as serialized by Hops): for the
+    component /generate_example when `example` is given, else for /generate."""
+    first = (("Example", tree("System.String", example)) if example is not None else
+             ("Mesh", tree("Rhino.Geometry.Mesh", data=json.dumps(mesh.Encode())) if mesh else {}))
     values = [
-        ("Mesh", tree("Rhino.Geometry.Mesh", data=json.dumps(mesh.Encode())) if mesh else {}),
-        ("Example", tree("System.String", example) if example is not None else {}),
+        first,
         ("EdgeLength", tree("System.Double", edge_length) if edge_length is not None else {}),
         ("Pattern", tree("System.String", pattern) if pattern is not None else {}),
     ]
@@ -59,7 +61,7 @@ def hops_request(mesh=None, example=None, edge_length=None, pattern=None):
         "dataVersion": 8,
         "algo": None,
         "filename": None,
-        "pointer": "generate",
+        "pointer": "generate_example" if example is not None else "generate",
         "cacheSolve": False,
         "values": [{"ParamName": n, "InnerTree": t} for n, t in values],
     }
@@ -107,19 +109,29 @@ def check_against(out, expected):
     assert f"pattern {expected.report.pattern}" in report
 
 
-def test_component_description(client):
+OUTPUT_SCHEMA = [("Nodes", "Point"), ("Edges", "Line"), ("Cells", "Mesh"), ("CellQ", "Number"),
+                 ("QMean", "Number"), ("DeltaMean", "Number"), ("Report", "Text")]
+
+
+def test_component_descriptions(client):
+    # what Hops reads to build its inputs and outputs; every input has AtLeast 1 (Hops makes
+    # them all required), and Number/Text inputs carry defaults so Hops always sends them
     r = client.get("/generate")
     assert r.status_code == 200
     d = json.loads(r.data)
     assert d["Uri"] == "/generate"
-    assert [(i["Name"], i["ParamType"], i["AtMost"]) for i in d["Inputs"]] == [
-        ("Mesh", "Mesh", 1), ("Example", "Text", 1), ("EdgeLength", "Number", 1),
-        ("Pattern", "Text", 1)]
-    assert [(o["Name"], o["ParamType"]) for o in d["Outputs"]] == [
-        ("Nodes", "Point"), ("Edges", "Line"), ("Cells", "Mesh"), ("CellQ", "Number"),
-        ("QMean", "Number"), ("DeltaMean", "Number"), ("Report", "Text")]
-    example = [i for i in d["Inputs"] if i["Name"] == "Example"][0]
-    assert example["Default"] == "patch"
+    assert [(i["Name"], i["ParamType"], i["AtLeast"], i["AtMost"]) for i in d["Inputs"]] == [
+        ("Mesh", "Mesh", 1, 1), ("EdgeLength", "Number", 1, 1), ("Pattern", "Text", 1, 1)]
+    assert [i.get("Default") for i in d["Inputs"]] == [None, 0.0, ""]
+    assert [(o["Name"], o["ParamType"]) for o in d["Outputs"]] == OUTPUT_SCHEMA
+    d = json.loads(client.get("/generate_example").data)
+    assert d["Uri"] == "/generate_example"
+    assert [(i["Name"], i["ParamType"], i.get("Default")) for i in d["Inputs"]] == [
+        ("Example", "Text", "patch"), ("EdgeLength", "Number", 0.0), ("Pattern", "Text", "")]
+    assert [(o["Name"], o["ParamType"]) for o in d["Outputs"]] == OUTPUT_SCHEMA
+    # GET / lists both components
+    listed = json.loads(client.get("/").data)
+    assert [c["Uri"] for c in listed] == ["/generate", "/generate_example"]
 
 
 def test_solve_an_example_as_hops_sends_it(client):
@@ -144,7 +156,7 @@ def test_solve_a_mesh(client):
         for t in triangles:
             mesh.Faces.AddFace(*(int(i) for i in t))
         edge = 2.0 * sg.example_info("waist").default_edge_length
-        body = hops_request(mesh=mesh, example="", edge_length=edge, pattern="m1")
+        body = hops_request(mesh=mesh, edge_length=edge, pattern="m1")
     r = client.post("/solve", data=json.dumps(body))
     assert r.status_code == 200, r.data
     # a rhino3dm (and a Rhino) mesh keeps single-precision vertices: the server grids those
@@ -157,8 +169,8 @@ def test_solve_a_mesh(client):
     assert expected.report.pattern == "m1"
 
 
-def test_a_ring_with_unconnected_inputs(client):
-    # Example given, everything else unconnected (empty trees): the example's defaults
+def test_a_ring_with_empty_options(client):
+    # Example given, the options as empty trees (a client that sends no data): the defaults
     r = client.post("/solve", data=json.dumps(hops_request(example="sunvalley")))
     assert r.status_code == 200, r.data
     with sg.Surface.example("sunvalley") as s:
@@ -175,6 +187,21 @@ def test_library_error_is_the_components_error(client):
     assert errors and "m9" in errors[0]
     r = client.post("/solve", data=json.dumps(hops_request(example="no-such-example")))
     assert r.status_code != 200 and "no-such-example" in json.loads(r.data)["errors"][0]
+    # /generate with an empty Mesh tree says what to do
+    r = client.post("/solve", data=json.dumps(hops_request(edge_length=2.0)))
+    assert r.status_code != 200 and "generate_example" in json.loads(r.data)["errors"][0]
+
+
+def test_a_bad_mesh_is_the_components_error(client):
+    # a closed mesh (a tetrahedron) is not a patch or a ring: InvalidGeometry's message
+    mesh = rhino3dm.Mesh()
+    for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]:
+        mesh.Vertices.Add(*p)
+    for f in [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]:
+        mesh.Faces.AddFace(*f)
+    r = client.post("/solve", data=json.dumps(hops_request(mesh=mesh, edge_length=0.5)))
+    assert r.status_code != 200
+    assert "SG_INVALID_GEOMETRY" in json.loads(r.data)["errors"][0]
 
 
 def test_over_http_on_localhost():
@@ -187,9 +214,9 @@ def test_over_http_on_localhost():
     thread.start()
     base = f"http://127.0.0.1:{server.port}"
     try:
-        with urllib.request.urlopen(base + "/generate", timeout=30) as r:
+        with urllib.request.urlopen(base + "/generate_example", timeout=30) as r:
             assert "json" in r.headers["Content-Type"]
-            assert json.loads(r.read())["Name"] == "SpringGrid"
+            assert json.loads(r.read())["Name"] == "SpringGridExample"
         bodies = [hops_request(example="patch", edge_length=e, pattern="m4")
                   for e in (2.0, 3.0)]
         answers = []
@@ -255,8 +282,8 @@ def test_command_line_server_in_processes(tmp_path):
         deadline = time.monotonic() + 60
         while True:
             try:
-                with urllib.request.urlopen(base + "/generate", timeout=5) as r:
-                    assert json.loads(r.read())["Uri"] == "/generate"
+                with urllib.request.urlopen(base + "/generate_example", timeout=5) as r:
+                    assert json.loads(r.read())["Uri"] == "/generate_example"
                 break
             except (urllib.error.URLError, ConnectionError):
                 assert server.poll() is None, (tmp_path / "server.log").read_text()
