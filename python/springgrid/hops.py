@@ -47,8 +47,9 @@ EXAMPLE_URI = "/generate_example"
 
 
 class _Optional:
-    """A Hops input that may arrive empty (Hops sends an unconnected input with an empty
-    tree, which ghhops-server's own parameters cannot read): then it is `missing`."""
+    """A Hops input whose tree may arrive empty (a client that sends no data for it, which
+    ghhops-server's own parameters cannot read; Hops itself always sends data, its inputs
+    being required with defaults): then it is `missing`. Also skips their pprint of the data."""
 
     missing = None
 
@@ -117,9 +118,9 @@ def solve(mesh=None, example="", edge_length=0.0, pattern=""):
     else:
         name = example or "patch"
         surface = Surface.example(name)
-        if not edge_length or edge_length <= 0:
+        if not edge_length:
             edge_length = example_info(name).default_edge_length
-    if edge_length and edge_length > 0:
+    if edge_length:  # 0: the default; a negative length is the library's InvalidArgument
         kwargs["edge_length"] = float(edge_length)
     with surface:
         return _generate(surface, **kwargs)

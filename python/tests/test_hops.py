@@ -187,6 +187,8 @@ def test_library_error_is_the_components_error(client):
     assert errors and "m9" in errors[0]
     r = client.post("/solve", data=json.dumps(hops_request(example="no-such-example")))
     assert r.status_code != 200 and "no-such-example" in json.loads(r.data)["errors"][0]
+    r = client.post("/solve", data=json.dumps(hops_request(example="patch", edge_length=-1.0)))
+    assert r.status_code != 200 and "SG_INVALID_ARGUMENT" in json.loads(r.data)["errors"][0]
     # /generate with an empty Mesh tree says what to do
     r = client.post("/solve", data=json.dumps(hops_request(edge_length=2.0)))
     assert r.status_code != 200 and "generate_example" in json.loads(r.data)["errors"][0]
