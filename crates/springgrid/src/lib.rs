@@ -31,6 +31,7 @@ mod options;
 mod pipeline;
 mod plane;
 mod progress;
+mod schedule;
 mod stage;
 mod warnings;
 
@@ -56,3 +57,4 @@ pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair, Line
 pub use springgrid_lscm::{self as lscm, LscmOptions};
 pub use springgrid_quality::{self as quality, QualityReport};
 pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};
+pub use springgrid_schedule::{self as scheduling, Schedule, ScheduleError, ScheduleOptions};
