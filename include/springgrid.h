@@ -278,6 +278,38 @@
 #define SG_EXAMPLE_MAX_RESOLUTION 2000
 
 /**
+ * A saddle roof narrowing 1:3 (`saddle`).
+ */
+#define SG_EXAMPLE_SADDLE 5
+
+/**
+ * A vault tapering 1:4 (`taper`).
+ */
+#define SG_EXAMPLE_TAPER 6
+
+/**
+ * The patch with an elliptic hole (paper 7.3): its surface is the patch's, its hole comes
+ * from `sg_example_trim_points` (`patch-hole`).
+ */
+#define SG_EXAMPLE_PATCH_HOLE 7
+
+/**
+ * The patch cut to a lobed outline (paper 7.4; `patch-outline`): a trim of kind
+ * `SG_TRIM_OUTLINE`.
+ */
+#define SG_EXAMPLE_PATCH_OUTLINE 8
+
+/**
+ * The Sun Valley ring with two openings (paper Fig. 33; `sunvalley-trimmed`).
+ */
+#define SG_EXAMPLE_SUNVALLEY_TRIMMED 9
+
+/**
+ * Number of built-in examples: they are numbered 0 to `SG_EXAMPLE_COUNT - 1`.
+ */
+#define SG_EXAMPLE_COUNT 10
+
+/**
  * The result of every fallible call. The numbers are fixed: new codes are only ever added.
  */
 typedef enum {
@@ -1594,7 +1626,8 @@ sg_status sg_surface_new(const double *positions,
 
 /**
  * Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST`, the ring
- * `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`) meshed into
+ * `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`, and the others
+ * numbered below `SG_EXAMPLE_COUNT`; a trimmed one gives its untrimmed surface) meshed into
  * `2 nu nv` triangles (the three-sided one: `nu²`); `nu` or `nv` of 0 takes the example's default resolution. The caller
  * frees `*out` with `sg_surface_free`.
  *
@@ -1668,6 +1701,72 @@ sg_status sg_surface_patch_corners(const sg_surface *surface,
  * from it stay valid (they own their data).
  */
 void sg_surface_free(sg_surface *surface);
+
+/**
+ * Number of built-in examples (`SG_EXAMPLE_COUNT`): they are numbered 0 to this minus 1.
+ * Never fails.
+ */
+uint32_t sg_example_count(void);
+
+/**
+ * The name of example `example` as a static NUL-terminated string ("patch", "sunvalley",
+ * ..., the command line's `--example` names), or "" for a number that is not an example.
+ * Never NULL; not to be freed.
+ */
+const char *sg_example_name(uint32_t example);
+
+/**
+ * Writes the number of the example named `name` (a NUL-terminated string such as
+ * "sunvalley", as `sg_example_name` gives them) into `*out`.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `name` or `out`; `SG_INVALID_ARGUMENT` for a name
+ * that is not an example (the message lists them all). On error `*out` is not touched.
+ */
+sg_status sg_example_from_name(const char *name, uint32_t *out);
+
+/**
+ * Writes the options a run on the example takes by default into `*out`: the defaults of
+ * `sg_generate_options_default()` with the example's edge length (`SG_SIZE_EDGE_LENGTH`),
+ * pattern, topology and, for a four-sided example, its corners on the mesh
+ * `sg_example_surface(example, nu, nv)` gives (0 for the default resolution). This is what
+ * the command line's `springgrid generate --example NAME` runs: with the surface of
+ * `sg_example_surface` and the trims of `sg_example_trim_points` (through
+ * `sg_generate_with`), the grid is the same, bit for bit.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `out`; `SG_INVALID_ARGUMENT` for an unknown example
+ * or a resolution above `SG_EXAMPLE_MAX_RESOLUTION`. On error `*out` is not touched.
+ */
+sg_status sg_example_generate_options(uint32_t example,
+                                      size_t nu,
+                                      size_t nv,
+                                      sg_generate_options *out);
+
+/**
+ * Copies the example's trim loops' points out, `x y z` per point, loop after loop, on the
+ * untrimmed surface of `sg_example_surface` (two-call pattern: `len` counts doubles; a NULL
+ * `buf` only writes `*needed`; a shorter `buf` gets `SG_BUFFER_TOO_SMALL` and is not
+ * written). An untrimmed example has none (`*needed` = 0). With `sg_example_trim_loop_sizes`
+ * and `sg_example_trim_kinds` they fill `sg_grid_inputs`.
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `needed`; `SG_INVALID_ARGUMENT` for an unknown example.
+ */
+sg_status sg_example_trim_points(uint32_t example, double *buf, size_t len, size_t *needed);
+
+/**
+ * Copies the number of points of each of the example's trim loops out, one `uint32_t` per
+ * loop (two-call pattern; `len` counts loops).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `needed`; `SG_INVALID_ARGUMENT` for an unknown example.
+ */
+sg_status sg_example_trim_loop_sizes(uint32_t example, uint32_t *buf, size_t len, size_t *needed);
+
+/**
+ * Copies the kind of each of the example's trim loops out, `SG_TRIM_HOLE` or
+ * `SG_TRIM_OUTLINE` per loop (two-call pattern; `len` counts loops).
+ *
+ * Returns `SG_NULL_POINTER` for a NULL `needed`; `SG_INVALID_ARGUMENT` for an unknown example.
+ */
+sg_status sg_example_trim_kinds(uint32_t example, uint32_t *buf, size_t len, size_t *needed);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -3,7 +3,8 @@
 //!
 //! The conventions (naming, statuses, ownership, the two-call pattern, errors, threads,
 //! callbacks) are written once, in the top README ("The C ABI"). Each file wraps one stage:
-//! `surface.rs` (meshes and built-in examples), `lscm.rs`, `initial.rs`, `relax.rs`,
+//! `surface.rs` (meshes and built-in examples), `example.rs` (the examples' own options and
+//! trims), `lscm.rs`, `initial.rs`, `relax.rs`,
 //! `connect.rs`, `quality.rs`, `generate.rs` (the whole pipeline), over `grid.rs` (the grid
 //! handle) and `options.rs` (the `#[repr(C)]` options). `boundary.rs` is the panic boundary
 //! and the last error; `ptr.rs` is every check of the caller's pointers.
@@ -30,6 +31,8 @@ mod quality;
 mod relax;
 mod stage_errors;
 mod surface;
+// After the others: its items come last in the header.
+mod example;
 #[cfg(test)]
 mod tests;
 
@@ -38,6 +41,7 @@ use std::ffi::c_char;
 use boundary::{Error, SG_OK, ffi_boundary, sg_status};
 
 pub use connect::*;
+pub use example::*;
 pub use filter::*;
 pub use generate::*;
 pub use grid::*;

@@ -717,7 +717,7 @@ impl sg_generate_options {
         })
     }
 
-    fn from_rust(o: &GridOptions) -> Self {
+    pub(crate) fn from_rust(o: &GridOptions) -> Self {
         let (size, n, m, edge_length) = match o.size {
             GridSize::Counts { n, m } => (SG_SIZE_COUNTS, n, m, 0.0),
             GridSize::EdgeLength(l) => (

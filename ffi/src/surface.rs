@@ -62,22 +62,10 @@ pub struct sg_example_info {
     pub corners: [u32; 4],
 }
 
-pub(crate) fn example_from(v: u32) -> Result<Example> {
-    match v {
-        SG_EXAMPLE_PATCH => Ok(Example::Patch),
-        SG_EXAMPLE_WAIST => Ok(Example::Waist),
-        SG_EXAMPLE_SUNVALLEY => Ok(Example::SunValley),
-        SG_EXAMPLE_SEVEN_SIDED => Ok(Example::SevenSided),
-        SG_EXAMPLE_THREE_SIDED => Ok(Example::ThreeSided),
-        _ => Err(Error::invalid(format!(
-            "example {v} is not SG_EXAMPLE_PATCH (0), SG_EXAMPLE_WAIST (1), SG_EXAMPLE_SUNVALLEY (2), \
-             SG_EXAMPLE_SEVEN_SIDED (3) or SG_EXAMPLE_THREE_SIDED (4)"
-        ))),
-    }
-}
+pub(crate) use crate::example::example_from;
 
 /// `(nu, nv)` with 0 meaning the example's default, each checked against the maximum.
-fn resolution(example: Example, nu: usize, nv: usize) -> Result<(usize, usize)> {
+pub(crate) fn resolution(example: Example, nu: usize, nv: usize) -> Result<(usize, usize)> {
     let (du, dv) = example.default_resolution();
     let (nu, nv) = (if nu == 0 { du } else { nu }, if nv == 0 { dv } else { nv });
     if nu > SG_EXAMPLE_MAX_RESOLUTION || nv > SG_EXAMPLE_MAX_RESOLUTION {
@@ -123,7 +111,8 @@ pub extern "C" fn sg_surface_new(
 }
 
 /// Builds a built-in example surface (`SG_EXAMPLE_PATCH`, `SG_EXAMPLE_WAIST`, the ring
-/// `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`) meshed into
+/// `SG_EXAMPLE_SUNVALLEY`, `SG_EXAMPLE_SEVEN_SIDED`, `SG_EXAMPLE_THREE_SIDED`, and the others
+/// numbered below `SG_EXAMPLE_COUNT`; a trimmed one gives its untrimmed surface) meshed into
 /// `2 nu nv` triangles (the three-sided one: `nu²`); `nu` or `nv` of 0 takes the example's default resolution. The caller
 /// frees `*out` with `sg_surface_free`.
 ///

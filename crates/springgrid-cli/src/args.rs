@@ -93,8 +93,9 @@ pub struct GenerateArgs {
     pub input: Option<PathBuf>,
     #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help("Built-in example used when no INPUT is given"))]
     pub example: Example,
-    /// Patch, ring or three-sided; auto takes two boundary loops as a ring, one with three
-    /// corners as three-sided, else a patch.
+    /// Patch, ring or three-sided; auto takes a built-in example's own topology, and for an
+    /// input file two boundary loops as a ring, one with three corners as three-sided, else a
+    /// patch.
     #[arg(long, value_enum, default_value = "auto")]
     pub topology: TopologyArg,
     /// Holes to cut: closed polylines on the untrimmed surface, as OBJ `l` elements or JSON
@@ -116,9 +117,10 @@ pub struct GenerateArgs {
     #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_RING_GRID_EDGE,
           value_parser = non_negative)]
     pub ring_grid_edge: f64,
-    /// Node-connection pattern: m1, m2 quads; m3, m4 triangles.
-    #[arg(long, value_enum, default_value = "m4")]
-    pub pattern: PatternArg,
+    /// Node-connection pattern: m1, m2 quads; m3, m4 triangles [default: the example's, m4;
+    /// for an input file the library's, m4].
+    #[arg(long, value_enum)]
+    pub pattern: Option<PatternArg>,
     /// Interior lines between the divided pair of sides (with --m).
     #[arg(long, requires = "m", conflicts_with = "edge_length", value_parser = count)]
     pub n: Option<usize>,

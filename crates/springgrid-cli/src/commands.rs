@@ -241,31 +241,36 @@ fn coefficients(s: &SpringArgs) -> SpringCoefficients {
     }
 }
 
-/// Mesh and default edge length of the input: a file, or the example.
+/// Mesh, name and default options of the input: a file (the library defaults with the edge
+/// length for about [`DEFAULT_NODES`] nodes), or the example (its own defaults,
+/// [`Example::grid_options`], as every binding takes them).
 fn load(
     input: Option<&std::path::Path>,
     example: Example,
     limits: &ReadLimits,
-) -> Result<(SurfaceMesh, String, f64, Option<CornerSpec>), String> {
+) -> Result<(SurfaceMesh, String, GridOptions), String> {
     match input {
         Some(path) => {
             let mesh = read_mesh(path, limits)?;
             let l = default_edge_length(&mesh, DEFAULT_NODES)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            Ok((mesh, path.display().to_string(), l, None))
+            let options = GridOptions::DEFAULT.with_size(GridSize::EdgeLength(l));
+            Ok((mesh, path.display().to_string(), options))
         }
         None => Ok((
             example.default_mesh(),
             format!("example:{}", example.name()),
-            example.default_edge_length(),
-            example.default_corners().map(CornerSpec::Vertices),
+            example.grid_options(),
         )),
     }
 }
 
 fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
-    let (mesh, name, default_l, example_corners) =
-        load(a.input.as_deref(), a.example, &a.input_limits.limits())?;
+    let (mesh, name, defaults) = load(a.input.as_deref(), a.example, &a.input_limits.limits())?;
+    let default_l = match defaults.size {
+        GridSize::EdgeLength(l) => l,
+        GridSize::Counts { .. } => unreachable!("the defaults of an input ask for an edge length"),
+    };
     let origin = match (a.n, a.edge_length) {
         (Some(_), _) => LengthOrigin::Counts,
         (None, Some(l)) => LengthOrigin::Given(l),
@@ -276,16 +281,16 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     let size = match (a.n, a.m, a.edge_length) {
         (Some(n), Some(m), _) => GridSize::Counts { n, m },
         (_, _, Some(l)) => GridSize::EdgeLength(l),
-        _ => GridSize::EdgeLength(default_l),
+        _ => defaults.size,
     };
-    let corners = match (parse_corners(&a.corners)?, example_corners, &a.sides) {
-        (_, _, Some(sides)) => parse_sides(sides)?,
-        (CornerSpec::Auto, Some(c), None) => c,
-        (c, _, None) => c,
+    let corners = match (parse_corners(&a.corners)?, &a.sides) {
+        (_, Some(sides)) => parse_sides(sides)?,
+        (CornerSpec::Auto, None) => defaults.corners,
+        (c, None) => c,
     };
-    let mut options = GridOptions::DEFAULT
+    let mut options = defaults
         .with_size(size)
-        .with_pattern(a.pattern.into())
+        .with_pattern(a.pattern.map_or(defaults.pattern, Pattern::from))
         .with_corners(corners)
         .with_coefficients(coefficients(&a.springs))
         .with_max_nodes(a.max_nodes);
@@ -302,13 +307,15 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         options.node_adjustment.strict = Strictness::NONE;
         options.relaxation.strict = Strictness::NONE;
     }
-    options.topology = a.topology.into();
+    if a.topology != crate::args::TopologyArg::Auto {
+        options.topology = a.topology.into();
+    }
     options.ring_grid_edge = a.ring_grid_edge;
     options.filter.cut_corners = !a.keep_trim_corners;
-    let mut inputs = GridInputs::default();
-    if a.input.is_none() {
-        inputs.trims = a.example.trims();
-    }
+    let mut inputs = match a.input {
+        Some(_) => GridInputs::default(),
+        None => a.example.grid_inputs(),
+    };
     if let Some(p) = &a.trims {
         inputs
             .trims

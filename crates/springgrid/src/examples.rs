@@ -7,8 +7,10 @@ use serde::{Deserialize, Serialize};
 use springgrid_connect::{ConnectOptions, Pattern, connect};
 use springgrid_geometry::{DVec3, Grid, NodeMatrix, SurfaceMesh};
 
-use crate::inputs::Trim;
+use crate::inputs::{GridInputs, Trim};
+use crate::options::{GridOptions, GridSize, Topology};
 use springgrid_filter::TrimKind;
+use springgrid_geometry::CornerSpec;
 
 /// A built-in example surface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -172,6 +174,41 @@ impl Example {
             Example::PatchHole | Example::PatchOutline | Example::SevenSided => 1.2,
             Example::ThreeSided => 1.5,
             Example::Saddle | Example::Taper => 2.5,
+        }
+    }
+
+    /// The example's topology: [`Topology::Ring`] for the Sun Valley and its trimmed
+    /// variant, [`Topology::ThreeSided`] for the dome, [`Topology::Patch`] otherwise.
+    pub fn topology(self) -> Topology {
+        match self {
+            e if e.is_ring() => Topology::Ring,
+            Example::ThreeSided => Topology::ThreeSided,
+            _ => Topology::Patch,
+        }
+    }
+
+    /// The options a run on the example takes when the caller gives none: the library
+    /// defaults ([`GridOptions::DEFAULT`], pattern M4) with the example's
+    /// [`default_edge_length`](Example::default_edge_length), its [`topology`](Example::topology)
+    /// and, for the four-sided ones, the corners of [`Example::default_mesh`]. Every front end
+    /// (the command line, the C ABI's `sg_example_generate_options`, and through it C#, Python
+    /// and Grasshopper) starts from these, so the same call gives the same grid.
+    pub fn grid_options(self) -> GridOptions {
+        let mut options =
+            GridOptions::DEFAULT.with_size(GridSize::EdgeLength(self.default_edge_length()));
+        if let Some(c) = self.default_corners() {
+            options = options.with_corners(CornerSpec::Vertices(c));
+        }
+        options.topology = self.topology();
+        options
+    }
+
+    /// What a run on the example takes besides the surface: its [`trims`](Example::trims)
+    /// (none for the untrimmed examples), no anchors, the default tolerance.
+    pub fn grid_inputs(self) -> GridInputs {
+        GridInputs {
+            trims: self.trims(),
+            ..GridInputs::default()
         }
     }
 
@@ -491,6 +528,29 @@ mod tests {
         assert!((r - 3.0).abs() < 0.05, "saddle {r}");
         let r = width(Example::Taper, 0.0) / width(Example::Taper, 1.0);
         assert!((r - 4.0).abs() < 1e-9, "taper {r}");
+    }
+
+    #[test]
+    fn grid_options_carry_the_example_defaults() {
+        for e in Example::ALL {
+            let o = e.grid_options();
+            assert_eq!(
+                o.size,
+                GridSize::EdgeLength(e.default_edge_length()),
+                "{e:?}"
+            );
+            assert_eq!(o.pattern, GridOptions::DEFAULT.pattern);
+            assert_eq!(o.topology, e.topology());
+            assert_eq!(
+                o.corners,
+                e.default_corners()
+                    .map_or(CornerSpec::Auto, CornerSpec::Vertices)
+            );
+            assert_eq!(e.grid_inputs().trims.len(), e.trim_uv().len());
+            // The topology matches the default mesh's boundary loops.
+            let loops = e.default_mesh().boundary_loops().len();
+            assert_eq!(loops, if o.topology == Topology::Ring { 2 } else { 1 });
+        }
     }
 
     #[test]
