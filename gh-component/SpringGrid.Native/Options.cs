@@ -26,7 +26,13 @@ namespace SpringGrid.Native
 
     /// <summary>The built-in example surfaces (SG_EXAMPLE_*). SunValley is a ring (ABI 2): its
     /// <see cref="ExampleInfo.Corners"/> are all -1.</summary>
-    public enum Example : uint { Patch = 0, Waist = 1, SunValley = 2, SevenSided = 3, ThreeSided = 4 }
+    public enum Example : uint
+    {
+        Patch = 0, Waist = 1, SunValley = 2, SevenSided = 3, ThreeSided = 4,
+        /// <summary>The examples below carry their own defaults and trims (see <see cref="Examples"/>); a
+        /// trimmed one's surface is its untrimmed base.</summary>
+        Saddle = 5, Taper = 6, PatchHole = 7, PatchOutline = 8, SunValleyTrimmed = 9,
+    }
 
     /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: two boundary loops are a
     /// ring, one loop with three corners is three-sided, else a patch.</summary>
@@ -196,7 +202,7 @@ namespace SpringGrid.Native
             return new GenerateOptions(NativeMethods.sg_generate_options_default());
         }
 
-        private GenerateOptions(SgGenerateOptions o)
+        internal GenerateOptions(SgGenerateOptions o)
         {
             Size = (SizeMode)o.size;
             N = (long)o.n.ToUInt64(); M = (long)o.m.ToUInt64();

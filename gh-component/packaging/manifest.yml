@@ -12,7 +12,7 @@ description: >
   initial grid, spring-mass relaxation, node connection (patterns M1-M4), grid size
   control and the quality indexes q and delta. Components Spring Grid, Relax Grid,
   Flatten, Trim Grid and Grid Quality.
-url: "https://example.invalid/springgrid"
+url: "https://github.com/springgrid/springgrid"
 keywords:
   - gridshell
   - grid

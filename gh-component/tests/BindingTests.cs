@@ -51,6 +51,34 @@ internal static class BindingTests
         return failed == 0 ? 0 : 1;
     }
 
+    private static void TestExamplesCarryTheLibrarysDefaults()
+    {
+        Equal(10, Examples.Count, "example count");
+        var names = new List<string>();
+        for (int i = 0; i < Examples.Count; i++)
+        {
+            var e = (Example)i;
+            Equal(e, Examples.FromName(Examples.Name(e)), "name round trip " + i);
+            names.Add(Examples.Name(e));
+        }
+        Equal("", Examples.Name((Example)99), "no name");
+        Fails(Status.InvalidArgument, "sunvalley", () => Examples.FromName("torus"), "unknown name lists the names");
+        Fails(Status.InvalidArgument, null, () => Examples.Options((Example)99), "unknown example");
+        var o = Examples.Options(Example.SunValley);
+        Equal(SizeMode.EdgeLength, o.Size, "sunvalley size");
+        Equal(Topology.Ring, o.Topology, "sunvalley topology");
+        Equal(Surface.GetExampleInfo(Example.SunValley).DefaultEdgeLength, o.EdgeLength, "sunvalley edge length");
+        True(Examples.Inputs(Example.Patch).IsEmpty, "patch has no trims");
+        Equal(TrimKind.Outline, Examples.Inputs(Example.PatchOutline).Trims[0].Kind, "outline kind");
+        // Every example's grid with its own defaults, for scripts/example_grids.py (run.sh).
+        var dump = Environment.GetEnvironmentVariable("SPRINGGRID_EXAMPLE_DUMP");
+        if (dump == null) return;
+        var lines = new List<string>();
+        foreach (var n in names)
+            lines.Add(GridHash.Line(n, Examples.Generate(Examples.FromName(n))));
+        File.WriteAllLines(dump, lines);
+    }
+
     // ---- assertions
 
     private static void True(bool cond, string what)
@@ -308,7 +336,7 @@ internal static class BindingTests
         Throws<ArgumentException>(() => Surface.FromMesh(xyz, tris.Take(4).ToArray()), "triangles not a multiple of 3");
 
         Fails(Status.InvalidArgument, null, () => Surface.FromExample(Example.Patch, 2001, 10), "resolution too high");
-        Fails(Status.InvalidArgument, null, () => Surface.FromExample((Example)7), "unknown example");
+        Fails(Status.InvalidArgument, null, () => Surface.FromExample((Example)99), "unknown example");
         Throws<ArgumentOutOfRangeException>(() => Surface.FromExample(Example.Patch, -1, 2), "negative resolution");
     }
 
@@ -322,7 +350,7 @@ internal static class BindingTests
             SameInts(info.Corners, s.PatchCorners(info.Corners), "the example's corners are the patch corners");
             True(new HashSet<int>(info.Corners).SetEquals(s.PatchCorners()), "and the detected ones");
         }
-        Fails(Status.InvalidArgument, null, () => Surface.GetExampleInfo((Example)9), "unknown example");
+        Fails(Status.InvalidArgument, null, () => Surface.GetExampleInfo((Example)99), "unknown example");
         // The ring has no corners.
         var ring = Surface.GetExampleInfo(Example.SunValley, 40, 10);
         SameInts(new[] { -1, -1, -1, -1 }, ring.Corners, "ring corners");
@@ -333,7 +361,7 @@ internal static class BindingTests
 
     private static void TestLastErrorIsPerThread()
     {
-        Fails(Status.InvalidArgument, null, () => Surface.FromExample((Example)7), "unknown example");
+        Fails(Status.InvalidArgument, null, () => Surface.FromExample((Example)99), "unknown example");
         string mine = Interop.LastErrorMessage();
         var t = new Thread(() =>
         {

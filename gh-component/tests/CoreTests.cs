@@ -42,6 +42,24 @@ internal static class CoreTests
         return failed == 0 ? 0 : 1;
     }
 
+    // ---- built-in examples: the library's own defaults
+
+    private static void TestExampleGridsTakeTheLibrarysDefaults()
+    {
+        var names = ExampleGrids.Names();
+        Equal(Examples.Count, names.Length, "every example named");
+        Equal(Example.SunValley, ExampleGrids.Parse(" SunValley "), "name as a panel gives it");
+        var e = Throws<SpringGridException>(() => ExampleGrids.Parse("torus"), "unknown name");
+        True(e.Message.Contains("three-sided"), "the message lists the names: " + e.Message);
+        var own = ExampleGrids.Generate("saddle");
+        var coarser = ExampleGrids.Generate("saddle", 2 * Examples.Options(Example.Saddle).EdgeLength);
+        True(coarser.NodeCount < own.NodeCount, "a given edge length replaces the example's");
+        // Every example's grid through the plugin's Core, for scripts/example_grids.py (run.sh).
+        var dump = Environment.GetEnvironmentVariable("SPRINGGRID_EXAMPLE_DUMP");
+        if (dump == null) return;
+        File.WriteAllLines(dump, names.Select(n => GridHash.Line(n, ExampleGrids.Generate(n))).ToArray());
+    }
+
     // ---- assertions
 
     private static void True(bool cond, string what)
@@ -566,7 +584,7 @@ internal static class CoreTests
         True(flags(manifest.Replace("name: springgrid", "name: spring grid"), "may only have"), "bad name");
         True(flags(manifest.Replace("name: springgrid", "name: gridder"), "GH_AssemblyInfo name"), "other name");
         True(flags(manifest.Replace("  - springgrid developers\n", ""), "authors must be"), "no authors");
-        True(flags(manifest.Replace("example.invalid", "example.org"), "workspace repository"), "other url");
+        True(flags(manifest.Replace("github.com/springgrid", "example.org/springgrid"), "workspace repository"), "other url");
         True(flags(manifest.Replace("keywords:", "tags:"), "keywords must be"), "no keywords");
         True(flags(manifest.Replace("  - lscm\n", "  - LSCM\n"), "lower-case"), "keyword case");
         True(flags(manifest + "name: again\n", "given twice"), "duplicate key");

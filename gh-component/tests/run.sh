@@ -41,7 +41,7 @@ if [ ! -f "$pyi/Rhino/__init__.pyi" ] || [ ! -f "$pyi/Grasshopper/__init__.pyi" 
         "rhino-stubs-typed==$sdk_stubs_version" "grasshopper-stubs-typed==$sdk_stubs_version"
 fi
 
-cargo build --release --locked --quiet -p springgrid-ffi
+cargo build --release --locked --quiet -p springgrid-ffi -p springgrid-cli
 target=$(cargo metadata --format-version 1 --no-deps --locked \
     | sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
 lib="$target/release"
@@ -53,14 +53,15 @@ csc=(mcs -langversion:7.2 -unsafe- -warnaserror+ -nologo)
 
 echo "--- compile"
 "${csc[@]}" -target:library -out:"$out/SpringGrid.Native.dll" gh-component/SpringGrid.Native/*.cs
-"${csc[@]}" -out:"$out/SpringGrid.Native.Tests.exe" -r:"$out/SpringGrid.Native.dll" gh-component/tests/BindingTests.cs
+"${csc[@]}" -out:"$out/SpringGrid.Native.Tests.exe" -r:"$out/SpringGrid.Native.dll" gh-component/tests/BindingTests.cs \
+    gh-component/tests/GridHash.cs
 gcc -std=c11 -Wall -Wextra -Werror -pedantic -I include gh-component/tests/layout.c -o "$out/layout"
 "$out/layout" > "$out/layout.txt"
 
 version=$(sed -n 's/^#define SPRINGGRID_VERSION "\(.*\)"$/\1/p' include/springgrid.h)
 
 echo "--- BindingTests (library found through LD_LIBRARY_PATH)"
-SPRINGGRID_LAYOUT="$out/layout.txt" SPRINGGRID_CS_DUMP="$out/cs_dump.txt" \
+SPRINGGRID_LAYOUT="$out/layout.txt" SPRINGGRID_CS_DUMP="$out/cs_dump.txt" SPRINGGRID_EXAMPLE_DUMP="$out/csharp_examples.txt" \
     SPRINGGRID_EXPECTED_VERSION="$version" LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
     mono --debug "$out/SpringGrid.Native.Tests.exe"
 
@@ -74,9 +75,12 @@ cp "$lib/libspringgrid.so" gh-component/SpringGrid.Native/SpringGrid.Native.dll.
     mono "$out/SpringGrid.Native.Tests.exe" | tail -n 1)
 echo "--- CoreTests (the plugin's RhinoCommon-free logic)"
 "${csc[@]}" -out:"$out/SpringGrid.Grasshopper.Core.Tests.exe" -r:"$out/SpringGrid.Native.dll" \
-    gh-component/tests/CoreTests.cs gh-component/SpringGrid.Grasshopper/Core/*.cs
-SPRINGGRID_REPO="$PWD" LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+    gh-component/tests/CoreTests.cs gh-component/tests/GridHash.cs gh-component/SpringGrid.Grasshopper/Core/*.cs
+SPRINGGRID_REPO="$PWD" SPRINGGRID_EXAMPLE_DUMP="$out/gh_core_examples.txt" LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
     mono --debug "$out/SpringGrid.Grasshopper.Core.Tests.exe"
+
+echo "--- every example: the C# binding's and the Grasshopper Core's grid is the command line's"
+python3 scripts/example_grids.py check "$out/csharp_examples.txt" "$out/gh_core_examples.txt" --cli "$lib/springgrid"
 
 echo "--- the SDK stand-ins match the typed SDK stubs $sdk_stubs_version"
 python3 gh-component/tests/check_sdk_stubs.py "$pyi" gh-component/sdk-stubs

@@ -1,14 +1,22 @@
 """Generate a grid on the built-in patch, print its quality, and write a .3dm if rhino3dm is
-installed.
+installed: to the file named, else to springgrid_patch.3dm in a springgrid folder of the
+system's temporary directory (never into the current directory).
 
     SPRINGGRID_LIB=target/release/libspringgrid.so python python/examples/generate_patch.py [out.3dm]
 """
 
+import os
 import sys
+import tempfile
 
 import springgrid
 
-out = sys.argv[1] if len(sys.argv) > 1 else "springgrid_patch.3dm"
+if len(sys.argv) > 1:
+    out = sys.argv[1]
+else:
+    folder = os.path.join(tempfile.gettempdir(), "springgrid")
+    os.makedirs(folder, exist_ok=True)
+    out = os.path.join(folder, "springgrid_patch.3dm")
 
 with springgrid.Surface.example("patch") as surface:
     result = springgrid.generate(surface, edge_length=2.4, pattern="m4")

@@ -25,6 +25,7 @@ from .errors import (
     status_name,
 )
 from .grid import Grid, InitialGrid, connect, evaluate, initial_grid
+from .examples import example_defaults, example_names, example_number
 from .filtering import FilterResult, filter_grid
 from .inputs import Anchor, Trim
 from .options import defaults, options_defaults
@@ -54,7 +55,7 @@ __all__ = [
     "ABI_VERSION", "NO_NODE", "LibraryNotFound", "SpringGridError", "NullPointer",
     "InvalidArgument", "InvalidGeometry", "BufferTooSmall", "Cancelled", "Failed", "Panic",
     "ClosedError", "last_error_message", "status_name", "Surface", "Parameterization",
-    "ExampleInfo", "example_info", "flatten", "angle_distortion", "InitialGrid", "initial_grid",
+    "ExampleInfo", "example_info", "example_names", "example_number", "example_defaults", "flatten", "angle_distortion", "InitialGrid", "initial_grid",
     "Grid", "connect", "evaluate", "GridResult", "generate", "relax", "Trim", "Anchor",
     "FilterResult", "filter_grid", "Quality", "Report", "GridWarning",
     "RelaxReport", "defaults", "options_defaults", "library_version", "abi_version", "library_path",

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import ctypes
+import inspect
 from ctypes import byref, c_double, c_size_t, c_uint32, create_string_buffer
 
 from . import _arrays, _lib
 from ._handle import Handle, out_handle
 from ._progress import Progress
 from .errors import check, invalid
+from .examples import keywords_for
 from .grid import Grid
 from .inputs import GridInputs
 from .options import generate_kwargs, relax_kwargs, relax_struct
@@ -86,7 +88,7 @@ def _warnings(lib, p):
     return out
 
 
-def generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
+def _generate(surface, *, pattern, n, m, edge_length, corners, size_control, lines, line_pair,
              phase, rho, lscm_pins, node_adjustment_iterations, topology, ring_grid_edge, sides, k_g,
              k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
              strict_points, max_iterations, tolerance, mass, time_step, solver, remove_at_most,
@@ -146,7 +148,25 @@ def _run(surface, options, inputs, progress):
     return GridResult(out.value)
 
 
-generate.__kwdefaults__ = {**generate_kwargs(), "progress": None}
+_generate.__kwdefaults__ = {**generate_kwargs(), "progress": None}
+
+
+def generate(surface, **keywords):
+    example = getattr(surface, "_example", None)
+    if example is not None:
+        keywords = {**keywords_for(example, set(keywords)), **keywords}
+    return _generate(surface, **keywords)
+
+
+generate.__signature__ = inspect.signature(_generate)
+generate.__doc__ = _generate.__doc__.replace(
+    "\n    Every keyword's default is the library's", """
+    On a built-in example's surface (`Surface.example(name)`) the size, `pattern`, `topology`,
+    `corners` and `trims` not given are the example's own (`example_defaults(name)`, from the
+    library), so `generate(Surface.example(name))` is the command line's `springgrid generate
+    --example name`, bit for bit.
+
+    Every other keyword's default is the library's""", 1)
 
 
 def _curves(curves):

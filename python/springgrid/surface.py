@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from . import _arrays, _lib
 from ._handle import Handle, out_handle
 from .errors import check, invalid
+from .examples import example_number
 from .options import corners_struct, enum, lscm_struct
 
 
@@ -30,11 +31,11 @@ def _resolution(v, what):
 
 
 def example_info(name="patch", nu=None, nv=None):
-    """`sg_example_get_info` of the built-in example `name` ("patch", "waist" or the ring
-    "sunvalley", whose corners are all NO_NODE)."""
+    """`sg_example_get_info` of the built-in example `name` (any of `example_names()`; a ring's
+    and the three-sided dome's corners are all NO_NODE)."""
     info = _lib.sg_example_info()
     check(_lib.lib().sg_example_get_info(
-        enum(_lib.EXAMPLES, name, "example"), _resolution(nu, "nu"), _resolution(nv, "nv"),
+        example_number(name), _resolution(nu, "nu"), _resolution(nv, "nv"),
         byref(info)))
     return ExampleInfo(info.default_nu, info.default_nv, info.default_edge_length,
                        tuple(info.corners))
@@ -50,6 +51,8 @@ class Surface(Handle):
 
     _free_name = "sg_surface_free"
     _what = "surface"
+    #: (name, nu, nv) of a built-in example's surface, else None.
+    _example = None
 
     @classmethod
     def from_mesh(cls, positions, triangles):
@@ -68,13 +71,21 @@ class Surface(Handle):
 
     @classmethod
     def example(cls, name="patch", nu=None, nv=None):
-        """A built-in example ("patch", "waist", the Sun Valley ring "sunvalley", "seven-sided" or "three-sided") meshed into
-        `2 nu nv` triangles (None: the example's default resolution)."""
+        """A built-in example (any of `example_names()`: "patch", "waist", the Sun Valley ring
+        "sunvalley", "seven-sided", "three-sided", ...; a trimmed one such as "patch-hole" is
+        its untrimmed surface) meshed into `2 nu nv` triangles (None: the example's default
+        resolution).
+
+        The surface remembers its example: `generate(surface)` then takes the example's own
+        edge length, pattern, topology, corners and trims (`example_defaults(name, nu, nv)`),
+        as the command line does, for every keyword not given."""
+        number = example_number(name)
         out = out_handle()
         check(_lib.lib().sg_example_surface(
-            enum(_lib.EXAMPLES, name, "example"), _resolution(nu, "nu"), _resolution(nv, "nv"),
-            byref(out)))
-        return cls(out.value)
+            number, _resolution(nu, "nu"), _resolution(nv, "nv"), byref(out)))
+        surface = cls(out.value)
+        surface._example = (str(name), nu, nv)
+        return surface
 
     @property
     def vertex_count(self):

@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-cargo build --release --locked --quiet -p springgrid-ffi
+cargo build --release --locked --quiet -p springgrid-ffi -p springgrid-cli
 target=$(cargo metadata --format-version 1 --no-deps --locked \
     | sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
 export SPRINGGRID_LIB="$target/release/libspringgrid.so"

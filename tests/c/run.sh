@@ -13,7 +13,7 @@ cd "$(dirname "$0")/../.."
 valgrind=1
 [ "${1:-}" = "--no-valgrind" ] && valgrind=0
 
-cargo build --release --locked --quiet -p springgrid-ffi
+cargo build --release --locked --quiet -p springgrid-ffi -p springgrid-cli
 target=$(cargo metadata --format-version 1 --no-deps --locked \
     | sed -n 's/.*"target_directory":"\([^"]*\)".*/\1/p')
 lib="$target/release"
@@ -28,6 +28,8 @@ gcc "${cflags[@]}" tests/c/test_api.c -o "$out/test_api" \
 python3 tests/c/storm.py include/springgrid.h "$out/storm.c"
 gcc "${cflags[@]}" "$out/storm.c" -o "$out/storm" \
     -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm
+gcc "${cflags[@]}" tests/c/example_grids.c -o "$out/example_grids" \
+    -L "$lib" -lspringgrid -Wl,-rpath,"$lib" -lm -lpthread
 gcc "${cflags[@]}" tests/c/example.c -o "$out/example" "$lib/libspringgrid.a" -lm -ldl -lpthread
 g++ -std=c++17 -Wall -Wextra -Werror -pedantic -fsyntax-only -I include tests/c/header_cpp.cpp
 
@@ -37,6 +39,10 @@ echo "--- example"
 "$out/example"
 echo "--- storm"
 "$out/storm"
+
+echo "--- every example: the C ABI's grid with the example's own defaults is the command line's"
+"$out/example_grids" "$out/c_examples.txt"
+python3 scripts/example_grids.py check "$out/c_examples.txt" --cli "$lib/springgrid"
 
 echo "--- the C ABI's result equals the Rust API's"
 SPRINGGRID_C_DUMP="$out/c_dump.txt" cargo test --release --locked --quiet -p springgrid-ffi \

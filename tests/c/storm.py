@@ -104,6 +104,13 @@ BASELINE = {
     "sg_surface_triangles": ["S", "BUF", "BUFLEN", "&needed"],
     "sg_surface_patch_corners": ["S", "STRUCT", "BUF"],
     "sg_surface_free": ["NULL"],
+    "sg_example_count": [],
+    "sg_example_name": ["SG_EXAMPLE_PATCH_HOLE"],
+    "sg_example_from_name": ["\"sunvalley-trimmed\"", "OUT"],
+    "sg_example_generate_options": ["SG_EXAMPLE_PATCH_HOLE", "0", "0", "OUT"],
+    "sg_example_trim_points": ["SG_EXAMPLE_SUNVALLEY_TRIMMED", "BUF", "BUFLEN", "&needed"],
+    "sg_example_trim_loop_sizes": ["SG_EXAMPLE_SUNVALLEY_TRIMMED", "BUF", "BUFLEN", "&needed"],
+    "sg_example_trim_kinds": ["SG_EXAMPLE_PATCH_OUTLINE", "BUF", "BUFLEN", "&needed"],
 }
 
 # Pointer fields of input structs: the baseline array each points to and its length (set in

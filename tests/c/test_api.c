@@ -262,7 +262,7 @@ static void test_examples(void) {
     CHECK(s == UNTOUCHED);
     sg_example_info info;
     EXPECT(sg_example_get_info(SG_EXAMPLE_PATCH, 12, 8, NULL), SG_NULL_POINTER);
-    EXPECT(sg_example_get_info(7, 12, 8, &info), SG_INVALID_ARGUMENT);
+    EXPECT(sg_example_get_info(SG_EXAMPLE_COUNT, 12, 8, &info), SG_INVALID_ARGUMENT);
     EXPECT(sg_example_get_info(SG_EXAMPLE_PATCH, 12, 8, &info), SG_OK);
     CHECK(info.default_nu == 90 && info.default_nv == 60 && info.default_edge_length == 1.2);
     CHECK(info.corners[0] == 0 && info.corners[1] == 12 && info.corners[2] == 8 * 13 + 12 &&

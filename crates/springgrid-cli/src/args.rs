@@ -24,8 +24,8 @@ pub enum Command {
     Generate(Box<GenerateArgs>),
     /// Flatten a surface mesh by LSCM alone and report the angle distortion.
     Flatten(FlattenArgs),
-    /// Write a built-in example's surface mesh as OBJ, with its trims as `l` loops, to try
-    /// file input with.
+    /// Write a built-in example's surface mesh as OBJ or PLY, with its trims as `l` loops, to
+    /// try file input with.
     Example(ExampleArgs),
     /// The quality indexes of any triangle, quad or mixed grid given as OBJ.
     Quality(QualityArgs),
@@ -252,10 +252,18 @@ pub struct ExampleArgs {
     /// The built-in example.
     #[arg(value_parser = parse_example, help = example_help("The built-in example"))]
     pub example: Example,
-    /// Where to write its surface mesh (OBJ); its trims, if any, go beside it as
-    /// `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l` loops.
+    /// Where to write its surface mesh: OBJ, or ASCII PLY for a `.ply` name; its trims, if
+    /// any, go beside it as `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l`
+    /// loops.
     #[arg(long)]
     pub out: PathBuf,
+    /// Mesh divisions along u (default: the example's, for about 10,000 triangles); smaller
+    /// gives a smaller file.
+    #[arg(long, value_parser = count)]
+    pub nu: Option<usize>,
+    /// Mesh divisions along v (default: the example's; the three-sided dome ignores it).
+    #[arg(long, value_parser = count)]
+    pub nv: Option<usize>,
 }
 
 #[derive(Debug, Args)]

@@ -562,9 +562,43 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes a built-in example's surface mesh, and its trims as closed `l` loops beside it.
+/// Writes `positions` and `triangles` as an ASCII PLY file (each coordinate in Rust's
+/// shortest round-trip form, so it reads back to the same bits), `comment` in its header.
+fn write_mesh_ply(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    comment: &str,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    writeln!(w, "ply\nformat ascii 1.0\ncomment {comment}")?;
+    writeln!(
+        w,
+        "element vertex {}\nproperty double x\nproperty double y\nproperty double z",
+        positions.len()
+    )?;
+    writeln!(
+        w,
+        "element face {}\nproperty list uchar uint vertex_indices\nend_header",
+        triangles.len()
+    )?;
+    for p in positions {
+        writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+    }
+    for [a, b, c] in triangles {
+        writeln!(w, "3 {a} {b} {c}")?;
+    }
+    Ok(())
+}
+
+/// Writes a built-in example's surface mesh (OBJ, or PLY for a `.ply` name), and its trims as
+/// closed `l` loops beside it.
 fn example_cmd(a: ExampleArgs) -> Result<(), String> {
-    let mesh = a.example.default_mesh();
+    let (du, dv) = a.example.default_resolution();
+    let mesh = a.example.mesh(a.nu.unwrap_or(du), a.nv.unwrap_or(dv));
+    let ply = a
+        .out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ply"));
     let write = |path: &std::path::Path,
                  body: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>| {
         let file =
@@ -574,13 +608,16 @@ fn example_cmd(a: ExampleArgs) -> Result<(), String> {
             .and_then(|()| std::io::Write::flush(&mut w))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))
     };
+    let comment = format!(
+        "springgrid example {}: {}",
+        a.example.name(),
+        a.example.description()
+    );
     write(&a.out, &|w| {
-        writeln!(
-            w,
-            "# springgrid example {}: {}",
-            a.example.name(),
-            a.example.description()
-        )?;
+        if ply {
+            return write_mesh_ply(mesh.positions(), mesh.triangles(), &comment, w);
+        }
+        writeln!(w, "# {comment}")?;
         write_mesh_obj(mesh.positions(), mesh.triangles(), &mut &mut *w)
     })?;
     say!(
@@ -634,6 +671,21 @@ fn example_cmd(a: ExampleArgs) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_written_ply_reads_back_to_the_same_mesh() {
+        let mesh = Example::SunValley.mesh(12, 4);
+        let dir = std::env::temp_dir().join(format!("sg-cli-ply-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("ring.ply");
+        let mut f = fs::File::create(&path).unwrap();
+        write_mesh_ply(mesh.positions(), mesh.triangles(), "a ring", &mut f).unwrap();
+        drop(f);
+        let back = read_surface_file(&path, &ReadLimits::DEFAULT).unwrap().mesh;
+        assert_eq!(back.positions(), mesh.positions());
+        assert_eq!(back.triangles(), mesh.triangles());
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     /// A 4 x 3 rectangle of unit squares (area 12), scaled by `s`.
     fn rectangle(s: f64) -> SurfaceMesh {

@@ -382,6 +382,9 @@ fn trims_outlines_anchors_and_sides_from_files() {
 #[path = "cli/malformed.rs"]
 mod malformed;
 
+#[path = "cli/sample_files.rs"]
+mod sample_files;
+
 fn json_of(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("grid.json")).unwrap()).unwrap()
 }

@@ -18,7 +18,7 @@ namespace SpringGrid.Grasshopper.Core
         public const string Version = "0.1.0";
         public const string Description = "Regular, fluent triangular and quadrilateral grids on free-form surfaces for single-layer grid shells (spring net-like method).";
         public const string AuthorName = "springgrid developers";
-        public const string AuthorContact = "https://example.invalid/springgrid";
+        public const string AuthorContact = "https://github.com/springgrid/springgrid";
 
         /// <summary>The Grasshopper tab of every component.</summary>
         public const string Category = "SpringGrid";

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""One set of defaults: every built-in example gives the same grid from the command line and
+from each binding of the C ABI, bit for bit.
+
+Each binding's test writes one line per example (what `sg_example_count()` numbers):
+
+    name node_count cell_count fnv1a64
+
+where the hash is FNV-1a 64 over the grid's node coordinates (x y z per node, the IEEE-754
+binary64 bits as 8 little-endian bytes each) followed by its cells (4 node indices per cell,
+a triangle padded with 0xFFFFFFFF, each as 4 little-endian bytes), as `sg_grid_result_nodes`
+and `sg_grid_result_cells` give them. This script runs `springgrid generate --example NAME`
+(no other option: the example's own defaults) for each example named, hashes the nodes and
+faces of its grid.json the same way (serde_json writes each f64 so it reads back to the same
+bits) and compares.
+
+Usage: example_grids.py check DUMP... [--cli PATH]   (default PATH: target/release/springgrid)
+       example_grids.py cli OUT                       (write the command line's own dump)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+NO_NODE = 0xFFFFFFFF
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fnv1a(data: bytes, h: int = 0xCBF29CE484222325) -> int:
+    for b in data:
+        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def grid_hash(nodes, cells) -> str:
+    """The dump line's hash of `nodes` ((x, y, z) floats) and `cells` (3 or 4 indices)."""
+    flat = [c for p in nodes for c in p]
+    padded = [i for c in cells for i in (list(c) + [NO_NODE] * (4 - len(c)))]
+    data = struct.pack(f"<{len(flat)}d", *flat) + struct.pack(f"<{len(padded)}I", *padded)
+    return f"{fnv1a(data):016x}"
+
+
+def dump_line(name, nodes, cells) -> str:
+    return f"{name} {len(nodes)} {len(cells)} {grid_hash(nodes, cells)}"
+
+
+def read_dump(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if line.strip():
+                name, rest = line.split(maxsplit=1)
+                if name in out:
+                    raise SystemExit(f"{path}: example {name} twice")
+                out[name] = rest.strip()
+    if not out:
+        raise SystemExit(f"{path}: no example")
+    return out
+
+
+def cli_line(cli, name, tmp):
+    folder = os.path.join(tmp, name)
+    subprocess.run([cli, "generate", "--quiet", "--example", name, "--out", folder],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(folder, "grid.json")) as f:
+        g = json.load(f)
+    return dump_line(name, g["nodes"], g["faces"]).split(maxsplit=1)[1]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("check", help="compare binding dumps with the command line")
+    c.add_argument("dumps", nargs="+")
+    c.add_argument("--cli", default=os.path.join(ROOT, "target", "release", "springgrid"))
+    w = sub.add_parser("cli", help="write the command line's dump for the examples of a dump")
+    w.add_argument("names_from")
+    w.add_argument("out")
+    w.add_argument("--cli", default=os.path.join(ROOT, "target", "release", "springgrid"))
+    a = ap.parse_args(argv)
+
+    if a.cmd == "cli":
+        names = list(read_dump(a.names_from))
+        with tempfile.TemporaryDirectory() as tmp, open(a.out, "w") as f:
+            for n in names:
+                f.write(f"{n} {cli_line(a.cli, n, tmp)}\n")
+        return 0
+
+    dumps = {p: read_dump(p) for p in a.dumps}
+    names = list(next(iter(dumps.values())))
+    bad = []
+    for p, d in dumps.items():
+        if list(d) != names:
+            bad.append(f"{p}: examples {list(d)}, not {names}")
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in names:
+            want = cli_line(a.cli, n, tmp)
+            for p, d in dumps.items():
+                if d.get(n) != want:
+                    bad.append(f"{n}: {os.path.basename(p)} gives {d.get(n)}, the command line {want}")
+    if bad:
+        print("\n".join(bad), file=sys.stderr)
+        return 1
+    print(f"{len(names)} examples, the same grid bit for bit from the command line and "
+          f"{', '.join(os.path.basename(p) for p in dumps)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
