@@ -6,10 +6,10 @@ Each binding's test writes one line per example (what `sg_example_count()` numbe
 
     name node_count cell_count fnv1a64
 
-where the hash is FNV-1a 64 over the grid's node coordinates (x y z per node, the IEEE-754
-binary64 bits as 8 little-endian bytes each) followed by its cells (4 node indices per cell,
-a triangle padded with 0xFFFFFFFF, each as 4 little-endian bytes), as `sg_grid_result_nodes`
-and `sg_grid_result_cells` give them. This script runs `springgrid generate --example NAME`
+where the hash is FNV-1a 64 taken a word at a time (h = (h ^ w) * 0x100000001b3 mod 2^64,
+from h = 0xcbf29ce484222325) over the grid's node coordinates (x y z per node, each word the
+IEEE-754 binary64 bits) followed by its cells (4 node indices per cell, a triangle padded with
+0xFFFFFFFF), as `sg_grid_result_nodes` and `sg_grid_result_cells` give them. This script runs `springgrid generate --example NAME`
 (no other option: the example's own defaults) for each example named, hashes the nodes and
 faces of its grid.json the same way (serde_json writes each f64 so it reads back to the same
 bits) and compares.
@@ -32,18 +32,18 @@ NO_NODE = 0xFFFFFFFF
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def fnv1a(data: bytes, h: int = 0xCBF29CE484222325) -> int:
-    for b in data:
-        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+def fnv1a_words(words, h: int = 0xCBF29CE484222325) -> int:
+    for w in words:
+        h = ((h ^ w) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
     return h
 
 
 def grid_hash(nodes, cells) -> str:
     """The dump line's hash of `nodes` ((x, y, z) floats) and `cells` (3 or 4 indices)."""
     flat = [c for p in nodes for c in p]
-    padded = [i for c in cells for i in (list(c) + [NO_NODE] * (4 - len(c)))]
-    data = struct.pack(f"<{len(flat)}d", *flat) + struct.pack(f"<{len(padded)}I", *padded)
-    return f"{fnv1a(data):016x}"
+    bits = struct.unpack(f"<{len(flat)}Q", struct.pack(f"<{len(flat)}d", *flat))
+    padded = [int(i) for c in cells for i in (list(c) + [NO_NODE] * (4 - len(c)))]
+    return f"{fnv1a_words(padded, fnv1a_words(bits)):016x}"
 
 
 def dump_line(name, nodes, cells) -> str:

@@ -1,6 +1,7 @@
 /* Every built-in example run through the C ABI with the example's own defaults
  * (sg_example_generate_options, sg_example_trim_*) on sg_example_surface, one line per
- * example: "name nodes cells fnv1a64" of the grid's node coordinates (the f64 bits) and cells.
+ * example: "name nodes cells fnv1a64" of the grid's node coordinates (the f64 bits) and cells,
+ * FNV-1a taken a 64-bit word at a time (see scripts/example_grids.py).
  * scripts/example_grids.py compares the lines with the command line's and the other bindings'.
  *
  * Usage: example_grids OUT.txt */
@@ -25,27 +26,9 @@ static void die(const char *what, sg_status s) {
         if (s_ != SG_OK) die(#call, s_);     \
     } while (0)
 
-/* FNV-1a 64 over `n` bytes, continuing from `h`. */
-static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= 0x100000001b3ULL;
-    }
-    return h;
-}
-
-/* The little-endian bytes of `v` (the machine's order on every platform we build). */
-static uint64_t hash_u64(uint64_t h, uint64_t v) {
-    unsigned char b[8];
-    for (int i = 0; i < 8; i++) b[i] = (unsigned char)(v >> (8 * i));
-    return fnv1a(h, b, 8);
-}
-
-static uint64_t hash_u32(uint64_t h, uint32_t v) {
-    unsigned char b[4];
-    for (int i = 0; i < 4; i++) b[i] = (unsigned char)(v >> (8 * i));
-    return fnv1a(h, b, 4);
+/* One step of FNV-1a 64 taken a word at a time. */
+static uint64_t fnv1a_word(uint64_t h, uint64_t w) {
+    return (h ^ w) * 0x100000001b3ULL;
 }
 
 int main(int argc, char **argv) {
@@ -96,9 +79,9 @@ int main(int argc, char **argv) {
         for (size_t i = 0; i < nn; i++) {
             uint64_t bits;
             memcpy(&bits, &nodes[i], sizeof bits);
-            h = hash_u64(h, bits);
+            h = fnv1a_word(h, bits);
         }
-        for (size_t i = 0; i < nc; i++) h = hash_u32(h, cells[i]);
+        for (size_t i = 0; i < nc; i++) h = fnv1a_word(h, cells[i]);
         fprintf(out, "%s %zu %zu %016llx\n", sg_example_name(e), nn / 3, nc / 4,
                 (unsigned long long)h);
 
