@@ -62,7 +62,7 @@ fn sample_files_are_current_and_grid() {
         let mut cmd = bin();
         cmd.arg("generate")
             .arg(data().join(file))
-            .args(["--n", "12", "--m", "10", "--quiet"]);
+            .args(["--n", "12", "--m", "12", "--quiet"]);
         for a in *extra {
             let p = data().join(a);
             cmd.arg(if p.exists() {
