@@ -91,10 +91,14 @@ pub fn connect(
     if matrix.periodic && options.pattern == Pattern::M2 && cols % 2 == 1 {
         return Err(ConnectError::OddRingForDiagrid { cols });
     }
-    let builder = Builder {
+    let mut builder = Builder {
         m: matrix,
         rising_first: options.phase == DiagonalPhase::Rising,
+        end_rows: [None, None],
     };
+    if options.pattern.is_triangular() {
+        builder.end_rows = builder.end_rows_for_corners(options.pattern == Pattern::M4);
+    }
     Ok(match options.pattern {
         Pattern::M1 => builder.m1(),
         Pattern::M2 => builder.m2(),
@@ -106,7 +110,18 @@ pub fn connect(
 struct Builder<'a> {
     m: &'a NodeMatrix,
     rising_first: bool,
+    /// Whether the first and the last cell row lean rising, where corner angles override
+    /// the pattern's own lean ([`Builder::end_rows_for_corners`]).
+    end_rows: [Option<bool>; 2],
 }
+
+/// How much more obtuse (radians, 5°) the corner an end cell row leaves unsplit must be than
+/// the one it splits before that row leans the other way: near-equal corners keep the pattern.
+const CORNER_LEAN_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// The corner angle (radians, 100°) above which a cut corner is obtuse enough to re-lean
+/// for: a near-right corner is as good cut as split.
+const CORNER_OBTUSE_CUT: f64 = 100.0 * std::f64::consts::PI / 180.0;
 
 impl Builder<'_> {
     fn idx(&self, r: usize, c: usize) -> u32 {
@@ -179,8 +194,81 @@ impl Builder<'_> {
         Some([self.at(r, c, a.0, a.1)?, v, self.at(r, c, b.0, b.1)?])
     }
 
+    /// The angle (radians) of the outline at corner node `(r, c)` between its neighbours
+    /// along its row and column.
+    fn corner_angle(&self, r: usize, c: usize) -> f64 {
+        let (rn, cn) = (
+            if r == 0 { 1 } else { r - 1 },
+            if c == 0 { 1 } else { c - 1 },
+        );
+        let p = self.m.at(r, c);
+        (self.m.at(rn, c) - p).angle_between(self.m.at(r, cn) - p)
+    }
+
+    /// Corner handling of the triangle patterns: an end cell row leaning rising splits the
+    /// patch corner at its lower left or upper right by a diagonal and cuts its other corner
+    /// off with one triangle holding the whole corner angle. An obtuse corner
+    /// cut that way is a sliver and its cutting diagonal drags the outline nodes into the
+    /// corner, so the first and the last cell row lean whichever way splits the more obtuse
+    /// of their two corners (when the cut one is over [`CORNER_OBTUSE_CUT`] and more obtuse than
+    /// the split one by [`CORNER_LEAN_MARGIN`]). Any lean per cell row
+    /// keeps every interior node at valence 6, so this costs no singular vertex.
+    fn end_rows_for_corners(&self, alternate: bool) -> [Option<bool>; 2] {
+        let (rows, cols) = (self.m.rows, self.m.cols);
+        if self.m.periodic || rows < 3 || cols < 2 {
+            return [None, None];
+        }
+        let last = rows - 2;
+        // Row 0 rising splits (0, 0) and cuts (0, cols-1); the last row rising splits
+        // (rows-1, cols-1) and cuts (rows-1, 0).
+        let lean = |split_if_rising: f64, split_if_falling: f64, pattern: bool| {
+            let worse =
+                |cut: f64, split: f64| cut > CORNER_OBTUSE_CUT && cut > split + CORNER_LEAN_MARGIN;
+            if pattern && worse(split_if_falling, split_if_rising) {
+                Some(false)
+            } else if !pattern && worse(split_if_rising, split_if_falling) {
+                Some(true)
+            } else {
+                None
+            }
+        };
+        let first = lean(
+            self.corner_angle(0, 0),
+            self.corner_angle(0, cols - 1),
+            self.pattern_rising(0, alternate),
+        );
+        let top = lean(
+            self.corner_angle(rows - 1, cols - 1),
+            self.corner_angle(rows - 1, 0),
+            self.pattern_rising(last, alternate),
+        );
+        [first, top]
+    }
+
     /// Whether cell row `r` has rising diagonals `(r,c)-(r+1,c+1)`.
+    ///
+    /// M4 overrides only its end rows. M3's lattice shears the same way everywhere, so a lean
+    /// chosen for a corner holds the half of the rows nearer that corner: a lone flipped end
+    /// row would still leave the rows below it wanting a sharp corner where the patch has an
+    /// obtuse one.
     fn rising(&self, r: usize, alternate: bool) -> bool {
+        let cell_rows = self.m.rows.saturating_sub(1);
+        let (bottom, top) = if alternate {
+            (1, 1)
+        } else {
+            (cell_rows / 2, cell_rows - cell_rows / 2)
+        };
+        if let (Some(lean), true) = (self.end_rows[0], r < bottom) {
+            return lean;
+        }
+        if let (Some(lean), true) = (self.end_rows[1], r + top >= cell_rows) {
+            return lean;
+        }
+        self.pattern_rising(r, alternate)
+    }
+
+    /// The pattern's own lean of cell row `r`.
+    fn pattern_rising(&self, r: usize, alternate: bool) -> bool {
         if alternate {
             (r % 2 == 0) == self.rising_first
         } else {

@@ -178,6 +178,103 @@ mod tests {
         assert_eq!(diagonal_at(&falling, 4), 2);
     }
 
+    /// A flat `rows x cols` matrix filling the quadrilateral `p` (counter-clockwise from
+    /// node `(0, 0)`) bilinearly.
+    fn quad_matrix(rows: usize, cols: usize, p: [DVec3; 4]) -> NodeMatrix {
+        let mut positions = Vec::new();
+        for r in 0..rows {
+            for c in 0..cols {
+                let (u, v) = (c as f64 / (cols - 1) as f64, r as f64 / (rows - 1) as f64);
+                positions.push(
+                    p[0] * (1.0 - u) * (1.0 - v)
+                        + p[1] * u * (1.0 - v)
+                        + p[2] * u * v
+                        + p[3] * (1.0 - u) * v,
+                );
+            }
+        }
+        NodeMatrix {
+            rows,
+            cols,
+            periodic: false,
+            positions,
+        }
+    }
+
+    fn cells_at(cg: &ConnectedGrid, node: u32) -> usize {
+        cg.grid
+            .cells
+            .iter()
+            .filter(|c| c.nodes().contains(&node))
+            .count()
+    }
+
+    fn angle_at(p: [DVec3; 4], k: usize) -> f64 {
+        (p[(k + 3) % 4] - p[k])
+            .angle_between(p[(k + 1) % 4] - p[k])
+            .to_degrees()
+    }
+
+    /// Hand-made patches with an acute and an obtuse corner at each end: whatever the phase,
+    /// each end cell row of M3 and M4 splits its obtuse corner (two triangles there) and
+    /// leaves the acute one whole, with every interior node still at valence 6.
+    #[test]
+    fn triangle_patterns_split_each_ends_obtuse_corner() {
+        // Corners (0,0) 120°, (0,n) 60°, and on the last row (m,n) 60°, (m,0) 120°: the
+        // two obtuse corners sit on one side, which no single lean splits both of.
+        let x = 20.0 * 3f64.sqrt() / 2.0;
+        let a = DVec3::new(0.0, -5.0, 0.0);
+        let b = DVec3::new(x, -15.0, 0.0);
+        let c = DVec3::new(x, 15.0, 0.0);
+        let d = DVec3::new(0.0, 5.0, 0.0);
+        // Turned by half, the obtuse corners change ends of each row.
+        let shapes = [[a, b, c, d], [c, d, a, b]];
+        for p in shapes {
+            let m = quad_matrix(9, 10, p);
+            let corners = [0u32, 9, 89, 80];
+            for pattern in [Pattern::M3, Pattern::M4] {
+                for phase in [DiagonalPhase::Rising, DiagonalPhase::Falling] {
+                    let cg = connect(
+                        &m,
+                        &ConnectOptions::DEFAULT
+                            .with_pattern(pattern)
+                            .with_phase(phase),
+                    )
+                    .unwrap();
+                    check(&cg, 6);
+                    for (k, &corner) in corners.iter().enumerate() {
+                        let angle = angle_at(p, k);
+                        let fan = cells_at(&cg, corner);
+                        if angle > 100.0 {
+                            assert_eq!(fan, 2, "{pattern} {phase:?}: {angle:.0}° corner {k}");
+                        } else if angle < 80.0 {
+                            assert_eq!(fan, 1, "{pattern} {phase:?}: {angle:.0}° corner {k}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Near-right corners keep the pattern: M3 leans one way in every row.
+    #[test]
+    fn right_corners_keep_one_lean() {
+        let m = matrix(6, 7, false);
+        for phase in [DiagonalPhase::Rising, DiagonalPhase::Falling] {
+            let cg = connect(
+                &m,
+                &ConnectOptions::DEFAULT
+                    .with_pattern(Pattern::M3)
+                    .with_phase(phase),
+            )
+            .unwrap();
+            let split = Pattern::M3.split_corners(phase, 4);
+            for (k, corner) in [0u32, 6, 41, 35].into_iter().enumerate() {
+                assert_eq!(cells_at(&cg, corner), if split[k] { 2 } else { 1 });
+            }
+        }
+    }
+
     #[test]
     fn too_small() {
         assert!(connect(&matrix(1, 5, false), &ConnectOptions::DEFAULT).is_err());

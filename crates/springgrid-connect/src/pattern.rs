@@ -18,6 +18,9 @@
 //!   half-diamonds are split into two triangles so every boundary node stays on the outline.
 //! - **M3**: every cell split by the same diagonal `(r,c)-(r+1,c+1)`. Its triangles can only
 //!   become equilateral by shearing the whole lattice, which the side boundaries resist.
+//!   Where that lean would cut off a clearly obtuse patch corner while splitting a sharper
+//!   one, the half of the rows nearer that corner leans the other way (M4 re-leans only its
+//!   end row): interior nodes keep valence 6 either way.
 //! - **M4**: the diagonal alternates from row to row, so relaxed rows shift by half a cell
 //!   against each other and the triangles become equilateral without accumulated shear.
 //!   [`DiagonalPhase`] picks which rows lean which way.
@@ -51,7 +54,8 @@ impl Pattern {
     /// `(m+1,n+1)`, `(m+1,0)`, for a node matrix with `m` interior rows connected with the
     /// first cell row leaning `phase`. A corner no diagonal splits sits in one triangle whose
     /// angle is the whole corner angle: an obtuse corner left unsplit is a sliver. Quads split
-    /// none.
+    /// none. This is the pattern's own lean; connection re-leans an end row whose cut corner
+    /// is obtuse and clearly more so than the one it splits.
     ///
     /// ```
     /// use springgrid_connect::{DiagonalPhase, Pattern};
