@@ -73,6 +73,12 @@
 #define SG_WARNING_STEP_LIMIT 5
 
 /**
+ * Warning: cells below q 0.5 by a boundary corner sharper than 30° or flatter than 150°,
+ * which caps them; the message names the corner. (ABI 3.)
+ */
+#define SG_WARNING_CORNER_CAP 6
+
+/**
  * A trim loop is a hole: the grid inside it is removed (paper 7.3).
  */
 #define SG_TRIM_HOLE 0
@@ -1276,7 +1282,7 @@ sg_status sg_grid_result_warning(const sg_grid_result *result,
 
 /**
  * The short name of an `SG_WARNING_*` number as a static NUL-terminated string
- * ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+ * ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit", "corner-cap": the names in
  * `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
  */
 const char *sg_warning_name(uint32_t code);

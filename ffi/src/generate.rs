@@ -59,6 +59,9 @@ pub const SG_WARNING_OFF_SURFACE: u32 = 3;
 pub const SG_WARNING_EDGE_LENGTH: u32 = 4;
 /// Warning: a relaxation stopped at its step limit before meeting its tolerance. (ABI 3.)
 pub const SG_WARNING_STEP_LIMIT: u32 = 5;
+/// Warning: cells below q 0.5 by a boundary corner sharper than 30° or flatter than 150°,
+/// which caps them; the message names the corner. (ABI 3.)
+pub const SG_WARNING_CORNER_CAP: u32 = 6;
 
 /// The `SG_WARNING_*` number of a warning kind (`WarningKind::code`).
 fn warning_code(kind: WarningKind) -> u32 {
@@ -563,7 +566,7 @@ pub extern "C" fn sg_grid_result_warning(
 }
 
 /// The short name of an `SG_WARNING_*` number as a static NUL-terminated string
-/// ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+/// ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit", "corner-cap": the names in
 /// `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_warning_name(code: u32) -> *const c_char {
@@ -574,6 +577,7 @@ pub extern "C" fn sg_warning_name(code: u32) -> *const c_char {
             SG_WARNING_OFF_SURFACE => c"off-surface",
             SG_WARNING_EDGE_LENGTH => c"edge-length",
             SG_WARNING_STEP_LIMIT => c"step-limit",
+            SG_WARNING_CORNER_CAP => c"corner-cap",
             _ => c"unknown",
         };
         name.as_ptr()

@@ -38,7 +38,7 @@ namespace SpringGrid.Native
 
     /// <summary>What a grid result warns about (SG_WARNING_*, ABI 3); see <see cref="GridWarning"/>.
     /// A number this binding does not know keeps its value (a newer library).</summary>
-    public enum WarningKind : uint { FoldedCells = 1, PoorCells = 2, OffSurface = 3, EdgeLength = 4, StepLimit = 5 }
+    public enum WarningKind : uint { FoldedCells = 1, PoorCells = 2, OffSurface = 3, EdgeLength = 4, StepLimit = 5, CornerCap = 6 }
 
     /// <summary>What a trim loop does (SG_TRIM_*, ABI 2): a hole removes the grid inside it
     /// (paper 7.3), an outline keeps only the grid inside it (paper 7.4).</summary>

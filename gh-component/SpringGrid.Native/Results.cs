@@ -120,7 +120,7 @@ namespace SpringGrid.Native
         /// <summary>The SG_WARNING_* number.</summary>
         public readonly WarningKind Code;
         /// <summary>The library's short name of <see cref="Code"/> ("folded-cells", "poor-cells",
-        /// "off-surface", "edge-length", "step-limit", as in grid.json; "unknown" for another number).</summary>
+        /// "off-surface", "edge-length", "step-limit", "corner-cap", as in grid.json; "unknown" for another number).</summary>
         public readonly string Name;
         /// <summary>The library's sentence about it, with its figures.</summary>
         public readonly string Message;

@@ -61,7 +61,8 @@ EXAMPLES = {"patch": 0, "waist": 1, "sunvalley": 2, "seven-sided": 3, "three-sid
 TOPOLOGIES = {"auto": 0, "patch": 1, "ring": 2, "three-sided": 3}
 TRIM_KINDS = {"hole": 0, "outline": 1}
 # SG_WARNING_* (ABI 3), by the names sg_warning_name gives them
-WARNINGS = {"folded-cells": 1, "poor-cells": 2, "off-surface": 3, "edge-length": 4, "step-limit": 5}
+WARNINGS = {"folded-cells": 1, "poor-cells": 2, "off-surface": 3, "edge-length": 4, "step-limit": 5,
+            "corner-cap": 6}
 
 
 class LibraryNotFound(OSError):

@@ -114,7 +114,7 @@ class GridWarning:
     worth a look.
 
     `kind` is the library's short name (`sg_warning_name`: "folded-cells", "poor-cells",
-    "off-surface", "edge-length", "step-limit", as in grid.json; "unknown" for a number this
+    "off-surface", "edge-length", "step-limit", "corner-cap", as in grid.json; "unknown" for a number this
     library does not name), `code` the `SG_WARNING_*` number, `message` the library's sentence.
     """
 

@@ -1574,6 +1574,7 @@ static void test_warnings(void) {
     }
     CHECK(step_limit >= 1);
     CHECK(strcmp(sg_warning_name(SG_WARNING_STEP_LIMIT), "step-limit") == 0);
+    CHECK(strcmp(sg_warning_name(SG_WARNING_CORNER_CAP), "corner-cap") == 0);
     CHECK(strcmp(sg_warning_name(SG_WARNING_FOLDED_CELLS), "folded-cells") == 0);
     CHECK(strcmp(sg_warning_name(0), "unknown") == 0 && strcmp(sg_warning_name(99), "unknown") == 0);
     size_t needed = 0;

@@ -235,6 +235,12 @@ pub fn generate_with(
         },
         frame,
         corners_given: options.corners != CornerSpec::Auto,
+        held: &result
+            .constraints
+            .points
+            .iter()
+            .map(|p| p.node)
+            .collect::<Vec<_>>(),
     });
     // Node adjustment's step limit is by design (the connected grid is relaxed again with
     // its own cells); the final relaxation's, with nodes still moving by more than

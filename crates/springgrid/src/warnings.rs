@@ -26,6 +26,10 @@ pub enum WarningKind {
     EdgeLength,
     /// A relaxation stopped at its step limit before its residual met the tolerance.
     StepLimit,
+    /// Cells with `q` below [`CAPPED_CELL_Q`] next to a boundary corner sharper than
+    /// [`SHARP_CORNER_DEG`] or flatter than [`FLAT_CORNER_DEG`]: the corner, not the grid,
+    /// caps the quality there. The message names the corner.
+    CornerCap,
 }
 
 impl WarningKind {
@@ -37,6 +41,7 @@ impl WarningKind {
             Self::OffSurface => 3,
             Self::EdgeLength => 4,
             Self::StepLimit => 5,
+            Self::CornerCap => 6,
         }
     }
 
@@ -48,6 +53,7 @@ impl WarningKind {
             Self::OffSurface => "off-surface",
             Self::EdgeLength => "edge-length",
             Self::StepLimit => "step-limit",
+            Self::CornerCap => "corner-cap",
         }
     }
 }
@@ -69,6 +75,14 @@ impl fmt::Display for GridWarning {
 
 /// Cells below this `q` are slivers worth a warning.
 pub const POOR_CELL_Q: f64 = 0.1;
+/// Cells below this `q` count as capped when they sit next to a capping corner.
+pub const CAPPED_CELL_Q: f64 = 0.5;
+/// A boundary corner sharper than this (degrees) may cap the quality of its cells.
+pub const SHARP_CORNER_DEG: f64 = 30.0;
+/// A boundary corner flatter than this (degrees), but still a corner, may cap it too.
+pub const FLAT_CORNER_DEG: f64 = 150.0;
+/// Cells within this many mean edges of a capping corner are its to cap.
+const CORNER_REACH_EDGES: f64 = 3.0;
 /// Nodes farther from the surface than this fraction of the mean edge are off the surface.
 pub const OFF_SURFACE_RELATIVE: f64 = 0.01;
 /// Relative difference between the requested and the measured mean edge length beyond which
@@ -89,6 +103,9 @@ pub(crate) struct Checked<'a> {
     /// Whether the corners were named by the caller (a bad result then hints at letting them
     /// be detected).
     pub corners_given: bool,
+    /// The nodes held on points (the patch corners, anchors): a held boundary node whose
+    /// cells meet flat or sharp there is a corner that may cap them.
+    pub held: &'a [u32],
 }
 
 /// The warnings of a finished grid.
@@ -157,6 +174,7 @@ pub(crate) fn check(c: &Checked<'_>) -> Vec<GridWarning> {
             });
         }
     }
+    out.extend(corner_cap(c));
     if let Some(l) = c.edge_length {
         if mean > 0.0 && ((mean - l) / l).abs() > EDGE_LENGTH_MISMATCH {
             out.push(GridWarning {
@@ -171,6 +189,112 @@ pub(crate) fn check(c: &Checked<'_>) -> Vec<GridWarning> {
         }
     }
     out
+}
+
+/// The capping corners of a grid with cells below [`CAPPED_CELL_Q`]: surface outline
+/// vertices that turn (sharper than [`SHARP_CORNER_DEG`], or flatter than
+/// [`FLAT_CORNER_DEG`] but not smooth) and held boundary nodes whose cells meet flat or sharp
+/// there (a patch corner set in a three-sided surface's split side), each with the
+/// poor cells within [`CORNER_REACH_EDGES`] mean edges of it.
+fn corner_cap(c: &Checked<'_>) -> Option<GridWarning> {
+    let poor: Vec<(usize, DVec3)> = c
+        .quality
+        .cell_q
+        .iter()
+        .enumerate()
+        .filter(|&(_, &q)| q < CAPPED_CELL_Q)
+        .map(|(i, _)| {
+            let nodes = c.grid.cells[i].nodes();
+            let centre = nodes
+                .iter()
+                .map(|&k| c.grid.nodes[k as usize])
+                .sum::<DVec3>()
+                / nodes.len() as f64;
+            (i, centre)
+        })
+        .collect();
+    if poor.is_empty() {
+        return None;
+    }
+    let (sharp, flat) = (SHARP_CORNER_DEG.to_radians(), FLAT_CORNER_DEG.to_radians());
+    let caps = |a: f64| a < sharp || a > flat;
+    let mut corners: Vec<(DVec3, f64)> = Vec::new();
+    let sums = c.mesh.angle_sums();
+    for lp in c.mesh.boundary_loops() {
+        for &v in lp {
+            let a = sums[v as usize];
+            let turn = (std::f64::consts::PI - a).abs();
+            if caps(a) && turn > springgrid_geometry::tolerance::CURVE_VERTEX_TURN {
+                corners.push((c.mesh.positions()[v as usize], a));
+            }
+        }
+    }
+    let mut fan = vec![(0usize, 0.0f64); c.grid.nodes.len()];
+    for cell in &c.grid.cells {
+        let n = cell.nodes();
+        for (k, &v) in n.iter().enumerate() {
+            let p = c.grid.nodes[v as usize];
+            let (a, b) = (
+                c.grid.nodes[n[(k + n.len() - 1) % n.len()] as usize],
+                c.grid.nodes[n[(k + 1) % n.len()] as usize],
+            );
+            let f = &mut fan[v as usize];
+            f.0 += 1;
+            f.1 += (a - p).angle_between(b - p);
+        }
+    }
+    let boundary = c.grid.boundary_nodes();
+    for &v in c.held {
+        let v = v as usize;
+        let (cells, a) = fan.get(v).copied().unwrap_or((0, 0.0));
+        if v < boundary.len() && boundary[v] && cells > 0 && caps(a) {
+            let p = c.grid.nodes[v];
+            if corners.iter().all(|&(q, _)| {
+                q.distance(p)
+                    > springgrid_geometry::tolerance::COINCIDENT_RELATIVE * (1.0 + p.length())
+            }) {
+                corners.push((p, a));
+            }
+        }
+    }
+    let reach = CORNER_REACH_EDGES * c.grid.mean_edge_length();
+    let mut named = Vec::new();
+    let mut capped = 0;
+    for &(p, a) in &corners {
+        let near: Vec<usize> = poor
+            .iter()
+            .filter(|(_, centre)| centre.distance(p) <= reach)
+            .map(|&(i, _)| i)
+            .collect();
+        if near.is_empty() {
+            continue;
+        }
+        capped += near.len();
+        let worst = near
+            .iter()
+            .map(|&i| c.quality.cell_q[i])
+            .fold(f64::INFINITY, f64::min);
+        let w = c.frame.to_world(p);
+        named.push(format!(
+            "({:.3}, {:.3}, {:.3}), {:.0}°, worst q {worst:.3}",
+            w.x,
+            w.y,
+            w.z,
+            a.to_degrees()
+        ));
+    }
+    if named.is_empty() {
+        return None;
+    }
+    Some(GridWarning {
+        kind: WarningKind::CornerCap,
+        message: format!(
+            "{capped} of the {} cells below q {CAPPED_CELL_Q} sit by a boundary corner sharper \
+             than {SHARP_CORNER_DEG}° or flatter than {FLAT_CORNER_DEG}°, which caps them: {}",
+            poor.len(),
+            named.join("; ")
+        ),
+    })
 }
 
 /// Cells whose normal points against the surface's, when most cells agree with it (the grid's
@@ -240,6 +364,15 @@ mod tests {
     }
 
     fn run(grid: &Grid, edge_length: Option<f64>, corners_given: bool) -> Vec<GridWarning> {
+        run_held(grid, edge_length, corners_given, &[])
+    }
+
+    fn run_held(
+        grid: &Grid,
+        edge_length: Option<f64>,
+        corners_given: bool,
+        held: &[u32],
+    ) -> Vec<GridWarning> {
         let mesh = plane();
         let surface = SurfaceIndex::new(&mesh);
         let quality = springgrid_quality::evaluate(grid);
@@ -251,6 +384,7 @@ mod tests {
             edge_length,
             frame: Frame::IDENTITY,
             corners_given,
+            held,
         })
     }
 
@@ -284,6 +418,34 @@ mod tests {
         assert!(w[1].message.contains("100.0000"), "{}", w[1]);
     }
 
+    /// Two flat triangles over a node held on a straight stretch of the outline (a patch corner
+    /// at 180°): the corner caps them and is named; not held, it is just a side node.
+    #[test]
+    fn slivers_at_a_flat_held_corner_name_it() {
+        let g = Grid {
+            nodes: vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(1.0, 0.0, 0.0),
+                DVec3::new(2.0, 0.0, 0.0),
+                DVec3::new(1.0, 0.2, 0.0),
+            ],
+            cells: vec![Cell::Tri([0, 1, 3]), Cell::Tri([1, 2, 3])],
+        };
+        let capped = run_held(&g, None, false, &[1]);
+        let cap = capped
+            .iter()
+            .find(|w| w.kind == WarningKind::CornerCap)
+            .expect("the flat held corner caps the slivers");
+        assert!(cap.message.starts_with("2 of the 2 cells"), "{cap}");
+        assert!(cap.message.contains("(1.000, 0.000, 0.000), 180°"), "{cap}");
+        // The plane's own corners are right angles: nothing caps the slivers then.
+        let free = run_held(&g, None, false, &[]);
+        assert!(
+            free.iter().all(|w| w.kind != WarningKind::CornerCap),
+            "{free:?}"
+        );
+    }
+
     #[test]
     fn codes_are_stable_and_distinct() {
         let all = [
@@ -292,8 +454,9 @@ mod tests {
             WarningKind::OffSurface,
             WarningKind::EdgeLength,
             WarningKind::StepLimit,
+            WarningKind::CornerCap,
         ];
         let codes: Vec<u32> = all.iter().map(|k| k.code()).collect();
-        assert_eq!(codes, vec![1, 2, 3, 4, 5]);
+        assert_eq!(codes, vec![1, 2, 3, 4, 5, 6]);
     }
 }
