@@ -4,7 +4,10 @@
 //! Held on a smooth trim curve, that corner is forced towards 180° and both triangles shear,
 //! so the node is dropped and its two outer neighbours connected instead, where that makes the
 //! better triangle once the boundary nodes sit on the trim. The cut leaves the inner node one
-//! triangle short (an irregular vertex), so it is only made where it pays.
+//! triangle short (an irregular vertex), so it is only made where it pays. A quad corner node
+//! left in one quad with both its edges created is the same corner in a quad pattern: on the
+//! trim it flattens the quad towards a triangle with a 180° corner, so the quad becomes the
+//! triangle of its other three nodes where that is predicted better (no valence changes).
 
 use springgrid_geometry::{Cell, DVec2};
 
@@ -18,7 +21,8 @@ use crate::cleanup::{EdgeCounts, edge_key};
 /// above 0.5 along their trims.
 const CUT_MARGIN: f64 = 0.05;
 
-/// The corner cuts made: `(kept cell, removed cell, new triangle)` in input indices.
+/// The corner cuts made: `(kept cell, removed cell, new triangle)` in input indices (kept and
+/// removed are the same cell when a quad's corner is cut, the quad becoming the triangle).
 pub(crate) type Cut = (usize, usize, [u32; 3]);
 
 /// Cuts every convex corner of two triangles whose both outer edges are boundary edges the
@@ -50,8 +54,61 @@ pub(crate) fn cut_corners(
         }
         let mut touched = vec![false; node_uv.len()];
         let mut any = false;
+        // A node's point unwrapped near `v`'s, then where the boundary nodes would sit.
+        let p_of = |v: u32| {
+            move |n: u32| {
+                let q = node_uv[n as usize];
+                match period {
+                    Some(per) => DVec2::new(
+                        springgrid_geometry::unwrap_near(q.x, node_uv[v as usize].x, per),
+                        q.y,
+                    ),
+                    None => q,
+                }
+            }
+        };
+        let cut_quad_corner = |v: u32,
+                               c: usize,
+                               shapes: &[Option<Cell>],
+                               created: &dyn Fn(u32, u32) -> bool,
+                               edges: &EdgeCounts,
+                               p: &dyn Fn(u32) -> DVec2|
+         -> Option<Cut> {
+            let Some(Cell::Quad(q)) = shapes[c] else {
+                return None;
+            };
+            let k = q.iter().position(|&x| x == v)?;
+            let (x2, b, x1) = (q[(k + 1) % 4], q[(k + 2) % 4], q[(k + 3) % 4]);
+            if !created(v, x1) || !created(v, x2) || edges.get(edge_key(x1, x2)) > 0 {
+                return None;
+            }
+            let spread = (p(x2) - p(v)).perp_dot(p(x1) - p(v));
+            let new = (p(x2) - p(x1)).perp_dot(p(b) - p(x1));
+            let turn = (p(x2) - p(v)).perp_dot(p(b) - p(v)).signum();
+            if spread * turn <= 0.0 || new * turn <= 0.0 {
+                return None;
+            }
+            let (v_on, x1_on, x2_on) = (project(p(v)), project(p(x1)), project(p(x2)));
+            let kept = quad_quality([v_on, x2_on, p(b), x1_on]);
+            let cut = shape_quality(x1_on, x2_on, p(b)) * turn;
+            (cut > kept - CUT_MARGIN).then_some((c, c, [x1, x2, b]))
+        };
         for v in 0..node_uv.len() as u32 {
             let cells = &around[v as usize];
+            if cells.len() == 1 {
+                if let Some(cut) = cut_quad_corner(v, cells[0], shapes, &created, &edges, &p_of(v))
+                {
+                    if cut.2.iter().chain([&v]).all(|&n| !touched[n as usize]) {
+                        shapes[cells[0]] = Some(Cell::Tri(cut.2));
+                        for n in cut.2.iter().chain([&v]) {
+                            touched[*n as usize] = true;
+                        }
+                        cuts.push(cut);
+                        any = true;
+                    }
+                }
+                continue;
+            }
             if cells.len() != 2 {
                 continue;
             }
@@ -120,6 +177,16 @@ pub(crate) fn cut_corners(
     }
 }
 
+/// A quad's shape as its worst corner triangle's [`shape_quality`] over a square's (`√3/2`):
+/// 1 for a square, 0 when a corner flattens to 180°; signed by the turn of its first corner.
+fn quad_quality(p: [DVec2; 4]) -> f64 {
+    let turn = (p[1] - p[0]).perp_dot(p[3] - p[0]).signum();
+    let worst = (0..4)
+        .map(|k| shape_quality(p[(k + 3) % 4], p[k], p[(k + 1) % 4]) * turn)
+        .fold(f64::INFINITY, f64::min);
+    worst / (0.5 * 3f64.sqrt())
+}
+
 /// `4√3 A / (a² + b² + c²)`: 1 for an equilateral triangle, 0 for a flat one, negative
 /// when it turns clockwise.
 fn shape_quality(a: DVec2, b: DVec2, c: DVec2) -> f64 {
@@ -171,6 +238,51 @@ mod tests {
         uv[2] = DVec2::new(1.0, -0.8);
         let mut shapes = fresh();
         assert!(cut_corners(&input, &mut shapes, &uv, None, &on_trim).is_empty());
+        assert_eq!(shapes, fresh());
+    }
+
+    /// A quad whose corner node `v` is left in it alone, with both its edges created: held on a
+    /// straight trim, `v` flattens the quad to a triangle with a 180° corner (M1 and M2 on the
+    /// `patch-outline`), so `v` goes and the quad becomes that triangle; held where it stands
+    /// as a square's corner, the quad stays.
+    #[test]
+    fn a_quad_flattened_on_the_trim_becomes_its_triangle() {
+        //          v            (w, w2 above it were removed)
+        //   x1 ---------- x2    (the trim)
+        //          b
+        let uv = vec![
+            DVec2::new(0.0, 0.0),  // 0 x1
+            DVec2::new(2.0, 0.0),  // 1 x2
+            DVec2::new(1.0, -1.5), // 2 b
+            DVec2::new(1.0, 0.5),  // 3 v
+            DVec2::new(0.0, 1.5),  // 4 w
+            DVec2::new(2.0, 1.5),  // 5 w2
+        ];
+        let input = vec![
+            Cell::Quad([0, 2, 1, 3]),
+            Cell::Tri([0, 3, 4]),
+            Cell::Tri([3, 1, 5]),
+        ];
+        let fresh = || vec![Some(input[0]), None, None];
+        let mut shapes = fresh();
+        let on_trim = |p: DVec2| DVec2::new(p.x, 0.0);
+        let cuts = cut_corners(&input, &mut shapes, &uv, None, &on_trim);
+        assert_eq!(cuts.len(), 1);
+        let Some(Cell::Tri(t)) = shapes[0] else {
+            panic!("{shapes:?}");
+        };
+        let mut sorted = t;
+        sorted.sort_unstable();
+        assert_eq!(sorted, [0, 1, 2]);
+        // Counter-clockwise like the quad.
+        let [a, b, c] = t.map(|n| uv[n as usize]);
+        assert!((b - a).perp_dot(c - a) > 0.0);
+        // A square's corner held in place: the quad is better than the triangle.
+        let mut square = uv.clone();
+        square[2] = DVec2::new(1.0, -1.0);
+        square[3] = DVec2::new(1.0, 1.0);
+        let mut shapes = fresh();
+        assert!(cut_corners(&input, &mut shapes, &square, None, &|p| p).is_empty());
         assert_eq!(shapes, fresh());
     }
 
