@@ -119,8 +119,11 @@ struct Builder<'a> {
 /// the one it splits before that row leans the other way: near-equal corners keep the pattern.
 const CORNER_LEAN_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
-/// The corner angle (radians, 100°) above which a cut corner is obtuse enough to re-lean
-/// for: a near-right corner is as good cut as split.
+/// The corner angle (radians, 100°) above which M3 re-leans for a cut corner: its lattice
+/// shears to favour one diagonal pair of corners, and re-leaning half its rows for a
+/// near-right corner costs more than it gains (it moved the trims of `patch-hole` and
+/// `patch-outline` onto worse cuts). M4 has no such preference and re-leans its end row
+/// whenever the margin alone says so.
 const CORNER_OBTUSE_CUT: f64 = 100.0 * std::f64::consts::PI / 180.0;
 
 impl Builder<'_> {
@@ -210,8 +213,8 @@ impl Builder<'_> {
     /// off with one triangle holding the whole corner angle. An obtuse corner
     /// cut that way is a sliver and its cutting diagonal drags the outline nodes into the
     /// corner, so the first and the last cell row lean whichever way splits the more obtuse
-    /// of their two corners (when the cut one is over [`CORNER_OBTUSE_CUT`] and more obtuse than
-    /// the split one by [`CORNER_LEAN_MARGIN`]). Any lean per cell row
+    /// of their two corners (when the cut one is more obtuse than the split one by
+    /// [`CORNER_LEAN_MARGIN`], and for M3 also over [`CORNER_OBTUSE_CUT`]). Any lean per cell row
     /// keeps every interior node at valence 6, so this costs no singular vertex.
     fn end_rows_for_corners(&self, alternate: bool) -> [Option<bool>; 2] {
         let (rows, cols) = (self.m.rows, self.m.cols);
@@ -222,8 +225,9 @@ impl Builder<'_> {
         // Row 0 rising splits (0, 0) and cuts (0, cols-1); the last row rising splits
         // (rows-1, cols-1) and cuts (rows-1, 0).
         let lean = |split_if_rising: f64, split_if_falling: f64, pattern: bool| {
-            let worse =
-                |cut: f64, split: f64| cut > CORNER_OBTUSE_CUT && cut > split + CORNER_LEAN_MARGIN;
+            let worse = |cut: f64, split: f64| {
+                (alternate || cut > CORNER_OBTUSE_CUT) && cut > split + CORNER_LEAN_MARGIN
+            };
             if pattern && worse(split_if_falling, split_if_rising) {
                 Some(false)
             } else if !pattern && worse(split_if_rising, split_if_falling) {
