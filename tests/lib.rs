@@ -1,6 +1,7 @@
 //! Integration tests on the paper's cases, built as one binary (parry's `tests/lib.rs`).
 
 mod anchors;
+mod corners;
 mod grading;
 mod invariants;
 mod many_sided;

@@ -83,14 +83,10 @@ fn scaled(poly: &[(f64, f64)], f: f64) -> Vec<(f64, f64)> {
 
 /// What every trimmed grid must satisfy: the invariants, every node on the trimmed surface,
 /// every node on a created boundary held on its trim curve, and min q along the trims (the
-/// issue's 0.5 for triangles; quads, whose cut cells are Eq. 18's corner triangles, are
-/// reported in the README against 0.45).
+/// issue's 0.5, quads and triangles alike: a quad left with a corner node flattened on the
+/// trim is cut to its triangle).
 fn check_trimmed(ex: Example, mesh: &SurfaceMesh, r: &GridResult) {
-    let min_q = if r.resolved.pattern.is_triangular() {
-        0.5
-    } else {
-        0.45
-    };
+    let min_q = 0.5;
     invariants::check_without_valence(mesh, r);
     let trims = ex.trim_uv();
     let base_curves = r.curves.len() - trims.len();
@@ -145,7 +141,7 @@ fn trimmed_sun_valley_meets_table_3() {
 
 #[test]
 fn patch_with_a_hole() {
-    for pattern in [Pattern::M4, Pattern::M1] {
+    for pattern in [Pattern::M4, Pattern::M1, Pattern::M2] {
         let ex = Example::PatchHole;
         let (mesh, r) = run(ex, pattern);
         check_trimmed(ex, &mesh, &r);
@@ -155,11 +151,16 @@ fn patch_with_a_hole() {
 
 #[test]
 fn patch_cut_to_a_free_outline() {
-    for pattern in [Pattern::M4, Pattern::M1] {
+    for pattern in [Pattern::M4, Pattern::M1, Pattern::M2] {
         let ex = Example::PatchOutline;
         let (mesh, r) = run(ex, pattern);
         check_trimmed(ex, &mesh, &r);
         assert!(r.quality.q_mean.unwrap() > 0.98, "{pattern}: {}", r.quality);
+        if !pattern.is_triangular() {
+            // The quads' cuts cost no singular vertex (the triangles' cost what the cut needs,
+            // reported as the quality report's singular count).
+            assert_eq!(r.quality.singular_vertices, 0, "{pattern}");
+        }
         // Nothing of the patch's own boundary is left: every boundary node is on the outline.
         assert!(
             r.constraints
