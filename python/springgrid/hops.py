@@ -36,10 +36,10 @@ except ImportError as e:  # pragma: no cover - depends on the environment
         "springgrid.hops needs ghhops-server and flask: pip install 'springgrid[hops]'"
     ) from e
 
-from . import _lib
+from .examples import example_names
 from .pipeline import generate as _generate
 from .rhino import grid_mesh, surface_from_mesh, unique_edges
-from .surface import Surface, example_info
+from .surface import Surface
 
 #: The components' URIs (the Hops paths are http://HOST:PORT/generate and .../generate_example).
 URI = "/generate"
@@ -91,7 +91,7 @@ def mesh_inputs():
 
 def example_inputs():
     """The inputs of /generate_example: Example, EdgeLength, Pattern."""
-    return [_TextIn("Example", "E", "A built-in example: " + ", ".join(_lib.EXAMPLES),
+    return [_TextIn("Example", "E", "A built-in example: " + ", ".join(example_names()),
                     optional=True)] + _options()
 
 
@@ -117,9 +117,8 @@ def solve(mesh=None, example="", edge_length=0.0, pattern=""):
         surface = surface_from_mesh(mesh)
     else:
         name = example or "patch"
+        # the example's own edge length, pattern, topology and trims unless given
         surface = Surface.example(name)
-        if not edge_length:
-            edge_length = example_info(name).default_edge_length
     if edge_length:  # 0: the default; a negative length is the library's InvalidArgument
         kwargs["edge_length"] = float(edge_length)
     with surface:
