@@ -1,0 +1,212 @@
+"""A Frame as an OpenSees model (openseespy): nodes, members split into elements, supports,
+loads, masses. One model lives in the OpenSees interpreter at a time (`ops.wipe()` first).
+
+Tags: the frame's node i is OpenSees node i + 1; member interior nodes and pinned-joint end
+nodes follow. Element sections: an elastic tube (`elasticBeamColumn`) for linear analysis, a
+fiber tube (`patch circ` of Steel01, torsion elastic through -GJ) in force-based
+beam-columns with Gauss-Lobatto integration for nonlinear analysis, so the end sections are
+integration points and first yield can be read from the element end forces.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import os
+
+import numpy as np
+
+from .model import Frame, Steel, Tube
+
+G_ACC = 9.81  # m/s2, for masses from weights (eigen only needs their distribution)
+
+
+def ops():
+    """The openseespy module; a clear error if it cannot be loaded."""
+    try:
+        import openseespy.opensees as o
+    except ImportError as e:
+        raise ImportError("springgrid.structure needs openseespy: pip install "
+                          "'springgrid[structure]' (on Debian also apt-get install libblas3 "
+                          "liblapack3)") from e
+    except RuntimeError as e:  # openseespy raises this when its shared library cannot load
+        raise ImportError(f"openseespy is installed but does not load ({e}); on Debian "
+                          "apt-get install libblas3 liblapack3") from e
+    return o
+
+
+@dataclass
+class Built:
+    """What `build` made: every OpenSees node's coordinates (row k is tag k + 1), each
+    element's (tag, member index), the supported tags, and the element count per member."""
+
+    coords: np.ndarray
+    elements: list
+    member_of: np.ndarray
+    support_tags: list
+    node_count: int
+    divisions: int
+
+
+def layout(frame: Frame, divisions: int):
+    """Coordinates of every model node (frame nodes, then member interior nodes, then extra
+    end nodes of pinned joints) and each member's chain of node indices (0-based)."""
+    n = len(frame.nodes)
+    coords = [frame.nodes]
+    chains = []
+    extra = []
+    next_index = n
+    seen_at_pinned = set()
+    pin_ties = []
+    for a, b in frame.members:
+        ends = []
+        for v in (int(a), int(b)):
+            if v in frame.pinned and v in seen_at_pinned:
+                extra.append(frame.nodes[v])
+                pin_ties.append((v, next_index))
+                ends.append(next_index)
+                next_index += 1
+            else:
+                if v in frame.pinned:
+                    seen_at_pinned.add(v)
+                ends.append(v)
+        chains.append(ends)
+    if extra:
+        coords.append(np.array(extra))
+    inner = []
+    for m, (a, b) in enumerate(frame.members):
+        pa, pb = frame.nodes[a], frame.nodes[b]
+        mids = []
+        for k in range(1, divisions):
+            inner.append(pa + (pb - pa) * (k / divisions))
+            mids.append(next_index)
+            next_index += 1
+        chains[m] = [chains[m][0]] + mids + [chains[m][1]]
+    if inner:
+        coords.append(np.array(inner))
+    return np.vstack(coords), chains, pin_ties
+
+
+def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=3,
+          offsets=None, fibers=(12, 2), integration_points=3, masses=False):
+    """Build the model in the OpenSees interpreter (after `wipe`). `nonlinear`: corotational
+    geometry and fiber sections (else linear geometry and elastic sections); `offsets`: added
+    to every node's coordinates (the imperfection, rows as `layout`'s); `masses`: lumped
+    translational masses from the reference load and self-weight (for `eigen`)."""
+    o = ops()
+    o.wipe()
+    if not os.environ.get("SPRINGGRID_OPENSEES_VERBOSE"):
+        o.logFile(os.devnull, "-noEcho")  # OpenSees' own warnings; our results say what failed
+    o.model("basic", "-ndm", 3, "-ndf", 6)
+    coords, chains, pin_ties = layout(frame, divisions)
+    if offsets is not None:
+        coords = coords + offsets
+    for k, p in enumerate(coords):
+        o.node(k + 1, float(p[0]), float(p[1]), float(p[2]))
+    for v, flags in frame.supports.items():
+        o.fix(v + 1, *flags)
+    for v, dup in pin_ties:
+        o.equalDOF(v + 1, dup + 1, 1, 2, 3)
+
+    kind = "Corotational" if nonlinear else "Linear"
+    o.geomTransf(kind, 1, 0.0, 0.0, 1.0)  # vecxz = global z
+    o.geomTransf(kind, 2, 1.0, 0.0, 0.0)  # for members near vertical
+    E, G = steel.E_kpa, steel.G_kpa
+    A, I, J = tube.area, tube.inertia, tube.polar_inertia
+    if nonlinear:
+        if steel.elastic:
+            o.uniaxialMaterial("Elastic", 1, E)
+        else:
+            o.uniaxialMaterial("Steel01", 1, steel.fy_kpa, E, steel.hardening)
+        o.section("Fiber", 1, "-GJ", G * J)
+        o.patch("circ", 1, int(fibers[0]), int(fibers[1]), 0.0, 0.0, tube.inner_radius,
+                tube.outer_radius, 0.0, 360.0)
+        o.beamIntegration("Lobatto", 1, 1, int(integration_points))
+
+    elements = []
+    member_of = []
+    weight = np.zeros(len(coords))
+    tag = 0
+    for m, chain in enumerate(chains):
+        axis = coords[chain[-1]] - coords[chain[0]]
+        axis = axis / np.linalg.norm(axis)
+        transf = 2 if abs(axis[2]) > 0.9 else 1
+        for i, j in zip(chain[:-1], chain[1:]):
+            tag += 1
+            if nonlinear:
+                o.element("forceBeamColumn", tag, i + 1, j + 1, transf, 1)
+            else:
+                o.element("elasticBeamColumn", tag, i + 1, j + 1, A, E, G, J, I, I, transf)
+            elements.append(tag)
+            member_of.append(m)
+            w = A * steel.unit_weight * np.linalg.norm(coords[j] - coords[i])
+            weight[i] += w / 2
+            weight[j] += w / 2
+    if masses:
+        load = np.linalg.norm(frame.loads, axis=1)
+        m_all = weight.copy()
+        m_all[: len(frame.nodes)] += load
+        m_all = np.maximum(m_all, 1e-9 * max(m_all.max(), 1.0)) / G_ACC
+        for k, mk in enumerate(m_all):
+            o.mass(k + 1, mk, mk, mk, 0.0, 0.0, 0.0)
+    built = Built(coords=coords, elements=elements, member_of=np.array(member_of),
+                  support_tags=[v + 1 for v in frame.supports], node_count=len(coords),
+                  divisions=divisions)
+    built.weight = weight
+    return built
+
+
+def add_self_weight(built, pattern=2, series=2):
+    """A Linear pattern of the lumped self-weight (kN, -z)."""
+    o = ops()
+    o.timeSeries("Linear", series)
+    o.pattern("Plain", pattern, series)
+    for k, w in enumerate(built.weight):
+        if w > 0:
+            o.load(k + 1, 0.0, 0.0, -float(w), 0.0, 0.0, 0.0)
+
+
+def add_reference_load(frame, pattern=1, series=1, scale=1.0):
+    """A Linear pattern of the frame's reference load (load factor 1 = `frame.loads` x
+    `scale`)."""
+    o = ops()
+    o.timeSeries("Linear", series)
+    o.pattern("Plain", pattern, series)
+    for k, f in enumerate(frame.loads):
+        if np.any(f != 0):
+            o.load(k + 1, *(float(x) * scale for x in f), 0.0, 0.0, 0.0)
+
+
+def analysis_setup(constraints="Plain", numberer="RCM"):
+    o = ops()
+    o.constraints(constraints)
+    o.numberer(numberer)
+    o.system("UmfPack")
+
+
+def displacements(built):
+    """(nodes, 3) translations of every model node."""
+    o = ops()
+    return np.array([o.nodeDisp(k + 1)[:3] for k in range(built.node_count)])
+
+
+def end_stress(built, tube):
+    """Per element, the largest elastic extreme-fibre stress at its two ends, kPa:
+    |N| / A + sqrt(My^2 + Mz^2) / W from the local end forces; and that end's N (tension
+    positive) and resultant moment M."""
+    o = ops()
+    A, W = tube.area, tube.section_modulus
+    out = np.empty(len(built.elements))
+    axial = np.empty(len(built.elements))
+    moment = np.empty(len(built.elements))
+    for k, tag in enumerate(built.elements):
+        f = o.eleResponse(tag, "localForce")
+        n1, n2 = abs(f[0]), abs(f[6])
+        m1 = (f[4] ** 2 + f[5] ** 2) ** 0.5
+        m2 = (f[10] ** 2 + f[11] ** 2) ** 0.5
+        s1, s2 = n1 / A + m1 / W, n2 / A + m2 / W
+        if s1 >= s2:
+            out[k], axial[k], moment[k] = s1, -f[0], m1
+        else:
+            out[k], axial[k], moment[k] = s2, f[6], m2
+    return out, axial, moment
