@@ -67,7 +67,7 @@ def linear(grid, *, tube, load=1.0, steel=None, self_weight=False, divisions=3,
     if self_weight:
         osb.add_self_weight(built)
         applied = applied + _self_weight_total(built)
-    osb.analysis_setup("Transformation" if frame.pinned else "Plain")
+    osb.analysis_setup(osb.constraints_for(frame))
     o.test("NormDispIncr", 1e-10, 10)
     o.algorithm("Linear")
     o.integrator("LoadControl", 1.0)
@@ -77,7 +77,9 @@ def linear(grid, *, tube, load=1.0, steel=None, self_weight=False, divisions=3,
                            "(too few supports, or a pinned joint left free to spin)?")
     u = osb.displacements(built)[: len(frame.nodes)]
     o.reactions()
-    reactions = {v: tuple(o.nodeReaction(v + 1)) for v in frame.supports}
+    # only held DOFs carry reactions (a pinned joint's node reports its members' share too)
+    reactions = {v: tuple(r * f for r, f in zip(o.nodeReaction(v + 1), frame.supports[v]))
+                 for v in frame.supports}
     rsum = np.sum([r[:3] for r in reactions.values()], axis=0)
     stress, _, _ = osb.end_stress(built, tube)
     util = np.zeros(len(frame.members))
@@ -106,7 +108,8 @@ class UltimateResult:
     - `peak_reached`: the load fell past the peak by `drop` ("peak") or levelled off
       ("plateau"); else `stopped_by` says why the run ended: "max_displacement",
       "max_steps" or "no_convergence" (the ultimate load is then the largest load carried);
-    - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `seconds`, `steps`."""
+    - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
+      wall-clock and `cpu_seconds` of this process (OpenSees runs in it, single-threaded)."""
 
     tube: Tube
     displacement: np.ndarray
@@ -121,6 +124,7 @@ class UltimateResult:
     control: tuple
     steps: int
     seconds: float
+    cpu_seconds: float = 0.0
     load_unit: str = "kN/m2"
     name: str = ""
     model_size: dict = field(default_factory=dict)
@@ -144,7 +148,7 @@ def imperfection_shape(frame, tube, steel=None):
     steel = _steel(steel)
     o = osb.ops()
     osb.build(frame, tube, steel, nonlinear=False, divisions=1, masses=True)
-    o.constraints("Transformation" if frame.pinned else "Plain")
+    o.constraints(*osb.constraints_for(frame))
     o.numberer("Plain")  # the grid's own order keeps the band narrow; RCM was 5x slower here
     lam = o.eigen("-genBandArpack", 2)  # ARPACK converges poorly when asked for one mode
     if not lam or not lam[0] > 0:
@@ -186,7 +190,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     tube, steel = Tube.parse(tube), _steel(steel)
     frame = as_frame(grid, supports=supports, support_nodes=support_nodes, plan_load=plan_load)
     if name:
@@ -214,7 +218,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                       fibers=fibers, integration_points=integration_points)
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
            f"{len(frame.supports)} supports")
-    osb.analysis_setup("Transformation" if frame.pinned else "Plain")
+    osb.analysis_setup(osb.constraints_for(frame))
     tol = 1e-8 * max(span, 1.0)
     o.test("NormDispIncr", tol, iterations)
     o.algorithm("Newton")
@@ -228,7 +232,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         o.loadConst("-time", 0.0)
         u_dead = osb.displacements(built)
         o.wipeAnalysis()
-        osb.analysis_setup("Transformation" if frame.pinned else "Plain")
+        osb.analysis_setup(osb.constraints_for(frame))
         o.test("NormDispIncr", tol, iterations)
         o.algorithm("Newton")
     osb.add_reference_load(frame)
@@ -319,7 +323,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         first_yield_displacement=yield_disp, ultimate_load=float(curve_l[k]),
         ultimate_displacement=float(curve_u[k]), peak_reached=stopped in ("peak", "plateau"),
         stopped_by=stopped, imperfection=amp, control=(node, dof), steps=steps,
-        seconds=time.perf_counter() - t0, load_unit=frame.load_unit, name=frame.name,
+        seconds=time.perf_counter() - t0, cpu_seconds=time.process_time() - c0,
+        load_unit=frame.load_unit, name=frame.name,
         model_size={"nodes": built.node_count, "elements": len(built.elements),
                     "members": len(frame.members), "frame_nodes": len(frame.nodes)})
 

@@ -13,7 +13,8 @@ COLUMNS = [
     ("steel_t", "steel (t)"), ("steel_kg_m2", "steel (kg/m2)"),
     ("deflection_mm", "deflection at 1 kN/m2 (mm)"), ("utilisation", "utilisation at 1 kN/m2"),
     ("first_yield", "first yield a (kN/m2)"), ("ultimate", "ultimate b (kN/m2)"),
-    ("peak", "peak reached"), ("seconds", "GMNAI time (s)"),
+    ("peak", "peak reached"), ("stopped_by", "run ended by"), ("steps", "steps"),
+    ("cpu_seconds", "GMNAI CPU (s)"), ("seconds", "GMNAI wall (s)"),
 ]
 
 
@@ -87,7 +88,8 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
                 "steel_kg_m2": tonnes * 1000 / area if area else None,
                 "deflection_mm": lin.max_deflection * 1000, "utilisation": lin.max_utilisation,
                 "first_yield": ult.first_yield_load, "ultimate": ult.ultimate_load,
-                "peak": ult.peak_reached, "seconds": ult.seconds,
+                "peak": ult.peak_reached, "stopped_by": ult.stopped_by, "steps": ult.steps,
+                "cpu_seconds": ult.cpu_seconds, "seconds": ult.seconds,
             })
             results.append(ult)
     return Table(rows, results)

@@ -177,9 +177,19 @@ def add_reference_load(frame, pattern=1, series=1, scale=1.0):
             o.load(k + 1, *(float(x) * scale for x in f), 0.0, 0.0, 0.0)
 
 
-def analysis_setup(constraints="Plain", numberer="RCM"):
+def constraints_for(frame):
+    """The constraint handler: pinned joints tie nodes by equalDOF."""
+    if not frame.pinned:
+        return ("Plain",)
+    # Penalty, not Transformation: OpenSees' DisplacementControl misreads the transformed
+    # system (the two-bar arch then stalls at 1e-3 of its load); 1e12 kN/m is ~1e6 x a
+    # tube's EA/L
+    return ("Penalty", 1e12, 1e12)
+
+
+def analysis_setup(constraints=("Plain",), numberer="RCM"):
     o = ops()
-    o.constraints(constraints)
+    o.constraints(*[c if i == 0 else float(c) for i, c in enumerate(constraints)])
     o.numberer(numberer)
     o.system("UmfPack")
 

@@ -1,0 +1,167 @@
+"""springgrid.structure against independent answers: section properties and tributary areas by
+hand, a cantilever's PL^3/3EI, a pinned column's Euler load, a shallow two-bar arch's
+snap-through load, and the Sun Valley's capacities ordered by tube size.
+
+Needs openseespy (python/tests/run_structure.sh installs it). Without it the module is
+skipped, except under SPRINGGRID_REQUIRE_OPENSEES=1 (run_structure.sh), where it fails."""
+
+import math
+import os
+
+import pytest
+
+np = pytest.importorskip("numpy")
+if os.environ.get("SPRINGGRID_REQUIRE_OPENSEES"):
+    import openseespy.opensees  # noqa: F401  (an error here fails the run, as it should)
+else:
+    try:
+        import openseespy.opensees  # noqa: F401
+    except (ImportError, RuntimeError) as e:
+        pytest.skip(f"openseespy not usable: {e}", allow_module_level=True)
+
+import springgrid as sg  # noqa: E402
+from springgrid import structure as st  # noqa: E402
+
+E = 2.1e8  # kN/m2
+TUBE = st.Tube(180, 12)
+
+
+def test_tube_properties_by_hand():
+    t = st.Tube.parse("180x12")
+    assert t == TUBE and t.label == "180x12"
+    # thin-wall identity: A = pi (D - t) t exactly for a circular tube
+    assert math.isclose(t.area, math.pi * 0.168 * 0.012, rel_tol=1e-12)
+    # I = A (D^2 + d^2) / 16
+    assert math.isclose(t.inertia, t.area * (0.18 ** 2 + 0.156 ** 2) / 16, rel_tol=1e-12)
+    assert math.isclose(t.section_modulus, t.inertia / 0.09, rel_tol=1e-12)
+    with pytest.raises(ValueError):
+        st.Tube.parse("180")
+    with pytest.raises(ValueError):
+        st.Tube(100, 60)
+
+
+def test_tributary_areas_and_boundary_of_a_hand_made_grid():
+    # 2 x 2 unit quads on a 3 x 3 node square: corners get 1/4, edge mids 1/2, centre 1
+    nodes = [(i, j, 0.0) for j in range(3) for i in range(3)]
+    cells = [[0, 1, 4, 3], [1, 2, 5, 4], [3, 4, 7, 6], [4, 5, 8, 7]]
+    share = st.tributary_areas(nodes, cells)
+    assert np.allclose(share, [0.25, 0.5, 0.25, 0.5, 1.0, 0.5, 0.25, 0.5, 0.25])
+    f = st.frame_from_grid((nodes, cells))
+    assert len(f.members) == 12
+    assert sorted(f.supports) == [0, 1, 2, 3, 5, 6, 7, 8]  # all but the centre
+    assert np.allclose(f.total_load, [0, 0, -4.0])
+    assert f.supports[0] == st.HINGED
+    fixed = st.frame_from_grid((nodes, cells), supports="fixed", support_nodes=[0, 2, 6, 8])
+    assert sorted(fixed.supports) == [0, 2, 6, 8] and fixed.supports[0] == st.FIXED
+    # a triangle's thirds, on a sloped plane the surface area
+    tri = st.tributary_areas([(0, 0, 0), (2, 0, 0), (0, 2, 2)], [[0, 1, 2]])
+    assert np.allclose(tri, [math.sqrt(8) / 3] * 3)
+    plan = st.tributary_areas([(0, 0, 0), (2, 0, 0), (0, 2, 2)], [[0, 1, 2]], plan=True)
+    assert np.allclose(plan, [2 / 3] * 3)
+
+
+def test_cantilever_tip_deflection_is_pl3_over_3ei():
+    L, P = 4.0, 10.0
+    f = st.Frame(nodes=[[0, 0, 0], [L, 0, 0]], members=[[0, 1]], supports={0: st.FIXED},
+                 loads=[[0, 0, 0], [0, 0, -P]])
+    r = st.linear(f, tube=TUBE)
+    exact = P * L ** 3 / (3 * E * TUBE.inertia)
+    assert abs(r.max_deflection / exact - 1) < 0.02
+    assert r.max_displacement_node == 1
+    # statics: the reaction is the load, and the root section's stress P L / W
+    assert r.balance_error < 1e-9
+    assert np.allclose(r.reactions[0][:3], [0, 0, P])
+    # root moment about y balances the load's (L, 0, 0) x (0, 0, -P) = (0, P L, 0)
+    assert math.isclose(r.reactions[0][4], -P * L, rel_tol=1e-9)
+    assert abs(r.max_utilisation / (P * L / TUBE.section_modulus / 235e3) - 1) < 1e-6
+
+
+def _column(L, members):
+    nodes = [[0.0, 0.0, L * k / members] for k in range(members + 1)]
+    return st.Frame(nodes=nodes, members=[[k, k + 1] for k in range(members)],
+                    supports={0: (1, 1, 1, 0, 0, 1), members: (1, 1, 0, 0, 0, 0)},
+                    loads=[[0, 0, 0]] * members + [[0, 0, -1.0]])
+
+
+def test_pinned_column_reaches_the_euler_load():
+    L = 8.0
+    f = _column(L, 6)
+    pe = st.euler_load(TUBE, L)
+    # elastic, imperfection L/1000 from the first mode; the mid-height node's sway is the
+    # control, pushed to L/10: the elastica's rise (+1.2 %) and the imperfection's lag
+    # (-1 %) are both inside the 2 % asked
+    r = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=L / 1000,
+                         divisions=1, max_displacement=L / 10)
+    assert r.load_unit == "kN" and r.control[0] == 3 and r.control[1] in (1, 2)
+    assert abs(r.ultimate_load / pe - 1) < 0.02, (r.ultimate_load, pe)
+    # below Euler there is no buckling: half the load is carried at a small shortening
+    half = np.interp(0.5 * pe, r.load[: int(np.argmax(r.load)) + 1],
+                     r.displacement[: int(np.argmax(r.load)) + 1])
+    assert half < 1.2 * 0.5 * pe * L / (E * TUBE.area)
+
+
+def test_shallow_two_bar_arch_snaps_through_at_its_closed_form():
+    # von Mises truss: bars pinned at the supports and at the apex, half-span a, rise h
+    a, h = 5.0, 0.24  # h = 4 radii of gyration: the bars do not buckle before the snap
+    f = st.Frame(nodes=[[-a, 0, 0], [0, 0, h], [a, 0, 0]], members=[[0, 1], [1, 2]],
+                 supports={0: (1, 1, 1, 1, 0, 1), 2: (1, 1, 1, 1, 0, 1),
+                           1: (0, 1, 0, 1, 0, 1)},
+                 loads=[[0, 0, 0], [0, 0, -1.0], [0, 0, 0]], pinned={1})
+    r = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=0,
+                         divisions=3)
+    closed = 2 * E * TUBE.area * h ** 3 / (3 * math.sqrt(3) * a ** 3)
+    assert r.peak_reached and r.stopped_by == "peak"
+    assert abs(r.ultimate_load / closed - 1) < 0.02, (r.ultimate_load, closed)
+    # at the peak the apex has come down h (1 - 1/sqrt 3)
+    assert abs(r.ultimate_displacement / (h * (1 - 1 / math.sqrt(3))) - 1) < 0.1
+
+
+@pytest.fixture(scope="module")
+def coarse_sunvalley():
+    # the Sun Valley at a 6 m edge (264 nodes) keeps the suite quick; the full grid (2.5 m,
+    # 1,450 nodes) is the batch command's
+    with sg.Surface.example("sunvalley") as s:
+        return sg.generate(s, edge_length=6.0)
+
+
+def test_sunvalley_linear_statics(coarse_sunvalley):
+    r = st.linear(coarse_sunvalley, tube=TUBE, load=2.0, self_weight=True)
+    f = st.frame_from_grid(coarse_sunvalley)
+    weight = TUBE.area * 78.5 * f.member_lengths().sum()
+    assert np.allclose(r.applied_total[2], 2.0 * f.total_load[2] - weight)
+    assert r.balance_error < 1e-9
+    assert 0 < r.max_deflection < f.span / 100 and 0 < r.max_utilisation < 1
+
+
+def test_sunvalley_capacity_grows_with_the_tube(coarse_sunvalley, tmp_path):
+    table = st.compare({"sunvalley M4": coarse_sunvalley}, ["180x12", "219x12", "245x12"])
+    ult = [row["ultimate"] for row in table.rows]
+    assert ult[0] < ult[1] < ult[2], ult
+    for row, res in zip(table.rows, table.results):
+        assert res.first_yield_load is not None and 0 < res.first_yield_load < res.ultimate_load
+        assert row["utilisation"] > 0 and row["steel_t"] > 0
+    assert table.markdown().count("\n") == 5 and "245x12" in table.csv()
+    png = st.plot_curves(table.results, str(tmp_path / "curves.png"))
+    assert os.path.getsize(png) > 10_000
+
+
+def test_batch_command_on_an_obj_grid(tmp_path):
+    from springgrid.structure.__main__ import main
+
+    # a shallow dome of 4 x 4 quads, 12 m square, 1.5 m rise
+    n = 4
+    lines = []
+    for j in range(n + 1):
+        for i in range(n + 1):
+            x, y = 3.0 * i - 6, 3.0 * j - 6
+            lines.append(f"v {x} {y} {1.5 * (1 - (x * x + y * y) / 72)}")
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i + 1
+            lines.append(f"f {a} {a + 1} {a + n + 2} {a + n + 1}")
+    obj = tmp_path / "dome.obj"
+    obj.write_text("\n".join(lines) + "\n")
+    out = tmp_path / "out"
+    assert main(["--grid", str(obj), "--tubes", "180x12", "--out", str(out), "--quiet"]) == 0
+    assert (out / "structure.csv").read_text().startswith("grid,tube")
+    assert (out / "load-displacement.svg").exists() and (out / "load-displacement.png").exists()
