@@ -398,6 +398,11 @@ PROTOTYPES = {
     "sg_filter_result_free": (None, [_H]),
 }
 
+# The schedule (`sg_schedule_*`): its structs and prototypes live in `_schedule_lib.py`.
+from ._schedule_lib import SCHEDULE_PROTOTYPES, sg_schedule_options, sg_schedule_summary  # noqa: E402,F401
+
+PROTOTYPES.update(SCHEDULE_PROTOTYPES)
+
 
 def _names():
     if sys.platform == "darwin":
@@ -458,7 +463,8 @@ def load(env=None, package_dir=None, find_library=None, system_names=None):
         return lib
     raise LibraryNotFound(
         "libspringgrid not found; build it with `cargo build --release -p springgrid-ffi` and "
-        "set SPRINGGRID_LIB to target/release/" + _names()[0] + ". Looked in:\n  "
+        "set SPRINGGRID_LIB to target/release/" + _names()[0] + ", or install a springgrid "
+        "wheel, which carries the library (python/packaging/build_wheel.sh). Looked in:\n  "
         + "\n  ".join(tried)
     )
 

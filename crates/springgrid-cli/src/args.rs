@@ -24,8 +24,8 @@ pub enum Command {
     Generate(Box<GenerateArgs>),
     /// Flatten a surface mesh by LSCM alone and report the angle distortion.
     Flatten(FlattenArgs),
-    /// Write a built-in example's surface mesh as OBJ, with its trims as `l` loops, to try
-    /// file input with.
+    /// Write a built-in example's surface mesh as OBJ or PLY, with its trims as `l` loops, to
+    /// try file input with.
     Example(ExampleArgs),
     /// The quality indexes of any triangle, quad or mixed grid given as OBJ.
     Quality(QualityArgs),
@@ -93,8 +93,9 @@ pub struct GenerateArgs {
     pub input: Option<PathBuf>,
     #[arg(long, default_value = "patch", value_parser = parse_example, help = example_help("Built-in example used when no INPUT is given"))]
     pub example: Example,
-    /// Patch, ring or three-sided; auto takes two boundary loops as a ring, one with three
-    /// corners as three-sided, else a patch.
+    /// Patch, ring or three-sided; auto takes a built-in example's own topology, and for an
+    /// input file two boundary loops as a ring, one with three corners as three-sided, else a
+    /// patch.
     #[arg(long, value_enum, default_value = "auto")]
     pub topology: TopologyArg,
     /// Holes to cut: closed polylines on the untrimmed surface, as OBJ `l` elements or JSON
@@ -116,9 +117,10 @@ pub struct GenerateArgs {
     #[arg(long, default_value_t = springgrid::GridOptions::DEFAULT_RING_GRID_EDGE,
           value_parser = non_negative)]
     pub ring_grid_edge: f64,
-    /// Node-connection pattern: m1, m2 quads; m3, m4 triangles.
-    #[arg(long, value_enum, default_value = "m4")]
-    pub pattern: PatternArg,
+    /// Node-connection pattern: m1, m2 quads; m3, m4 triangles [default: the example's, m4;
+    /// for an input file the library's, m4].
+    #[arg(long, value_enum)]
+    pub pattern: Option<PatternArg>,
     /// Interior lines between the divided pair of sides (with --m).
     #[arg(long, requires = "m", conflicts_with = "edge_length", value_parser = count)]
     pub n: Option<usize>,
@@ -250,10 +252,18 @@ pub struct ExampleArgs {
     /// The built-in example.
     #[arg(value_parser = parse_example, help = example_help("The built-in example"))]
     pub example: Example,
-    /// Where to write its surface mesh (OBJ); its trims, if any, go beside it as
-    /// `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l` loops.
+    /// Where to write its surface mesh: OBJ, or ASCII PLY for a `.ply` name; its trims, if
+    /// any, go beside it as `<stem>-trims.obj` (holes) and `<stem>-outlines.obj`, closed `l`
+    /// loops.
     #[arg(long)]
     pub out: PathBuf,
+    /// Mesh divisions along u (default: the example's, for about 10,000 triangles); smaller
+    /// gives a smaller file.
+    #[arg(long, value_parser = count)]
+    pub nu: Option<usize>,
+    /// Mesh divisions along v (default: the example's; the three-sided dome ignores it).
+    #[arg(long, value_parser = count)]
+    pub nv: Option<usize>,
 }
 
 #[derive(Debug, Args)]

@@ -241,31 +241,36 @@ fn coefficients(s: &SpringArgs) -> SpringCoefficients {
     }
 }
 
-/// Mesh and default edge length of the input: a file, or the example.
+/// Mesh, name and default options of the input: a file (the library defaults with the edge
+/// length for about [`DEFAULT_NODES`] nodes), or the example (its own defaults,
+/// [`Example::grid_options`], as every binding takes them).
 fn load(
     input: Option<&std::path::Path>,
     example: Example,
     limits: &ReadLimits,
-) -> Result<(SurfaceMesh, String, f64, Option<CornerSpec>), String> {
+) -> Result<(SurfaceMesh, String, GridOptions), String> {
     match input {
         Some(path) => {
             let mesh = read_mesh(path, limits)?;
             let l = default_edge_length(&mesh, DEFAULT_NODES)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            Ok((mesh, path.display().to_string(), l, None))
+            let options = GridOptions::DEFAULT.with_size(GridSize::EdgeLength(l));
+            Ok((mesh, path.display().to_string(), options))
         }
         None => Ok((
             example.default_mesh(),
             format!("example:{}", example.name()),
-            example.default_edge_length(),
-            example.default_corners().map(CornerSpec::Vertices),
+            example.grid_options(),
         )),
     }
 }
 
 fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
-    let (mesh, name, default_l, example_corners) =
-        load(a.input.as_deref(), a.example, &a.input_limits.limits())?;
+    let (mesh, name, defaults) = load(a.input.as_deref(), a.example, &a.input_limits.limits())?;
+    let default_l = match defaults.size {
+        GridSize::EdgeLength(l) => l,
+        GridSize::Counts { .. } => unreachable!("the defaults of an input ask for an edge length"),
+    };
     let origin = match (a.n, a.edge_length) {
         (Some(_), _) => LengthOrigin::Counts,
         (None, Some(l)) => LengthOrigin::Given(l),
@@ -276,16 +281,16 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     let size = match (a.n, a.m, a.edge_length) {
         (Some(n), Some(m), _) => GridSize::Counts { n, m },
         (_, _, Some(l)) => GridSize::EdgeLength(l),
-        _ => GridSize::EdgeLength(default_l),
+        _ => defaults.size,
     };
-    let corners = match (parse_corners(&a.corners)?, example_corners, &a.sides) {
-        (_, _, Some(sides)) => parse_sides(sides)?,
-        (CornerSpec::Auto, Some(c), None) => c,
-        (c, _, None) => c,
+    let corners = match (parse_corners(&a.corners)?, &a.sides) {
+        (_, Some(sides)) => parse_sides(sides)?,
+        (CornerSpec::Auto, None) => defaults.corners,
+        (c, None) => c,
     };
-    let mut options = GridOptions::DEFAULT
+    let mut options = defaults
         .with_size(size)
-        .with_pattern(a.pattern.into())
+        .with_pattern(a.pattern.map_or(defaults.pattern, Pattern::from))
         .with_corners(corners)
         .with_coefficients(coefficients(&a.springs))
         .with_max_nodes(a.max_nodes);
@@ -302,13 +307,15 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         options.node_adjustment.strict = Strictness::NONE;
         options.relaxation.strict = Strictness::NONE;
     }
-    options.topology = a.topology.into();
+    if a.topology != crate::args::TopologyArg::Auto {
+        options.topology = a.topology.into();
+    }
     options.ring_grid_edge = a.ring_grid_edge;
     options.filter.cut_corners = !a.keep_trim_corners;
-    let mut inputs = GridInputs::default();
-    if a.input.is_none() {
-        inputs.trims = a.example.trims();
-    }
+    let mut inputs = match a.input {
+        Some(_) => GridInputs::default(),
+        None => a.example.grid_inputs(),
+    };
     if let Some(p) = &a.trims {
         inputs
             .trims
@@ -336,10 +343,14 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
     };
-    write_all(&a.out, &name, &options, &result, colour)?;
+    let schedule = result
+        .schedule(&springgrid::ScheduleOptions::DEFAULT)
+        .map_err(|e| e.to_string())?;
+    write_all(&a.out, &name, &options, &result, &schedule, colour)?;
     print_result(&name, &result, start.elapsed().as_secs_f64());
+    say!("{}", crate::schedule_output::summary_line(&schedule));
     say!(
-        "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg",
+        "wrote {0}/grid.obj, {0}/grid.json, {0}/grid.svg, {0}/schedule.csv, {0}/nodes.csv, {0}/lengths.svg",
         a.out.display()
     );
     for w in &result.warnings {
@@ -555,9 +566,43 @@ fn compare_cmd(a: CompareArgs, quiet: bool) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes a built-in example's surface mesh, and its trims as closed `l` loops beside it.
+/// Writes `positions` and `triangles` as an ASCII PLY file (each coordinate in Rust's
+/// shortest round-trip form, so it reads back to the same bits), `comment` in its header.
+fn write_mesh_ply(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    comment: &str,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    writeln!(w, "ply\nformat ascii 1.0\ncomment {comment}")?;
+    writeln!(
+        w,
+        "element vertex {}\nproperty double x\nproperty double y\nproperty double z",
+        positions.len()
+    )?;
+    writeln!(
+        w,
+        "element face {}\nproperty list uchar uint vertex_indices\nend_header",
+        triangles.len()
+    )?;
+    for p in positions {
+        writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+    }
+    for [a, b, c] in triangles {
+        writeln!(w, "3 {a} {b} {c}")?;
+    }
+    Ok(())
+}
+
+/// Writes a built-in example's surface mesh (OBJ, or PLY for a `.ply` name), and its trims as
+/// closed `l` loops beside it.
 fn example_cmd(a: ExampleArgs) -> Result<(), String> {
-    let mesh = a.example.default_mesh();
+    let (du, dv) = a.example.default_resolution();
+    let mesh = a.example.mesh(a.nu.unwrap_or(du), a.nv.unwrap_or(dv));
+    let ply = a
+        .out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ply"));
     let write = |path: &std::path::Path,
                  body: &dyn Fn(&mut dyn std::io::Write) -> std::io::Result<()>| {
         let file =
@@ -567,13 +612,16 @@ fn example_cmd(a: ExampleArgs) -> Result<(), String> {
             .and_then(|()| std::io::Write::flush(&mut w))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))
     };
+    let comment = format!(
+        "springgrid example {}: {}",
+        a.example.name(),
+        a.example.description()
+    );
     write(&a.out, &|w| {
-        writeln!(
-            w,
-            "# springgrid example {}: {}",
-            a.example.name(),
-            a.example.description()
-        )?;
+        if ply {
+            return write_mesh_ply(mesh.positions(), mesh.triangles(), &comment, w);
+        }
+        writeln!(w, "# {comment}")?;
         write_mesh_obj(mesh.positions(), mesh.triangles(), &mut &mut *w)
     })?;
     say!(
@@ -627,6 +675,21 @@ fn example_cmd(a: ExampleArgs) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_written_ply_reads_back_to_the_same_mesh() {
+        let mesh = Example::SunValley.mesh(12, 4);
+        let dir = std::env::temp_dir().join(format!("sg-cli-ply-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("ring.ply");
+        let mut f = fs::File::create(&path).unwrap();
+        write_mesh_ply(mesh.positions(), mesh.triangles(), "a ring", &mut f).unwrap();
+        drop(f);
+        let back = read_surface_file(&path, &ReadLimits::DEFAULT).unwrap().mesh;
+        assert_eq!(back.positions(), mesh.positions());
+        assert_eq!(back.triangles(), mesh.triangles());
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     /// A 4 x 3 rectangle of unit squares (area 12), scaled by `s`.
     fn rectangle(s: f64) -> SurfaceMesh {
