@@ -211,6 +211,13 @@
 #define SG_SOLVER_PROJECTIVE 1
 
 /**
+ * Relaxation solver: nonlinear multigrid (FAS V-cycles) on the node matrix; on a grid
+ * without matrix coordinates (`sg_relax` of a foreign grid) it runs the paper's Verlet.
+ * (ABI 3.)
+ */
+#define SG_SOLVER_MULTILEVEL 2
+
+/**
  * Stage reported to the progress callback: LSCM parameterization.
  */
 #define SG_STAGE_PARAMETERIZATION 0
@@ -581,8 +588,8 @@ typedef struct {
    */
   double time_step;
   /**
-   * `SG_SOLVER_VERLET` (the default, the paper's) or `SG_SOLVER_PROJECTIVE`
-   * (experimental). Every solver stops on the same residual.
+   * `SG_SOLVER_VERLET` (the default, the paper's), `SG_SOLVER_PROJECTIVE`
+   * (experimental) or `SG_SOLVER_MULTILEVEL`. Every solver stops on the same residual.
    */
   uint32_t solver;
 } sg_relax_options;

@@ -76,6 +76,10 @@ pub const SG_SOLVER_VERLET: u32 = 0;
 /// (projective dynamics' global step). Experimental: it does not yet converge on every
 /// connected grid. (ABI 3.)
 pub const SG_SOLVER_PROJECTIVE: u32 = 1;
+/// Relaxation solver: nonlinear multigrid (FAS V-cycles) on the node matrix; on a grid
+/// without matrix coordinates (`sg_relax` of a foreign grid) it runs the paper's Verlet.
+/// (ABI 3.)
+pub const SG_SOLVER_MULTILEVEL: u32 = 2;
 
 /// Elastic coefficients of the springs (paper section 4.3), N/m, and the drag, kg/s.
 /// The paper's ranges: `k_s`, `k_c` 2800-3200; `k_p` 8000-10000; `k_g`, `k_f`, `k_v` 260-300;
@@ -133,8 +137,8 @@ pub struct sg_relax_options {
     pub mass: f64,
     /// Time step, s; 0 (the default) takes half the explicit stability limit.
     pub time_step: f64,
-    /// `SG_SOLVER_VERLET` (the default, the paper's) or `SG_SOLVER_PROJECTIVE`
-    /// (experimental). Every solver stops on the same residual.
+    /// `SG_SOLVER_VERLET` (the default, the paper's), `SG_SOLVER_PROJECTIVE`
+    /// (experimental) or `SG_SOLVER_MULTILEVEL`. Every solver stops on the same residual.
     pub solver: u32,
 }
 
@@ -437,8 +441,9 @@ fn solver_from(v: u32, what: &str) -> Result<Solver> {
     match v {
         SG_SOLVER_VERLET => Ok(Solver::Verlet),
         SG_SOLVER_PROJECTIVE => Ok(Solver::Projective),
+        SG_SOLVER_MULTILEVEL => Ok(Solver::Multilevel),
         v => Err(Error::invalid(format!(
-            "{what}.solver is {v}: it must be SG_SOLVER_VERLET (0) or SG_SOLVER_PROJECTIVE (1)"
+            "{what}.solver is {v}: it must be SG_SOLVER_VERLET (0), SG_SOLVER_PROJECTIVE (1) or SG_SOLVER_MULTILEVEL (2)"
         ))),
     }
 }
@@ -447,6 +452,7 @@ fn solver_to(s: Solver) -> u32 {
     match s {
         Solver::Verlet => SG_SOLVER_VERLET,
         Solver::Projective => SG_SOLVER_PROJECTIVE,
+        Solver::Multilevel => SG_SOLVER_MULTILEVEL,
     }
 }
 

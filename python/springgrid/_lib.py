@@ -47,7 +47,7 @@ PHASES = {"auto": 0, "rising": 1, "falling": 2}
 LINE_PAIRS = {"auto": 0, "first": 1, "second": 2}
 SIZES = {"counts": 0, "edge_length": 1}
 LINES = {"straight": 0, "blended": 1}
-SOLVERS = {"verlet": 0, "projective": 1}  # ABI 3
+SOLVERS = {"verlet": 0, "projective": 1, "multilevel": 2}  # ABI 3
 STAGES = {
     0: "parameterization",
     1: "initial_grid",

@@ -105,7 +105,7 @@ def generate(surface, *, pattern, n, m, edge_length, corners, size_control, line
     on `k_g` of a ring's uniform-length pull. `sides` groups the boundary curves into four
     sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. The spring
     coefficients, strictness,
-    `tolerance`, `mass`, `time_step` and `solver` ("verlet", the paper's, or "projective",
+    `tolerance`, `mass`, `time_step` and `solver` ("verlet", the paper's, "multilevel", or "projective",
     experimental) apply to both relaxations; `max_iterations` is the
     final relaxation's step limit and `node_adjustment_iterations` the first's.
 
@@ -167,7 +167,7 @@ def relax(surface, grid, *, curves=None, node_curve=None, points=None, progress=
 
     `curves`: polylines (lists of (x, y, z)); `node_curve`: per node the index of its curve
     or None (all nodes, or None for no curve constraints); `points`: {node: (x, y, z)}.
-    `solver`: "verlet" (the paper's) or "projective" (experimental).
+    `solver`: "verlet" (the paper's), "multilevel" or "projective" (experimental).
     Keyword defaults are `sg_relax_options_default()`'s. Returns (Grid, RelaxReport).
     """
     kw = {k: v for k, v in locals().items()

@@ -838,7 +838,7 @@ static void test_solver(void) {
     o.m = 6;
     sg_grid_result *r = UNTOUCHED;
     sg_generate_options bad = o;
-    bad.relaxation.solver = 2;
+    bad.relaxation.solver = 3;
     EXPECT(sg_generate(s, &bad, NULL, NULL, &r), SG_INVALID_ARGUMENT);
     CHECK(error_contains("relaxation.solver") && error_contains("SG_SOLVER_PROJECTIVE"));
     bad = o;

@@ -208,7 +208,8 @@ pub struct SpringArgs {
           value_parser = iterations)]
     pub max_iterations: usize,
     /// Solver of both relaxations (node adjustment and final): `verlet`, the paper's dynamic
-    /// relaxation, or `projective`, a prefactored sparse solve per step (experimental).
+    /// relaxation, `multilevel`, nonlinear multigrid on the node matrix, or `projective`, a
+    /// prefactored sparse solve per step (experimental).
     #[arg(long, default_value_t = Solver::Verlet)]
     pub solver: Solver,
 }

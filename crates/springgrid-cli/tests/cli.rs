@@ -526,7 +526,7 @@ fn the_solver_reaches_both_relaxations() {
     let o = run(bin().args(["generate", "--quiet", "--solver", "jacobi"]));
     assert!(!o.status.success());
     assert!(
-        text(&o).contains("use verlet or projective"),
+        text(&o).contains("use verlet, projective or multilevel"),
         "{}",
         text(&o)
     );

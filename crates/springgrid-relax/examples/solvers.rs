@@ -49,6 +49,20 @@ fn main() {
                 .and_then(|s| s.parse().ok())
                 .unwrap_or(20_000);
         }
+        if let Ok(s) = std::env::var("SG_ADJ_SOLVER") {
+            options.node_adjustment.solver = s.parse().unwrap();
+        }
+        if let Ok(s) = std::env::var("SG_COEFF") {
+            let v: Vec<f64> = s.split(',').map(|x| x.parse().unwrap()).collect();
+            for st in [&mut options.node_adjustment, &mut options.relaxation] {
+                st.coefficients.k_f = v[0];
+                st.coefficients.k_v = v[1];
+                st.coefficients.k_fair = v[2];
+            }
+        }
+        if let Ok(s) = std::env::var("SG_REL_TOL") {
+            options.relaxation.tolerance = s.parse().unwrap();
+        }
         let mut times = [0.0f64; 2];
         let mut last = (Stage::Parameterization, Instant::now());
         let t0 = Instant::now();

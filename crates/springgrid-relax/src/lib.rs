@@ -13,6 +13,7 @@
 
 mod constraints;
 mod forces;
+mod multilevel;
 mod options;
 mod projective;
 mod relax;

@@ -159,17 +159,27 @@ pub enum Solver {
     /// constraints, with heavy-ball momentum. Experimental: it converges in tens of steps on
     /// the node adjustment of grids up to 16k nodes, but not yet on every connected grid.
     Projective,
+    /// Nonlinear multigrid (the full approximation scheme) on the structured node matrix:
+    /// the matrix coarsened by two in each direction down to a few rows, each coarse level a
+    /// quad spring net of its own with the nodes kept on the surface by projection, the fine
+    /// residual restricted to it as a constant force; its correction is interpolated
+    /// bilinearly on the matrix and projected back onto the surface, and every level smoothed
+    /// by damped Jacobi sweeps of the spring forces. One iteration is one V-cycle. Needs the
+    /// nodes' matrix coordinates ([`SpringNet::with_matrix_nodes`](crate::SpringNet::with_matrix_nodes));
+    /// without them (or on a grid too small to coarsen) it runs [`Solver::Verlet`].
+    Multilevel,
 }
 
 impl Solver {
-    /// Both solvers.
-    pub const ALL: [Solver; 2] = [Solver::Verlet, Solver::Projective];
+    /// Every solver.
+    pub const ALL: [Solver; 3] = [Solver::Verlet, Solver::Projective, Solver::Multilevel];
 
     /// The solver's lower-case name: `verlet` or `projective`.
     pub fn name(self) -> &'static str {
         match self {
             Solver::Verlet => "verlet",
             Solver::Projective => "projective",
+            Solver::Multilevel => "multilevel",
         }
     }
 }
@@ -180,7 +190,10 @@ impl std::str::FromStr for Solver {
         match s.to_ascii_lowercase().as_str() {
             "verlet" => Ok(Solver::Verlet),
             "projective" => Ok(Solver::Projective),
-            _ => Err(format!("unknown solver '{s}': use verlet or projective")),
+            "multilevel" => Ok(Solver::Multilevel),
+            _ => Err(format!(
+                "unknown solver '{s}': use verlet, projective or multilevel"
+            )),
         }
     }
 }

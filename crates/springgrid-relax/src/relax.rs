@@ -12,7 +12,7 @@ use crate::constraints::Constraints;
 use crate::forces;
 use crate::options::{RelaxOptions, Solver};
 use crate::spring_net::SpringNet;
-use crate::{projective, verlet};
+use crate::{multilevel, projective, verlet};
 
 /// Why relaxation could not run.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,8 +66,8 @@ pub struct RelaxReport {
 /// Per-node warm-start state of the closest-point queries.
 #[derive(Debug, Clone)]
 pub(crate) struct Hints {
-    triangle: Vec<Option<u32>>,
-    arc: Vec<f64>,
+    pub(crate) triangle: Vec<Option<u32>>,
+    pub(crate) arc: Vec<f64>,
 }
 
 /// What a solver works on: the net, its constraints and per-node constants.
@@ -92,11 +92,51 @@ pub(crate) struct State {
     pub(crate) g: Vec<DVec3>,
     /// Mean edge length at `x`.
     pub(crate) l_mean: f64,
-    hints: Hints,
+    pub(crate) hints: Hints,
     scratch: forces::Scratch,
 }
 
-impl Model<'_> {
+impl State {
+    /// A state at `x` with zero forces and no warm-start hints.
+    pub(crate) fn new(x: Vec<DVec3>) -> Self {
+        let n = x.len();
+        Self {
+            x,
+            f: vec![DVec3::ZERO; n],
+            g: vec![DVec3::ZERO; n],
+            l_mean: 0.0,
+            hints: Hints {
+                triangle: vec![None; n],
+                arc: vec![0.0; n],
+            },
+            scratch: forces::Scratch::default(),
+        }
+    }
+}
+
+impl<'a> Model<'a> {
+    /// The model of `net` under `constraints` (validated by the caller).
+    pub(crate) fn new(
+        net: &'a SpringNet,
+        surface: &'a SurfaceIndex,
+        constraints: &'a Constraints,
+        options: &'a RelaxOptions,
+    ) -> Self {
+        let n = constraints.node_curve.len();
+        let mut pointed = vec![false; n];
+        for p in &constraints.points {
+            pointed[p.node as usize] = true;
+        }
+        Model {
+            net,
+            surface,
+            constraints,
+            options,
+            stiffness: node_stiffness(n, net, constraints, options),
+            pointed,
+        }
+    }
+
     /// Evaluates the forces at `st.x`; returns the residual of
     /// [`RelaxOptions::tolerance`].
     pub(crate) fn evaluate(&self, st: &mut State) -> f64 {
@@ -212,30 +252,8 @@ pub fn relax(
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<RelaxReport, RelaxError> {
     validate(grid, net, constraints, options)?;
-    let n = grid.nodes.len();
-    let mut pointed = vec![false; n];
-    for p in &constraints.points {
-        pointed[p.node as usize] = true;
-    }
-    let model = Model {
-        net,
-        surface,
-        constraints,
-        options,
-        stiffness: node_stiffness(n, net, constraints, options),
-        pointed,
-    };
-    let mut st = State {
-        x: grid.nodes.clone(),
-        f: vec![DVec3::ZERO; n],
-        g: vec![DVec3::ZERO; n],
-        l_mean: 0.0,
-        hints: Hints {
-            triangle: vec![None; n],
-            arc: vec![0.0; n],
-        },
-        scratch: forces::Scratch::default(),
-    };
+    let model = Model::new(net, surface, constraints, options);
+    let mut st = State::new(grid.nodes.clone());
     // Start on the constraints so the first step measures only the springs' motion.
     model.project(&mut st, true);
     let mut report = RelaxReport {
@@ -250,6 +268,16 @@ pub fn relax(
             verlet::run(&model, &mut st, mass, dt, progress)
         }
         Solver::Projective => projective::run(&model, &mut st, progress)?,
+        Solver::Multilevel => match multilevel::Hierarchy::new(&model) {
+            Some(h) => multilevel::run(&model, &h, &mut st, progress),
+            None => {
+                // No matrix coordinates (or too small to coarsen): the paper's Verlet.
+                let (mass, dt) = integration_constants(&model.stiffness, options);
+                report.mass = mass;
+                report.time_step = dt;
+                verlet::run(&model, &mut st, mass, dt, progress)
+            }
+        },
     };
     match outcome {
         Outcome::Diverged(iteration) => Err(RelaxError::Diverged { iteration }),
@@ -292,6 +320,14 @@ fn validate(
         )));
     }
     constraints.validate(n).map_err(RelaxError::InvalidInput)?;
+    if let Some((m, _)) = &net.matrix {
+        if m.len() != n {
+            return Err(RelaxError::InvalidInput(format!(
+                "matrix coordinates for {} nodes, but the grid has {n}",
+                m.len()
+            )));
+        }
+    }
     let c = &options.coefficients;
     let all = [
         c.k_g, c.k_f, c.k_v, c.k_s, c.k_c, c.k_p, c.drag, c.f_g, c.k_fair,

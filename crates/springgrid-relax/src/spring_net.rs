@@ -2,6 +2,9 @@
 
 use springgrid_geometry::{Cell, Grid};
 
+/// Per node its `(row, column)`, and a ring's column count.
+pub(crate) type MatrixNodes = (Vec<(u32, u32)>, Option<u32>);
+
 /// The springs of a grid: one grid-edge spring per unique edge (Eq. 3), the face-edge and
 /// visual springs of each cell (Eqs. 5-6), and the fairness springs along grid lines.
 #[derive(Debug, Clone, PartialEq)]
@@ -14,6 +17,10 @@ pub struct SpringNet {
     pub(crate) edge_springs: Option<(Vec<f64>, Vec<f64>)>,
     /// Per cell, the indices into `edges` of its sides in order (`u32::MAX` pads triangles).
     pub(crate) cell_edges: Vec<[u32; 4]>,
+    /// Per node, its `(row, column)` in the node matrix the grid came from, and the column
+    /// count when the columns close into a ring: what [`Solver::Multilevel`](crate::Solver)
+    /// coarsens.
+    pub(crate) matrix: Option<MatrixNodes>,
 }
 
 impl SpringNet {
@@ -43,6 +50,7 @@ impl SpringNet {
             lines: Vec::new(),
             edge_springs: None,
             cell_edges,
+            matrix: None,
         }
     }
 
@@ -73,6 +81,30 @@ impl SpringNet {
             );
         }
         self.edge_springs = Some((rest, k));
+        Ok(self)
+    }
+
+    /// Names each node's `(row, column)` in the structured node matrix the grid was made
+    /// from (paper 5.1; a connected grid's `matrix_node`), and `periodic_cols`, the column count
+    /// of a ring's matrix whose last column is followed by the first (section 7.1), or `None`.
+    /// [`Solver::Multilevel`](crate::Solver::Multilevel) coarsens these coordinates by two;
+    /// without them it runs the paper's Verlet. Nodes may share a coordinate (a split vertex).
+    ///
+    /// # Errors
+    /// When a periodic column is not below `periodic_cols`.
+    pub fn with_matrix_nodes(
+        mut self,
+        nodes: Vec<(u32, u32)>,
+        periodic_cols: Option<u32>,
+    ) -> Result<Self, String> {
+        if let Some(cols) = periodic_cols {
+            if let Some(&(r, c)) = nodes.iter().find(|&&(_, c)| c >= cols) {
+                return Err(format!(
+                    "matrix node ({r}, {c}) lies beyond the ring's {cols} columns"
+                ));
+            }
+        }
+        self.matrix = Some((nodes, periodic_cols));
         Ok(self)
     }
 

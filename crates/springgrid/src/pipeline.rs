@@ -389,7 +389,10 @@ fn run_once(
     };
     let mut constraints = boundary.constraints(&all, &curves);
     anchor_nodes(&mut constraints, &quad.nodes, &all, &anchors)?;
-    let mut net = SpringNet::new(&quad).with_lines(quad_lines);
+    let mut net = SpringNet::new(&quad)
+        .with_lines(quad_lines)
+        .with_matrix_nodes(all.clone(), initial.periodic.then_some(initial.cols as u32))
+        .map_err(GridError::InvalidOptions)?;
     if resolved.size_control {
         let c = &options.node_adjustment.coefficients;
         let (slack, k) = size_control_springs(&initial, &all, net.edges(), c.f_g, c.k_g, false);
@@ -460,7 +463,13 @@ fn run_once(
         }
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
-    let mut net = SpringNet::new(&grid).with_lines(lines.clone());
+    let mut net = SpringNet::new(&grid)
+        .with_lines(lines.clone())
+        .with_matrix_nodes(
+            matrix_node.clone(),
+            initial.periodic.then_some(initial.cols as u32),
+        )
+        .map_err(GridError::InvalidOptions)?;
     if resolved.size_control {
         let c = &options.relaxation.coefficients;
         let diagrid = options.pattern == Pattern::M2;
@@ -571,7 +580,10 @@ fn three_sided_lattice(
     // Row j, column i, as a node matrix would name them.
     let lattice_node: Vec<(u32, u32)> = lattice.lattice.iter().map(|&(i, j)| (j, i)).collect();
     anchor_nodes(&mut constraints, &grid.nodes, &lattice_node, anchors)?;
-    let net = SpringNet::new(&grid).with_lines(lattice.lines.clone());
+    let net = SpringNet::new(&grid)
+        .with_lines(lattice.lines.clone())
+        .with_matrix_nodes(lattice_node.clone(), None)
+        .map_err(GridError::InvalidOptions)?;
     let relaxation = relax_stage(
         Stage::Relaxation,
         &mut grid,

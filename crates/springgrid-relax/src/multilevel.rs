@@ -1,0 +1,643 @@
+//! Nonlinear multigrid on the structured node matrix: the full approximation scheme (FAS,
+//! Brandt 1977) with the spring net of each coarser matrix as its coarse operator.
+//!
+//! Every grid of the pipeline comes from an `(m+2) x (n+2)` node matrix (a ring's `(m+2) x n`,
+//! a three-sided lattice's triangle of it), and its nodes keep their matrix coordinates
+//! through connection and filtering. A coarse level keeps the nodes of even rows and columns
+//! (and the last row and column), joined as a quad spring net of their own (grid-edge,
+//! face-edge, visual and fairness springs) with the same constraints: the surface, a
+//! boundary node's curve, a corner's or anchor's point. One V-cycle on level `l`:
+//!
+//! 1. smooth: damped Jacobi sweeps `x_i ← Π_i(x_i + ω (F_i + τ_i) / K_i)`;
+//! 2. restrict: the coarse nodes start where their fine nodes are, `x⁰`, and get the constant
+//!    force `τ = Pᵀ g - g_c(x⁰)`, with `g` the fine level's constrained force (the one the
+//!    residual measures) and `g_c` the coarse net's own: at `x⁰` the coarse net feels exactly
+//!    the fine residual, so a fine equilibrium is a coarse one and nothing moves;
+//! 3. solve the coarse level by the same cycle (the coarsest by sweeps alone);
+//! 4. correct: `x ← Π(x + P (x_c - x⁰))`, `P` bilinear on the matrix coordinates;
+//! 5. smooth again.
+//!
+//! The smoother removes what varies from node to node in a few sweeps, the coarse levels
+//! what varies slowly, which is what takes explicit integration its hundreds of steps: the
+//! cycle count hardly grows with the node count. All passes are sequential and in node
+//! order, so results are deterministic.
+
+use springgrid_geometry::{Cell, DVec3, Grid};
+
+use crate::constraints::{Constraints, PointConstraint};
+use crate::relax::{Model, Outcome, State};
+use crate::spring_net::SpringNet;
+
+/// Damping of the Jacobi smoother. `K_i`, the sum of the coefficients on node `i`, bounds
+/// the diagonal of the springs' stiffness from above, so `ω < 1` is stable.
+const OMEGA: f64 = 0.5;
+/// Jacobi sweeps before and after each coarse correction.
+const PRE_SWEEPS: usize = 2;
+const POST_SWEEPS: usize = 2;
+/// Jacobi sweeps on the coarsest level (a few rows by a few columns): 5, 10, 20 and 40 took
+/// the same cycles on the patch at 8k nodes.
+const COARSEST_SWEEPS: usize = 10;
+/// A level with fewer nodes is not coarsened further.
+const MIN_COARSE_NODES: usize = 24;
+/// A matrix direction with fewer indices is not coarsened (a ring's columns: twice that).
+const MIN_AXIS: u32 = 5;
+
+/// One direction of a level's matrix: its index count, whether it wraps, whether it is
+/// coarsened.
+#[derive(Clone, Copy)]
+struct Axis {
+    n: u32,
+    periodic: bool,
+    coarsen: bool,
+}
+
+impl Axis {
+    fn new(n: u32, periodic: bool) -> Self {
+        let coarsen = if periodic {
+            n >= 2 * MIN_AXIS
+        } else {
+            n >= MIN_AXIS
+        };
+        Self {
+            n,
+            periodic,
+            coarsen,
+        }
+    }
+
+    /// The last kept index before the end (open: the last index; a ring: index 0 again).
+    /// An odd span at the end is taken as three indices rather than one: a coarse cell of
+    /// half the size would hold compressed springs, which buckle.
+    fn last_even(self) -> u32 {
+        // Largest even index whose span to the end is 2 or 3 (open), or to index n (ring).
+        let end = if self.periodic { self.n } else { self.n - 1 };
+        if end % 2 == 0 { end - 2 } else { end - 3 }
+    }
+
+    /// The coarse index of fine index `i`, when it is kept: the even ones up to
+    /// [`Axis::last_even`], and the last of an open direction.
+    fn kept(self, i: u32) -> Option<u32> {
+        if !self.coarsen {
+            Some(i)
+        } else if i % 2 == 0 && i <= self.last_even() {
+            Some(i / 2)
+        } else if !self.periodic && i + 1 == self.n {
+            Some(self.last_even() / 2 + 1)
+        } else {
+            None
+        }
+    }
+
+    fn coarse_n(self) -> u32 {
+        match (self.coarsen, self.periodic) {
+            (false, _) => self.n,
+            (true, true) => self.last_even() / 2 + 1,
+            (true, false) => self.last_even() / 2 + 2,
+        }
+    }
+
+    /// The coarse indices fine index `i` is interpolated from, with their weights (linear
+    /// in the index).
+    fn parents(self, i: u32) -> [(u32, f64); 2] {
+        if let Some(k) = self.kept(i) {
+            return [(k, 1.0), (k, 0.0)];
+        }
+        let last = self.last_even();
+        let (lo, hi) = if i < last {
+            (i - 1, i + 1)
+        } else if self.periodic {
+            (last, self.n)
+        } else {
+            (last, self.n - 1)
+        };
+        let t = f64::from(i - lo) / f64::from(hi - lo);
+        let a = self.kept(lo).unwrap_or(0);
+        let b = self.kept(hi % self.n).unwrap_or(0);
+        [(a, 1.0 - t), (b, t)]
+    }
+}
+
+/// The matrix coordinates of one level's nodes.
+struct Coords {
+    node: Vec<(u32, u32)>,
+    rows: u32,
+    cols: u32,
+    periodic: bool,
+}
+
+/// One coarse level and its link to the next finer one.
+struct Level {
+    net: SpringNet,
+    constraints: Constraints,
+    /// Per node of this level, the node of the finer level it was.
+    fine: Vec<u32>,
+    /// Prolongation: finer node `i` is interpolated from `weights[start[i]..start[i + 1]]`.
+    start: Vec<u32>,
+    weights: Vec<(u32, f64)>,
+}
+
+impl Level {
+    fn parents(&self, i: usize) -> &[(u32, f64)] {
+        &self.weights[self.start[i] as usize..self.start[i + 1] as usize]
+    }
+}
+
+/// The coarse levels below a grid, finest first.
+pub(crate) struct Hierarchy {
+    levels: Vec<Level>,
+}
+
+impl Hierarchy {
+    /// The hierarchy of `model`'s net, or `None` without matrix coordinates or when the grid
+    /// is too small to coarsen.
+    pub(crate) fn new(model: &Model<'_>) -> Option<Self> {
+        let (node, periodic_cols) = model.net.matrix.as_ref()?;
+        let rows = node.iter().map(|&(r, _)| r + 1).max()?;
+        let cols =
+            periodic_cols.unwrap_or_else(|| node.iter().map(|&(_, c)| c + 1).max().unwrap_or(0));
+        let mut coords = Coords {
+            node: node.clone(),
+            rows,
+            cols,
+            periodic: periodic_cols.is_some(),
+        };
+        let mut levels = Vec::new();
+        let mut constraints = model.constraints;
+        while let Some((level, next)) = coarsen(&coords, constraints) {
+            levels.push(level);
+            coords = next;
+            constraints = &levels.last()?.constraints;
+        }
+        (!levels.is_empty()).then_some(Self { levels })
+    }
+
+    /// Number of coarse levels.
+    #[cfg(test)]
+    pub(crate) fn depth(&self) -> usize {
+        self.levels.len()
+    }
+}
+
+/// The next coarser level of a level with coordinates `coords` and constraints `fine`.
+fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
+    let ra = Axis::new(coords.rows, false);
+    let ca = Axis::new(coords.cols, coords.periodic);
+    if !ra.coarsen && !ca.coarsen {
+        return None;
+    }
+    let (cr, cc) = (ra.coarse_n(), ca.coarse_n());
+    let slot_of = |a: u32, b: u32| (a * cc + b) as usize;
+    let mut slot = vec![u32::MAX; (cr * cc) as usize];
+    let mut fine_of = Vec::new();
+    let mut node = Vec::new();
+    let mut coarse_of = vec![u32::MAX; coords.node.len()];
+    for (i, &(r, c)) in coords.node.iter().enumerate() {
+        if let (Some(a), Some(b)) = (ra.kept(r), ca.kept(c)) {
+            let s = slot_of(a, b);
+            if slot[s] == u32::MAX {
+                slot[s] = fine_of.len() as u32;
+                coarse_of[i] = slot[s];
+                fine_of.push(i as u32);
+                node.push((a, b));
+            }
+        }
+    }
+    let nc = fine_of.len();
+    if nc < MIN_COARSE_NODES || 10 * nc > 7 * coords.node.len() {
+        return None;
+    }
+    let at = |a: u32, b: u32| slot[slot_of(a, b)];
+    // The coarse matrix's cells: quads, or triangles where a corner is missing.
+    let mut cells = Vec::new();
+    let cell_cols = if ca.periodic { cc } else { cc - 1 };
+    for a in 0..cr - 1 {
+        for b in 0..cell_cols {
+            let b1 = (b + 1) % cc;
+            let q = [at(a, b), at(a, b1), at(a + 1, b1), at(a + 1, b)];
+            let present: Vec<u32> = q.iter().copied().filter(|&v| v != u32::MAX).collect();
+            match present.len() {
+                4 => cells.push(Cell::Quad(q)),
+                3 => cells.push(Cell::Tri([present[0], present[1], present[2]])),
+                _ => {}
+            }
+        }
+    }
+    let node_curve: Vec<Option<u32>> = fine_of
+        .iter()
+        .map(|&i| fine.node_curve[i as usize])
+        .collect();
+    let points: Vec<PointConstraint> = fine
+        .points
+        .iter()
+        .filter(|p| coarse_of[p.node as usize] != u32::MAX)
+        .map(|p| PointConstraint {
+            node: coarse_of[p.node as usize],
+            target: p.target,
+        })
+        .collect();
+    let mut pointed = vec![false; nc];
+    for p in &points {
+        pointed[p.node as usize] = true;
+    }
+    // Fairness along the coarse rows and columns through the free nodes.
+    let mut lines = Vec::new();
+    for (k, &(a, b)) in node.iter().enumerate() {
+        if node_curve[k].is_some() || pointed[k] {
+            continue;
+        }
+        let k = k as u32;
+        let (left, right) = if ca.periodic {
+            (Some((b + cc - 1) % cc), Some((b + 1) % cc))
+        } else {
+            (b.checked_sub(1), (b + 1 < cc).then_some(b + 1))
+        };
+        if let (Some(l), Some(r)) = (left, right) {
+            let (l, r) = (at(a, l), at(a, r));
+            if l != u32::MAX && r != u32::MAX {
+                lines.push([l, k, r]);
+            }
+        }
+        if a >= 1 && a + 1 < cr {
+            let (l, r) = (at(a - 1, b), at(a + 1, b));
+            if l != u32::MAX && r != u32::MAX {
+                lines.push([l, k, r]);
+            }
+        }
+    }
+    // Bilinear prolongation on the matrix coordinates, renormalised over the parents that
+    // exist (a trimmed or triangular matrix lacks some).
+    let mut start = Vec::with_capacity(coords.node.len() + 1);
+    let mut weights = Vec::with_capacity(coords.node.len() * 4);
+    start.push(0);
+    for &(r, c) in &coords.node {
+        let first = weights.len();
+        for (pa, wa) in ra.parents(r) {
+            for (pb, wb) in ca.parents(c) {
+                let w = wa * wb;
+                let s = at(pa, pb);
+                if w > 0.0 && s != u32::MAX {
+                    weights.push((s, w));
+                }
+            }
+        }
+        let sum: f64 = weights[first..].iter().map(|&(_, w)| w).sum();
+        weights[first..].iter_mut().for_each(|(_, w)| *w /= sum);
+        start.push(weights.len() as u32);
+    }
+    let grid = Grid {
+        nodes: Vec::new(),
+        cells,
+    };
+    let level = Level {
+        net: SpringNet::new(&grid).with_lines(lines),
+        constraints: Constraints {
+            curves: fine.curves.clone(),
+            node_curve,
+            points,
+        },
+        fine: fine_of,
+        start,
+        weights,
+    };
+    let next = Coords {
+        node,
+        rows: cr,
+        cols: cc,
+        periodic: ca.periodic,
+    };
+    Some((level, next))
+}
+
+/// The forces of `model` at `st.x`, plus the constant `tau` of a coarse level.
+fn forces(model: &Model<'_>, st: &mut State, tau: Option<&[DVec3]>) {
+    model.forces(st);
+    if let Some(tau) = tau {
+        st.f.iter_mut().zip(tau).for_each(|(f, t)| *f += *t);
+    }
+}
+
+/// The residual of `model` (plus `tau`) at `st.x`, its constrained force left in `st.g`.
+fn residual(model: &Model<'_>, st: &mut State, tau: Option<&[DVec3]>) -> f64 {
+    forces(model, st, tau);
+    model.residual(st)
+}
+
+/// Damped Jacobi sweeps, each followed by the strict projections.
+///
+/// On a coarse level (`tau` given) the step is taken along the constrained force `g + τ`
+/// (the residual's), not the raw force: the coarse net's own force at its start, far from
+/// its own equilibrium, has large components the constraints absorb, and stepping along them
+/// would move the nodes where the fine residual asks for nothing.
+fn smooth(model: &Model<'_>, st: &mut State, tau: Option<&[DVec3]>, sweeps: usize) {
+    let held = model.options.strict.points;
+    let omega = OMEGA;
+    for _ in 0..sweeps {
+        match tau {
+            None => forces(model, st, None),
+            Some(tau) => {
+                model.forces(st);
+                model.residual(st);
+                st.f.iter_mut()
+                    .zip(st.g.iter().zip(tau))
+                    .for_each(|(f, (g, t))| *f = *g + *t);
+            }
+        }
+        for (i, x) in st.x.iter_mut().enumerate() {
+            let k = model.stiffness[i];
+            if k > 0.0 && !(held && model.pointed[i]) {
+                *x += st.f[i] * (omega / k);
+            }
+        }
+        model.project(st, false);
+    }
+}
+
+/// The buffers of the coarse levels.
+struct Coarse<'a> {
+    models: Vec<Model<'a>>,
+    states: Vec<State>,
+    start: Vec<Vec<DVec3>>,
+    tau: Vec<Vec<DVec3>>,
+}
+
+/// One V-cycle from the fine level `st` down the hierarchy and back.
+fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
+    let depth = h.levels.len();
+    // Down: smooth each level, then hand its residual to the next as a constant force.
+    for l in 0..depth {
+        let (fine_st, coarse_st) = pair(st, &mut c.states, l);
+        let fine_model = if l == 0 { model } else { &c.models[l - 1] };
+        let fine_tau = if l == 0 {
+            None
+        } else {
+            Some(&c.tau[l - 1][..])
+        };
+        smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS);
+        residual(fine_model, fine_st, fine_tau);
+        let level = &h.levels[l];
+        for (k, &i) in level.fine.iter().enumerate() {
+            let i = i as usize;
+            coarse_st.x[k] = fine_st.x[i];
+            coarse_st.hints.triangle[k] = fine_st.hints.triangle[i];
+            coarse_st.hints.arc[k] = fine_st.hints.arc[i];
+        }
+        c.start[l].copy_from_slice(&coarse_st.x);
+        let coarse_model = &c.models[l];
+        coarse_model.forces(coarse_st);
+        coarse_model.residual(coarse_st);
+        let tau = &mut c.tau[l];
+        for (t, g) in tau.iter_mut().zip(&coarse_st.g) {
+            *t = -*g;
+        }
+        for (i, g) in fine_st.g.iter().enumerate() {
+            for &(k, w) in level.parents(i) {
+                tau[k as usize] += *g * w;
+            }
+        }
+    }
+    smooth(
+        &c.models[depth - 1],
+        &mut c.states[depth - 1],
+        Some(&c.tau[depth - 1]),
+        COARSEST_SWEEPS,
+    );
+    // Up: each level takes its coarse level's correction, then is smoothed again.
+    for l in (0..depth).rev() {
+        let (fine_st, coarse_st) = pair(st, &mut c.states, l);
+        let fine_model = if l == 0 { model } else { &c.models[l - 1] };
+        let fine_tau = if l == 0 {
+            None
+        } else {
+            Some(&c.tau[l - 1][..])
+        };
+        let level = &h.levels[l];
+        let start = &c.start[l];
+        for (i, x) in fine_st.x.iter_mut().enumerate() {
+            let mut d = DVec3::ZERO;
+            for &(k, w) in level.parents(i) {
+                d += (coarse_st.x[k as usize] - start[k as usize]) * w;
+            }
+            *x += d;
+        }
+        fine_model.project(fine_st, false);
+        smooth(fine_model, fine_st, fine_tau, POST_SWEEPS);
+    }
+}
+
+/// Level `l`'s state and the next coarser one's (level 0 is the fine state `st`).
+fn pair<'s>(
+    st: &'s mut State,
+    coarse: &'s mut [State],
+    l: usize,
+) -> (&'s mut State, &'s mut State) {
+    if l == 0 {
+        (st, &mut coarse[0])
+    } else {
+        let (a, b) = coarse.split_at_mut(l);
+        (&mut a[l - 1], &mut b[0])
+    }
+}
+
+/// Runs V-cycles from `st` (projected by the caller) until the fine residual falls below the
+/// tolerance, the step limit (in cycles), or a cancel.
+pub(crate) fn run(
+    model: &Model<'_>,
+    h: &Hierarchy,
+    st: &mut State,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Outcome {
+    let options = model.options;
+    let mut residual = model.evaluate(st);
+    if residual < options.tolerance {
+        return Outcome::Stopped(0, residual, true, false);
+    }
+    let mut coarse = Coarse {
+        models: h
+            .levels
+            .iter()
+            .map(|l| Model::new(&l.net, model.surface, &l.constraints, options))
+            .collect(),
+        states: h
+            .levels
+            .iter()
+            .map(|l| State::new(vec![DVec3::ZERO; l.fine.len()]))
+            .collect(),
+        start: h
+            .levels
+            .iter()
+            .map(|l| vec![DVec3::ZERO; l.fine.len()])
+            .collect(),
+        tau: h
+            .levels
+            .iter()
+            .map(|l| vec![DVec3::ZERO; l.fine.len()])
+            .collect(),
+    };
+    for it in 1..=options.max_iterations {
+        cycle(model, h, st, &mut coarse);
+        residual = model.evaluate(st);
+        if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
+            return Outcome::Diverged(it);
+        }
+        if !progress(it, residual) {
+            return Outcome::Stopped(it, residual, false, true);
+        }
+        if residual < options.tolerance {
+            return Outcome::Stopped(it, residual, true, false);
+        }
+    }
+    Outcome::Stopped(options.max_iterations, residual, false, false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{RelaxOptions, Solver, relax};
+    use springgrid_geometry::{SurfaceIndex, SurfaceMesh};
+
+    #[test]
+    fn odd_ends_are_taken_as_spans_of_three() {
+        // Open, 7 indices: 0 2 4 6 kept.
+        let a = Axis::new(7, false);
+        let kept: Vec<Option<u32>> = (0..7).map(|i| a.kept(i)).collect();
+        assert_eq!(kept, [Some(0), None, Some(1), None, Some(2), None, Some(3)]);
+        assert_eq!(a.coarse_n(), 4);
+        // Open, 6 indices: 0 2 5 kept, 3 and 4 at a third and two thirds of the last span.
+        let a = Axis::new(6, false);
+        assert_eq!(a.coarse_n(), 3);
+        assert_eq!(a.kept(5), Some(2));
+        assert_eq!(a.kept(4), None);
+        let [(p, w), (q, v)] = a.parents(3);
+        assert_eq!((p, q), (1, 2));
+        assert!((w - 2.0 / 3.0).abs() < 1e-15 && (v - 1.0 / 3.0).abs() < 1e-15);
+        // A ring of 11: 0 2 4 6 8 kept, 9 and 10 between 8 and 0 again.
+        let a = Axis::new(11, true);
+        assert_eq!(a.coarse_n(), 5);
+        let [(p, w), (q, v)] = a.parents(10);
+        assert_eq!((p, q), (4, 0));
+        assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
+        // Too short to coarsen: identity.
+        assert_eq!(Axis::new(4, false).coarse_n(), 4);
+    }
+
+    /// A 17 x 17 quad matrix on the plane z = 0 with a spacing of 1, interior nodes displaced
+    /// by a smooth bump, the boundary held.
+    fn bumped() -> (Grid, SpringNet, Constraints, SurfaceIndex) {
+        let n = 17u32;
+        let mut nodes = Vec::new();
+        let mut coords = Vec::new();
+        for r in 0..n {
+            for c in 0..n {
+                let (x, y) = (c as f64 - 8.0, r as f64 - 8.0);
+                let bump = (std::f64::consts::PI * (x + 8.0) / 16.0).sin()
+                    * (std::f64::consts::PI * (y + 8.0) / 16.0).sin();
+                nodes.push(DVec3::new(x + 1.5 * bump, y + 0.7 * bump, 0.0));
+                coords.push((r, c));
+            }
+        }
+        let mut cells = Vec::new();
+        for r in 0..n - 1 {
+            for c in 0..n - 1 {
+                let i = r * n + c;
+                cells.push(Cell::Quad([i, i + 1, i + n + 1, i + n]));
+            }
+        }
+        let grid = Grid { nodes, cells };
+        let mut lines = Vec::new();
+        for r in 1..n - 1 {
+            for c in 1..n - 1 {
+                let i = r * n + c;
+                lines.push([i - 1, i, i + 1]);
+                lines.push([i - n, i, i + n]);
+            }
+        }
+        let net = SpringNet::new(&grid)
+            .with_lines(lines)
+            .with_matrix_nodes(coords, None)
+            .unwrap();
+        let mut constraints = Constraints::surface_only(grid.nodes.len());
+        for (i, &(r, c)) in net.matrix.as_ref().unwrap().0.iter().enumerate() {
+            if r == 0 || c == 0 || r == n - 1 || c == n - 1 {
+                constraints.points.push(PointConstraint {
+                    node: i as u32,
+                    target: grid.nodes[i],
+                });
+            }
+        }
+        let p: Vec<DVec3> = (0..=4)
+            .flat_map(|j| {
+                (0..=4)
+                    .map(move |i| DVec3::new(-10.0 + 5.0 * i as f64, -10.0 + 5.0 * j as f64, 0.0))
+            })
+            .collect();
+        let mut t = Vec::new();
+        for j in 0..4u32 {
+            for i in 0..4u32 {
+                let a = j * 5 + i;
+                t.push([a, a + 1, a + 6]);
+                t.push([a, a + 6, a + 5]);
+            }
+        }
+        let surface = SurfaceIndex::new(&SurfaceMesh::new(p, t).unwrap());
+        (grid, net, constraints, surface)
+    }
+
+    #[test]
+    fn multilevel_settles_where_verlet_does_in_fewer_iterations() {
+        let (grid, net, constraints, surface) = bumped();
+        let model_options = RelaxOptions::DEFAULT;
+        let model = Model::new(&net, &surface, &constraints, &model_options);
+        let h = Hierarchy::new(&model).unwrap();
+        // 17 -> 9 -> 5: two coarse levels.
+        assert_eq!(h.depth(), 2);
+        let mut out = Vec::new();
+        for solver in [Solver::Verlet, Solver::Multilevel] {
+            let mut g = grid.clone();
+            let opts = RelaxOptions::DEFAULT
+                .with_solver(solver)
+                .with_tolerance(1e-9)
+                .with_max_iterations(100_000);
+            let rep = relax(&mut g, &net, &surface, &constraints, &opts, &mut |_, _| {
+                true
+            })
+            .unwrap();
+            assert!(rep.converged, "{solver}: {rep:?}");
+            out.push((g, rep));
+        }
+        let (verlet, multilevel) = (&out[0], &out[1]);
+        let gap = verlet
+            .0
+            .nodes
+            .iter()
+            .zip(&multilevel.0.nodes)
+            .map(|(a, b)| a.distance(*b))
+            .fold(0.0, f64::max);
+        assert!(gap < 1e-5, "{gap}");
+        // The bump is gone: the equilibrium of a square net is the square lattice.
+        assert!(multilevel.0.nodes[8 * 17 + 8].length() < 1e-5);
+        assert!(
+            5 * multilevel.1.iterations < verlet.1.iterations,
+            "{} cycles against {} steps",
+            multilevel.1.iterations,
+            verlet.1.iterations
+        );
+        assert_eq!(multilevel.1.time_step, 0.0);
+    }
+
+    #[test]
+    fn without_matrix_coordinates_it_runs_verlet() {
+        let (grid, net, constraints, surface) = bumped();
+        let net = SpringNet {
+            matrix: None,
+            ..net
+        };
+        let mut g = grid.clone();
+        let opts = RelaxOptions::DEFAULT.with_solver(Solver::Multilevel);
+        let rep = relax(&mut g, &net, &surface, &constraints, &opts, &mut |_, _| {
+            true
+        })
+        .unwrap();
+        assert!(rep.converged && rep.time_step > 0.0, "{rep:?}");
+        assert_eq!(rep.solver, Solver::Multilevel);
+    }
+}
