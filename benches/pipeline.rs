@@ -88,6 +88,60 @@ fn bench_pipeline(c: &mut Criterion) {
     g.finish();
 }
 
+/// The whole pipeline against `flatten` (LSCM and its angle distortion) of the same
+/// 43,200-triangle patch mesh at about 8,000 nodes, each relaxation solver, in the same run
+/// (issue 11's target: generate at most 2.5x flatten). The ratio of medians of five timed
+/// runs is printed once per solver; criterion times each beside it.
+fn bench_against_flatten(c: &mut Criterion) {
+    use springgrid::relaxation::Solver;
+    use std::time::Instant;
+    let (nu, nv) = (180, 120);
+    let mesh = Example::Patch.mesh(nu, nv);
+    let flatten = || {
+        let p = lscm::lscm(&mesh, &lscm::LscmOptions::DEFAULT).unwrap();
+        lscm::angle_distortion(&mesh, &p.uv)
+    };
+    let median = |f: &mut dyn FnMut()| {
+        let mut t: Vec<f64> = (0..5)
+            .map(|_| {
+                let t0 = Instant::now();
+                f();
+                t0.elapsed().as_secs_f64()
+            })
+            .collect();
+        t.sort_by(f64::total_cmp);
+        t[2]
+    };
+    let base = median(&mut || {
+        black_box(flatten());
+    });
+    let mut g = c.benchmark_group("generate against flatten (8k nodes, 43k tris)");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    g.bench_function("flatten", |b| b.iter(|| black_box(flatten())));
+    for solver in [Solver::Verlet, Solver::Multilevel] {
+        let mut opts = options(nu, nv, 0.6);
+        opts.node_adjustment.solver = solver;
+        opts.relaxation.solver = solver;
+        let r = generate(&mesh, &opts, &mut |_, _, _| true).unwrap();
+        let t = median(&mut || {
+            black_box(generate(&mesh, &opts, &mut |_, _, _| true).unwrap());
+        });
+        eprintln!(
+            "generate ({solver}, {} nodes, {} + {} iterations) / flatten = {:.3} s / {:.3} s = {:.2}x",
+            r.grid.nodes.len(),
+            r.node_adjustment.iterations,
+            r.relaxation.iterations,
+            t,
+            base,
+            t / base
+        );
+        g.bench_function(BenchmarkId::new("generate", solver.name()), |b| {
+            b.iter(|| generate(black_box(&mesh), &opts, &mut |_, _, _| true).unwrap())
+        });
+    }
+    g.finish();
+}
+
 /// Section 7's cases against the untrimmed grid of the same surface, in the same run: the ratio
 /// trimmed / untrimmed is the cost of filtering and of the trim constraints.
 fn bench_complex_boundaries(c: &mut Criterion) {
@@ -174,6 +228,7 @@ criterion_group!(
     bench_lscm,
     bench_relaxation,
     bench_pipeline,
+    bench_against_flatten,
     bench_complex_boundaries,
     bench_closest_point
 );

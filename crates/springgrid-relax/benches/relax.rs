@@ -4,7 +4,8 @@
 //! positions), with the pipeline's constraints and fairness lines.
 //! Run with `cargo bench -p springgrid-relax --bench relax`; iterations to converge are
 //! printed once per case, the throughput is in node-steps per second. A run that does not
-//! converge within the guard is reported and not timed. `RELAX_BENCH_SIZES=1k,4k` limits
+//! converge within the guard is reported and not timed. For `multilevel` an iteration is a
+//! V-cycle, so its node-steps per second count cycles. `RELAX_BENCH_SIZES=1k,4k` limits
 //! the sizes set up (the 64k grid takes a while to generate).
 
 use std::hint::black_box;
@@ -64,7 +65,11 @@ fn cases() -> Vec<Case> {
         for (stage, grid) in [("node adjustment", quad), ("relaxation", connected)] {
             out.push(Case {
                 label: format!("{stage} {label} ({nodes} nodes)"),
-                net: SpringNet::new(&grid).with_lines(r.lines.clone()),
+                // The matrix coordinates let Solver::Multilevel coarsen the grid.
+                net: SpringNet::new(&grid)
+                    .with_lines(r.lines.clone())
+                    .with_matrix_nodes(r.matrix_node.clone(), None)
+                    .unwrap(),
                 grid,
                 constraints: r.constraints.clone(),
                 surface: surface.clone(),

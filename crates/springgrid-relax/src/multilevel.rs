@@ -360,7 +360,8 @@ struct Coarse<'a> {
     tau: Vec<Vec<DVec3>>,
 }
 
-/// One V-cycle from the fine level `st` down the hierarchy and back.
+/// The rest of one V-cycle from the fine level `st`, already smoothed and its constrained
+/// force in `st.g` (by [`run`], which tests its residual there): down the hierarchy and back.
 fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
     let depth = h.levels.len();
     // Down: smooth each level, then hand its residual to the next as a constant force.
@@ -372,8 +373,10 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
         } else {
             Some(&c.tau[l - 1][..])
         };
-        smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS);
-        residual(fine_model, fine_st, fine_tau);
+        if l > 0 {
+            smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS);
+            residual(fine_model, fine_st, fine_tau);
+        }
         let level = &h.levels[l];
         for (k, &i) in level.fine.iter().enumerate() {
             let i = i as usize;
@@ -419,7 +422,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
             }
             *x += d;
         }
-        fine_model.project(fine_st, false);
+        // No projection here: the first sweep's own projection puts the nodes back.
         smooth(fine_model, fine_st, fine_tau, POST_SWEEPS);
     }
 }
@@ -473,18 +476,29 @@ pub(crate) fn run(
             .map(|l| vec![DVec3::ZERO; l.fine.len()])
             .collect(),
     };
-    for it in 1..=options.max_iterations {
+    // Each cycle starts with the fine level's pre-smoothing, whose residual is the one tested:
+    // the end of a cycle needs no evaluation of its own.
+    for it in 0..=options.max_iterations {
+        if it > 0 {
+            smooth(model, st, None, PRE_SWEEPS);
+            residual = self::residual(model, st, None);
+            if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
+                return Outcome::Diverged(it);
+            }
+            if !progress(it, residual) {
+                return Outcome::Stopped(it, residual, false, true);
+            }
+            if residual < options.tolerance {
+                return Outcome::Stopped(it, residual, true, false);
+            }
+            if it == options.max_iterations {
+                break;
+            }
+        } else {
+            smooth(model, st, None, PRE_SWEEPS);
+            self::residual(model, st, None);
+        }
         cycle(model, h, st, &mut coarse);
-        residual = model.evaluate(st);
-        if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
-            return Outcome::Diverged(it);
-        }
-        if !progress(it, residual) {
-            return Outcome::Stopped(it, residual, false, true);
-        }
-        if residual < options.tolerance {
-            return Outcome::Stopped(it, residual, true, false);
-        }
     }
     Outcome::Stopped(options.max_iterations, residual, false, false)
 }
