@@ -441,19 +441,32 @@ fn pair<'s>(
     }
 }
 
+/// Cycles after which a run that has not converged is handed to the paper's Verlet: the
+/// patch converges in 9 to 16 cycles from 1k to 64k nodes; a diagrid (M2) on a graded
+/// surface can stall, its coarse quads a poor model of the diagonal net.
+pub(crate) const MAX_CYCLES: usize = 60;
+
+/// A stalled or diverging run falls back when its residual exceeds the best one by this factor.
+const GROWTH: f64 = 20.0;
+
 /// Runs V-cycles from `st` (projected by the caller) until the fine residual falls below the
 /// tolerance, the step limit (in cycles), or a cancel.
+///
+/// Returns `Err(cycles)` when the run stalls (no convergence in [`MAX_CYCLES`]) or its residual
+/// grows [`GROWTH`] times over its best: `st` then holds the best state met, for the caller to
+/// finish with Verlet.
 pub(crate) fn run(
     model: &Model<'_>,
     h: &Hierarchy,
     st: &mut State,
     progress: &mut dyn FnMut(usize, f64) -> bool,
-) -> Outcome {
+) -> Result<Outcome, usize> {
     let options = model.options;
     let mut residual = model.evaluate(st);
     if residual < options.tolerance {
-        return Outcome::Stopped(0, residual, true, false);
+        return Ok(Outcome::Stopped(0, residual, true, false));
     }
+    let mut best = (residual, st.x.clone());
     let mut coarse = Coarse {
         models: h
             .levels
@@ -482,17 +495,26 @@ pub(crate) fn run(
         if it > 0 {
             smooth(model, st, None, PRE_SWEEPS);
             residual = self::residual(model, st, None);
-            if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
-                return Outcome::Diverged(it);
-            }
             if !progress(it, residual) {
-                return Outcome::Stopped(it, residual, false, true);
+                if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
+                    st.x.copy_from_slice(&best.1);
+                }
+                return Ok(Outcome::Stopped(it, residual, false, true));
             }
             if residual < options.tolerance {
-                return Outcome::Stopped(it, residual, true, false);
+                return Ok(Outcome::Stopped(it, residual, true, false));
             }
-            if it == options.max_iterations {
+            if residual < best.0 {
+                best.0 = residual;
+                best.1.copy_from_slice(&st.x);
+            }
+            let diverging = !residual.is_finite() || residual > GROWTH * best.0;
+            if it == options.max_iterations && !diverging {
                 break;
+            }
+            if diverging || it >= MAX_CYCLES {
+                st.x.copy_from_slice(&best.1);
+                return Err(it);
             }
         } else {
             smooth(model, st, None, PRE_SWEEPS);
@@ -500,7 +522,12 @@ pub(crate) fn run(
         }
         cycle(model, h, st, &mut coarse);
     }
-    Outcome::Stopped(options.max_iterations, residual, false, false)
+    Ok(Outcome::Stopped(
+        options.max_iterations,
+        residual,
+        false,
+        false,
+    ))
 }
 
 #[cfg(test)]

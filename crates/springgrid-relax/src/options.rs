@@ -166,7 +166,10 @@ pub enum Solver {
     /// bilinearly on the matrix and projected back onto the surface, and every level smoothed
     /// by damped Jacobi sweeps of the spring forces. One iteration is one V-cycle. Needs the
     /// nodes' matrix coordinates ([`SpringNet::with_matrix_nodes`](crate::SpringNet::with_matrix_nodes));
-    /// without them (or on a grid too small to coarsen) it runs [`Solver::Verlet`].
+    /// without them (or on a grid too small to coarsen) it runs [`Solver::Verlet`]. A run
+    /// that stalls (60 cycles without converging, or a residual 20 times its best) goes on
+    /// from its best state with Verlet for the steps left; its report then counts cycles
+    /// plus steps and gives Verlet's mass and time step (0 otherwise).
     Multilevel,
 }
 

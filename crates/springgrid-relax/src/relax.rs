@@ -71,6 +71,7 @@ pub(crate) struct Hints {
 }
 
 /// What a solver works on: the net, its constraints and per-node constants.
+#[derive(Clone)]
 pub(crate) struct Model<'a> {
     pub(crate) net: &'a SpringNet,
     pub(crate) surface: &'a SurfaceIndex,
@@ -268,16 +269,43 @@ pub fn relax(
             verlet::run(&model, &mut st, mass, dt, progress)
         }
         Solver::Projective => projective::run(&model, &mut st, progress)?,
-        Solver::Multilevel => match multilevel::Hierarchy::new(&model) {
-            Some(h) => multilevel::run(&model, &h, &mut st, progress),
-            None => {
-                // No matrix coordinates (or too small to coarsen): the paper's Verlet.
-                let (mass, dt) = integration_constants(&model.stiffness, options);
-                report.mass = mass;
-                report.time_step = dt;
-                verlet::run(&model, &mut st, mass, dt, progress)
+        Solver::Multilevel => {
+            let (mass, dt) = integration_constants(&model.stiffness, options);
+            let verlet_from =
+                |st: &mut State, done: usize, progress: &mut dyn FnMut(usize, f64) -> bool| {
+                    // The paper's Verlet for the steps left, counted after the cycles done.
+                    let rest = RelaxOptions {
+                        max_iterations: options.max_iterations - done,
+                        ..*options
+                    };
+                    let rest_model = Model {
+                        options: &rest,
+                        ..model.clone()
+                    };
+                    match verlet::run(&rest_model, st, mass, dt, &mut |it, r| {
+                        progress(done + it, r)
+                    }) {
+                        Outcome::Stopped(it, r, c, k) => Outcome::Stopped(done + it, r, c, k),
+                        Outcome::Diverged(it) => Outcome::Diverged(done + it),
+                    }
+                };
+            match multilevel::Hierarchy::new(&model) {
+                Some(h) => match multilevel::run(&model, &h, &mut st, progress) {
+                    Ok(outcome) => outcome,
+                    Err(cycles) => {
+                        report.mass = mass;
+                        report.time_step = dt;
+                        verlet_from(&mut st, cycles, progress)
+                    }
+                },
+                None => {
+                    // No matrix coordinates (or too small to coarsen): the paper's Verlet.
+                    report.mass = mass;
+                    report.time_step = dt;
+                    verlet_from(&mut st, 0, progress)
+                }
             }
-        },
+        }
     };
     match outcome {
         Outcome::Diverged(iteration) => Err(RelaxError::Diverged { iteration }),
