@@ -330,7 +330,13 @@ fn run_once(
         }
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
-    let mut net = SpringNet::new(&grid).with_lines(lines.clone());
+    let mut net = SpringNet::new(&grid)
+        .with_lines(lines.clone())
+        .with_matrix_nodes(
+            matrix_node.clone(),
+            initial.periodic.then_some(initial.cols as u32),
+        )
+        .map_err(GridError::InvalidOptions)?;
     // Size control follows the adjusted node matrix's grid curves; a connected layout has
     // none, and refuses size control (its `resolved.size_control` is false).
     if let (true, Some(adjusted)) = (resolved.size_control, &adjusted) {
@@ -396,7 +402,10 @@ fn adjust_nodes(
     let all = initial.coordinates();
     let mut constraints = hold.constraints(initial, &all, curves);
     anchor_nodes(&mut constraints, &quad.nodes, &all, anchors)?;
-    let mut net = SpringNet::new(&quad).with_lines(quad_lines);
+    let mut net = SpringNet::new(&quad)
+        .with_lines(quad_lines)
+        .with_matrix_nodes(all.clone(), initial.periodic.then_some(initial.cols as u32))
+        .map_err(GridError::InvalidOptions)?;
     if resolved.size_control {
         let c = &options.node_adjustment.coefficients;
         let (slack, k) = size_control_springs(initial, &all, net.edges(), c.f_g, c.k_g, false);

@@ -388,6 +388,16 @@ mod tests {
                     ),
                 ],
             );
+            // A setting given to both relaxations at once (as `--solver` or `--k-g` give
+            // it) is the relaxation's and is honoured.
+            let both = with(base, |o| {
+                o.node_adjustment.solver = springgrid_relax::Solver::Multilevel;
+                o.relaxation.solver = springgrid_relax::Solver::Multilevel;
+            })
+            .with_max_iterations(500);
+            let mut c = both.relaxation.coefficients;
+            c.k_g *= 2.0;
+            assert!(lattice(&both.with_coefficients(c)).is_ok());
             // Several at once are named together.
             let two = with(base, |o| o.rho = 0.05).with_size_control(true);
             let message = lattice(&two).unwrap_err().to_string();

@@ -54,10 +54,7 @@ pub(super) fn refuse(options: &GridOptions, inputs: &GridInputs) -> Result<(), G
         ("phase", options.phase.is_some()),
         ("lines", options.lines != d.lines),
         ("rho", options.rho != d.rho),
-        (
-            "node_adjustment",
-            options.node_adjustment != d.node_adjustment,
-        ),
+        ("node_adjustment", node_adjustment_of_its_own(options, &d)),
         (
             "m other than n",
             matches!(options.size, GridSize::Counts { n, m } if m != n),
@@ -256,4 +253,26 @@ fn patch_corners(mesh: &SurfaceMesh) -> Result<CornerSpec, GridError> {
         c[(k + 1) % 3],
         c[(k + 2) % 3],
     ]))
+}
+
+/// Whether `node_adjustment` asks for something of its own. The lattice has no node
+/// adjustment, so a setting given to both relaxations at once (a solver, the coefficients,
+/// the strictness, as `--solver` or `--k-g` give them) is honoured by the relaxation and is
+/// not refused; only a node-adjustment setting that differs from both the default and the
+/// relaxation's is.
+fn node_adjustment_of_its_own(options: &GridOptions, d: &GridOptions) -> bool {
+    let (mut na, r) = (options.node_adjustment, options.relaxation);
+    if na.solver == r.solver {
+        na.solver = d.node_adjustment.solver;
+    }
+    if na.coefficients == r.coefficients {
+        na.coefficients = d.node_adjustment.coefficients;
+    }
+    if na.strict == r.strict {
+        na.strict = d.node_adjustment.strict;
+    }
+    if na.max_iterations == r.max_iterations {
+        na.max_iterations = d.node_adjustment.max_iterations;
+    }
+    na != d.node_adjustment
 }
