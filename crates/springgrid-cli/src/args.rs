@@ -85,6 +85,8 @@ pub enum ColourArg {
     Q,
     /// Cells coloured by fluency delta.
     Delta,
+    /// Quads coloured by planarity (diagonal distance over mean diagonal).
+    Planarity,
 }
 
 #[derive(Debug, Args)]
@@ -160,6 +162,20 @@ pub struct GenerateArgs {
     /// Output folder for grid.obj, grid.json and grid.svg.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Planar quads (M1, M2): after the relaxation, make every quad planar to TOL (diagonal
+    /// distance over mean diagonal; 0.001, the default, is 0.1 %, about 1 mm per metre),
+    /// balanced against staying on the surface and keeping the cells' shape.
+    #[arg(long, value_name = "TOL", num_args = 0..=1,
+          default_missing_value = "0.001", value_parser = positive)]
+    pub planar: Option<f64>,
+    /// Planarity stage: the pull of each node to the surface, relative to the quad-plane
+    /// projection's (larger: nearer the surface, less planar).
+    #[arg(long, default_value_t = springgrid::PlanarWeights::DEFAULT_SURFACE, value_parser = positive)]
+    pub planar_surface: f64,
+    /// Planarity stage: the pull of each edge and quad diagonal to its relaxed length,
+    /// relative to the quad-plane projection's (keeps q).
+    #[arg(long, default_value_t = springgrid::PlanarWeights::DEFAULT_REGULARITY, value_parser = non_negative)]
+    pub planar_regularity: f64,
     /// What the picture is coloured by.
     #[arg(long, value_enum, default_value = "q")]
     pub colour: ColourArg,

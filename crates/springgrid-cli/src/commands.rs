@@ -305,6 +305,10 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     options.topology = a.topology.into();
     options.ring_grid_edge = a.ring_grid_edge;
     options.filter.cut_corners = !a.keep_trim_corners;
+    options.planar = a.planar;
+    options.planar_weights = springgrid::PlanarWeights::DEFAULT
+        .with_surface(a.planar_surface)
+        .with_regularity(a.planar_regularity);
     let mut inputs = GridInputs::default();
     if a.input.is_none() {
         inputs.trims = a.example.trims();
@@ -335,6 +339,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     let colour = match a.colour {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
+        ColourArg::Planarity => ColourBy::Planarity,
     };
     write_all(&a.out, &name, &options, &result, colour)?;
     print_result(&name, &result, start.elapsed().as_secs_f64());
@@ -369,6 +374,25 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
         },
     );
     say!("chosen: {}", r.resolved.why());
+    if let Some(p) = &r.planar {
+        say!(
+            "planarity: {} quads, mean {:.3} %, max {:.3} % (was {:.3} %, {:.3} %), tolerance {:.3} % {}, nodes up to {:.4} off the surface (mean {:.4}), {} steps",
+            p.after.quads,
+            100.0 * p.after.mean,
+            100.0 * p.after.max,
+            100.0 * p.before.mean,
+            100.0 * p.before.max,
+            100.0 * p.tolerance,
+            if p.reached {
+                "reached".to_owned()
+            } else {
+                format!("missed by {:.3} %", 100.0 * p.missed_by)
+            },
+            p.max_surface_distance,
+            p.mean_surface_distance,
+            p.iterations
+        );
+    }
     say!("{}", r.quality);
 }
 

@@ -77,11 +77,35 @@ struct GridJson<'a> {
     edges: Vec<[u32; 2]>,
     faces: Vec<&'a [u32]>,
     face_q: &'a [f64],
+    /// Per face, its planarity (diagonal distance over mean diagonal); `null` for a triangle.
+    face_planarity: Vec<Option<f64>>,
     vertex_delta: Vec<Option<f64>>,
     quality: QualitySummary,
     node_adjustment: springgrid::relaxation::RelaxReport,
     relaxation: springgrid::relaxation::RelaxReport,
     lscm_angle_distortion_max_deg: Option<f64>,
+    /// The planarity stage's report, without its per-cell list (that is `face_planarity`);
+    /// `null` unless `--planar` asked for it.
+    planarity: Option<PlanarJson>,
+}
+
+/// [`springgrid::PlanarReport`] as `grid.json` keeps it.
+#[derive(Debug, Serialize)]
+struct PlanarJson {
+    tolerance: f64,
+    reached: bool,
+    missed_by: f64,
+    mean: f64,
+    max: f64,
+    before_mean: f64,
+    before_max: f64,
+    max_surface_distance: f64,
+    mean_surface_distance: f64,
+    iterations: usize,
+    plane_weight: f64,
+    max_move: f64,
+    settled: bool,
+    hit_step_limit: bool,
 }
 
 /// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`.
@@ -127,6 +151,7 @@ pub fn write_all(
         edges: r.grid.edges().into_iter().map(|(a, b)| [a, b]).collect(),
         faces: r.grid.cells.iter().map(|c| c.nodes()).collect(),
         face_q: &r.quality.cell_q,
+        face_planarity: springgrid::planarity::cell_planarity(&r.grid),
         vertex_delta: r
             .quality
             .vertex_fluency
@@ -137,6 +162,22 @@ pub fn write_all(
         node_adjustment: r.node_adjustment,
         relaxation: r.relaxation,
         lscm_angle_distortion_max_deg: r.lscm_angle_distortion.map(f64::to_degrees),
+        planarity: r.planar.as_ref().map(|p| PlanarJson {
+            tolerance: p.tolerance,
+            reached: p.reached,
+            missed_by: p.missed_by,
+            mean: p.after.mean,
+            max: p.after.max,
+            before_mean: p.before.mean,
+            before_max: p.before.max,
+            max_surface_distance: p.max_surface_distance,
+            mean_surface_distance: p.mean_surface_distance,
+            iterations: p.iterations,
+            plane_weight: p.plane_weight,
+            max_move: p.max_move,
+            settled: p.settled,
+            hit_step_limit: p.hit_step_limit,
+        }),
     };
     let json_path = dir.join("grid.json");
     let text = serde_json::to_string_pretty(&json)

@@ -78,6 +78,15 @@ pub const Q_GOOD: f64 = 1.0;
 /// Fluency `δ` (degrees) at or above which a vertex takes the bad end of the ramp.
 pub const DELTA_BAD_DEGREES: f64 = 10.0;
 
+/// Quad planarity (diagonal distance over mean diagonal) at or above which a cell takes the
+/// bad end of the ramp: 1 %.
+pub const PLANARITY_BAD: f64 = 0.01;
+
+/// Position on the ramp (0 bad, 1 good) of a quad planarity: `0` → 1, `≥ 1 %` → 0.
+pub fn planarity_position(planarity: f64) -> f64 {
+    unit(1.0 - planarity / PLANARITY_BAD)
+}
+
 /// Position on the ramp (0 bad, 1 good) of a cell regularity `q`: `q ≤ 0.5` → 0, `q = 1` → 1.
 pub fn regularity_position(q: f64) -> f64 {
     unit((q - Q_BAD) / (Q_GOOD - Q_BAD))

@@ -7,7 +7,8 @@ use springgrid_geometry::{DVec3, Grid};
 use springgrid_quality::QualityReport;
 
 use crate::colormap::{
-    DELTA_BAD_DEGREES, Q_BAD, Rgb, fluency_position, regularity_position, viridis,
+    DELTA_BAD_DEGREES, PLANARITY_BAD, Q_BAD, Rgb, fluency_position, planarity_position,
+    regularity_position, viridis,
 };
 
 /// What the cell colours show.
@@ -18,6 +19,9 @@ pub enum ColourBy {
     /// Each cell's mean fluency `δ` over its vertices that have one, Eq. (27): `δ ≥ 10°` dark
     /// purple, `δ = 0°` yellow. Cells with no regular interior vertex are grey.
     Fluency,
+    /// Each quad's planarity ([`springgrid_planar::quad_planarity`]: diagonal distance over
+    /// mean diagonal): `≥ 1 %` dark purple, `0` (planar) yellow. Triangles are grey.
+    Planarity,
 }
 
 /// How the 3D grid is projected onto the picture.
@@ -348,6 +352,13 @@ fn cell_colour(grid: &Grid, report: &QualityReport, by: ColourBy, c: usize) -> O
             }
             (n > 0).then(|| viridis(fluency_position(sum / n as f64)))
         }
+        ColourBy::Planarity => match *grid.cells.get(c)? {
+            springgrid_geometry::Cell::Quad(q) => {
+                let p = springgrid_planar::quad_planarity(q.map(|i| grid.nodes[i as usize]));
+                Some(viridis(planarity_position(p)))
+            }
+            springgrid_geometry::Cell::Tri(_) => None,
+        },
     }
 }
 
@@ -365,6 +376,9 @@ fn write_legend(
     let label = match by {
         ColourBy::Regularity => "cell regularity q (Eqs. 20-22): 1 is an ideal cell",
         ColourBy::Fluency => "cell fluency: mean δ of its vertices (Eq. 27), degrees; 0 is ideal",
+        ColourBy::Planarity => {
+            "quad planarity: diagonal distance over mean diagonal, %; 0 is planar"
+        }
     };
     let _ = writeln!(svg, r#"<g id="legend">"#);
     let _ = writeln!(
@@ -419,6 +433,17 @@ fn write_legend(
                 (fluency_position(d), label)
             })
             .collect(),
+        ColourBy::Planarity => (0..=5)
+            .map(|k| {
+                let p = PLANARITY_BAD * (1.0 - 0.2 * f64::from(k));
+                let label = if k == 0 {
+                    format!("≥{:.1}", 100.0 * p)
+                } else {
+                    format!("{:.1}", 100.0 * p)
+                };
+                (planarity_position(p), label)
+            })
+            .collect(),
     };
     let bar_bottom = bar_top + font;
     for (t, label) in ticks {
@@ -438,6 +463,7 @@ fn write_legend(
         let what = match by {
             ColourBy::Regularity => "no q",
             ColourBy::Fluency => "no δ (no regular interior vertex)",
+            ColourBy::Planarity => "triangle (planar)",
         };
         let _ = writeln!(
             svg,

@@ -29,6 +29,7 @@ mod layout;
 mod limits;
 mod options;
 mod pipeline;
+mod planar;
 mod plane;
 mod progress;
 mod stage;
@@ -54,5 +55,6 @@ pub use springgrid_geometry::{
 };
 pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair, LineShape};
 pub use springgrid_lscm::{self as lscm, LscmOptions};
+pub use springgrid_planar::{self as planarity, PlanarReport, PlanarWeights};
 pub use springgrid_quality::{self as quality, QualityReport};
 pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};

@@ -6,6 +6,7 @@ use springgrid_filter::FilterOptions;
 use springgrid_geometry::CornerSpec;
 use springgrid_initial::{InitialGridOptions, LinePair, LineShape};
 use springgrid_lscm::LscmOptions;
+use springgrid_planar::PlanarWeights;
 use springgrid_relax::{RelaxOptions, SpringCoefficients};
 
 /// How large the cells are.
@@ -154,6 +155,16 @@ pub struct GridOptions {
     /// allocated for it, with its estimate of nodes, memory and time. Default:
     /// [`GridOptions::DEFAULT_MAX_NODES`].
     pub max_nodes: usize,
+    /// Planar quads (issue 15): after the relaxation, the quads of an M1 or M2 grid are made
+    /// planar to this tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %, about
+    /// 1 mm per metre) as far as [`GridOptions::planar_weights`] allow. `None` (the
+    /// default): off. Refused for the triangle patterns M3 and M4.
+    #[serde(default)]
+    pub planar: Option<f64>,
+    /// The balance of the planarity stage against closeness to the surface and regularity.
+    /// Default: [`PlanarWeights::DEFAULT`].
+    #[serde(default)]
+    pub planar_weights: PlanarWeights,
 }
 
 impl GridOptions {
@@ -197,6 +208,8 @@ impl GridOptions {
         node_adjustment: RelaxOptions::DEFAULT
             .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
         relaxation: RelaxOptions::DEFAULT,
+        planar: None,
+        planar_weights: PlanarWeights::DEFAULT,
     };
 
     /// Sets the size.
@@ -243,6 +256,11 @@ impl GridOptions {
     /// Sets the node cap.
     pub const fn with_max_nodes(mut self, n: usize) -> Self {
         self.max_nodes = n;
+        self
+    }
+    /// Turns the planarity stage on with tolerance `tol` (`None`: off).
+    pub const fn with_planar(mut self, tol: Option<f64>) -> Self {
+        self.planar = tol;
         self
     }
     /// Sets the fairness coefficient of both relaxations.

@@ -53,6 +53,9 @@ pub struct GridResult {
     /// Largest angle distortion of the LSCM map, radians (`None` for a ring, which uses its
     /// cylinder map).
     pub lscm_angle_distortion: Option<f64>,
+    /// How the planarity stage ended (`None` unless [`GridOptions::planar`] asked for it);
+    /// the grid, its quality and these warnings are of the planar grid.
+    pub planar: Option<springgrid_planar::PlanarReport>,
     /// What to look at before trusting the grid (folded cells, slivers, nodes off the
     /// surface, a missed edge length, a step limit hit); empty for a clean grid.
     pub warnings: Vec<GridWarning>,
@@ -76,6 +79,9 @@ impl GridResult {
             .collect();
         for p in &mut self.constraints.points {
             p.target = frame.to_world(p.target);
+        }
+        if let Some(p) = &mut self.planar {
+            crate::planar::report_to_world(p, frame);
         }
     }
 }
@@ -122,6 +128,7 @@ pub fn generate_with(
     )
     .map_err(|e| frame.error_to_world(e))?;
     let surface = SurfaceIndex::new(&local);
+    crate::planar::planar_stage(&mut result, &surface, options, progress)?;
     let mut warnings = check(&Checked {
         grid: &result.grid,
         quality: &result.quality,
@@ -155,6 +162,7 @@ pub fn generate_with(
         result.scale_to_world(frame);
         result.quality = evaluate(&result.grid);
     }
+    warnings.extend(result.planar.as_ref().and_then(crate::planar::warning));
     result.warnings = warnings;
     Ok(result)
 }
@@ -368,6 +376,7 @@ fn run_once(
         node_adjustment,
         relaxation,
         lscm_angle_distortion: distortion,
+        planar: None,
         warnings: Vec::new(),
     })
 }
@@ -488,6 +497,7 @@ fn anchor_nodes(
 }
 
 fn validate_options(o: &GridOptions) -> Result<(), GridError> {
+    crate::planar::refuse(o)?;
     match o.size {
         GridSize::Counts { n, m } if n == 0 || m == 0 || n > 5000 || m > 5000 => Err(
             GridError::InvalidOptions(format!("n = {n}, m = {m}: each must be between 1 and 5000")),

@@ -22,6 +22,8 @@ pub enum Stage {
     Filtering,
     /// Relaxation of the connected grid.
     Relaxation,
+    /// Planar quads (only with [`GridOptions::planar`]).
+    Planarity,
     /// Quality indexes.
     Quality,
 }
@@ -36,6 +38,7 @@ impl Stage {
             Stage::Connection => "connection",
             Stage::Filtering => "filtering",
             Stage::Relaxation => "relaxation",
+            Stage::Planarity => "planarity",
             Stage::Quality => "quality",
         }
     }

@@ -26,6 +26,8 @@ pub enum WarningKind {
     EdgeLength,
     /// A relaxation stopped at its step limit before its residual met the tolerance.
     StepLimit,
+    /// The planarity stage ([`crate::GridOptions::planar`]) left quads beyond the tolerance.
+    Planarity,
 }
 
 impl WarningKind {
@@ -37,6 +39,7 @@ impl WarningKind {
             Self::OffSurface => 3,
             Self::EdgeLength => 4,
             Self::StepLimit => 5,
+            Self::Planarity => 6,
         }
     }
 
@@ -48,6 +51,7 @@ impl WarningKind {
             Self::OffSurface => "off-surface",
             Self::EdgeLength => "edge-length",
             Self::StepLimit => "step-limit",
+            Self::Planarity => "planarity",
         }
     }
 }
@@ -292,8 +296,9 @@ mod tests {
             WarningKind::OffSurface,
             WarningKind::EdgeLength,
             WarningKind::StepLimit,
+            WarningKind::Planarity,
         ];
         let codes: Vec<u32> = all.iter().map(|k| k.code()).collect();
-        assert_eq!(codes, vec![1, 2, 3, 4, 5]);
+        assert_eq!(codes, vec![1, 2, 3, 4, 5, 6]);
     }
 }
