@@ -73,6 +73,11 @@
 #define SG_WARNING_STEP_LIMIT 5
 
 /**
+ * Warning: the planarity stage left quads beyond its tolerance (the message says by how much).
+ */
+#define SG_WARNING_PLANARITY 6
+
+/**
  * A trim loop is a hole: the grid inside it is removed (paper 7.3).
  */
 #define SG_TRIM_HOLE 0
@@ -245,6 +250,12 @@
  * after `SG_STAGE_CONNECTION` and before `SG_STAGE_RELAXATION`.
  */
 #define SG_STAGE_FILTERING 6
+
+/**
+ * Stage: planar quads (only with `sg_generate_options::planar`), after
+ * `SG_STAGE_RELAXATION` and before `SG_STAGE_QUALITY`'s report.
+ */
+#define SG_STAGE_PLANARITY 7
 
 /**
  * The built-in doubly curved four-sided patch, 60 x 40 m in plan, 9 m rise, twisted.
@@ -697,6 +708,12 @@ typedef struct {
    * estimate of nodes, memory and time. Default `SG_DEFAULT_MAX_NODES` (a million). (ABI 3.)
    */
   size_t max_nodes;
+  /**
+   * Planar quads (M1, M2; issue 15): after the relaxation, make the quads planar to this
+   * tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %). 0 (the default): off;
+   * otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4.
+   */
+  double planar;
 } sg_generate_options;
 
 /**
@@ -1276,7 +1293,7 @@ sg_status sg_grid_result_warning(const sg_grid_result *result,
 
 /**
  * The short name of an `SG_WARNING_*` number as a static NUL-terminated string
- * ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+ * ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit", "planarity": the names in
  * `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
  */
 const char *sg_warning_name(uint32_t code);

@@ -6,6 +6,7 @@ mod invariants;
 mod many_sided;
 mod patch;
 mod pipeline_errors;
+mod planar;
 mod reliability;
 mod ring;
 mod stages;

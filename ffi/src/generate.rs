@@ -13,8 +13,8 @@ use crate::ptr::{self, Out};
 use crate::quality::{sg_quality, sg_quality_summary};
 use crate::relax::{
     SG_STAGE_CONNECTION, SG_STAGE_FILTERING, SG_STAGE_INITIAL_GRID, SG_STAGE_NODE_ADJUSTMENT,
-    SG_STAGE_PARAMETERIZATION, SG_STAGE_QUALITY, SG_STAGE_RELAXATION, report, sg_progress_fn,
-    sg_relax_report,
+    SG_STAGE_PARAMETERIZATION, SG_STAGE_PLANARITY, SG_STAGE_QUALITY, SG_STAGE_RELAXATION, report,
+    sg_progress_fn, sg_relax_report,
 };
 use crate::surface::sg_surface;
 
@@ -59,6 +59,8 @@ pub const SG_WARNING_OFF_SURFACE: u32 = 3;
 pub const SG_WARNING_EDGE_LENGTH: u32 = 4;
 /// Warning: a relaxation stopped at its step limit before meeting its tolerance. (ABI 3.)
 pub const SG_WARNING_STEP_LIMIT: u32 = 5;
+/// Warning: the planarity stage left quads beyond its tolerance (the message says by how much).
+pub const SG_WARNING_PLANARITY: u32 = 6;
 
 /// The `SG_WARNING_*` number of a warning kind (`WarningKind::code`).
 fn warning_code(kind: WarningKind) -> u32 {
@@ -225,6 +227,7 @@ fn stage_number(stage: Stage) -> u32 {
         Stage::Filtering => SG_STAGE_FILTERING,
         Stage::Relaxation => SG_STAGE_RELAXATION,
         Stage::Quality => SG_STAGE_QUALITY,
+        Stage::Planarity => SG_STAGE_PLANARITY,
     }
 }
 
@@ -563,7 +566,7 @@ pub extern "C" fn sg_grid_result_warning(
 }
 
 /// The short name of an `SG_WARNING_*` number as a static NUL-terminated string
-/// ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit": the names in
+/// ("folded-cells", "poor-cells", "off-surface", "edge-length", "step-limit", "planarity": the names in
 /// `grid.json`), or "unknown" for another number. Never NULL; not to be freed. (ABI 3.)
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_warning_name(code: u32) -> *const c_char {
@@ -574,6 +577,7 @@ pub extern "C" fn sg_warning_name(code: u32) -> *const c_char {
             SG_WARNING_OFF_SURFACE => c"off-surface",
             SG_WARNING_EDGE_LENGTH => c"edge-length",
             SG_WARNING_STEP_LIMIT => c"step-limit",
+            SG_WARNING_PLANARITY => c"planarity",
             _ => c"unknown",
         };
         name.as_ptr()

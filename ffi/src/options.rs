@@ -243,6 +243,10 @@ pub struct sg_generate_options {
     /// `SG_INVALID_ARGUMENT` before anything is allocated for it, the message naming the
     /// estimate of nodes, memory and time. Default `SG_DEFAULT_MAX_NODES` (a million). (ABI 3.)
     pub max_nodes: usize,
+    /// Planar quads (M1, M2; issue 15): after the relaxation, make the quads planar to this
+    /// tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %). 0 (the default): off;
+    /// otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4.
+    pub planar: f64,
 }
 
 /// Boundary curves grouped into four sides (paper 7.2, Figs. 22-26). The boundary is split into
@@ -714,6 +718,8 @@ impl sg_generate_options {
             node_adjustment: self.node_adjustment.to_rust("node_adjustment")?,
             relaxation: self.relaxation.to_rust("relaxation")?,
             max_nodes: self.max_nodes,
+            planar: (self.planar != 0.0).then_some(self.planar),
+            planar_weights: springgrid::PlanarWeights::DEFAULT,
         })
     }
 
@@ -750,6 +756,7 @@ impl sg_generate_options {
                 _ => sg_side_grouping::default(),
             },
             max_nodes: o.max_nodes,
+            planar: o.planar.unwrap_or(0.0),
         }
     }
 }

@@ -28,6 +28,9 @@ pub const SG_STAGE_QUALITY: u32 = 5;
 /// Stage: filtering against the trim loops (`sg_generate_with` with trims; ABI 2). It comes
 /// after `SG_STAGE_CONNECTION` and before `SG_STAGE_RELAXATION`.
 pub const SG_STAGE_FILTERING: u32 = 6;
+/// Stage: planar quads (only with `sg_generate_options::planar`), after
+/// `SG_STAGE_RELAXATION` and before `SG_STAGE_QUALITY`'s report.
+pub const SG_STAGE_PLANARITY: u32 = 7;
 
 /// Progress callback of the long calls: called on the caller's thread, at each stage start
 /// (`iteration` 0, `residual` 0) and after each relaxation step (`iteration` from 1, `residual`

@@ -94,6 +94,7 @@ namespace SpringGrid.Native
         public SgSideGrouping sides;
         // ABI 3
         public UIntPtr max_nodes;
+        public double planar;
     }
 
     /// <summary>sg_side_grouping (ABI 2): boundary curves per side, all 0 for none.</summary>

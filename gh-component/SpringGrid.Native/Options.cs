@@ -188,6 +188,10 @@ namespace SpringGrid.Native
         /// <summary>The most nodes a request may give (default a million); a larger request is
         /// refused before anything is allocated, naming its estimate. ABI 3.</summary>
         public long MaxNodes;
+        /// <summary>Planar quads (M1, M2; issue 15): after the relaxation the quads are made
+        /// planar to this tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %).
+        /// 0 (the default): off. Refused for M3 and M4.</summary>
+        public double Planar;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -214,6 +218,7 @@ namespace SpringGrid.Native
             SideCounts = grouped ? new[] { (int)o.sides.c0, (int)o.sides.c1, (int)o.sides.c2, (int)o.sides.c3 } : null;
             FirstCurve = (int)o.sides.first;
             MaxNodes = (long)o.max_nodes.ToUInt64();
+            Planar = o.planar;
         }
 
         internal SgGenerateOptions ToNative()
@@ -252,6 +257,7 @@ namespace SpringGrid.Native
                         c2 = (uint)SideCounts[2], c3 = (uint)SideCounts[3], first = (uint)FirstCurve,
                     },
                 max_nodes = (UIntPtr)(ulong)MaxNodes,
+                planar = Planar,
             };
         }
     }

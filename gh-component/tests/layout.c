@@ -25,6 +25,7 @@ int main(void) {
     /* ABI 2 */
     OFF(sg_generate_options, topology); OFF(sg_generate_options, ring_grid_edge); OFF(sg_generate_options, filter);
     OFF(sg_generate_options, sides);
+    OFF(sg_generate_options, max_nodes); OFF(sg_generate_options, planar); /* ABI 3 */
     SIZE(sg_side_grouping); OFF(sg_side_grouping, counts); OFF(sg_side_grouping, first);
     SIZE(sg_filter_options); OFF(sg_filter_options, remove_at_most); OFF(sg_filter_options, keep_above);
     OFF(sg_filter_options, triangle_keep_above); OFF(sg_filter_options, remove_ears);

@@ -166,6 +166,7 @@ class sg_generate_options(Structure):
         ("filter", sg_filter_options),
         ("sides", sg_side_grouping),
         ("max_nodes", c_size_t),  # ABI 3
+        ("planar", c_double),  # planar quads (issue 15)
     ]
 
 

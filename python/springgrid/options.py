@@ -104,6 +104,7 @@ def generate_kwargs():
         "topology": _name(_lib.TOPOLOGIES, g.topology),
         "ring_grid_edge": g.ring_grid_edge,
         "sides": None,
+        "planar": None,
     }
     d.update(relax_kwargs(g.relaxation))
     d.update(filter_kwargs(g.filter))
@@ -208,6 +209,8 @@ def generate_struct(kw):
     g.lscm = lscm_struct(kw["lscm_pins"])
     g.topology = enum(_lib.TOPOLOGIES, kw["topology"], "topology")
     g.ring_grid_edge = float(kw["ring_grid_edge"])
+    # Planar quads (M1, M2): the tolerance, None for off.
+    g.planar = 0.0 if kw["planar"] is None else float(kw["planar"])
     sides = kw["sides"]
     if sides is not None:
         counts, first = (sides, 0) if len(sides) == 4 else sides

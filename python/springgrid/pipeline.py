@@ -91,7 +91,7 @@ def generate(surface, *, pattern, n, m, edge_length, corners, size_control, line
              k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
              strict_points, max_iterations, tolerance, mass, time_step, solver, remove_at_most,
              keep_above, triangle_keep_above, remove_ears, ear_keep_above, cut_corners, trims,
-             anchors, input_tolerance, progress=None):
+             anchors, input_tolerance, planar, progress=None):
     """Runs the whole method on a four-sided patch or a ring (`sg_generate_with`); returns a
     GridResult.
 

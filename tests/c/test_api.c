@@ -1463,6 +1463,17 @@ static void test_options_refused(void) {
     sg_grid_result *r = UNTOUCHED;
     sg_generate_options o = sg_generate_options_default();
     CHECK(o.max_nodes == SG_DEFAULT_MAX_NODES && SG_DEFAULT_MAX_NODES == 1000000);
+    /* Planar quads: off by default; refused for a triangle pattern and a bad tolerance. */
+    CHECK(o.planar == 0.0);
+    o.pattern = SG_PATTERN_M4;
+    o.planar = 0.001;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("planar") && error_contains("M1 or M2"));
+    o.pattern = SG_PATTERN_M1;
+    o.planar = -1.0;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("planarity tolerance"));
+    o = sg_generate_options_default();
     /* f_g must be below 1 (Eq. 2); 1.0, 1.5 and 10 were accepted. */
     double bad_fg[5] = {1.0, 1.5, 10.0, 0.0, NAN};
     for (int k = 0; k < 5; k++) {

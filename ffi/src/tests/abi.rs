@@ -150,6 +150,7 @@ fn warning_numbers_and_names_are_the_cores() {
         (K::OffSurface, SG_WARNING_OFF_SURFACE),
         (K::EdgeLength, SG_WARNING_EDGE_LENGTH),
         (K::StepLimit, SG_WARNING_STEP_LIMIT),
+        (K::Planarity, SG_WARNING_PLANARITY),
     ];
     for (kind, code) in kinds {
         assert_eq!(kind.code(), code);
