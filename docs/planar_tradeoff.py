@@ -29,7 +29,8 @@ SETTINGS = [
     ("relaxed (no --planar)", []),
     ("surface 2, regularity 0.1", ["--planar", "--planar-surface", "2", "--planar-regularity", "0.1"]),
     ("surface 0.1, regularity 0.01", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0.01"]),
-    ("default: surface 0.1, regularity 0.001", ["--planar"]),
+    ("surface 0.1, regularity 0.001", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0.001"]),
+    ("default: surface 0.1, regularity 0.003", ["--planar"]),
     ("surface 1, regularity 0", ["--planar", "--planar-surface", "1", "--planar-regularity", "0"]),
     ("surface 0.1, regularity 0", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0"]),
 ]

@@ -69,9 +69,17 @@ fn m1_on_the_patch_gets_flatter_quads_and_says_how_far() {
         (before.max - p.before.max).abs() < 1e-12 && (before.mean - p.before.mean).abs() < 1e-12
     );
     // Flatter, both on average and at the worst quad, and the regularity kept.
-    assert!(p.after.mean < 0.9 * p.before.mean, "{p:?}");
-    assert!(p.after.max < 0.8 * p.before.max, "{p:?}");
+    assert!(p.after.mean < 0.97 * p.before.mean, "{p:?}");
+    assert!(p.after.max < 0.85 * p.before.max, "{p:?}");
     assert!(r.quality.q_mean.unwrap() > 0.95, "q {:?}", r.quality.q_mean);
+    // The default weights fold no cell (a regularity weight of 0.001 folded two corner quads).
+    assert!(
+        !r.warnings
+            .iter()
+            .any(|w| w.kind == WarningKind::FoldedCells),
+        "{:?}",
+        r.warnings
+    );
 
     // The reported surface distance is the nodes', within the 10 cm.
     let surface = SurfaceIndex::new(&Example::Patch.default_mesh());

@@ -23,7 +23,7 @@ impl PlanarWeights {
     /// Default [`PlanarWeights::surface`].
     pub const DEFAULT_SURFACE: f64 = 0.1;
     /// Default [`PlanarWeights::regularity`].
-    pub const DEFAULT_REGULARITY: f64 = 0.001;
+    pub const DEFAULT_REGULARITY: f64 = 0.003;
     /// All defaults.
     pub const DEFAULT: Self = Self {
         surface: Self::DEFAULT_SURFACE,
