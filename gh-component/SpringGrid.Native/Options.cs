@@ -10,7 +10,7 @@ namespace SpringGrid.Native
     public enum Stage : uint
     {
         Parameterization = 0, InitialGrid = 1, NodeAdjustment = 2, Connection = 3, Relaxation = 4, Quality = 5,
-        Filtering = 6,
+        Filtering = 6, Planarity = 7,
     }
 
     /// <summary>Cell patterns (SG_PATTERN_M1..M4).</summary>
@@ -45,7 +45,7 @@ namespace SpringGrid.Native
 
     /// <summary>What a grid result warns about (SG_WARNING_*, ABI 3); see <see cref="GridWarning"/>.
     /// A number this binding does not know keeps its value (a newer library).</summary>
-    public enum WarningKind : uint { FoldedCells = 1, PoorCells = 2, OffSurface = 3, EdgeLength = 4, StepLimit = 5, CornerCap = 6 }
+    public enum WarningKind : uint { FoldedCells = 1, PoorCells = 2, OffSurface = 3, EdgeLength = 4, StepLimit = 5, CornerCap = 6, Planarity = 7 }
 
     /// <summary>What a trim loop does (SG_TRIM_*, ABI 2): a hole removes the grid inside it
     /// (paper 7.3), an outline keeps only the grid inside it (paper 7.4).</summary>
@@ -195,6 +195,10 @@ namespace SpringGrid.Native
         /// <summary>The most nodes a request may give (default a million); a larger request is
         /// refused before anything is allocated, naming its estimate. ABI 3.</summary>
         public long MaxNodes;
+        /// <summary>Planar quads (M1, M2; issue 15): after the relaxation the quads are made
+        /// planar to this tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %).
+        /// 0 (the default): off. Refused for M3 and M4.</summary>
+        public double Planar;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -221,6 +225,7 @@ namespace SpringGrid.Native
             SideCounts = grouped ? new[] { (int)o.sides.c0, (int)o.sides.c1, (int)o.sides.c2, (int)o.sides.c3 } : null;
             FirstCurve = (int)o.sides.first;
             MaxNodes = (long)o.max_nodes.ToUInt64();
+            Planar = o.planar;
         }
 
         internal SgGenerateOptions ToNative()
@@ -259,6 +264,7 @@ namespace SpringGrid.Native
                         c2 = (uint)SideCounts[2], c3 = (uint)SideCounts[3], first = (uint)FirstCurve,
                     },
                 max_nodes = (UIntPtr)(ulong)MaxNodes,
+                planar = Planar,
             };
         }
     }

@@ -26,7 +26,7 @@ from ctypes import (
 )
 
 #: The header's `SG_ABI_VERSION`: the layouts below are those of this version.
-ABI_VERSION = 3
+ABI_VERSION = 4
 #: `SG_NO_NODE` (`UINT32_MAX`): a triangle's fourth cell entry, "no curve".
 NO_NODE = 0xFFFFFFFF
 #: `SG_EXAMPLE_MAX_RESOLUTION`.
@@ -56,13 +56,14 @@ STAGES = {
     4: "relaxation",
     5: "quality",
     6: "filtering",  # ABI 2: after connection, before relaxation
+    7: "planarity",  # ABI 4: after relaxation, only with planar
 }
 EXAMPLES = {"patch": 0, "waist": 1, "sunvalley": 2, "seven-sided": 3, "three-sided": 4}
 TOPOLOGIES = {"auto": 0, "patch": 1, "ring": 2, "three-sided": 3}
 TRIM_KINDS = {"hole": 0, "outline": 1}
-# SG_WARNING_* (ABI 3), by the names sg_warning_name gives them
+# SG_WARNING_* (ABI 4), by the names sg_warning_name gives them
 WARNINGS = {"folded-cells": 1, "poor-cells": 2, "off-surface": 3, "edge-length": 4, "step-limit": 5,
-            "corner-cap": 6}
+            "corner-cap": 6, "planarity": 7}
 
 
 class LibraryNotFound(OSError):
@@ -167,6 +168,7 @@ class sg_generate_options(Structure):
         ("filter", sg_filter_options),
         ("sides", sg_side_grouping),
         ("max_nodes", c_size_t),  # ABI 3
+        ("planar", c_double),  # planar quads (issue 15)
     ]
 
 

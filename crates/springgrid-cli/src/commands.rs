@@ -312,6 +312,10 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     }
     options.ring_grid_edge = a.ring_grid_edge;
     options.filter.cut_corners = !a.keep_trim_corners;
+    options.planar = a.planar;
+    options.planar_weights = springgrid::PlanarWeights::DEFAULT
+        .with_surface(a.planar_surface)
+        .with_regularity(a.planar_regularity);
     let mut inputs = match a.input {
         Some(_) => GridInputs::default(),
         None => a.example.grid_inputs(),
@@ -342,6 +346,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     let colour = match a.colour {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
+        ColourArg::Planarity => ColourBy::Planarity,
     };
     let schedule = result
         .schedule(&springgrid::ScheduleOptions::DEFAULT)
@@ -380,6 +385,25 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
         },
     );
     say!("chosen: {}", r.resolved.why());
+    if let Some(p) = &r.planar {
+        say!(
+            "planarity: {} quads, mean {:.3} %, max {:.3} % (was {:.3} %, {:.3} %), tolerance {:.3} % {}, nodes up to {:.4} off the surface (mean {:.4}), {} steps",
+            p.after.quads,
+            100.0 * p.after.mean,
+            100.0 * p.after.max,
+            100.0 * p.before.mean,
+            100.0 * p.before.max,
+            100.0 * p.tolerance,
+            if p.reached {
+                "reached".to_owned()
+            } else {
+                format!("missed by {:.3} %", 100.0 * p.missed_by)
+            },
+            p.max_surface_distance,
+            p.mean_surface_distance,
+            p.iterations
+        );
+    }
     say!("{}", r.quality);
 }
 

@@ -30,6 +30,8 @@ pub enum WarningKind {
     /// [`SHARP_CORNER_DEG`] or flatter than [`FLAT_CORNER_DEG`]: the corner, not the grid,
     /// caps the quality there. The message names the corner.
     CornerCap,
+    /// The planarity stage ([`crate::GridOptions::planar`]) left quads beyond the tolerance.
+    Planarity,
 }
 
 impl WarningKind {
@@ -42,6 +44,7 @@ impl WarningKind {
             Self::EdgeLength => 4,
             Self::StepLimit => 5,
             Self::CornerCap => 6,
+            Self::Planarity => 7,
         }
     }
 
@@ -54,6 +57,7 @@ impl WarningKind {
             Self::EdgeLength => "edge-length",
             Self::StepLimit => "step-limit",
             Self::CornerCap => "corner-cap",
+            Self::Planarity => "planarity",
         }
     }
 }
@@ -455,8 +459,9 @@ mod tests {
             WarningKind::EdgeLength,
             WarningKind::StepLimit,
             WarningKind::CornerCap,
+            WarningKind::Planarity,
         ];
         let codes: Vec<u32> = all.iter().map(|k| k.code()).collect();
-        assert_eq!(codes, vec![1, 2, 3, 4, 5, 6]);
+        assert_eq!(codes, vec![1, 2, 3, 4, 5, 6, 7]);
     }
 }
