@@ -46,7 +46,8 @@ pub use pipeline::{
 };
 pub use stage::{Resolved, Stage};
 pub use warnings::{
-    EDGE_LENGTH_MISMATCH, GridWarning, OFF_SURFACE_RELATIVE, POOR_CELL_Q, WarningKind,
+    CAPPED_CELL_Q, EDGE_LENGTH_MISMATCH, FLAT_CORNER_DEG, GridWarning, OFF_SURFACE_RELATIVE,
+    POOR_CELL_Q, SHARP_CORNER_DEG, WarningKind,
 };
 
 pub use springgrid_connect::{self as connection, ConnectOptions, DiagonalPhase, Pattern};
