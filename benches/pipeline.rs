@@ -118,10 +118,22 @@ fn bench_against_flatten(c: &mut Criterion) {
     let mut g = c.benchmark_group("generate against flatten (8k nodes, 43k tris)");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
     g.bench_function("flatten", |b| b.iter(|| black_box(flatten())));
-    for solver in [Solver::Verlet, Solver::Multilevel] {
+    // Per stage (node adjustment, relaxation): the two solvers and the mixed candidates of a
+    // per-stage default.
+    for (adjust, relax) in [
+        (Solver::Verlet, Solver::Verlet),
+        (Solver::Multilevel, Solver::Multilevel),
+        (Solver::Multilevel, Solver::Verlet),
+        (Solver::Verlet, Solver::Multilevel),
+    ] {
+        let solver = if adjust == relax {
+            adjust.name().to_string()
+        } else {
+            format!("{adjust}+{relax}")
+        };
         let mut opts = options(nu, nv, 0.6);
-        opts.node_adjustment.solver = solver;
-        opts.relaxation.solver = solver;
+        opts.node_adjustment.solver = adjust;
+        opts.relaxation.solver = relax;
         let r = generate(&mesh, &opts, &mut |_, _, _| true).unwrap();
         let t = median(&mut || {
             black_box(generate(&mesh, &opts, &mut |_, _, _| true).unwrap());
@@ -135,7 +147,7 @@ fn bench_against_flatten(c: &mut Criterion) {
             base,
             t / base
         );
-        g.bench_function(BenchmarkId::new("generate", solver.name()), |b| {
+        g.bench_function(BenchmarkId::new("generate", &solver), |b| {
             b.iter(|| generate(black_box(&mesh), &opts, &mut |_, _, _| true).unwrap())
         });
     }
