@@ -94,12 +94,11 @@ def test_a_generated_grid_matches_its_quality(result):
     assert sum(s.node_valence) == 2 * s.member_count
 
 
-@pytest.mark.parametrize("name", [n for n in sg._lib.EXAMPLES])
+@pytest.mark.parametrize("name", sg.example_names())
 def test_every_example(name):
-    info = sg.example_info(name)
-    corners = None if sg.NO_NODE in info.corners else list(info.corners)
+    # every built-in example at its own defaults (edge length, pattern, topology, trims)
     with sg.Surface.example(name) as surface:
-        r = sg.generate(surface, edge_length=info.default_edge_length, corners=corners)
+        r = sg.generate(surface)
     s = sg.schedule(r)
     assert s.member_count == r.quality.edge_count
     assert s.distinct_lengths[0.005] <= s.distinct_lengths[0.001]
