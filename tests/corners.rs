@@ -4,26 +4,7 @@
 use springgrid::{DVec3, GridOptions, GridSize, Pattern, SurfaceMesh, WarningKind, generate};
 
 use crate::invariants;
-
-/// `f` over `[0, 1]²` meshed into `2 nu nv` triangles.
-fn mesh_of(f: impl Fn(f64, f64) -> DVec3, nu: usize, nv: usize) -> SurfaceMesh {
-    let mut p = Vec::new();
-    for j in 0..=nv {
-        for i in 0..=nu {
-            p.push(f(i as f64 / nu as f64, j as f64 / nv as f64));
-        }
-    }
-    let w = nu as u32 + 1;
-    let mut t = Vec::new();
-    for j in 0..nv as u32 {
-        for i in 0..nu as u32 {
-            let a = j * w + i;
-            t.push([a, a + 1, a + w + 1]);
-            t.push([a, a + w + 1, a + w]);
-        }
-    }
-    SurfaceMesh::new(p, t).unwrap()
-}
+use crate::surfaces::mesh_of;
 
 /// A domed fan 30 m long widening from 10 m to 30 m: corners of 108° at its narrow end, 72° at
 /// its wide one. Rows run along the long sides, so the two obtuse corners sit at the start of

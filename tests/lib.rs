@@ -12,6 +12,7 @@ mod reliability;
 mod ring;
 mod schedule;
 mod stages;
+mod surfaces;
 mod three_sided;
 mod trims;
 mod waist;
