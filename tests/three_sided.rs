@@ -3,7 +3,9 @@
 //! meeting at the centre: no degenerate corner, so no cells cluster at one and no polylines
 //! need recombining.
 
-use springgrid::{DVec3, Example, GridOptions, GridSize, Pattern, SurfaceMesh, Topology, generate};
+use springgrid::{
+    DVec3, Example, GridOptions, GridSize, Pattern, SurfaceMesh, Topology, WarningKind, generate,
+};
 
 use crate::invariants;
 
@@ -68,7 +70,7 @@ fn quads_are_three_patches_meeting_at_the_centre() {
 }
 
 #[test]
-fn the_diagrid_splits_the_longest_side_and_stays_valid() {
+fn the_diagrid_runs_over_the_three_patches_without_a_flat_corner() {
     let ex = Example::ThreeSided;
     let mesh = ex.default_mesh();
     let options = GridOptions::DEFAULT
@@ -76,10 +78,138 @@ fn the_diagrid_splits_the_longest_side_and_stays_valid() {
         .with_pattern(Pattern::M2);
     let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
     assert_eq!(r.resolved.topology, Topology::ThreeSided);
+    // The centre is a triangle among the diamonds: no interior node is singular.
+    invariants::check(&mesh, &r);
+    // Three fixed corners, no split side.
+    assert_eq!(r.constraints.points.len(), 3);
+    let q = &r.quality;
+    assert!(q.q_mean.unwrap() >= 0.97 && q.q_min.unwrap() >= 0.5, "{q}");
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    let l = q.edge_length_mean.unwrap();
+    assert!((l - ex.default_edge_length()).abs() < 0.05 * l, "{l}");
+    // Diamonds inside, half-diamonds along the outline and one triangle at the centre.
+    let boundary = r.grid.boundary_nodes();
+    let inner_triangles = r
+        .grid
+        .cells
+        .iter()
+        .filter(|c| c.len() == 3 && c.nodes().iter().all(|&v| !boundary[v as usize]))
+        .count();
+    assert_eq!(inner_triangles, 1);
+}
+
+#[test]
+fn the_diagrid_with_an_option_only_a_node_matrix_honours_splits_the_longest_side() {
+    let ex = Example::ThreeSided;
+    let mesh = ex.default_mesh();
+    let options = GridOptions::DEFAULT
+        .with_size(GridSize::EdgeLength(ex.default_edge_length()))
+        .with_pattern(Pattern::M2)
+        .with_size_control(true);
+    let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
+    assert_eq!(r.resolved.topology, Topology::ThreeSided);
     r.grid.check_invariants().unwrap();
     // Four fixed corners: the three corners and the middle of the longest side.
     assert_eq!(r.constraints.points.len(), 4);
     assert!(r.quality.q_mean.unwrap() > 0.9, "{}", r.quality);
+}
+
+/// A three-sided surface with corners `a`, `b`, `c` (counter-clockwise in x, y) meshed `k`
+/// per side: the point at barycentric `(1 - u - v, u, v)` lifted by `height` times 27 times
+/// the product of its barycentrics (a dome vanishing on the sides), and pushed `bulge` times
+/// `4 u v` outwards from side `b c` (a curved side; the other two stay straight).
+fn triangle_surface(
+    a: DVec3,
+    b: DVec3,
+    c: DVec3,
+    height: f64,
+    bulge: f64,
+    k: usize,
+) -> SurfaceMesh {
+    let out = {
+        let t = c - b;
+        DVec3::new(t.y, -t.x, 0.0).normalize()
+    };
+    let mut idx = vec![vec![0u32; k + 1]; k + 1];
+    let mut p = Vec::new();
+    for j in 0..=k {
+        for i in 0..=k - j {
+            let (u, v) = (i as f64 / k as f64, j as f64 / k as f64);
+            let w = 1.0 - u - v;
+            idx[i][j] = p.len() as u32;
+            let q = a * w + b * u + c * v + out * (bulge * 4.0 * u * v);
+            p.push(q + DVec3::Z * (height * 27.0 * u * v * w));
+        }
+    }
+    let mut t = Vec::new();
+    for j in 0..k {
+        for i in 0..k - j {
+            t.push([idx[i][j], idx[i + 1][j], idx[i][j + 1]]);
+            if i + j + 1 < k {
+                t.push([idx[i + 1][j], idx[i + 1][j + 1], idx[i][j + 1]]);
+            }
+        }
+    }
+    SurfaceMesh::new(p, t).unwrap()
+}
+
+#[test]
+fn the_diagrid_keeps_its_cells_on_held_out_three_sided_surfaces() {
+    // Corners of 50°, 60° and 70°: a = 50° at the origin, b = 60° on the x axis.
+    let (ab, ang_a, ang_b) = (30.0, 50f64.to_radians(), 60f64.to_radians());
+    let ac = ab * ang_b.sin() / (ang_a + ang_b).sin();
+    let (a, b) = (DVec3::ZERO, DVec3::new(ab, 0.0, 0.0));
+    let c = DVec3::new(ac * ang_a.cos(), ac * ang_a.sin(), 0.0);
+    let equilateral = (
+        DVec3::ZERO,
+        DVec3::new(20.0, 0.0, 0.0),
+        DVec3::new(10.0, 10.0 * 3f64.sqrt(), 0.0),
+    );
+    let e = equilateral;
+    for (name, mesh, edge) in [
+        (
+            "flat 50/60/70",
+            triangle_surface(a, b, c, 0.0, 0.0, 40),
+            1.5,
+        ),
+        (
+            "tall dome",
+            triangle_surface(e.0, e.1, e.2, 12.0, 0.0, 40),
+            1.0,
+        ),
+        (
+            "one curved side",
+            triangle_surface(e.0, e.1, e.2, 3.0, 4.0, 40),
+            1.2,
+        ),
+    ] {
+        let options = GridOptions::DEFAULT
+            .with_size(GridSize::EdgeLength(edge))
+            .with_pattern(Pattern::M2);
+        let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
+        assert_eq!(r.resolved.topology, Topology::ThreeSided, "{name}");
+        invariants::check(&mesh, &r);
+        let q = &r.quality;
+        eprintln!(
+            "{name}: mean q {:.4}, min q {:.3}, mean edge {:.3}",
+            q.q_mean.unwrap(),
+            q.q_min.unwrap(),
+            q.edge_length_mean.unwrap()
+        );
+        assert!(
+            q.q_min.unwrap() >= 0.5 && q.q_mean.unwrap() >= 0.95,
+            "{name}: {q}"
+        );
+        assert_eq!(q.folded_quads + q.invalid_cells, 0, "{name}");
+        let kinds: Vec<_> = r.warnings.iter().map(|w| w.kind).collect();
+        assert!(
+            !kinds.iter().any(|k| matches!(
+                k,
+                WarningKind::FoldedCells | WarningKind::PoorCells | WarningKind::CornerCap
+            )),
+            "{name}: {kinds:?}"
+        );
+    }
 }
 
 #[test]
@@ -130,11 +260,14 @@ fn options_the_lattice_cannot_honour_are_refused() {
     line_pair.line_pair = Some(LinePair::Second);
     let mut rho = base;
     rho.rho = 0.05;
+    // A step limit of the node adjustment's own (one given to both relaxations is honoured).
+    let mut steps = base;
+    steps.node_adjustment.max_iterations = 10;
     for (o, name) in [
         (base.with_size_control(true), "size_control on"),
         (line_pair, "line_pair"),
         (rho, "rho"),
-        (base.with_max_iterations(10), "node_adjustment"),
+        (steps, "node_adjustment"),
     ] {
         let err = springgrid::generate(&mesh, &o, &mut |_, _, _| true).unwrap_err();
         assert!(matches!(err, GridError::InvalidOptions(_)), "{err}");
@@ -156,7 +289,7 @@ fn options_the_lattice_cannot_honour_are_refused() {
             .contains("trims cannot be honoured on a three-sided surface in pattern m4"),
         "{err}"
     );
-    // The same options in pattern m2 (a patch) are honoured.
+    // The same options in pattern m2 (then a patch with its longest side split) are honoured.
     let ok = base
         .with_size_control(true)
         .with_pattern(springgrid::Pattern::M2);

@@ -20,7 +20,7 @@ pub use point_location::{Location, PlanarLocator};
 pub use ring_grid::{
     LoopDivision, RingGrid, RingGridOptions, RowSpacing, ring_grid, ring_grid_with_progress,
 };
-pub use three_patch::{three_patch_grid, three_patch_grid_with_progress};
+pub use three_patch::{diagrid, three_patch_grid, three_patch_grid_with_progress};
 pub use triangle_lattice::{TriangleLattice, triangle_lattice, triangle_lattice_with_progress};
 
 /// Not a promise: entry points kept for the crate's tests and benchmarks.

@@ -182,6 +182,132 @@ fn build(
     })
 }
 
+/// The M2 diagrid of a quad lattice (the three patches of [`three_patch_grid`]): its edges
+/// are the quads' diagonals. A quad mesh of a disk is two-coloured by its edges; one class
+/// (`keep_corner_class`: the class of the three corners, else the other one) is kept and
+/// every other node is left out. Each left-out interior node becomes the cell of its
+/// neighbours (a diamond for four, a triangle for the centre's three); a left-out outline
+/// node's half-diamond is the triangle of its three neighbours, the outline edge joining its
+/// two outline neighbours; a corner of the left-out class stays and closes its quarter
+/// diamond with its two neighbours. Across the patch seams the diagonals run on unbroken, so
+/// no seam shows and no corner is flat: the three corners keep their own angle, the centre
+/// is the only singular node. Lines run along the diagonals through every kept interior node
+/// with four quads. `lattice`, `node_side` and `corners` are carried over to the kept nodes.
+///
+/// # Runtime
+/// `O(cells)`.
+pub fn diagrid(quads: &TriangleLattice, keep_corner_class: bool) -> TriangleLattice {
+    let count = quads.grid.nodes.len();
+    // Per node, its wedges: (the next node, the previous node, the opposite node) of every
+    // quad at it, counter-clockwise with the quad.
+    let mut wedges: Vec<Vec<[u32; 3]>> = vec![Vec::new(); count];
+    for c in &quads.grid.cells {
+        if let Cell::Quad(q) = c {
+            for k in 0..4 {
+                wedges[q[k] as usize].push([q[(k + 1) % 4], q[(k + 3) % 4], q[(k + 2) % 4]]);
+            }
+        }
+    }
+    // Two-colour the nodes by their edges, from the first corner.
+    let mut colour = vec![u8::MAX; count];
+    let mut stack = vec![quads.corners[0]];
+    colour[quads.corners[0] as usize] = 0;
+    while let Some(v) = stack.pop() {
+        for w in &wedges[v as usize] {
+            for &u in &w[..2] {
+                if colour[u as usize] == u8::MAX {
+                    colour[u as usize] = 1 - colour[v as usize];
+                    stack.push(u);
+                }
+            }
+        }
+    }
+    let kept_colour = if keep_corner_class {
+        colour[quads.corners[0] as usize]
+    } else {
+        1 - colour[quads.corners[0] as usize]
+    };
+    let is_corner = |v: u32| quads.corners.contains(&v);
+    let keep = |v: u32| colour[v as usize] == kept_colour || is_corner(v);
+    let boundary = quads.grid.boundary_nodes();
+    // The wedges of a node chained counter-clockwise: each starts where the one before ends
+    // (an outline node's chain starts at the wedge no other one ends at).
+    let chain = |v: usize| -> Vec<[u32; 3]> {
+        let w = &wedges[v];
+        let first = w
+            .iter()
+            .position(|a| !w.iter().any(|b| b[1] == a[0]))
+            .unwrap_or(0);
+        let mut out = Vec::with_capacity(w.len());
+        let mut at = w.get(first).copied();
+        while let Some(a) = at {
+            out.push(a);
+            if out.len() == w.len() {
+                break;
+            }
+            at = w.iter().find(|b| b[0] == a[1]).copied();
+        }
+        out
+    };
+    let mut new_index = vec![u32::MAX; count];
+    let mut nodes = Vec::new();
+    let mut lattice = Vec::new();
+    let mut node_side = Vec::new();
+    for v in 0..count {
+        if keep(v as u32) {
+            new_index[v] = nodes.len() as u32;
+            nodes.push(quads.grid.nodes[v]);
+            lattice.push(quads.lattice[v]);
+            node_side.push(quads.node_side[v]);
+        }
+    }
+    let id = |v: u32| new_index[v as usize];
+    let mut cells = Vec::new();
+    let mut lines = Vec::new();
+    for v in 0..count {
+        let ring = chain(v);
+        if ring.is_empty() {
+            continue;
+        }
+        if colour[v] != kept_colour {
+            // The neighbours in turn: each wedge's next node, and an outline chain's end.
+            let mut around: Vec<u32> = ring.iter().map(|w| id(w[0])).collect();
+            if boundary[v] {
+                around.push(id(ring[ring.len() - 1][1]));
+            }
+            if is_corner(v as u32) {
+                // A kept corner of the left-out class: its quarter diamond.
+                if let [a, b] = around[..] {
+                    cells.push(Cell::Tri([id(v as u32), a, b]));
+                }
+                continue;
+            }
+            match around[..] {
+                [a, b, c] => cells.push(Cell::Tri([a, b, c])),
+                [a, b, c, d] => cells.push(Cell::Quad([a, b, c, d])),
+                // Not in three patches; any other count is fanned into triangles.
+                _ => {
+                    for k in 1..around.len().saturating_sub(1) {
+                        cells.push(Cell::Tri([around[0], around[k], around[k + 1]]));
+                    }
+                }
+            }
+        } else if !boundary[v] && ring.len() == 4 {
+            let o: Vec<u32> = ring.iter().map(|w| id(w[2])).collect();
+            lines.push([o[0], id(v as u32), o[2]]);
+            lines.push([o[1], id(v as u32), o[3]]);
+        }
+    }
+    TriangleLattice {
+        grid: Grid { nodes, cells },
+        lattice,
+        sides: quads.sides.clone(),
+        node_side,
+        corners: quads.corners.map(id),
+        lines,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

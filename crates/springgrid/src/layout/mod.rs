@@ -161,7 +161,7 @@ pub(crate) fn lay_out(
         }
         Topology::ThreeSided => {
             three_sided::refuse(options, inputs)?;
-            three_sided::layout(mesh, options, progress)
+            three_sided::layout(mesh, inputs, options, progress)
         }
         Topology::Patch | Topology::Auto => {
             patch::refuse(options)?;

@@ -34,8 +34,9 @@ pub(super) fn refuse(options: &GridOptions, inputs: &GridInputs) -> Result<(), G
     if options.pattern == Pattern::M2 {
         return refuse_unhonoured(
             Topology::ThreeSided,
-            "in pattern m2 it is a patch cut at its three corners and the middle of its longest \
-             side, with no ring's grid-edge factor",
+            "in pattern m2 it is the diagrid of three quad patches (or, with an option only a \
+             node matrix honours, a patch cut at its three corners and the middle of its \
+             longest side), with no ring's grid-edge factor",
             &everywhere,
             "leave them at their defaults on a three-sided surface",
         );
@@ -48,18 +49,7 @@ pub(super) fn refuse(options: &GridOptions, inputs: &GridInputs) -> Result<(), G
             options.pattern
         )));
     }
-    let lattice = [
-        ("size_control on", options.size_control == SizeControl::On),
-        ("line_pair", options.line_pair.is_some()),
-        ("phase", options.phase.is_some()),
-        ("lines", options.lines != d.lines),
-        ("rho", options.rho != d.rho),
-        ("node_adjustment", node_adjustment_of_its_own(options, &d)),
-        (
-            "m other than n",
-            matches!(options.size, GridSize::Counts { n, m } if m != n),
-        ),
-    ];
+    let lattice = needs_a_node_matrix(options, inputs);
     let unhonoured: Vec<(&str, bool)> = everywhere.into_iter().chain(lattice).collect();
     refuse_unhonoured(
         Topology::ThreeSided,
@@ -73,14 +63,42 @@ pub(super) fn refuse(options: &GridOptions, inputs: &GridInputs) -> Result<(), G
     )
 }
 
+/// The options and inputs only a node matrix honours, each with whether it is asked for: the
+/// lattice and the three patches refuse them; M2 honours them on the patch with its longest
+/// side split.
+fn needs_a_node_matrix(options: &GridOptions, inputs: &GridInputs) -> [(&'static str, bool); 8] {
+    let d = GridOptions::DEFAULT;
+    [
+        ("trims", !inputs.trims.is_empty()),
+        ("size_control on", options.size_control == SizeControl::On),
+        ("line_pair", options.line_pair.is_some()),
+        ("phase", options.phase.is_some()),
+        ("lines", options.lines != d.lines),
+        ("rho", options.rho != d.rho),
+        ("node_adjustment", node_adjustment_of_its_own(options, &d)),
+        (
+            "m other than n",
+            matches!(options.size, GridSize::Counts { n, m } if m != n),
+        ),
+    ]
+}
+
 /// The layout of a three-sided surface in `options.pattern`: the lattice, the three patches,
-/// or (M2) the patch with its longest side split.
+/// or (M2) the diagrid of the three patches. M2 with an option or input only a node matrix
+/// honours ([`needs_a_node_matrix`]: trims, size control on, line pair, lines, rho, node
+/// adjustment of its own, `m` other than `n`) is the patch with its longest side split
+/// instead, whose straight fourth corner may cap its quality.
 pub(super) fn layout(
     mesh: &SurfaceMesh,
+    inputs: &GridInputs,
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<Layout, GridError> {
-    if options.pattern == Pattern::M2 {
+    if options.pattern == Pattern::M2
+        && needs_a_node_matrix(options, inputs)
+            .iter()
+            .any(|&(_, on)| on)
+    {
         return patch::layout(
             mesh,
             options,
@@ -114,8 +132,14 @@ fn lattice(
     let perimeter = mesh.loop_length(0);
     let quads = !options.pattern.is_triangular();
     // Divisions per side (the lattice) or per half side (the three patches).
-    // A patch's sides are half a side and a middle-to-centre curve, about 3/4 of that on average.
-    let per = if quads { 8.0 } else { 3.0 };
+    // A patch's sides are half a side and a middle-to-centre curve, about 3/4 of that on average;
+    // the diagrid's edge is a quad's diagonal, so its quads are 1/√2 the edge, and its outline
+    // edges span two quads (√2 the edge), which lengthens the mean edge by about 3 %.
+    let per = match options.pattern {
+        Pattern::M1 => 8.0,
+        Pattern::M2 => 7.8 / std::f64::consts::SQRT_2,
+        Pattern::M3 | Pattern::M4 => 3.0,
+    };
     let n = match options.size {
         GridSize::Counts { n, .. } => n + 1,
         GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
@@ -124,13 +148,18 @@ fn lattice(
     let side = n.saturating_add(1);
     check_counts(n, n, side.saturating_mul(side).saturating_mul(3), options)?;
     let lattice = if quads {
-        springgrid_initial::three_patch_grid_with_progress(
+        let patches = springgrid_initial::three_patch_grid_with_progress(
             mesh,
             &param.uv,
             corners,
             n,
             &mut line_progress(progress),
-        )?
+        )?;
+        if options.pattern.is_diagrid() {
+            springgrid_initial::diagrid(&patches, false)
+        } else {
+            patches
+        }
     } else {
         springgrid_initial::triangle_lattice_with_progress(
             mesh,
