@@ -350,6 +350,73 @@ mod tests {
         assert_eq!(g.node_side.iter().filter(|s| s.is_some()).count(), 18);
     }
 
+    #[test]
+    fn the_diagrid_of_the_patches_covers_the_triangle_with_diamonds() {
+        let (mesh, corners) = flat_triangle();
+        let uv: Vec<DVec2> = mesh.positions().iter().map(|q| q.truncate()).collect();
+        let area = |g: &Grid, c: &Cell| {
+            let v = c.nodes();
+            let p = |k: usize| g.nodes[v[k] as usize];
+            (1..v.len() - 1)
+                .map(|k| 0.5 * (p(k) - p(0)).cross(p(k + 1) - p(0)).z)
+                .sum::<f64>()
+        };
+        let triangle = 36.0 * 3f64.sqrt();
+        for n in 1..=6 {
+            let quads = three_patch_grid(&mesh, &uv, corners, n).unwrap();
+            for keep_corner_class in [false, true] {
+                let what = format!("n {n}, keep the corners' class {keep_corner_class}");
+                let g = diagrid(&quads, keep_corner_class);
+                g.grid.check_invariants().unwrap();
+                // Every cell turns with the mesh and together they cover the triangle once.
+                assert!(
+                    g.grid.cells.iter().all(|c| area(&g.grid, c) > 0.0),
+                    "{what}"
+                );
+                let total: f64 = g.grid.cells.iter().map(|c| area(&g.grid, c)).sum();
+                assert!(
+                    (total - triangle).abs() < 1e-9 * triangle,
+                    "{what}: {total}"
+                );
+                // Every outline node is on a side, the corners are kept and exact.
+                let boundary = g.grid.boundary_nodes();
+                for (v, &b) in boundary.iter().enumerate() {
+                    assert!(!b || g.node_side[v].is_some(), "{what}: node {v}");
+                }
+                for k in 0..3 {
+                    assert_eq!(
+                        g.grid.nodes[g.corners[k] as usize],
+                        quads.grid.nodes[quads.corners[k] as usize]
+                    );
+                }
+                // Interior nodes are diagrid nodes of four cells, but for the centre when
+                // it is kept (three); each has its two lines.
+                let mut cells_at = vec![0; g.grid.nodes.len()];
+                for c in &g.grid.cells {
+                    for &v in c.nodes() {
+                        cells_at[v as usize] += 1;
+                    }
+                }
+                let interior: Vec<usize> = (0..cells_at.len()).filter(|&v| !boundary[v]).collect();
+                let odd = interior.iter().filter(|&&v| cells_at[v] != 4).count();
+                assert_eq!(odd, usize::from(keep_corner_class), "{what}");
+                assert_eq!(g.lines.len(), 2 * (interior.len() - odd), "{what}");
+                // Inside, diamonds; the left-out centre leaves one triangle of three.
+                let inner_triangles = g
+                    .grid
+                    .cells
+                    .iter()
+                    .filter(|c| c.len() == 3 && c.nodes().iter().all(|&v| !boundary[v as usize]))
+                    .count();
+                assert_eq!(
+                    inner_triangles,
+                    usize::from(!keep_corner_class && n > 1),
+                    "{what}"
+                );
+            }
+        }
+    }
+
     /// The flat equilateral triangle of side 12 meshed 12 per side, and its corners.
     fn flat_triangle() -> (SurfaceMesh, [u32; 3]) {
         let m = 12usize;

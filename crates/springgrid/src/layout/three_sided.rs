@@ -1,8 +1,10 @@
 //! A surface with three boundary curves (paper 7.2, Figs. 20-21), laid out without a
 //! degenerate corner: a triangular lattice whose lines run parallel to the three sides for the
-//! triangle patterns, three quad patches meeting at the centre for M1 (either already the
-//! connected grid: no node adjustment, no connection), and for the M2 diagrid the four-sided
-//! patch whose fourth corner is the middle of the longest side.
+//! triangle patterns, three quad patches meeting at the centre for M1, and for the M2 diagrid
+//! the diagonals of those three patches (each already the connected grid: no node adjustment,
+//! no connection). M2 with an option only a node matrix honours is instead the four-sided
+//! patch whose fourth corner is the middle of the longest side: that corner is straight
+//! (180°), and the diagrid's cells there may flatten or fold.
 
 use springgrid_connect::{ConnectedGrid, DiagonalPhase, Pattern};
 use springgrid_geometry::{CornerSpec, DVec3, NodeMatrix, SurfaceMesh, curve_vertices};
@@ -19,9 +21,10 @@ use crate::stage::{Resolved, Stage};
 
 /// Refuses the options and inputs a three-sided surface cannot honour. In every pattern:
 /// `corners` (its corners are its three curve vertices) and `ring_grid_edge` (a factor of
-/// rings only). For the lattice and the three patches (every pattern but M2), which are already
-/// the connected grid with no node matrix: size control on, `line_pair`, `phase`, `lines`,
-/// `rho`, `node_adjustment`, an `m` other than `n`, and trims.
+/// rings only). For the lattice and the three patches (M1, M3, M4), which are already the
+/// connected grid with no node matrix: size control on, `line_pair`, `phase`, `lines`, `rho`,
+/// `node_adjustment`, an `m` other than `n`, and trims. M2 honours those on the patch with its
+/// longest side split.
 ///
 /// # Errors
 /// [`GridError::InvalidOptions`] naming the options (or the trims) and the topology.
