@@ -201,6 +201,9 @@ fn the_diagrid_keeps_its_cells_on_held_out_three_sided_surfaces() {
             "{name}: {q}"
         );
         assert_eq!(q.folded_quads + q.invalid_cells, 0, "{name}");
+        // Counted from the area as well as the outline: a dome's mean edge keeps to the request.
+        let l = q.edge_length_mean.unwrap();
+        assert!((l - edge).abs() < 0.05 * edge, "{name}: mean edge {l}");
         let kinds: Vec<_> = r.warnings.iter().map(|w| w.kind).collect();
         assert!(
             !kinds.iter().any(|k| matches!(

@@ -145,7 +145,17 @@ fn lattice(
     };
     let n = match options.size {
         GridSize::Counts { n, .. } => n + 1,
-        GridSize::EdgeLength(l) => ((perimeter / per / l).round() as usize).max(2),
+        GridSize::EdgeLength(l) => {
+            let by_outline = perimeter / per / l;
+            // A dome's inside outgrows its outline: the diagrid also takes enough quads,
+            // 3 n² of area (l/√2)² each (with the same 3 % for its outline edges), to cover it.
+            let by_area = if options.pattern.is_diagrid() {
+                (2.0 * mesh.area() / 3.0).sqrt() * (8.0 / 7.8) / l
+            } else {
+                0.0
+            };
+            (by_outline.max(by_area).round() as usize).max(2)
+        }
     };
     // The lattice has (n+1)(n+2)/2 nodes; the three patches 3 (n+1)^2 at most.
     let side = n.saturating_add(1);
