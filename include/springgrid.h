@@ -763,7 +763,7 @@ typedef struct {
   /**
    * Planar quads (M1, M2; issue 15): after the relaxation, make the quads planar to this
    * tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %). 0 (the default): off;
-   * otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4.
+   * otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4. (ABI 4.)
    */
   double planar;
 } sg_generate_options;
