@@ -190,9 +190,9 @@ internal static class BindingTests
     private static void TestAbiMismatchIsAClearError()
     {
         var e = Throws<InvalidOperationException>(() => Library.CheckAbi(1), "ABI 1");
-        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 3"), e.Message);
-        Throws<InvalidOperationException>(() => Library.CheckAbi(2), "ABI 2");
-        Library.CheckAbi(3);
+        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 4"), e.Message);
+        Throws<InvalidOperationException>(() => Library.CheckAbi(3), "ABI 3");
+        Library.CheckAbi(4);
     }
 
     private static void TestStatusNames()
