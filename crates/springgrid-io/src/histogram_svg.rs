@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::svg::{Escaped, Px};
+use crate::svg::{Escaped, Px, open_svg};
 
 const WIDTH: f64 = 640.0;
 const HEIGHT: f64 = 360.0;
@@ -25,15 +25,7 @@ pub fn histogram_svg(counts: &[usize], lo: f64, hi: f64, title: &str, unit: &str
     let base = top + plot_h;
     let peak = counts.iter().copied().max().unwrap_or(0).max(1) as f64;
     let mut svg = String::with_capacity(512 + 160 * counts.len());
-    let _ = writeln!(svg, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="{f}">"#,
-        w = Px(WIDTH),
-        h = Px(HEIGHT),
-        f = Px(FONT)
-    );
-    let _ = writeln!(svg, "<title>{}</title>", Escaped(title));
+    open_svg(&mut svg, WIDTH, HEIGHT, FONT, title);
     let _ = writeln!(
         svg,
         r##"<rect width="100%" height="100%" fill="#ffffff"/><text x="{x}" y="{y}" font-size="{f}">{t}</text>"##,

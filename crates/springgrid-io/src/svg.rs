@@ -253,15 +253,7 @@ pub fn grid_svg(grid: &Grid, report: &QualityReport, options: &SvgOptions) -> St
 
     let mut svg = String::with_capacity(512 + 72 * drawn.len());
     let title = options.title.as_deref().unwrap_or("springgrid grid");
-    let _ = writeln!(svg, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="{f}">"#,
-        w = Px(width),
-        h = Px(height),
-        f = Px(font)
-    );
-    let _ = writeln!(svg, "<title>{}</title>", Escaped(title));
+    open_svg(&mut svg, width, height, font, title);
     let _ = writeln!(
         svg,
         r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
@@ -495,6 +487,20 @@ fn caption(r: &QualityReport) -> String {
             .map_or_else(|| "–".to_owned(), |d| format!("{d:.2}°")),
         r.singular_vertices
     )
+}
+
+/// Writes the XML declaration, the opening `<svg>` of a `width` x `height` px picture with
+/// `font` px sans-serif text, and its (escaped) `<title>`: the head every picture here shares.
+pub(crate) fn open_svg(svg: &mut String, width: f64, height: f64, font: f64, title: &str) {
+    let _ = writeln!(svg, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="{f}">"#,
+        w = Px(width),
+        h = Px(height),
+        f = Px(font)
+    );
+    let _ = writeln!(svg, "<title>{}</title>", Escaped(title));
 }
 
 /// A pixel coordinate rounded to 0.1 px, printed without a trailing `.0`.
