@@ -49,3 +49,44 @@ fn a_grouping_that_is_not_four_sides_is_refused() {
     };
     assert!(e.to_string().contains("adding up to 7"), "{e}");
 }
+
+/// A roof that rises between flat sides has grid curves longer than its sides: the counts
+/// follow the first grid's measured curves, so the mean edge keeps to the request (before:
+/// `seven-sided` 1.09 of it). A held-out high dome over a rectangle, not tuned on, likewise.
+#[test]
+fn a_roof_rising_between_its_sides_keeps_its_mean_edge() {
+    use springgrid::Pattern;
+    let dome = crate::surfaces::mesh_of(
+        |u, v| {
+            let (x, y) = (40.0 * u - 20.0, 24.0 * v - 12.0);
+            let z = 9.0 * (1.0 - (x / 20.0).powi(2)) * (1.0 - (y / 12.0).powi(2));
+            springgrid::DVec3::new(x, y, z)
+        },
+        60,
+        40,
+    );
+    let seven = Example::SevenSided;
+    let cases = [
+        (seven.default_mesh(), seven.default_edge_length()),
+        (dome, 1.5),
+    ];
+    for (mesh, l) in &cases {
+        for pattern in [Pattern::M1, Pattern::M2, Pattern::M4] {
+            let options = GridOptions::DEFAULT
+                .with_size(GridSize::EdgeLength(*l))
+                .with_pattern(pattern);
+            let r = generate(mesh, &options, &mut |_, _, _| true).unwrap();
+            invariants::check(mesh, &r);
+            let ratio = r.quality.edge_length_mean.unwrap() / l;
+            assert!(
+                (ratio - 1.0).abs() <= 0.05,
+                "{pattern:?}: mean edge {ratio} of the request"
+            );
+            assert!(
+                r.quality.q_mean.unwrap() > 0.98,
+                "{pattern:?}: {}",
+                r.quality
+            );
+        }
+    }
+}

@@ -181,6 +181,11 @@ impl GridOptions {
     /// cells stays regular (measured on the built-in examples, README "Grading").
     pub const GRADING_RATIO: f64 = 1.5;
 
+    /// How far (as a ratio of cell counts) the counts from a patch's sides may miss the counts
+    /// from its first grid's measured curves before an edge-length request is recounted from
+    /// the curves: the 5 % on the mean edge.
+    pub const COUNT_TOLERANCE: f64 = 0.05;
+
     /// Default [`GridOptions::ring_grid_edge`]: measured on `sunvalley` (README, "Rings").
     pub const DEFAULT_RING_GRID_EDGE: f64 = 0.05;
 

@@ -145,17 +145,35 @@ pub(super) fn layout(
         (SizeControl::Auto, GridSize::EdgeLength(_)) => ratio > GridOptions::GRADING_RATIO,
         _ => false,
     };
-    if size_control {
-        if let GridSize::EdgeLength(l) = options.size {
-            let (along, across) = options.pattern.cell_steps(l);
-            let graded_n = ((curves.rows_harmonic / along).round() as usize)
-                .saturating_sub(1)
-                .max(1);
-            let graded_m = pick_m((curves.columns_harmonic / across - 1.0).max(1.0));
-            if (graded_n, graded_m) != (n, m) {
-                (n, m) = (graded_n, graded_m);
-                initial = build(n, m)?;
-            }
+    if let GridSize::EdgeLength(l) = options.size {
+        // The sides only estimate the grid curves: where the surface rises or bulges between
+        // its sides (a dome over a flat outline) the curves are longer than the sides, and
+        // counts from the sides leave the mean edge long (`seven-sided`: 1.09 of the request).
+        // So the counts follow the first grid's measured curves: their harmonic mean when
+        // cells grade with the width, their arithmetic mean when they are uniform.
+        let (rows_len, columns_len) = if size_control {
+            (curves.rows_harmonic, curves.columns_harmonic)
+        } else {
+            (curves.rows_mean, curves.columns_mean)
+        };
+        let (along, across) = options.pattern.cell_steps(l);
+        let measured_n = ((rows_len / along).round() as usize)
+            .saturating_sub(1)
+            .max(1);
+        let measured_m = pick_m((columns_len / across - 1.0).max(1.0));
+        // Graded counts always follow the curves; uniform ones only where the sides' estimate
+        // misses the curves by more than the mean edge's tolerance, so a patch whose sides
+        // stand for its curves keeps the counts its sides give.
+        let off = |a: usize, b: usize| (a as f64 + 1.0) / (b as f64 + 1.0);
+        let misses = |a: usize, b: usize| {
+            let r = off(a, b);
+            r > 1.0 + GridOptions::COUNT_TOLERANCE || r < 1.0 / (1.0 + GridOptions::COUNT_TOLERANCE)
+        };
+        if (measured_n, measured_m) != (n, m)
+            && (size_control || misses(measured_n, n) || misses(measured_m, m))
+        {
+            (n, m) = (measured_n, measured_m);
+            initial = build(n, m)?;
         }
     }
     Ok(Layout {
@@ -197,6 +215,8 @@ struct CurveLengths {
     columns: Vec<f64>,
     rows_harmonic: f64,
     columns_harmonic: f64,
+    rows_mean: f64,
+    columns_mean: f64,
 }
 
 impl CurveLengths {
@@ -214,7 +234,10 @@ impl CurveLengths {
         let rows: Vec<f64> = (0..m.rows).map(row).collect();
         let columns: Vec<f64> = (0..m.cols).map(column).collect();
         let harmonic = |v: &[f64]| v.len() as f64 / v.iter().map(|x| 1.0 / x).sum::<f64>();
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
         Self {
+            rows_mean: mean(&rows),
+            columns_mean: mean(&columns),
             rows_harmonic: harmonic(&rows),
             columns_harmonic: harmonic(&columns),
             rows,
