@@ -81,7 +81,8 @@ pub enum SizeControl {
     Auto,
     /// Always on (Eqs. 15-17 as published).
     On,
-    /// Always off: the uniform grid-edge springs of Eq. (2).
+    /// Always off: the uniform grid-edge springs of Eq. (2), on the counts the sides give
+    /// (no recount from the measured grid curves).
     Off,
 }
 

@@ -169,9 +169,13 @@ pub(super) fn layout(
             let r = off(a, b);
             r > 1.0 + GridOptions::COUNT_TOLERANCE || r < 1.0 / (1.0 + GridOptions::COUNT_TOLERANCE)
         };
-        if (measured_n, measured_m) != (n, m)
-            && (size_control || misses(measured_n, n) || misses(measured_m, m))
-        {
+        // `SizeControl::Off` asks for the paper's grid as published: uniform springs on the
+        // counts the sides give.
+        let recount = match options.size_control {
+            SizeControl::Off => false,
+            _ => size_control || misses(measured_n, n) || misses(measured_m, m),
+        };
+        if (measured_n, measured_m) != (n, m) && recount {
             (n, m) = (measured_n, measured_m);
             initial = build(n, m)?;
         }
