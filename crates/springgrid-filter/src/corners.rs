@@ -13,12 +13,13 @@ use springgrid_geometry::{Cell, DVec2};
 
 use crate::cleanup::{EdgeCounts, edge_key};
 
-/// How much worse than the corner's two triangles a cut may be predicted and still be made: the
-/// prediction (boundary nodes moved onto the trim, nothing relaxed) undersells the cut, whose
-/// one triangle the relaxation evens out more easily than two sheared ones. Measured on the
-/// `sunvalley-trimmed`, `patch-hole` and `patch-outline` examples: 0 leaves a 0.47 triangle
-/// on the trimmed Sun Valley, 0.1 makes a 0.26 one on the outline, 0.05 keeps all three
-/// above 0.5 along their trims.
+/// How much worse than the quad it replaces a quad corner's triangle may be predicted and still
+/// be made: the prediction (boundary nodes moved onto the trim, nothing relaxed) undersells
+/// the triangle, which the relaxation evens out more easily than the flattened quad, and this
+/// cut changes no valence. The value first measured on the trimmed examples (`patch-outline`
+/// M1 0.457 to 0.590, M2 0.309 to 0.602). A corner of two triangles gets no margin: its cut
+/// costs an irregular vertex, and with none `patch-outline` M3 and M4 keep their min q with
+/// 1 and 4 fewer singular vertices.
 const CUT_MARGIN: f64 = 0.05;
 
 /// The corner cuts made: `(kept cell, removed cell, new triangle)` in input indices (kept and
@@ -157,10 +158,16 @@ pub(crate) fn cut_corners(
                 continue;
             }
             // Predicted shapes with the boundary nodes on the trim: the corner's two triangles
-            // against the cut's one.
+            // against the cut's one, each signed by the corner's turn so that a grid running
+            // clockwise in the plane (a ring's) is judged as one running counter-clockwise is.
+            // The cut leaves `b` a triangle short (an irregular vertex), so it is made only
+            // where it is predicted strictly better, without the quad cut's margin.
             let (v_on, x1_on, x2_on) = (project(p(v)), project(p(x1)), project(p(x2)));
-            let kept = shape_quality(v_on, x1_on, p(b)).min(shape_quality(v_on, p(b), x2_on));
-            if shape_quality(x1_on, p(b), x2_on) <= kept - CUT_MARGIN {
+            if !cut_pays(
+                [[v_on, x1_on, p(b)], [v_on, p(b), x2_on]],
+                [x1_on, p(b), x2_on],
+                old.signum(),
+            ) {
                 continue;
             }
             shapes[c1] = Some(Cell::Tri([x1, b, x2]));
@@ -175,6 +182,15 @@ pub(crate) fn cut_corners(
             return cuts;
         }
     }
+}
+
+/// Whether cutting a corner of two triangles pays: the cut's one triangle `cut` is predicted
+/// better than the worse of the corner's two, `kept`, all three read with the corner's `turn`
+/// (`1.0` counter-clockwise in the plane, `-1.0` clockwise), so that a mirrored corner is
+/// judged as its mirror image is.
+fn cut_pays(kept: [[DVec2; 3]; 2], cut: [DVec2; 3], turn: f64) -> bool {
+    let q = |t: [DVec2; 3]| shape_quality(t[0], t[1], t[2]) * turn;
+    q(cut) > q(kept[0]).min(q(kept[1]))
 }
 
 /// A quad's shape as its worst corner triangle's [`shape_quality`] over a square's (`√3/2`):
@@ -239,6 +255,66 @@ mod tests {
         let mut shapes = fresh();
         assert!(cut_corners(&input, &mut shapes, &uv, None, &on_trim).is_empty());
         assert_eq!(shapes, fresh());
+    }
+
+    /// The same corner mirrored (`x -> -x`), so that its cells run clockwise in the plane as a
+    /// ring's do: the cut is made exactly where the counter-clockwise corner's is. Before the
+    /// corner's turn signed the prediction, the clockwise corner read its qualities negated and
+    /// kept the 0.263 triangle of `sunvalley-trimmed` M3.
+    #[test]
+    fn a_clockwise_corner_is_cut_as_its_mirror_image() {
+        let ccw = vec![
+            DVec2::new(0.0, 0.0),  // 0 x1
+            DVec2::new(2.0, 0.0),  // 1 x2
+            DVec2::new(1.0, -1.7), // 2 b
+            DVec2::new(1.0, 0.5),  // 3 v
+            DVec2::new(0.0, 1.5),  // 4 w
+            DVec2::new(2.0, 1.5),  // 5 w2
+        ];
+        let input = vec![
+            Cell::Tri([3, 0, 2]),
+            Cell::Tri([3, 2, 1]),
+            Cell::Tri([0, 3, 4]),
+            Cell::Tri([3, 1, 5]),
+        ];
+        let on_trim = |p: DVec2| DVec2::new(p.x, 0.0);
+        let fresh = || vec![Some(input[0]), Some(input[1]), None, None];
+        for b_y in [-1.7, -0.8] {
+            let mut uv = ccw.clone();
+            uv[2].y = b_y;
+            let mirrored: Vec<DVec2> = uv.iter().map(|p| DVec2::new(-p.x, p.y)).collect();
+            let (mut a, mut m) = (fresh(), fresh());
+            let cut_ccw = cut_corners(&input, &mut a, &uv, None, &on_trim);
+            let cut_cw = cut_corners(&input, &mut m, &mirrored, None, &on_trim);
+            assert_eq!(cut_ccw, cut_cw, "b at y = {b_y}");
+            assert_eq!(a, m);
+            // Cut for the deep b (the corner's two triangles flatten on the trim), kept for the
+            // shallow one.
+            assert_eq!(cut_cw.len(), usize::from(b_y < -1.0), "b at y = {b_y}");
+        }
+    }
+
+    #[test]
+    fn a_cut_pays_only_when_predicted_better_whichever_way_the_corner_turns() {
+        let flat = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(1.0, 0.1),
+        ];
+        let fair = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(1.0, 1.7),
+        ];
+        let flip = |t: [DVec2; 3]| [t[0], t[2], t[1]];
+        // Counter-clockwise: a fair cut beats a corner with one flat triangle, not the reverse.
+        assert!(cut_pays([fair, flat], fair, 1.0));
+        assert!(!cut_pays([fair, fair], flat, 1.0));
+        // The same triangles turned clockwise, read with turn -1: the same answers.
+        assert!(cut_pays([flip(fair), flip(flat)], flip(fair), -1.0));
+        assert!(!cut_pays([flip(fair), flip(fair)], flip(flat), -1.0));
+        // A tie is no gain: the cut costs an irregular vertex.
+        assert!(!cut_pays([fair, fair], fair, 1.0));
     }
 
     /// A quad whose corner node `v` is left in it alone, with both its edges created: held on a
