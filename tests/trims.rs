@@ -10,6 +10,15 @@ use springgrid::{
 use crate::invariants;
 
 fn run(ex: Example, pattern: Pattern) -> (SurfaceMesh, GridResult) {
+    run_with_trims(ex, &ex.trim_uv(), pattern)
+}
+
+/// `ex`'s base surface at `ex`'s defaults, cut by loops given in the base's own `(u, v)`.
+fn run_with_trims(
+    ex: Example,
+    trims: &[(TrimKind, Vec<(f64, f64)>)],
+    pattern: Pattern,
+) -> (SurfaceMesh, GridResult) {
     let mesh = ex.default_mesh();
     let (nu, nv) = ex.default_resolution();
     let mut options = GridOptions::DEFAULT
@@ -20,8 +29,15 @@ fn run(ex: Example, pattern: Pattern) -> (SurfaceMesh, GridResult) {
             nu, nv,
         )));
     }
+    let base = ex.base();
     let inputs = GridInputs {
-        trims: ex.trims(),
+        trims: trims
+            .iter()
+            .map(|(kind, uv)| springgrid::Trim {
+                points: uv.iter().map(|&(u, v)| base.point(u, v)).collect(),
+                kind: *kind,
+            })
+            .collect(),
         ..GridInputs::default()
     };
     let r = generate_with(&mesh, &inputs, &options, &mut |_, _, _| true).unwrap();
@@ -86,13 +102,22 @@ fn scaled(poly: &[(f64, f64)], f: f64) -> Vec<(f64, f64)> {
 /// issue's 0.5, quads and triangles alike: a quad left with a corner node flattened on the
 /// trim is cut to its triangle).
 fn check_trimmed(ex: Example, mesh: &SurfaceMesh, r: &GridResult) {
+    check_trimmed_by(ex, &ex.trim_uv(), mesh, r);
+}
+
+/// [`check_trimmed`] for loops of one's own on `ex`'s base surface.
+fn check_trimmed_by(
+    ex: Example,
+    trims: &[(TrimKind, Vec<(f64, f64)>)],
+    mesh: &SurfaceMesh,
+    r: &GridResult,
+) {
     let min_q = 0.5;
     invariants::check_without_valence(mesh, r);
-    let trims = ex.trim_uv();
     let base_curves = r.curves.len() - trims.len();
     for (i, p) in r.grid.nodes.iter().enumerate() {
         let uv = param_of(ex, mesh, *p);
-        for (kind, poly) in &trims {
+        for (kind, poly) in trims {
             // 2% of the loop's size either side of it counts as on the trim.
             match kind {
                 TrimKind::Hole => assert!(
@@ -137,6 +162,84 @@ fn trimmed_sun_valley_meets_table_3() {
     let mapping = invariants::sun_valley_mapping_delta(r.resolved.n, l);
     let delta = q.delta_mean.unwrap();
     assert!(delta <= 1.42 * mapping, "δ {delta} vs mapping {mapping}");
+}
+
+/// M3 and M4 on the trimmed Sun Valley: the ring's cells run clockwise in its parameter
+/// plane, and a trim corner there is cut exactly where its mirror image would be (before, the
+/// prediction read the clockwise corner's qualities negated and kept a 0.263 triangle at the
+/// lower tip of the second opening in M3, 0.513 in M4).
+#[test]
+fn trimmed_sun_valley_triangles_keep_half_along_the_trims() {
+    let ex = Example::SunValleyTrimmed;
+    for pattern in [Pattern::M3, Pattern::M4] {
+        let (mesh, r) = run(ex, pattern);
+        check_trimmed(ex, &mesh, &r);
+        let q = &r.quality;
+        assert!(q.q_min.unwrap() >= 0.5, "{pattern}: {q}");
+        assert!(q.q_mean.unwrap() >= 0.99, "{pattern}: {q}");
+    }
+}
+
+/// A closed loop of `count` points about `(cu, cv)` with half-axes `(ru, rv)` turned by `turn`
+/// radians, its radius waved by `wave cos(3a + 0.4)`.
+fn loop_uv(
+    (cu, cv): (f64, f64),
+    (ru, rv): (f64, f64),
+    turn: f64,
+    wave: f64,
+    count: usize,
+) -> Vec<(f64, f64)> {
+    (0..count)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / count as f64;
+            let r = 1.0 + wave * (3.0 * a + 0.4).cos();
+            let (x, y) = (ru * r * a.cos(), rv * r * a.sin());
+            (
+                cu + turn.cos() * x - turn.sin() * y,
+                cv + turn.sin() * x + turn.cos() * y,
+            )
+        })
+        .collect()
+}
+
+/// Held-out trims (not tuned on): three openings of other sizes in the Sun Valley's wall, one
+/// waved, and the patch cut to a squircle. Every triangle pattern keeps min q 0.5 along the
+/// trims with the trimmed grid's invariants.
+#[test]
+fn held_out_trims_keep_half_along_the_trims() {
+    let holes = vec![
+        (
+            TrimKind::Hole,
+            loop_uv((0.1, 0.45), (0.04, 0.12), 0.0, 0.0, 160),
+        ),
+        (
+            TrimKind::Hole,
+            loop_uv((0.42, 0.6), (0.05, 0.1), 0.0, 0.1, 160),
+        ),
+        (
+            TrimKind::Hole,
+            loop_uv((0.8, 0.5), (0.035, 0.2), 0.0, 0.0, 160),
+        ),
+    ];
+    let squircle: Vec<(f64, f64)> = (0..240)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 240.0;
+            let f = |x: f64| x.abs().sqrt().copysign(x);
+            (0.5 + 0.38 * f(a.cos()), 0.5 + 0.36 * f(a.sin()))
+        })
+        .collect();
+    let outline = vec![(TrimKind::Outline, squircle)];
+    for (ex, trims) in [(Example::SunValley, &holes), (Example::Patch, &outline)] {
+        for pattern in [Pattern::M3, Pattern::M4] {
+            let (mesh, r) = run_with_trims(ex, trims, pattern);
+            check_trimmed_by(ex, trims, &mesh, &r);
+            assert!(
+                r.quality.q_mean.unwrap() >= 0.98,
+                "{ex:?} {pattern}: {}",
+                r.quality
+            );
+        }
+    }
 }
 
 #[test]
