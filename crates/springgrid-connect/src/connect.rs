@@ -332,7 +332,14 @@ impl Builder<'_> {
         let is_corner = |r: usize, c: usize| {
             !self.m.periodic && (r == 0 || r + 1 == rows) && (c == 0 || c + 1 == cols)
         };
-        let keep = |r: usize, c: usize| (r + c) % 2 == 0 || is_corner(r, c);
+        // The diamonds' corners are the nodes of the phase's parity (rising: `r + c` even).
+        let parity = Pattern::diagrid_parity(if self.rising_first {
+            DiagonalPhase::Rising
+        } else {
+            DiagonalPhase::Falling
+        });
+        let kept = |r: usize, c: usize| (r + c) % 2 == parity;
+        let keep = |r: usize, c: usize| kept(r, c) || is_corner(r, c);
         let mut new_index = vec![u32::MAX; rows * cols];
         let mut nodes = Vec::new();
         let mut matrix_node = Vec::new();
@@ -347,13 +354,13 @@ impl Builder<'_> {
         }
         let id = |r: usize, c: usize| new_index[r * cols + c];
         let mut cells = Vec::new();
-        // Diamonds centred on the odd nodes. On the outline an odd node's diamond is cut in
-        // half: its three neighbours make one triangle and the node is left out (the outline
-        // edge joins its two neighbours along the side); an odd corner is kept and closes its
-        // quarter diamond with its two neighbours.
+        // Diamonds centred on the nodes of the other parity. On the outline such a node's
+        // diamond is cut in half: its three neighbours make one triangle and the node is left
+        // out (the outline edge joins its two neighbours along the side); such a corner is
+        // kept and closes its quarter diamond with its two neighbours.
         for r in 0..rows {
             for c in 0..cols {
-                if (r + c) % 2 == 0 {
+                if kept(r, c) {
                     continue;
                 }
                 let ring = [
@@ -391,7 +398,7 @@ impl Builder<'_> {
         let mut lines = Vec::new();
         for r in 1..rows.saturating_sub(1) {
             for c in 0..cols {
-                if (r + c) % 2 != 0 || !self.is_interior(r, c) {
+                if !kept(r, c) || !self.is_interior(r, c) {
                     continue;
                 }
                 let v = id(r, c);

@@ -76,6 +76,38 @@ impl Pattern {
         [rising_first, !rising_first, rising_last, !rising_last]
     }
 
+    /// The parity of `r + c` of the nodes the M2 diagrid keeps inside the patch (its diamonds'
+    /// corners) for `phase`: 0 (even) rising, 1 (odd) falling. The other nodes are the
+    /// diamonds' centres, left out.
+    pub fn diagrid_parity(phase: DiagonalPhase) -> usize {
+        match phase {
+            DiagonalPhase::Rising => 0,
+            DiagonalPhase::Falling => 1,
+        }
+    }
+
+    /// Which patch corners the M2 diagrid splits, in matrix order `(0,0)`, `(0,n+1)`,
+    /// `(m+1,n+1)`, `(m+1,0)`, for an `n x m` node matrix in `phase`: a corner of the kept
+    /// parity ([`Pattern::diagrid_parity`]) is a diamond corner whose diagonal to the node
+    /// `(1,1)` from it halves the corner angle between two triangles (good for an obtuse
+    /// corner); one of the other parity closes a quarter diamond, one triangle with the whole
+    /// corner angle (good for an acute one).
+    ///
+    /// ```
+    /// use springgrid_connect::{DiagonalPhase, Pattern};
+    /// // Rising keeps `r + c` even: (0,0) is split; n, m odd make every corner even.
+    /// assert_eq!(Pattern::diagrid_split_corners(DiagonalPhase::Rising, 3, 5), [true; 4]);
+    /// assert_eq!(Pattern::diagrid_split_corners(DiagonalPhase::Falling, 3, 5), [false; 4]);
+    /// assert_eq!(
+    ///     Pattern::diagrid_split_corners(DiagonalPhase::Rising, 4, 5),
+    ///     [true, false, false, true]
+    /// );
+    /// ```
+    pub fn diagrid_split_corners(phase: DiagonalPhase, n: usize, m: usize) -> [bool; 4] {
+        let p = Self::diagrid_parity(phase);
+        [(0, 0), (0, n + 1), (m + 1, n + 1), (m + 1, 0)].map(|(r, c)| (r + c) % 2 == p)
+    }
+
     /// Whether the pattern is the diagrid (M2), whose edges are the matrix cells' diagonals.
     pub fn is_diagrid(self) -> bool {
         self == Pattern::M2

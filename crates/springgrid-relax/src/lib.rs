@@ -24,7 +24,10 @@ mod verlet;
 pub use constraints::{Constraints, PointConstraint};
 pub use options::{RelaxOptions, Solver, SpringCoefficients, Strictness};
 pub use relax::{RelaxError, RelaxReport, relax};
-pub use size_control::{eq16_slack_lengths, eq17_coefficients, size_control_springs};
+pub use size_control::{
+    DIAGRID_OUTLINE_STEP, diagrid_step_slacks, eq16_slack_lengths, eq17_coefficients,
+    size_control_springs,
+};
 pub use spring_net::SpringNet;
 
 #[cfg(test)]

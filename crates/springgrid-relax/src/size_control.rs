@@ -40,6 +40,53 @@ pub fn eq17_coefficients(k_g: f64, curve_lengths: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The weight of the first and the last matrix step of a grid curve in the M2 diagrid's
+/// diagonal slacks: `√3`. A half-diamond on the outline is one triangle whose base (the
+/// outline edge) spans two matrix steps; with the step off the outline as long as the others
+/// it rests right-angled (q 0.866 at best, the ceiling of every boundary cell of the
+/// diagrid), with that step `√3` times as long it rests equilateral, and the diamonds beside
+/// it become kites. Measured on the built-in narrowing examples: saddle M2 mean q 0.9638 at
+/// weight 1 and 0.9716 at `√3`; the mean δ grows by 0.5-1° (the diagonal lines bend at the
+/// first row off the outline).
+pub const DIAGRID_OUTLINE_STEP: f64 = 1.732_050_807_568_877_2;
+
+/// The slacks of one grid curve's matrix steps as the M2 diagrid's diagonals see them: the
+/// first and the last step (those off the outline, when `ends`) weighted by
+/// [`DIAGRID_OUTLINE_STEP`], the whole rescaled so the curve's slacks keep their sum
+/// (`f_g` times its length, Eq. 16). A curve of fewer than three steps, or a ring's row
+/// (`ends` false), is returned as it is.
+///
+/// ```
+/// use springgrid_relax::diagrid_step_slacks;
+/// let s = diagrid_step_slacks(&[1.0, 1.0, 1.0, 1.0], true);
+/// assert!((s.iter().sum::<f64>() - 4.0).abs() < 1e-12);
+/// assert!((s[0] / s[1] - 3f64.sqrt()).abs() < 1e-12);
+/// assert_eq!(diagrid_step_slacks(&[1.0, 2.0], true), vec![1.0, 2.0]);
+/// ```
+pub fn diagrid_step_slacks(steps: &[f64], ends: bool) -> Vec<f64> {
+    let k = steps.len();
+    if !ends || k < 3 {
+        return steps.to_vec();
+    }
+    let weight = |i: usize| {
+        if i == 0 || i + 1 == k {
+            DIAGRID_OUTLINE_STEP
+        } else {
+            1.0
+        }
+    };
+    let sum: f64 = steps.iter().sum();
+    let weighted: f64 = steps.iter().enumerate().map(|(i, x)| weight(i) * x).sum();
+    if !(weighted > 0.0) {
+        return steps.to_vec();
+    }
+    steps
+        .iter()
+        .enumerate()
+        .map(|(i, x)| weight(i) * x * sum / weighted)
+        .collect()
+}
+
 /// Size-controlled slack lengths and coefficients for the `edges` of a grid whose nodes sit
 /// at `matrix_node` in the node matrix `matrix` (curve lengths measured there).
 ///
@@ -47,7 +94,9 @@ pub fn eq17_coefficients(k_g: f64, curve_lengths: &[f64]) -> Vec<f64> {
 /// Diagonal edges (patterns M2-M4) take the column rule: in M3 and M4 a diagonal is as long
 /// as the column edge beside it, so it gets the mean slack and coefficient of the column
 /// edges at its two ends; in the M2 diagrid a diagonal spans one row step and one column step,
-/// so its slack is `sqrt(row² + column²)` of the two. Returns `(slack, coefficient)` per edge.
+/// so its slack is `sqrt(row² + column²)` of the two, with the steps off the outline
+/// lengthened by [`diagrid_step_slacks`] so its boundary triangles rest equilateral.
+/// Returns `(slack, coefficient)` per edge.
 pub fn size_control_springs(
     matrix: &NodeMatrix,
     matrix_node: &[(u32, u32)],
@@ -85,6 +134,21 @@ pub fn size_control_springs(
         .iter()
         .map(|&l| eq16_slack_lengths(f_g, l, &row_len))
         .collect();
+    // What the diagrid's diagonals see of the steps (unused by the other patterns).
+    let (row_diag, col_diag): (Vec<Vec<f64>>, Vec<Vec<f64>>) = if diagrid {
+        (
+            row_slack
+                .iter()
+                .map(|v| diagrid_step_slacks(v, !matrix.periodic))
+                .collect(),
+            col_slack
+                .iter()
+                .map(|v| diagrid_step_slacks(v, true))
+                .collect(),
+        )
+    } else {
+        (Vec::new(), Vec::new())
+    };
     let row_k = eq17_coefficients(k_g, &row_len);
     let col_k = eq17_coefficients(k_g, &col_len);
     // Column edge (r, c)-(r+1, c).
@@ -119,8 +183,8 @@ pub fn size_control_springs(
                 } else {
                     c0.min(c1)
                 };
-                let row = row_slack[r0.min(r1)][c.min(cell_cols - 1)];
-                let col = 0.5 * (v0.0 + v1.0);
+                let row = row_diag[r0.min(r1)][c.min(cell_cols - 1)];
+                let col = 0.5 * (col_diag[c0][lower] + col_diag[c1][lower]);
                 (
                     (row * row + col * col).sqrt(),
                     0.5 * (row_k[r0.min(r1)] + 0.5 * (v0.1 + v1.1)),
@@ -182,6 +246,46 @@ mod tests {
         let (e, k) = size_control_springs(&m, &mn, &edges, 0.8, 280.0, false);
         assert!(e.iter().all(|&x| (x - 0.8).abs() < 1e-12), "{e:?}");
         assert!(k.iter().all(|&x| (x - 280.0).abs() < 1e-12));
+    }
+
+    #[test]
+    fn diagrid_diagonals_off_the_outline_rest_longer() {
+        // A 5 x 5 unit lattice (4 steps each way) connected as a diagrid, slacks by hand: every
+        // step's Eq. 16 slack is f_g = 1 here; the diagrid's steps off the outline weigh √3,
+        // rescaled to keep each curve's sum 4: end steps 4√3 / (2√3 + 2), inner 4 / (2√3 + 2).
+        let n = 5;
+        let mut positions = Vec::new();
+        for r in 0..n {
+            for c in 0..n {
+                positions.push(DVec3::new(c as f64, r as f64, 0.0));
+            }
+        }
+        let m = NodeMatrix {
+            rows: n,
+            cols: n,
+            periodic: false,
+            positions,
+        };
+        let mn: Vec<(u32, u32)> = (0..n * n)
+            .map(|k| ((k / n) as u32, (k % n) as u32))
+            .collect();
+        let id = |r: usize, c: usize| (r * n + c) as u32;
+        // Diagonals (0,0)-(1,1): both steps ends; (1,1)-(2,2): both inner; (0,2)-(1,1): ends.
+        let edges = vec![(id(0, 0), id(1, 1)), (id(1, 1), id(2, 2)), (id(1, 1), id(0, 2))];
+        let (e, _) = size_control_springs(&m, &mn, &edges, 1.0, 280.0, true);
+        let s3 = 3f64.sqrt();
+        let (end, inner) = (4.0 * s3 / (2.0 * s3 + 2.0), 4.0 / (2.0 * s3 + 2.0));
+        let want = [
+            end * 2f64.sqrt(),
+            inner * 2f64.sqrt(),
+            (inner * inner + end * end).sqrt(),
+        ];
+        for (a, b) in e.iter().zip(want) {
+            assert!((a - b).abs() < 1e-12, "{e:?} {want:?}");
+        }
+        // The other patterns' diagonals keep the column rule.
+        let (e, _) = size_control_springs(&m, &mn, &edges, 1.0, 280.0, false);
+        assert!(e.iter().all(|&x| (x - 1.0).abs() < 1e-12), "{e:?}");
     }
 
     #[test]

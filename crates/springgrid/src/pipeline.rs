@@ -226,8 +226,15 @@ fn run(
     };
     let mut best = first;
     let mut tried = 1;
-    for dn in [-1i64, 0, 1] {
-        for dm in [-1i64, 0, 1] {
+    // The diagrid's counts carry its corner split in their parity (the patch layout's
+    // `diagrid_choice`, untrimmed): its neighbours are two counts away.
+    let step: i64 = if options.pattern.is_diagrid() && inputs.trims.is_empty() {
+        2
+    } else {
+        1
+    };
+    for dn in [-step, 0, step] {
+        for dm in [-step, 0, step] {
             let (n, m) = (r.n as i64 + dn, r.m as i64 + dm);
             if (dn, dm) == (0, 0) || n < 1 || m < 1 {
                 continue;

@@ -165,7 +165,8 @@ pub(crate) fn lay_out(
         }
         Topology::Patch | Topology::Auto => {
             patch::refuse(options)?;
-            patch::layout(mesh, options, options.corners, Topology::Patch, progress)
+            let trimmed = !inputs.trims.is_empty();
+            patch::layout(mesh, options, options.corners, Topology::Patch, trimmed, progress)
         }
     }
 }

@@ -33,12 +33,15 @@ pub(super) fn refuse(options: &GridOptions) -> Result<(), GridError> {
 
 /// The four-sided patch cut at `corners`: LSCM, then the initial grid of section 5.1.
 /// `topology` is what [`Resolved`] reports: a three-sided surface in pattern M2 is this patch
-/// with its longest side split at its middle (see [`super::three_sided`]).
+/// with its longest side split at its middle (see [`super::three_sided`]). `trimmed`: trims
+/// will cut the grid, which may cut its corners away, so M2 takes no phase or count parity
+/// from the patch's corners ([`diagrid_choice`]).
 pub(super) fn layout(
     mesh: &SurfaceMesh,
     options: &GridOptions,
     corners: CornerSpec,
     topology: Topology,
+    trimmed: bool,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<Layout, GridError> {
     let sides = PatchSides::new(mesh, corners)?;
@@ -110,6 +113,26 @@ pub(super) fn layout(
         _ => m_ideal.round().max(1.0) as usize,
     };
     let m = pick_m(m_ideal);
+    let corner_angles = [angle(0), angle(1), angle(2), angle(3)];
+    // M2 takes its phase (the parity of its diamonds' corners) and the parity of its counts
+    // from the corner angles: see [`diagrid_choice`].
+    let diagrid = |n_real: f64, m_real: f64| {
+        let fixed = matches!(options.size, GridSize::Counts { .. });
+        diagrid_choice(corner_angles, options.phase, (n_real, fixed), (m_real, fixed))
+    };
+    let diagrid_corners = options.pattern.is_diagrid() && !trimmed;
+    let (phase, n, m) = if diagrid_corners {
+        let n_real = match options.size {
+            GridSize::EdgeLength(l) => (row_len / options.pattern.cell_steps(l).0 - 1.0).max(1.0),
+            GridSize::Counts { .. } => n as f64,
+        };
+        diagrid(n_real, m_ideal)
+    } else if options.pattern.is_diagrid() {
+        // Trimmed: the parity of the untrimmed matrix.
+        (options.phase.unwrap_or(DiagonalPhase::Rising), n, m)
+    } else {
+        (phase, n, m)
+    };
     let mut build = |n: usize, m: usize| {
         check_counts(
             n,
@@ -161,6 +184,15 @@ pub(super) fn layout(
             .saturating_sub(1)
             .max(1);
         let measured_m = pick_m((columns_len / across - 1.0).max(1.0));
+        let (measured_n, measured_m) = if diagrid_corners {
+            let (_, n, m) = diagrid(
+                (rows_len / along - 1.0).max(1.0),
+                (columns_len / across - 1.0).max(1.0),
+            );
+            (n, m)
+        } else {
+            (measured_n, measured_m)
+        };
         // Graded counts always follow the curves; uniform ones only where the sides' estimate
         // misses the curves by more than the mean edge's tolerance, so a patch whose sides
         // stand for its curves keeps the counts its sides give.
@@ -206,6 +238,66 @@ pub(super) fn layout(
         },
         distortion: Some(distortion),
     })
+}
+
+/// Corner angles (radians) within which of a right angle it does not matter whether the M2
+/// diagrid splits the corner: there its count nearest the request wins.
+const DIAGRID_CORNER_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// M2's phase and counts on a patch with corner angles `angle` (radians, matrix order as
+/// [`Pattern::diagrid_split_corners`]): each count is `(value, fixed)`, the real-valued ideal
+/// count (rounded down or up) or one given by the caller (kept), and `phase` the caller's.
+///
+/// A corner the diagrid splits sits in two triangles with half its angle each, an unsplit
+/// one in a single triangle with the whole angle: an obtuse corner wants splitting, an
+/// acute one not (a 51° corner split leaves two 26° angles, q about 0.65, where the
+/// quarter diamond reaches 0.95). The phase fixes corner `(0,0)`, the parities of `n`, `m`
+/// and `n + m` the other three; the choice is the one that leaves the least corner angle
+/// (beyond [`DIAGRID_CORNER_MARGIN`] of a right angle) on the wrong side, then the counts
+/// nearest their ideal.
+pub(super) fn diagrid_choice(
+    angle: [f64; 4],
+    phase: Option<DiagonalPhase>,
+    n: (f64, bool),
+    m: (f64, bool),
+) -> (DiagonalPhase, usize, usize) {
+    let candidates = |(x, fixed): (f64, bool)| -> Vec<usize> {
+        if fixed {
+            vec![x.round().max(1.0) as usize]
+        } else {
+            let lo = x.floor().max(1.0) as usize;
+            vec![lo, lo + 1]
+        }
+    };
+    let phases = match phase {
+        Some(p) => vec![p],
+        None => vec![DiagonalPhase::Rising, DiagonalPhase::Falling],
+    };
+    let right = std::f64::consts::FRAC_PI_2;
+    let mut best: Option<((f64, f64), (DiagonalPhase, usize, usize))> = None;
+    for &p in &phases {
+        for &cn in &candidates(n) {
+            for &cm in &candidates(m) {
+                let split = Pattern::diagrid_split_corners(p, cn, cm);
+                let wrong: f64 = (0..4)
+                    .map(|j| {
+                        let off = (angle[j] - right).abs();
+                        if split[j] != (angle[j] > right) && off > DIAGRID_CORNER_MARGIN {
+                            off
+                        } else {
+                            0.0
+                        }
+                    })
+                    .sum();
+                let dev = (cn as f64 - n.0).abs() / n.0.max(1.0)
+                    + (cm as f64 - m.0).abs() / m.0.max(1.0);
+                if best.is_none_or(|(b, _)| (wrong, dev) < b) {
+                    best = Some(((wrong, dev), (p, cn, cm)));
+                }
+            }
+        }
+    }
+    best.map_or((DiagonalPhase::Rising, 1, 1), |(_, c)| c)
 }
 
 /// The lengths of a node matrix's grid curves: its columns (the `n + 2` curves across the

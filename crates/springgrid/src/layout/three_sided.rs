@@ -107,6 +107,7 @@ pub(super) fn layout(
             options,
             patch_corners(mesh)?,
             Topology::ThreeSided,
+            !inputs.trims.is_empty(),
             progress,
         );
     }
