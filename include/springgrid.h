@@ -122,17 +122,19 @@
 
 /**
  * Diagonal phase chosen by the pipeline (only in `sg_generate_options`): split the more
- * obtuse corner at each end of the rows.
+ * obtuse corner at each end of the rows (M2: split the corners over 90 degrees).
  */
 #define SG_PHASE_AUTO 0
 
 /**
- * Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/").
+ * Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/"); in M2 the diagrid keeps the nodes with
+ * `r + c` even.
  */
 #define SG_PHASE_RISING 1
 
 /**
- * Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\").
+ * Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\"); in M2 the diagrid keeps the nodes with
+ * `r + c` odd.
  */
 #define SG_PHASE_FALLING 2
 
@@ -437,7 +439,7 @@ typedef struct {
    */
   uint32_t pattern;
   /**
-   * `SG_PHASE_RISING` (the default) or `SG_PHASE_FALLING`; used by M3 and M4.
+   * `SG_PHASE_RISING` (the default) or `SG_PHASE_FALLING`; used by M2, M3 and M4.
    */
   uint32_t phase;
 } sg_connect_options;

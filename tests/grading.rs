@@ -2,10 +2,11 @@
 //! narrowing surfaces made here, none of them a built-in example (kept aside from tuning).
 
 use springgrid::{
-    DVec3, GridOptions, GridSize, LinePair, Pattern, SizeControl, SurfaceMesh, WarningKind,
-    generate,
+    DVec3, Example, GridOptions, GridSize, LinePair, Pattern, SizeControl, SurfaceMesh,
+    WarningKind, generate,
 };
 
+use crate::invariants;
 use crate::surfaces::mesh_of;
 
 /// A twisted, arched strip 44 m long whose width falls from 22 m at the ends to 22/r at the
@@ -219,6 +220,79 @@ fn triangle_patterns_split_the_obtuse_corner() {
                 "{pattern}, turn {turn}: min q {:?}",
                 g.quality.q_min
             );
+        }
+    }
+}
+
+/// A hyperbolic strip 36 m long narrowing 1:r, its ends skewed so its corners are about 65°
+/// and 115° (the diagrid's corner rule meets acute and obtuse corners at once). Held out
+/// like the surfaces above: no figure was tuned on it.
+fn skewed(r: f64) -> SurfaceMesh {
+    mesh_of(
+        |u, v| {
+            let (s, t) = (2.0 * u - 1.0, 2.0 * v - 1.0);
+            let half = 10.0 * (1.0 - (1.0 - 1.0 / r) * (1.0 - s * s));
+            DVec3::new(18.0 * s + 5.0 * t, t * half, 3.0 * s * t)
+        },
+        80,
+        40,
+    )
+}
+
+/// Issue 10's target for every pattern on every built-in example, on the one row it missed:
+/// the diagrid (M2) on the saddle narrowing 1:3, default settings. Its four corners are
+/// acute (51°), so the counts and the phase leave each one whole in a quarter diamond
+/// rather than split into two 26° triangles.
+#[test]
+fn the_diagrid_reaches_the_target_on_the_saddle() {
+    let ex = Example::Saddle;
+    let mesh = ex.default_mesh();
+    let options = ex.grid_options().with_pattern(Pattern::M2);
+    let g = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
+    invariants::check(&mesh, &g);
+    let q = &g.quality;
+    assert!(g.resolved.size_control, "grading was not switched on");
+    assert_eq!(q.folded_quads, 0);
+    assert!(q.q_mean.unwrap() >= 0.97, "mean q {:?}", q.q_mean);
+    assert!(q.q_min.unwrap() >= 0.5, "min q {:?}", q.q_min);
+    let r = &g.resolved;
+    assert_eq!(
+        Pattern::diagrid_split_corners(r.phase, r.n, r.m),
+        [false; 4],
+        "{r:?}"
+    );
+    let l = ex.default_edge_length();
+    let mean = q.edge_length_mean.unwrap();
+    assert!((mean - l).abs() <= 0.05 * l, "mean edge {mean}");
+}
+
+/// The diagrid on the held-out narrowing, tapering and skewed surfaces at 1:2, 1:3 and 1:4:
+/// graded, no fold, no cell below q 0.5.
+#[test]
+fn the_diagrid_grades_without_folds_or_slivers() {
+    for r in [2.0, 3.0, 4.0] {
+        for (name, mesh) in [
+            ("narrowing", narrowing(r)),
+            ("tapering", tapering(r)),
+            ("skewed", skewed(r)),
+        ] {
+            let g = run(&mesh, Pattern::M2, 2.0);
+            let what = format!("{name} 1:{r} M2");
+            invariants::check(&mesh, &g);
+            let q = &g.quality;
+            assert!(
+                g.resolved.size_control,
+                "{what}: grading was not switched on"
+            );
+            assert_eq!(q.folded_quads, 0, "{what}");
+            assert!(
+                g.warnings
+                    .iter()
+                    .all(|w| w.kind != WarningKind::FoldedCells && w.kind != WarningKind::PoorCells),
+                "{what}: {:?}",
+                g.warnings
+            );
+            assert!(q.q_min.unwrap() >= 0.5, "{what}: min q {:?}", q.q_min);
         }
     }
 }

@@ -27,11 +27,13 @@ pub const SG_PATTERN_M3: u32 = 3;
 pub const SG_PATTERN_M4: u32 = 4;
 
 /// Diagonal phase chosen by the pipeline (only in `sg_generate_options`): split the more
-/// obtuse corner at each end of the rows.
+/// obtuse corner at each end of the rows (M2: split the corners over 90 degrees).
 pub const SG_PHASE_AUTO: u32 = 0;
-/// Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/").
+/// Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/"); in M2 the diagrid keeps the nodes with
+/// `r + c` even.
 pub const SG_PHASE_RISING: u32 = 1;
-/// Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\").
+/// Row 0 has diagonals `(r,c+1)-(r+1,c)` ("\"); in M2 the diagrid keeps the nodes with
+/// `r + c` odd.
 pub const SG_PHASE_FALLING: u32 = 2;
 
 /// Divided pair of sides chosen by the pipeline (only in `sg_generate_options`): the longer pair.
@@ -189,7 +191,7 @@ pub struct sg_initial_grid_options {
 pub struct sg_connect_options {
     /// One of `SG_PATTERN_M1` .. `SG_PATTERN_M4`. Default `SG_PATTERN_M4`.
     pub pattern: u32,
-    /// `SG_PHASE_RISING` (the default) or `SG_PHASE_FALLING`; used by M3 and M4.
+    /// `SG_PHASE_RISING` (the default) or `SG_PHASE_FALLING`; used by M2, M3 and M4.
     pub phase: u32,
 }
 

@@ -12,7 +12,8 @@ use crate::pattern::{DiagonalPhase, Pattern};
 pub struct ConnectOptions {
     /// The pattern. Default: [`Pattern::M4`].
     pub pattern: Pattern,
-    /// Diagonal phase of M3/M4. Default: [`DiagonalPhase::Rising`].
+    /// Diagonal phase of M3/M4; in M2 the parity of the kept nodes
+    /// ([`Pattern::diagrid_parity`]). Default: [`DiagonalPhase::Rising`].
     pub phase: DiagonalPhase,
 }
 

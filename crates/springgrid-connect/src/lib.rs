@@ -126,6 +126,44 @@ mod tests {
     }
 
     #[test]
+    fn m2_phase_picks_the_kept_parity_and_so_the_split_corners() {
+        // A 5 x 6 matrix (n = 4, m = 3): with r + c even kept, (0,0) and (4,0) are split and
+        // (0,5), (4,5) quarter diamonds; falling keeps r + c odd and swaps them.
+        let m = matrix(5, 6, false);
+        let corners = [(0u32, 0u32), (0, 5), (4, 5), (4, 0)];
+        for phase in [DiagonalPhase::Rising, DiagonalPhase::Falling] {
+            let o = ConnectOptions::DEFAULT
+                .with_pattern(Pattern::M2)
+                .with_phase(phase);
+            let cg = connect(&m, &o).unwrap();
+            check(&cg, 4);
+            let p = Pattern::diagrid_parity(phase) as u32;
+            for r in 1..4u32 {
+                for c in 1..5u32 {
+                    let kept = cg.matrix_node.contains(&(r, c));
+                    assert_eq!(kept, (r + c) % 2 == p, "{phase:?} ({r}, {c})");
+                }
+            }
+            // A split corner lies in two triangles, a quarter diamond in one.
+            let split = Pattern::diagrid_split_corners(phase, 4, 3);
+            for (j, rc) in corners.iter().enumerate() {
+                let node = cg.matrix_node.iter().position(|x| x == rc).unwrap() as u32;
+                let cells = cg
+                    .grid
+                    .cells
+                    .iter()
+                    .filter(|cell| cell.nodes().contains(&node))
+                    .count();
+                assert_eq!(cells, if split[j] { 2 } else { 1 }, "{phase:?} {rc:?}");
+            }
+        }
+        assert_eq!(
+            Pattern::diagrid_split_corners(DiagonalPhase::Rising, 4, 3),
+            [true, false, false, true]
+        );
+    }
+
+    #[test]
     fn ring_has_no_seam() {
         let m = matrix(5, 8, true);
         for (pattern, valence) in [

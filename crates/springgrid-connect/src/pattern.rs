@@ -14,8 +14,10 @@
 //!
 //! - **M1**: the matrix cells themselves, quads along the grid lines.
 //! - **M2**: the diagrid: quads whose edges are the matrix cells' diagonals, centred on the
-//!   nodes with `r + c` odd (which are left out inside the patch); along the boundary the
-//!   half-diamonds are split into two triangles so every boundary node stays on the outline.
+//!   nodes with `r + c` odd (rising phase; even when falling), which are left out inside the
+//!   patch; along the boundary a half-diamond is one triangle whose base joins two outline
+//!   nodes. A corner of the kept parity is split by its diagonal, one of the other parity
+//!   is a quarter diamond ([`Pattern::diagrid_split_corners`]).
 //! - **M3**: every cell split by the same diagonal `(r,c)-(r+1,c+1)`. Its triangles can only
 //!   become equilateral by shearing the whole lattice, which the side boundaries resist.
 //!   Where that lean would cut off a clearly obtuse patch corner while splitting a sharper
@@ -203,7 +205,8 @@ impl std::fmt::Display for Pattern {
 }
 
 /// Which way the diagonals of the first cell row lean in M3 and M4 (and so, in M4, which
-/// patch corners are split by a diagonal).
+/// patch corners are split by a diagonal); in M2, which parity of nodes the diagrid keeps
+/// ([`Pattern::diagrid_parity`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum DiagonalPhase {
     /// Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/"): splits corners `(0,0)` and, when the last

@@ -77,7 +77,7 @@ pub fn diagrid_step_slacks(steps: &[f64], ends: bool) -> Vec<f64> {
     };
     let sum: f64 = steps.iter().sum();
     let weighted: f64 = steps.iter().enumerate().map(|(i, x)| weight(i) * x).sum();
-    if !(weighted > 0.0) {
+    if weighted.is_nan() || weighted <= 0.0 {
         return steps.to_vec();
     }
     steps
@@ -271,7 +271,11 @@ mod tests {
             .collect();
         let id = |r: usize, c: usize| (r * n + c) as u32;
         // Diagonals (0,0)-(1,1): both steps ends; (1,1)-(2,2): both inner; (0,2)-(1,1): ends.
-        let edges = vec![(id(0, 0), id(1, 1)), (id(1, 1), id(2, 2)), (id(1, 1), id(0, 2))];
+        let edges = vec![
+            (id(0, 0), id(1, 1)),
+            (id(1, 1), id(2, 2)),
+            (id(1, 1), id(0, 2)),
+        ];
         let (e, _) = size_control_springs(&m, &mn, &edges, 1.0, 280.0, true);
         let s3 = 3f64.sqrt();
         let (end, inner) = (4.0 * s3 / (2.0 * s3 + 2.0), 4.0 / (2.0 * s3 + 2.0));

@@ -122,9 +122,12 @@ pub struct GridOptions {
     pub line_pair: Option<LinePair>,
     /// Node-connection pattern. Default: [`Pattern::M4`].
     pub pattern: Pattern,
-    /// Diagonal phase of M3/M4. `None` (the default) splits the more obtuse corner at each
-    /// end of the rows and, when the size is an edge length, picks the parity of `m` that
-    /// splits the more obtuse corner at the far end too.
+    /// Diagonal phase of M3/M4, and in M2 the parity of the diagrid's kept nodes (rising:
+    /// `r + c` even; [`Pattern::diagrid_parity`]). `None` (the default) splits the more obtuse
+    /// corner at each end of the rows and, when the size is an edge length, picks the parity
+    /// of `m` that splits the more obtuse corner at the far end too; in M2 on an untrimmed
+    /// patch it splits the corners over 90° and leaves the acute ones whole, picking the
+    /// parities of `n` and `m` as well when the size is an edge length.
     pub phase: Option<DiagonalPhase>,
     /// Shape of the initial lines in the parameter plane. Default: [`LineShape::Blended`].
     pub lines: LineShape,

@@ -186,7 +186,8 @@ pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
 /// Where automatic size control graded the cells (a narrowing surface, an edge-length
 /// request), the counts of the formula are a starting point: the eight neighbouring
 /// `(n ± 1, m ± 1)` are run too (with the first run's phase and line pair, so M4 keeps the
-/// corner split it chose), and the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
+/// corner split it chose; M2 on an untrimmed patch tries `(n ± 2, m ± 2)`, which keep the
+/// parities that decide its corner split), and the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
 /// the nearest in edge length when none is). Skipped above [`COUNT_SEARCH_MAX_NODES`].
 fn run(
     mesh: &SurfaceMesh,

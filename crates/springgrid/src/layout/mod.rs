@@ -166,7 +166,14 @@ pub(crate) fn lay_out(
         Topology::Patch | Topology::Auto => {
             patch::refuse(options)?;
             let trimmed = !inputs.trims.is_empty();
-            patch::layout(mesh, options, options.corners, Topology::Patch, trimmed, progress)
+            patch::layout(
+                mesh,
+                options,
+                options.corners,
+                Topology::Patch,
+                trimmed,
+                progress,
+            )
         }
     }
 }

@@ -118,7 +118,12 @@ pub(super) fn layout(
     // from the corner angles: see [`diagrid_choice`].
     let diagrid = |n_real: f64, m_real: f64| {
         let fixed = matches!(options.size, GridSize::Counts { .. });
-        diagrid_choice(corner_angles, options.phase, (n_real, fixed), (m_real, fixed))
+        diagrid_choice(
+            corner_angles,
+            options.phase,
+            (n_real, fixed),
+            (m_real, fixed),
+        )
     };
     let diagrid_corners = options.pattern.is_diagrid() && !trimmed;
     let (phase, n, m) = if diagrid_corners {
@@ -199,7 +204,8 @@ pub(super) fn layout(
         let off = |a: usize, b: usize| (a as f64 + 1.0) / (b as f64 + 1.0);
         let misses = |a: usize, b: usize| {
             let r = off(a, b);
-            r > 1.0 + GridOptions::COUNT_TOLERANCE || r < 1.0 / (1.0 + GridOptions::COUNT_TOLERANCE)
+            let t = GridOptions::COUNT_TOLERANCE;
+            !(1.0 / (1.0 + t)..=1.0 + t).contains(&r)
         };
         if (measured_n, measured_m) != (n, m)
             && (size_control || misses(measured_n, n) || misses(measured_m, m))
@@ -244,6 +250,9 @@ pub(super) fn layout(
 /// diagrid splits the corner: there its count nearest the request wins.
 const DIAGRID_CORNER_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
+/// M2's phase, `n` and `m`.
+type DiagridChoice = (DiagonalPhase, usize, usize);
+
 /// M2's phase and counts on a patch with corner angles `angle` (radians, matrix order as
 /// [`Pattern::diagrid_split_corners`]): each count is `(value, fixed)`, the real-valued ideal
 /// count (rounded down or up) or one given by the caller (kept), and `phase` the caller's.
@@ -260,7 +269,7 @@ pub(super) fn diagrid_choice(
     phase: Option<DiagonalPhase>,
     n: (f64, bool),
     m: (f64, bool),
-) -> (DiagonalPhase, usize, usize) {
+) -> DiagridChoice {
     let candidates = |(x, fixed): (f64, bool)| -> Vec<usize> {
         if fixed {
             vec![x.round().max(1.0) as usize]
@@ -274,7 +283,7 @@ pub(super) fn diagrid_choice(
         None => vec![DiagonalPhase::Rising, DiagonalPhase::Falling],
     };
     let right = std::f64::consts::FRAC_PI_2;
-    let mut best: Option<((f64, f64), (DiagonalPhase, usize, usize))> = None;
+    let mut best: Option<((f64, f64), DiagridChoice)> = None;
     for &p in &phases {
         for &cn in &candidates(n) {
             for &cm in &candidates(m) {
@@ -289,8 +298,8 @@ pub(super) fn diagrid_choice(
                         }
                     })
                     .sum();
-                let dev = (cn as f64 - n.0).abs() / n.0.max(1.0)
-                    + (cm as f64 - m.0).abs() / m.0.max(1.0);
+                let dev =
+                    (cn as f64 - n.0).abs() / n.0.max(1.0) + (cm as f64 - m.0).abs() / m.0.max(1.0);
                 if best.is_none_or(|(b, _)| (wrong, dev) < b) {
                     best = Some(((wrong, dev), (p, cn, cm)));
                 }
@@ -360,5 +369,59 @@ fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usiz
             let m = (col_len / across - 1.0).max(1.0);
             (n, m)
         }
+    }
+}
+
+#[cfg(test)]
+mod diagrid_tests {
+    use super::*;
+
+    const DEG: f64 = std::f64::consts::PI / 180.0;
+
+    #[test]
+    fn acute_corners_stay_whole_and_obtuse_ones_split() {
+        let free = |x: f64| (x, false);
+        // Four 51° corners (the saddle): none split, so n, m odd and the phase falling.
+        let (p, n, m) = diagrid_choice([51.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!((p, n, m), (DiagonalPhase::Falling, 25, 9));
+        assert_eq!(Pattern::diagrid_split_corners(p, n, m), [false; 4]);
+        // Four 120° corners: every one split.
+        let (p, n, m) = diagrid_choice([120.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!(Pattern::diagrid_split_corners(p, n, m), [true; 4]);
+        // Obtuse at (0,0) and (0,n+1), acute at the far end: all four can be met.
+        let a = [110.0 * DEG, 110.0 * DEG, 70.0 * DEG, 70.0 * DEG];
+        let (p, n, m) = diagrid_choice(a, None, free(24.3), free(9.4));
+        assert_eq!(
+            Pattern::diagrid_split_corners(p, n, m),
+            [true, true, false, false]
+        );
+        // Near-right corners do not matter: the counts nearest the ideal win.
+        let (_, n, m) = diagrid_choice([88.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!((n, m), (24, 9));
+    }
+
+    #[test]
+    fn given_counts_and_phase_are_kept() {
+        // Counts given: only the phase follows the corners (here either leaves two whole).
+        let (p, n, m) = diagrid_choice([51.0 * DEG; 4], None, (24.0, true), (9.0, true));
+        assert_eq!((n, m), (24, 9));
+        let whole = Pattern::diagrid_split_corners(p, n, m)
+            .iter()
+            .filter(|&&s| !s)
+            .count();
+        assert_eq!(whole, 2);
+        // A phase given: rising splits (0,0), and the parities of n + 1, m + 1 and n + m
+        // cannot all be odd, so one more corner is split: the nearest counts that do it.
+        let (p, n, m) = diagrid_choice(
+            [51.0 * DEG; 4],
+            Some(DiagonalPhase::Rising),
+            (24.3, false),
+            (9.4, false),
+        );
+        assert_eq!((p, n, m), (DiagonalPhase::Rising, 24, 9));
+        assert_eq!(
+            Pattern::diagrid_split_corners(p, n, m),
+            [true, false, false, true]
+        );
     }
 }
