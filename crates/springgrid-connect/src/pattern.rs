@@ -14,8 +14,10 @@
 //!
 //! - **M1**: the matrix cells themselves, quads along the grid lines.
 //! - **M2**: the diagrid: quads whose edges are the matrix cells' diagonals, centred on the
-//!   nodes with `r + c` odd (which are left out inside the patch); along the boundary the
-//!   half-diamonds are split into two triangles so every boundary node stays on the outline.
+//!   nodes with `r + c` odd (rising phase; even when falling), which are left out inside the
+//!   patch; along the boundary a half-diamond is one triangle whose base joins two outline
+//!   nodes. A corner of the kept parity is split by its diagonal, one of the other parity
+//!   is a quarter diamond ([`Pattern::diagrid_split_corners`]).
 //! - **M3**: every cell split by the same diagonal `(r,c)-(r+1,c+1)`. Its triangles can only
 //!   become equilateral by shearing the whole lattice, which the side boundaries resist.
 //!   Where that lean would cut off a clearly obtuse patch corner while splitting a sharper
@@ -74,6 +76,38 @@ impl Pattern {
             Pattern::M4 => rising_first == (m % 2 == 0),
         };
         [rising_first, !rising_first, rising_last, !rising_last]
+    }
+
+    /// The parity of `r + c` of the nodes the M2 diagrid keeps inside the patch (its diamonds'
+    /// corners) for `phase`: 0 (even) rising, 1 (odd) falling. The other nodes are the
+    /// diamonds' centres, left out.
+    pub fn diagrid_parity(phase: DiagonalPhase) -> usize {
+        match phase {
+            DiagonalPhase::Rising => 0,
+            DiagonalPhase::Falling => 1,
+        }
+    }
+
+    /// Which patch corners the M2 diagrid splits, in matrix order `(0,0)`, `(0,n+1)`,
+    /// `(m+1,n+1)`, `(m+1,0)`, for an `n x m` node matrix in `phase`: a corner of the kept
+    /// parity ([`Pattern::diagrid_parity`]) is a diamond corner whose diagonal to the node
+    /// `(1,1)` from it halves the corner angle between two triangles (good for an obtuse
+    /// corner); one of the other parity closes a quarter diamond, one triangle with the whole
+    /// corner angle (good for an acute one).
+    ///
+    /// ```
+    /// use springgrid_connect::{DiagonalPhase, Pattern};
+    /// // Rising keeps `r + c` even: (0,0) is split; n, m odd make every corner even.
+    /// assert_eq!(Pattern::diagrid_split_corners(DiagonalPhase::Rising, 3, 5), [true; 4]);
+    /// assert_eq!(Pattern::diagrid_split_corners(DiagonalPhase::Falling, 3, 5), [false; 4]);
+    /// assert_eq!(
+    ///     Pattern::diagrid_split_corners(DiagonalPhase::Rising, 4, 5),
+    ///     [true, false, false, true]
+    /// );
+    /// ```
+    pub fn diagrid_split_corners(phase: DiagonalPhase, n: usize, m: usize) -> [bool; 4] {
+        let p = Self::diagrid_parity(phase);
+        [(0, 0), (0, n + 1), (m + 1, n + 1), (m + 1, 0)].map(|(r, c)| (r + c) % 2 == p)
     }
 
     /// Whether the pattern is the diagrid (M2), whose edges are the matrix cells' diagonals.
@@ -171,7 +205,8 @@ impl std::fmt::Display for Pattern {
 }
 
 /// Which way the diagonals of the first cell row lean in M3 and M4 (and so, in M4, which
-/// patch corners are split by a diagonal).
+/// patch corners are split by a diagonal); in M2, which parity of nodes the diagrid keeps
+/// ([`Pattern::diagrid_parity`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum DiagonalPhase {
     /// Row 0 has diagonals `(r,c)-(r+1,c+1)` ("/"): splits corners `(0,0)` and, when the last

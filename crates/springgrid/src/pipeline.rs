@@ -186,7 +186,8 @@ pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
 /// Where automatic size control graded the cells (a narrowing surface, an edge-length
 /// request), the counts of the formula are a starting point: the eight neighbouring
 /// `(n ± 1, m ± 1)` are run too (with the first run's phase and line pair, so M4 keeps the
-/// corner split it chose), and the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
+/// corner split it chose; M2 on an untrimmed patch tries `(n ± 2, m ± 2)`, which keep the
+/// parities that decide its corner split), and the grid with the best mean q whose mean edge is within 5 % of the request is kept (or
 /// the nearest in edge length when none is). Skipped above [`COUNT_SEARCH_MAX_NODES`].
 fn run(
     mesh: &SurfaceMesh,
@@ -226,8 +227,15 @@ fn run(
     };
     let mut best = first;
     let mut tried = 1;
-    for dn in [-1i64, 0, 1] {
-        for dm in [-1i64, 0, 1] {
+    // The diagrid's counts carry its corner split in their parity (the patch layout's
+    // `diagrid_choice`, untrimmed): its neighbours are two counts away.
+    let step: i64 = if options.pattern.is_diagrid() && inputs.trims.is_empty() {
+        2
+    } else {
+        1
+    };
+    for dn in [-step, 0, step] {
+        for dm in [-step, 0, step] {
             let (n, m) = (r.n as i64 + dn, r.m as i64 + dm);
             if (dn, dm) == (0, 0) || n < 1 || m < 1 {
                 continue;

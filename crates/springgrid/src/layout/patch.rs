@@ -33,12 +33,15 @@ pub(super) fn refuse(options: &GridOptions) -> Result<(), GridError> {
 
 /// The four-sided patch cut at `corners`: LSCM, then the initial grid of section 5.1.
 /// `topology` is what [`Resolved`] reports: a three-sided surface in pattern M2 is this patch
-/// with its longest side split at its middle (see [`super::three_sided`]).
+/// with its longest side split at its middle (see [`super::three_sided`]). `trimmed`: trims
+/// will cut the grid, which may cut its corners away, so M2 takes no phase or count parity
+/// from the patch's corners ([`diagrid_choice`]).
 pub(super) fn layout(
     mesh: &SurfaceMesh,
     options: &GridOptions,
     corners: CornerSpec,
     topology: Topology,
+    trimmed: bool,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<Layout, GridError> {
     let sides = PatchSides::new(mesh, corners)?;
@@ -110,6 +113,31 @@ pub(super) fn layout(
         _ => m_ideal.round().max(1.0) as usize,
     };
     let m = pick_m(m_ideal);
+    let corner_angles = [angle(0), angle(1), angle(2), angle(3)];
+    // M2 takes its phase (the parity of its diamonds' corners) and the parity of its counts
+    // from the corner angles: see [`diagrid_choice`].
+    let diagrid = |n_real: f64, m_real: f64| {
+        let fixed = matches!(options.size, GridSize::Counts { .. });
+        diagrid_choice(
+            corner_angles,
+            options.phase,
+            (n_real, fixed),
+            (m_real, fixed),
+        )
+    };
+    let diagrid_corners = options.pattern.is_diagrid() && !trimmed;
+    let (phase, n, m) = if diagrid_corners {
+        let n_real = match options.size {
+            GridSize::EdgeLength(l) => (row_len / options.pattern.cell_steps(l).0 - 1.0).max(1.0),
+            GridSize::Counts { .. } => n as f64,
+        };
+        diagrid(n_real, m_ideal)
+    } else if options.pattern.is_diagrid() {
+        // Trimmed: the parity of the untrimmed matrix.
+        (options.phase.unwrap_or(DiagonalPhase::Rising), n, m)
+    } else {
+        (phase, n, m)
+    };
     let mut build = |n: usize, m: usize| {
         check_counts(
             n,
@@ -161,13 +189,23 @@ pub(super) fn layout(
             .saturating_sub(1)
             .max(1);
         let measured_m = pick_m((columns_len / across - 1.0).max(1.0));
+        let (measured_n, measured_m) = if diagrid_corners {
+            let (_, n, m) = diagrid(
+                (rows_len / along - 1.0).max(1.0),
+                (columns_len / across - 1.0).max(1.0),
+            );
+            (n, m)
+        } else {
+            (measured_n, measured_m)
+        };
         // Graded counts always follow the curves; uniform ones only where the sides' estimate
         // misses the curves by more than the mean edge's tolerance, so a patch whose sides
         // stand for its curves keeps the counts its sides give.
         let off = |a: usize, b: usize| (a as f64 + 1.0) / (b as f64 + 1.0);
         let misses = |a: usize, b: usize| {
             let r = off(a, b);
-            r > 1.0 + GridOptions::COUNT_TOLERANCE || r < 1.0 / (1.0 + GridOptions::COUNT_TOLERANCE)
+            let t = GridOptions::COUNT_TOLERANCE;
+            !(1.0 / (1.0 + t)..=1.0 + t).contains(&r)
         };
         // `SizeControl::Off` asks for the paper's grid as published: uniform springs on the
         // counts the sides give.
@@ -210,6 +248,69 @@ pub(super) fn layout(
         },
         distortion: Some(distortion),
     })
+}
+
+/// Corner angles (radians) within which of a right angle it does not matter whether the M2
+/// diagrid splits the corner: there its count nearest the request wins.
+const DIAGRID_CORNER_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// M2's phase, `n` and `m`.
+type DiagridChoice = (DiagonalPhase, usize, usize);
+
+/// M2's phase and counts on a patch with corner angles `angle` (radians, matrix order as
+/// [`Pattern::diagrid_split_corners`]): each count is `(value, fixed)`, the real-valued ideal
+/// count (rounded down or up) or one given by the caller (kept), and `phase` the caller's.
+///
+/// A corner the diagrid splits sits in two triangles with half its angle each, an unsplit
+/// one in a single triangle with the whole angle: an obtuse corner wants splitting, an
+/// acute one not (a 51° corner split leaves two 26° angles, q about 0.65, where the
+/// quarter diamond reaches 0.95). The phase fixes corner `(0,0)`, the parities of `n`, `m`
+/// and `n + m` the other three; the choice is the one that leaves the least corner angle
+/// (beyond [`DIAGRID_CORNER_MARGIN`] of a right angle) on the wrong side, then the counts
+/// nearest their ideal.
+pub(super) fn diagrid_choice(
+    angle: [f64; 4],
+    phase: Option<DiagonalPhase>,
+    n: (f64, bool),
+    m: (f64, bool),
+) -> DiagridChoice {
+    let candidates = |(x, fixed): (f64, bool)| -> Vec<usize> {
+        if fixed {
+            vec![x.round().max(1.0) as usize]
+        } else {
+            let lo = x.floor().max(1.0) as usize;
+            vec![lo, lo + 1]
+        }
+    };
+    let phases = match phase {
+        Some(p) => vec![p],
+        None => vec![DiagonalPhase::Rising, DiagonalPhase::Falling],
+    };
+    let right = std::f64::consts::FRAC_PI_2;
+    let mut best: Option<((f64, f64), DiagridChoice)> = None;
+    for &p in &phases {
+        for &cn in &candidates(n) {
+            for &cm in &candidates(m) {
+                let split = Pattern::diagrid_split_corners(p, cn, cm);
+                let wrong: f64 = (0..4)
+                    .map(|j| {
+                        let off = (angle[j] - right).abs();
+                        if split[j] != (angle[j] > right) && off > DIAGRID_CORNER_MARGIN {
+                            off
+                        } else {
+                            0.0
+                        }
+                    })
+                    .sum();
+                let dev =
+                    (cn as f64 - n.0).abs() / n.0.max(1.0) + (cm as f64 - m.0).abs() / m.0.max(1.0);
+                if best.is_none_or(|(b, _)| (wrong, dev) < b) {
+                    best = Some(((wrong, dev), (p, cn, cm)));
+                }
+            }
+        }
+    }
+    best.map_or((DiagonalPhase::Rising, 1, 1), |(_, c)| c)
 }
 
 /// The lengths of a node matrix's grid curves: its columns (the `n + 2` curves across the
@@ -272,5 +373,59 @@ fn counts(size: GridSize, pattern: Pattern, row_len: f64, col_len: f64) -> (usiz
             let m = (col_len / across - 1.0).max(1.0);
             (n, m)
         }
+    }
+}
+
+#[cfg(test)]
+mod diagrid_tests {
+    use super::*;
+
+    const DEG: f64 = std::f64::consts::PI / 180.0;
+
+    #[test]
+    fn acute_corners_stay_whole_and_obtuse_ones_split() {
+        let free = |x: f64| (x, false);
+        // Four 51° corners (the saddle): none split, so n, m odd and the phase falling.
+        let (p, n, m) = diagrid_choice([51.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!((p, n, m), (DiagonalPhase::Falling, 25, 9));
+        assert_eq!(Pattern::diagrid_split_corners(p, n, m), [false; 4]);
+        // Four 120° corners: every one split.
+        let (p, n, m) = diagrid_choice([120.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!(Pattern::diagrid_split_corners(p, n, m), [true; 4]);
+        // Obtuse at (0,0) and (0,n+1), acute at the far end: all four can be met.
+        let a = [110.0 * DEG, 110.0 * DEG, 70.0 * DEG, 70.0 * DEG];
+        let (p, n, m) = diagrid_choice(a, None, free(24.3), free(9.4));
+        assert_eq!(
+            Pattern::diagrid_split_corners(p, n, m),
+            [true, true, false, false]
+        );
+        // Near-right corners do not matter: the counts nearest the ideal win.
+        let (_, n, m) = diagrid_choice([88.0 * DEG; 4], None, free(24.3), free(9.4));
+        assert_eq!((n, m), (24, 9));
+    }
+
+    #[test]
+    fn given_counts_and_phase_are_kept() {
+        // Counts given: only the phase follows the corners (here either leaves two whole).
+        let (p, n, m) = diagrid_choice([51.0 * DEG; 4], None, (24.0, true), (9.0, true));
+        assert_eq!((n, m), (24, 9));
+        let whole = Pattern::diagrid_split_corners(p, n, m)
+            .iter()
+            .filter(|&&s| !s)
+            .count();
+        assert_eq!(whole, 2);
+        // A phase given: rising splits (0,0), and the parities of n + 1, m + 1 and n + m
+        // cannot all be odd, so one more corner is split: the nearest counts that do it.
+        let (p, n, m) = diagrid_choice(
+            [51.0 * DEG; 4],
+            Some(DiagonalPhase::Rising),
+            (24.3, false),
+            (9.4, false),
+        );
+        assert_eq!((p, n, m), (DiagonalPhase::Rising, 24, 9));
+        assert_eq!(
+            Pattern::diagrid_split_corners(p, n, m),
+            [true, false, false, true]
+        );
     }
 }
