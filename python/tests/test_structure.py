@@ -102,18 +102,62 @@ def test_pinned_column_reaches_the_euler_load():
 
 def test_shallow_two_bar_arch_snaps_through_at_its_closed_form():
     # von Mises truss: bars pinned at the supports and at the apex, half-span a, rise h
-    a, h = 5.0, 0.24  # h = 4 radii of gyration: the bars do not buckle before the snap
+    # (h = 4 radii of gyration: the bars do not buckle before the snap)
+    h = 0.24
+    f, closed = _two_bar_arch()
+    r = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=0,
+                         divisions=3)
+    assert r.peak_reached and r.stopped_by == "peak" and not r.lower_bound
+    assert abs(r.ultimate_load / closed - 1) < 0.01, (r.ultimate_load, closed)
+    # at the peak the apex has come down h (1 - 1/sqrt 3): short steps near the limit point
+    # find it, not one of the long steps either side
+    assert abs(r.ultimate_displacement / (h * (1 - 1 / math.sqrt(3))) - 1) < 0.03
+    # and the run went on down the descending branch, past the peak by `drop`
+    assert r.final_drop >= 0.05 and r.displacement[-1] > r.ultimate_displacement
+    assert r.load[-1] < r.ultimate_load
+
+
+def _two_bar_arch():
+    a, h = 5.0, 0.24
     f = st.Frame(nodes=[[-a, 0, 0], [0, 0, h], [a, 0, 0]], members=[[0, 1], [1, 2]],
                  supports={0: (1, 1, 1, 1, 0, 1), 2: (1, 1, 1, 1, 0, 1),
                            1: (0, 1, 0, 1, 0, 1)},
                  loads=[[0, 0, 0], [0, 0, -1.0], [0, 0, 0]], pinned={1})
+    return f, 2 * E * TUBE.area * h ** 3 / (3 * math.sqrt(3) * a ** 3)
+
+
+def test_a_run_stopped_before_the_limit_point_is_a_lower_bound():
+    f, closed = _two_bar_arch()
     r = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=0,
-                         divisions=3)
-    closed = 2 * E * TUBE.area * h ** 3 / (3 * math.sqrt(3) * a ** 3)
-    assert r.peak_reached and r.stopped_by == "peak"
-    assert abs(r.ultimate_load / closed - 1) < 0.02, (r.ultimate_load, closed)
-    # at the peak the apex has come down h (1 - 1/sqrt 3)
-    assert abs(r.ultimate_displacement / (h * (1 - 1 / math.sqrt(3))) - 1) < 0.1
+                         max_steps=4)
+    assert r.stopped_by == "max_steps" and r.lower_bound and not r.peak_reached
+    assert r.ultimate_load < 0.9 * closed and r.load[-1] == r.ultimate_load
+    table = st.Table([{"grid": "arch", "tube": "180x12", "ultimate": r.ultimate_load,
+                       "peak": r.peak_reached, "stopped_by": r.stopped_by}])
+    assert f"| >= {r.ultimate_load:.2f} |" in table.markdown()
+
+
+def _plastic_cantilever(L):
+    return st.Frame(nodes=[[0, 0, 0], [L, 0, 0]], members=[[0, 1]], supports={0: st.FIXED},
+                    loads=[[0, 0, 0], [0, 0, -1.0]])
+
+
+def test_plastic_hinge_of_a_cantilever_is_reached_and_an_early_stop_is_a_lower_bound():
+    # a tip load on a 4 m cantilever: first yield at W fy / L, collapse at the plastic
+    # moment Z fy / L, Z = (D^3 - d^3) / 6 for a tube (shape factor 1.31 for 180 x 12)
+    L, fy = 4.0, 235e3
+    f = _plastic_cantilever(L)
+    plastic = fy * (0.18 ** 3 - 0.156 ** 3) / 6 / L
+    r = st.ultimate_load(f, tube=TUBE, imperfection=0)
+    assert r.stopped_by == "plateau" and not r.lower_bound
+    assert abs(r.ultimate_load / plastic - 1) < 0.01, (r.ultimate_load, plastic)
+    assert abs(r.first_yield_load / (fy * TUBE.section_modulus / L) - 1) < 0.01
+    # perfectly plastic steel (no hardening at all) makes the hinge's fiber section
+    # singular: forceBeamColumn cannot go on, and without recoveries the run says so
+    epp = st.ultimate_load(f, tube=TUBE, imperfection=0, steel=st.Steel(hardening=0.0),
+                           recovery=())
+    assert epp.stopped_by == "no_convergence" and epp.lower_bound and not epp.peak_reached
+    assert epp.ultimate_load <= r.ultimate_load * 1.001 and not epp.recoveries
 
 
 @pytest.fixture(scope="module")

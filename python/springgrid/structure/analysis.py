@@ -105,9 +105,14 @@ class UltimateResult:
     - `first_yield_load` ("a" in Fig. 34: the first extreme fibre at yield, interpolated
       between steps; None if nothing yielded), `first_yield_displacement`;
     - `ultimate_load` ("b": the curve's maximum), `ultimate_displacement`;
-    - `peak_reached`: the load fell past the peak by `drop` ("peak") or levelled off
-      ("plateau"); else `stopped_by` says why the run ended: "max_displacement",
-      "max_steps" or "no_convergence" (the ultimate load is then the largest load carried);
+    - `stopped_by`, how the run ended: "peak" (the load fell `drop` below a maximum on the
+      converged path, at a larger displacement), "plateau" (it levelled off), or
+      "no_convergence", "reversed" (the load fell with the path running back),
+      "max_displacement", "max_steps": then the ultimate load is only the largest load
+      carried, a lower bound (`lower_bound` True, `peak_reached` False); `final_drop`: how
+      far (fraction of the maximum) the load had fallen at the last converged step;
+    - `recoveries`: each failed step that a recovery got through, as (step, integrator,
+      algorithm, step factor);
     - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
       wall-clock and `cpu_seconds` of this process (OpenSees runs in it, single-threaded)."""
 
@@ -128,6 +133,14 @@ class UltimateResult:
     load_unit: str = "kN/m2"
     name: str = ""
     model_size: dict = field(default_factory=dict)
+    recoveries: list = field(default_factory=list)
+    final_drop: float = 0.0
+
+    @property
+    def lower_bound(self):
+        """True when the run ended before a limit point: `ultimate_load` is then only the
+        largest load carried."""
+        return not self.peak_reached
 
     @property
     def label(self):
@@ -164,42 +177,75 @@ def imperfection_shape(frame, tube, steel=None):
     return shape
 
 
+# Tried in order when a step fails (OpenSees has gone back to the last converged state):
+# (integrator, algorithm, step factor). "same" keeps the integrator; "arc-length" switches to
+# OpenSees ArcLength for the rest of the run (it follows the path through a limit point and
+# a snap-back of the control node, which displacement control cannot).
+RECOVERY = (
+    ("arc-length", "Newton", 0.5),
+    ("arc-length", "NewtonLineSearch", 0.25),
+    ("arc-length", "KrylovNewton", 0.125),
+)
+
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
                   divisions=3, supports="hinged", support_nodes=None, plan_load=False,
                   imperfection_mode=None, control="displacement", first_step=None,
-                  max_step=None, max_steps=300, max_displacement=None, drop=0.15,
-                  plateau=0.005, fibers=(12, 2), integration_points=3, iterations=10,
-                  max_halvings=3,
-                  progress=None, name=""):
+                  max_step=None, max_steps=300, max_displacement=None, drop=0.05,
+                  plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
+                  integration_points=3, iterations=10, recovery=RECOVERY, element="force",
+                  test="NormDispIncr", progress=None, name=""):
     """Geometric (corotational) and material (fiber Steel01 tube) nonlinear analysis of
-    `grid` with an initial imperfection, to its ultimate load.
+    `grid` with an initial imperfection, to its ultimate load: the limit point of the
+    load-displacement curve, followed a little down the descending branch.
 
     - `imperfection`: amplitude in m (default span / 300, the span being the grid's larger
       plan extent), applied to the joints as the first vibration mode (`imperfection_shape`)
       or as the given `imperfection_mode` ((nodes, 3), largest translation 1); 0 for none;
     - `control`: "displacement" (displacement control of the node and direction that move most
       under a small first load step, with steps that grow when Newton converges fast and
-      shrink on failure) or "arc-length" (OpenSees ArcLength);
+      shrink when it is slow) or "arc-length" (OpenSees ArcLength) from the start;
+    - `recovery`: what is tried, in order, when a step fails ((integrator, algorithm, step
+      factor) tuples, default `RECOVERY`: arc length with Newton, NewtonLineSearch and
+      KrylovNewton at 1/2, 1/4, 1/8 of the step); the first that converges carries on (arc
+      length, once reached, is kept). If none does, the run ends with "no_convergence";
+    - `element`: "force" (forceBeamColumn, the default: exact for elastic members, a plastic
+      hinge within 0.1 % of Z fy) or "disp" (dispBeamColumn, displacement-based like the
+      paper's BEAM188: it overestimates a plastic hinge, +9 % on a cantilever in 3
+      elements, +6 % in 6);
     - `first_step`, `max_step`: the control displacement's first and largest step (m; default
-      span / 2000 and span / 200); the run ends when the load has dropped `drop` below its
-      peak, after `max_steps`, at `max_displacement` (default span / 10) or when no step
-      converges even at 1/64 of the first;
-    - `iterations`: Newton iterations per step before the step is retried at half its size,
-      `max_halvings` times in a row at most (each iteration of Sun Valley's 60,000-DOF model
-      costs about 3 s, so failed tries are kept short);
+      span / 2000 and span / 400); once the curve's slope is below `near_peak` of the
+      elastic one, steps are at most `first_step`, so the limit point is not stepped over;
+    - the run ends with "peak" when the load on the converged path has fallen `drop` below
+      its maximum at a larger displacement ("reversed" if the path ran back); "plateau"
+      when the load has stayed within `plateau` (a fraction of its maximum) of the maximum
+      over the last `plateau_length` of displacement (default 5 x `first_step`);
+      "max_displacement" at `max_displacement` (default span / 10); "max_steps";
+      "no_convergence" when no recovery converges. Only "peak" and "plateau" make
+      `ultimate_load` the capacity; otherwise it is the largest load carried, a lower bound
+      (`UltimateResult.lower_bound`);
+    - `iterations`: Newton iterations per try of a step (`test`: "NormDispIncr" to 1e-8 x
+      span, or "EnergyIncr"); each iteration of Sun Valley's 60,000-DOF model costs about
+      1 s of CPU, so failed tries are kept short;
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
     t0, c0 = time.perf_counter(), time.process_time()
     tube, steel = Tube.parse(tube), _steel(steel)
+    if control not in ("displacement", "arc-length"):
+        raise ValueError(f"control must be 'displacement' or 'arc-length', got {control!r}")
+    for kind, _, factor in recovery:
+        if kind not in ("same", "arc-length") or not factor > 0:
+            raise ValueError(f"recovery entries are ('same' | 'arc-length', algorithm, "
+                             f"factor > 0), got {(kind, factor)!r}")
     frame = as_frame(grid, supports=supports, support_nodes=support_nodes, plan_load=plan_load)
     if name:
         frame.name = name
     span = frame.span
     amp = span / 300.0 if imperfection is None else float(imperfection)
     first_step = span / 2000.0 if first_step is None else float(first_step)
-    max_step = span / 200.0 if max_step is None else float(max_step)
+    max_step = span / 400.0 if max_step is None else float(max_step)
     max_displacement = span / 10.0 if max_displacement is None else float(max_displacement)
+    plateau_length = 5 * first_step if plateau_length is None else float(plateau_length)
     report = _reporter(progress)
 
     if amp > 0:
@@ -215,13 +261,17 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                       load_unit=frame.load_unit, name=frame.name)
     o = osb.ops()
     built = osb.build(frame, tube, steel, nonlinear=True, divisions=divisions,
-                      fibers=fibers, integration_points=integration_points)
+                      fibers=fibers, integration_points=integration_points, element=element)
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
            f"{len(frame.supports)} supports")
-    osb.analysis_setup(osb.constraints_for(frame))
-    tol = 1e-8 * max(span, 1.0)
-    o.test("NormDispIncr", tol, iterations)
-    o.algorithm("Newton")
+    tol = 1e-8 * max(span, 1.0) if test == "NormDispIncr" else 1e-12 * max(span, 1.0)
+
+    def setup():
+        osb.analysis_setup(osb.constraints_for(frame))
+        o.test(test, tol, iterations)
+        o.algorithm("Newton")
+
+    setup()
     u_dead = np.zeros((built.node_count, 3))
     if self_weight:
         osb.add_self_weight(built)
@@ -232,9 +282,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         o.loadConst("-time", 0.0)
         u_dead = osb.displacements(built)
         o.wipeAnalysis()
-        osb.analysis_setup(osb.constraints_for(frame))
-        o.test("NormDispIncr", tol, iterations)
-        o.algorithm("Newton")
+        setup()
     osb.add_reference_load(frame)
 
     # a small elastic step to find the control node and direction
@@ -255,39 +303,48 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     fy = steel.fy_kpa
     yield_load = yield_disp = None
     last_sigma = 0.0
-    peak = 0.0
+    peak = peak_u = 0.0
     stopped = "max_steps"
     step = first_step
     steps = 0
+    recoveries = []
 
     def record():
         u = osb.displacements(built) - u_dead
         return float(np.abs(u[:, 2]).max()), float(o.getLoadFactor(1)), \
             float(abs(o.nodeDisp(node + 1, dof) - u_dead[node, dof - 1]))
 
-    def set_integrator(s):
-        if control == "arc-length":
+    state = {"mode": control, "algorithm": "Newton"}
+
+    def attempt(mode, algorithm, s):
+        if algorithm != state["algorithm"]:
+            o.algorithm(*algorithm.split())
+            state["algorithm"] = algorithm
+        if mode == "arc-length":
             o.integrator("ArcLength", s * arc_scale, 0.0)
         else:
             o.integrator("DisplacementControl", node + 1, dof, sign * s)
+        # the analysis object is kept: no renumbering per step
+        return o.analyze(1) == 0
 
-    if control not in ("displacement", "arc-length"):
-        raise ValueError(f"control must be 'displacement' or 'arc-length', got {control!r}")
     v0, l0, _ = record()
     curve_u.append(v0)
     curve_l.append(l0)
-    halvings = 0
+    slope0 = l0 / max(v0, 1e-300)  # the elastic stiffness (load per m) of the probe step
     while steps < max_steps:
-        set_integrator(step)  # the analysis object is kept: no renumbering per step
-        if o.analyze(1) != 0:
-            # OpenSees reverts to the last converged state; retry with half the step
-            halvings += 1
-            step /= 2
-            if halvings > max_halvings:
+        if not attempt(state["mode"], state["algorithm"], step):
+            for kind, algorithm, factor in recovery:
+                mode = state["mode"] if kind == "same" else kind
+                report(f"step {steps + 1} failed at {step:.3g} m: trying {mode} "
+                       f"{algorithm} at {step * factor:.3g} m")
+                if attempt(mode, algorithm, step * factor):
+                    recoveries.append((steps + 1, mode, algorithm, factor))
+                    state["mode"] = mode
+                    step *= factor
+                    break
+            else:
                 stopped = "no_convergence"
                 break
-            continue
-        halvings = 0
         steps += 1
         iters = o.testIter()
         v, lam, uc = record()
@@ -300,22 +357,31 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                 yield_load = curve_l[-2] + w * (lam - curve_l[-2])
                 yield_disp = curve_u[-2] + w * (v - curve_u[-2])
             last_sigma = sigma
-        peak = max(peak, lam)
+        if lam > peak:
+            peak, peak_u = lam, v
         report(f"step {steps}: load {lam:.4g} {frame.load_unit}, displacement {v:.4g} m"
-               f" ({iters} iterations)", step=steps, load=lam, displacement=v)
+               f" ({iters} iterations, {state['mode']} {state['algorithm']})",
+               step=steps, load=lam, displacement=v)
         if peak > 0 and lam < (1 - drop) * peak:
-            stopped = "peak"
+            # a peak only if the fall is ahead of the maximum: arc length can turn back
+            # down the rising branch, and that fall proves nothing
+            stopped = "peak" if v > peak_u else "reversed"
             break
         if uc >= max_displacement or v >= max_displacement:
             stopped = "max_displacement"
             break
-        if steps > 3 and lam > 0 and curve_l[-1] - curve_l[-4] < plateau * peak:
-            stopped = "plateau"  # a limit point: three steps gained less than `plateau`
+        if _plateau(curve_u, curve_l, plateau_length, plateau * peak):
+            stopped = "plateau"
             break
         if iters <= 3:
             step = min(step * 1.5, max_step)
         elif iters >= 6:
             step *= 0.6
+        # near the limit point (the curve's slope below `near_peak` of the first step's,
+        # still rising) steps no longer than the first, so the peak is not stepped over
+        rise, run = curve_l[-1] - curve_l[-2], curve_u[-1] - curve_u[-2]
+        if 0 <= rise and run > 0 and rise / run < near_peak * slope0:
+            step = min(step, first_step)
     curve_u, curve_l = np.array(curve_u), np.array(curve_l)
     k = int(np.argmax(curve_l))
     return UltimateResult(
@@ -326,7 +392,19 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         seconds=time.perf_counter() - t0, cpu_seconds=time.process_time() - c0,
         load_unit=frame.load_unit, name=frame.name,
         model_size={"nodes": built.node_count, "elements": len(built.elements),
-                    "members": len(frame.members), "frame_nodes": len(frame.nodes)})
+                    "members": len(frame.members), "frame_nodes": len(frame.nodes)},
+        recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0)
+
+
+def _plateau(u, load, length, band):
+    """True when the load has stayed within `band` of the peak (neither rising nor falling
+    more) over the last `length` of displacement: a limit reached as a flat top, a plastic
+    mechanism, rather than a peak with a descending branch."""
+    far = [j for j in range(len(u) - 1) if u[-1] - u[j] >= length]
+    if not far:
+        return False
+    seg = np.asarray(load[far[-1]:])
+    return seg.max() - seg.min() < band and seg.max() >= max(load) - band
 
 
 def _reporter(progress):

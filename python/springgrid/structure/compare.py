@@ -19,7 +19,8 @@ COLUMNS = [
 
 
 class Table:
-    """Rows of dicts (keys as COLUMNS), with `markdown()` and `csv()`."""
+    """Rows of dicts (keys as COLUMNS), with `markdown()` and `csv()`. In the markdown an
+    ultimate load that is only a lower bound (no peak or plateau reached) reads ">= b"."""
 
     def __init__(self, rows, results=None):
         self.rows = rows
@@ -33,6 +34,8 @@ class Table:
                 out.append("-")
             elif isinstance(v, bool):
                 out.append("yes" if v else "no")
+            elif key == "ultimate" and not row.get("peak"):
+                out.append(f">= {v:.2f}")  # the run stopped short of a limit point
             elif isinstance(v, float):
                 out.append(f"{v:.3f}" if key in ("utilisation",) else f"{v:.2f}")
             else:

@@ -81,7 +81,10 @@ class Tube:
 @dataclass(frozen=True)
 class Steel:
     """The paper's steel by default (section 9.2): E = 2.1e5 MPa, yield 235 MPa, elastic-
-    perfectly plastic (`hardening` is the post-yield stiffness ratio of OpenSees' Steel01);
+    plastic with `hardening` the post-yield stiffness ratio of OpenSees' Steel01 (default
+    1e-4, practically perfectly plastic: with 0 a fully plastic fiber section has no
+    stiffness, forceBeamColumn cannot invert its flexibility and the analysis stops at the
+    first plastic hinge; 1e-4 moves a cantilever's plastic collapse load by +0.07 %);
     78.5 kN/m3 for self-weight. `elastic=True` never yields (for checks against elastic
     closed forms)."""
 
@@ -89,7 +92,8 @@ class Steel:
     fy: float = 235.0  # MPa
     poisson: float = 0.3
     unit_weight: float = 78.5  # kN/m3
-    hardening: float = 0.0
+    hardening: float = 1e-4
+    model: str = "Steel01"  # or "Steel02": Giuffre-Menegotto-Pinto, a rounded yield knee
     elastic: bool = False
 
     @property

@@ -88,9 +88,10 @@ def layout(frame: Frame, divisions: int):
 
 
 def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=3,
-          offsets=None, fibers=(12, 2), integration_points=3, masses=False):
+          offsets=None, fibers=(12, 2), integration_points=3, masses=False, element="force"):
     """Build the model in the OpenSees interpreter (after `wipe`). `nonlinear`: corotational
-    geometry and fiber sections (else linear geometry and elastic sections); `offsets`: added
+    geometry and fiber sections (else linear geometry and elastic sections), in `element`
+    "force" (forceBeamColumn) or "disp" (dispBeamColumn) beam-columns; `offsets`: added
     to every node's coordinates (the imperfection, rows as `layout`'s); `masses`: lumped
     translational masses from the reference load and self-weight (for `eigen`)."""
     o = ops()
@@ -116,13 +117,21 @@ def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=
     if nonlinear:
         if steel.elastic:
             o.uniaxialMaterial("Elastic", 1, E)
-        else:
+        elif steel.model == "Steel02":
+            o.uniaxialMaterial("Steel02", 1, steel.fy_kpa, E, steel.hardening, 20.0, 0.925,
+                               0.15)
+        elif steel.model == "Steel01":
             o.uniaxialMaterial("Steel01", 1, steel.fy_kpa, E, steel.hardening)
+        else:
+            raise ValueError(f"Steel.model must be 'Steel01' or 'Steel02', got {steel.model!r}")
         o.section("Fiber", 1, "-GJ", G * J)
         o.patch("circ", 1, int(fibers[0]), int(fibers[1]), 0.0, 0.0, tube.inner_radius,
                 tube.outer_radius, 0.0, 360.0)
         o.beamIntegration("Lobatto", 1, 1, int(integration_points))
 
+    if element not in ("force", "disp"):
+        raise ValueError(f"element must be 'force' or 'disp', got {element!r}")
+    beam = "forceBeamColumn" if element == "force" else "dispBeamColumn"
     elements = []
     member_of = []
     weight = np.zeros(len(coords))
@@ -134,7 +143,7 @@ def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=
         for i, j in zip(chain[:-1], chain[1:]):
             tag += 1
             if nonlinear:
-                o.element("forceBeamColumn", tag, i + 1, j + 1, transf, 1)
+                o.element(beam, tag, i + 1, j + 1, transf, 1)
             else:
                 o.element("elasticBeamColumn", tag, i + 1, j + 1, A, E, G, J, I, I, transf)
             elements.append(tag)

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 def plot_curves(results, path, *, title=None, reference=None):
     """Draw each UltimateResult's load-displacement curve with its first-yield point "a" and
-    ultimate point "b", and save to `path` (.png or .svg by the suffix). `reference`: optional
+    ultimate point "b" (the legend says how the run ended, and ">=" for a lower bound), and
+    save to `path` (.png or .svg by the suffix). `reference`: optional
     {label: load} drawn as dashed horizontal lines (the paper's capacities, say). Returns the
     path."""
     import matplotlib
@@ -15,8 +16,11 @@ def plot_curves(results, path, *, title=None, reference=None):
 
     fig, ax = plt.subplots(figsize=(7.0, 4.8), dpi=120)
     for r in results:
+        bound = ">= " if getattr(r, "lower_bound", False) else ""
+        ended = r.stopped_by.replace("_", " ")
         (line,) = ax.plot(r.displacement, r.load, marker=".", markersize=3, linewidth=1.4,
-                          label=f"{r.label}: ultimate {r.ultimate_load:.2f} {r.load_unit}")
+                          label=f"{r.label}: ultimate {bound}{r.ultimate_load:.2f} "
+                                f"{r.load_unit} ({ended})")
         c = line.get_color()
         if r.first_yield_load is not None:
             ax.plot([r.first_yield_displacement], [r.first_yield_load], "o", color=c,
