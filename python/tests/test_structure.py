@@ -152,10 +152,11 @@ def test_plastic_hinge_of_a_cantilever_is_reached_and_an_early_stop_is_a_lower_b
     assert r.stopped_by == "plateau" and not r.lower_bound
     assert abs(r.ultimate_load / plastic - 1) < 0.01, (r.ultimate_load, plastic)
     assert abs(r.first_yield_load / (fy * TUBE.section_modulus / L) - 1) < 0.01
-    # perfectly plastic steel (no hardening at all) makes the hinge's fiber section
-    # singular: forceBeamColumn cannot go on, and without recoveries the run says so
-    epp = st.ultimate_load(f, tube=TUBE, imperfection=0, steel=st.Steel(hardening=0.0),
-                           recovery=())
+    # bilinear perfectly plastic steel (Steel01, no hardening at all) makes the hinge's
+    # fiber section singular: forceBeamColumn cannot go on, and without recoveries the run
+    # says so
+    epp = st.ultimate_load(f, tube=TUBE, imperfection=0, recovery=(),
+                           steel=st.Steel(hardening=0.0, model="Steel01"))
     assert epp.stopped_by == "no_convergence" and epp.lower_bound and not epp.peak_reached
     assert epp.ultimate_load <= r.ultimate_load * 1.001 and not epp.recoveries
 

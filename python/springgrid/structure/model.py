@@ -84,8 +84,11 @@ class Steel:
     plastic with `hardening` the post-yield stiffness ratio of OpenSees' Steel01 (default
     1e-4, practically perfectly plastic: with 0 a fully plastic fiber section has no
     stiffness, forceBeamColumn cannot invert its flexibility and the analysis stops at the
-    first plastic hinge; 1e-4 moves a cantilever's plastic collapse load by +0.07 %);
-    78.5 kN/m3 for self-weight. `elastic=True` never yields (for checks against elastic
+    first plastic hinge; 1e-4 moves a cantilever's plastic collapse load by +0.07 %).
+    `model`: "Steel02" (default: Giuffre-Menegotto-Pinto with R0 = 20, the same bilinear
+    steel with a rounded knee; with Steel01's sharp knee Newton stalls on the Sun Valley,
+    219 x 12 at 5.4 kN/m2, its displacement norm stuck at 5.8e-4 from 10 to 30 iterations)
+    or "Steel01" (OpenSees' bilinear steel). 78.5 kN/m3 for self-weight. `elastic=True` never yields (for checks against elastic
     closed forms)."""
 
     E: float = 2.1e5  # MPa
@@ -93,7 +96,7 @@ class Steel:
     poisson: float = 0.3
     unit_weight: float = 78.5  # kN/m3
     hardening: float = 1e-4
-    model: str = "Steel01"  # or "Steel02": Giuffre-Menegotto-Pinto, a rounded yield knee
+    model: str = "Steel02"
     elastic: bool = False
 
     @property
