@@ -3,9 +3,10 @@ loads, masses. One model lives in the OpenSees interpreter at a time (`ops.wipe(
 
 Tags: the frame's node i is OpenSees node i + 1; member interior nodes and pinned-joint end
 nodes follow. Element sections: an elastic tube (`elasticBeamColumn`) for linear analysis, a
-fiber tube (`patch circ` of Steel01, torsion elastic through -GJ) in force-based
-beam-columns with Gauss-Lobatto integration for nonlinear analysis, so the end sections are
-integration points and first yield can be read from the element end forces.
+fiber tube (`patch circ` of Steel02 or Steel01 as `Steel.model` says, torsion elastic through
+-GJ) in force-based (or, on request, displacement-based) beam-columns with Gauss-Lobatto
+integration for nonlinear analysis, so the end sections are integration points and first
+yield can be read from the element end forces.
 """
 
 from __future__ import annotations
