@@ -142,7 +142,7 @@ def _plastic_cantilever(L):
                     loads=[[0, 0, 0], [0, 0, -1.0]])
 
 
-def test_plastic_hinge_of_a_cantilever_is_reached_and_an_early_stop_is_a_lower_bound():
+def test_plastic_hinge_of_a_cantilever_is_reached_and_a_stop_short_of_it_is_a_lower_bound():
     # a tip load on a 4 m cantilever: first yield at W fy / L, collapse at the plastic
     # moment Z fy / L, Z = (D^3 - d^3) / 6 for a tube (shape factor 1.31 for 180 x 12)
     L, fy = 4.0, 235e3
@@ -159,6 +159,12 @@ def test_plastic_hinge_of_a_cantilever_is_reached_and_an_early_stop_is_a_lower_b
                            steel=st.Steel(hardening=0.0, model="Steel01"))
     assert epp.stopped_by == "no_convergence" and epp.lower_bound and not epp.peak_reached
     assert epp.ultimate_load <= r.ultimate_load * 1.001 and not epp.recoveries
+    # with the recoveries, arc length takes the failed step and the run reaches the plateau
+    rec = st.ultimate_load(f, tube=TUBE, imperfection=0,
+                           steel=st.Steel(hardening=0.0, model="Steel01"))
+    assert rec.recoveries and rec.recoveries[0][1] == "arc-length"
+    assert rec.stopped_by == "plateau" and not rec.lower_bound
+    assert abs(rec.ultimate_load / plastic - 1) < 0.01, (rec.ultimate_load, plastic)
 
 
 @pytest.fixture(scope="module")
