@@ -202,8 +202,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       plan extent), applied to the joints as the first vibration mode (`imperfection_shape`)
       or as the given `imperfection_mode` ((nodes, 3), largest translation 1); 0 for none;
     - `control`: "displacement" (displacement control of the node and direction that move most
-      under a small first load step, with steps that grow when Newton converges fast and
-      shrink when it is slow) or "arc-length" (OpenSees ArcLength) from the start;
+      under a small first load step, with steps that grow by 1.5 when Newton converges in 5
+      iterations or fewer and shrink by 0.6 when it takes 8 or more) or "arc-length" (OpenSees ArcLength) from the start;
     - `recovery`: what is tried, in order, when a step fails ((integrator, algorithm, step
       factor) tuples, default `RECOVERY`: arc length with Newton, NewtonLineSearch and
       KrylovNewton at 1/2, 1/4, 1/8 of the step); the first that converges carries on (arc
@@ -373,9 +373,10 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         if _plateau(curve_u, curve_l, plateau_length, plateau * peak):
             stopped = "plateau"
             break
-        if iters <= 3:
+        # 4-5 Newton iterations are usual once the steel yields: grow unless it took more
+        if iters <= 5:
             step = min(step * 1.5, max_step)
-        elif iters >= 6:
+        elif iters >= 8:
             step *= 0.6
         # near the limit point (the curve's slope below `near_peak` of the first step's,
         # still rising) steps no longer than the first, so the peak is not stepped over
