@@ -42,77 +42,99 @@ const MIN_COARSE_NODES: usize = 24;
 /// A matrix direction with fewer indices is not coarsened (a ring's columns: twice that).
 const MIN_AXIS: u32 = 5;
 
-/// One direction of a level's matrix: its index count, whether it wraps, whether it is
-/// coarsened.
-#[derive(Clone, Copy)]
+/// One direction of a level's matrix: its index count, whether it wraps, and the fine
+/// indices the next coarser level keeps.
+#[derive(Clone)]
 struct Axis {
     n: u32,
     periodic: bool,
     coarsen: bool,
+    /// The kept fine indices, ascending.
+    keep: Vec<u32>,
+    /// Per fine index, its coarse index, or `u32::MAX` when not kept.
+    coarse: Vec<u32>,
 }
 
 impl Axis {
-    fn new(n: u32, periodic: bool) -> Self {
+    /// The axis of `n` indices that keeps every index in `forced` (the rows or columns of
+    /// point-held nodes: a coarse level without them lets the boundary slide past a corner
+    /// or a merged side's vertex) and every second index between them. A span between two
+    /// forced indices is taken in steps of two, the last one of three when the span is odd:
+    /// a coarse cell of half the size would hold compressed springs, which buckle.
+    fn new(n: u32, periodic: bool, forced: &[u32]) -> Self {
         let coarsen = if periodic {
             n >= 2 * MIN_AXIS
         } else {
             n >= MIN_AXIS
         };
+        let keep: Vec<u32> = if !coarsen {
+            (0..n).collect()
+        } else {
+            let mut f: Vec<u32> = forced.iter().copied().filter(|&i| i < n).collect();
+            if periodic {
+                f.push(0);
+            } else {
+                f.extend([0, n - 1]);
+            }
+            f.sort_unstable();
+            f.dedup();
+            let mut keep = Vec::new();
+            for (k, &lo) in f.iter().enumerate() {
+                // The next forced index (a ring: the first again, one period on).
+                let hi = match f.get(k + 1) {
+                    Some(&hi) => hi,
+                    None if periodic => f[0] + n,
+                    None => {
+                        keep.push(lo);
+                        break;
+                    }
+                };
+                let mut i = lo;
+                while hi - i >= 4 {
+                    keep.push(i);
+                    i += 2;
+                }
+                keep.push(i);
+            }
+            keep
+        };
+        let mut coarse = vec![u32::MAX; n as usize];
+        for (k, &i) in keep.iter().enumerate() {
+            coarse[i as usize] = k as u32;
+        }
         Self {
             n,
             periodic,
             coarsen,
+            keep,
+            coarse,
         }
     }
 
-    /// The last kept index before the end (open: the last index; a ring: index 0 again).
-    /// An odd span at the end is taken as three indices rather than one: a coarse cell of
-    /// half the size would hold compressed springs, which buckle.
-    fn last_even(self) -> u32 {
-        // Largest even index whose span to the end is 2 or 3 (open), or to index n (ring).
-        let end = if self.periodic { self.n } else { self.n - 1 };
-        if end % 2 == 0 { end - 2 } else { end - 3 }
+    /// The coarse index of fine index `i`, when it is kept.
+    fn kept(&self, i: u32) -> Option<u32> {
+        let k = self.coarse[i as usize];
+        (k != u32::MAX).then_some(k)
     }
 
-    /// The coarse index of fine index `i`, when it is kept: the even ones up to
-    /// [`Axis::last_even`], and the last of an open direction.
-    fn kept(self, i: u32) -> Option<u32> {
-        if !self.coarsen {
-            Some(i)
-        } else if i % 2 == 0 && i <= self.last_even() {
-            Some(i / 2)
-        } else if !self.periodic && i + 1 == self.n {
-            Some(self.last_even() / 2 + 1)
-        } else {
-            None
-        }
-    }
-
-    fn coarse_n(self) -> u32 {
-        match (self.coarsen, self.periodic) {
-            (false, _) => self.n,
-            (true, true) => self.last_even() / 2 + 1,
-            (true, false) => self.last_even() / 2 + 2,
-        }
+    fn coarse_n(&self) -> u32 {
+        self.keep.len() as u32
     }
 
     /// The coarse indices fine index `i` is interpolated from, with their weights (linear
     /// in the index).
-    fn parents(self, i: u32) -> [(u32, f64); 2] {
+    fn parents(&self, i: u32) -> [(u32, f64); 2] {
         if let Some(k) = self.kept(i) {
             return [(k, 1.0), (k, 0.0)];
         }
-        let last = self.last_even();
-        let (lo, hi) = if i < last {
-            (i - 1, i + 1)
-        } else if self.periodic {
-            (last, self.n)
-        } else {
-            (last, self.n - 1)
+        // The kept indices either side (a ring: past the last kept, the first again).
+        let after = self.keep.partition_point(|&k| k < i);
+        let (lo, a) = (self.keep[after - 1], after as u32 - 1);
+        let (hi, b) = match self.keep.get(after) {
+            Some(&hi) => (hi, after as u32),
+            None => (self.keep[0] + self.n, 0),
         };
         let t = f64::from(i - lo) / f64::from(hi - lo);
-        let a = self.kept(lo).unwrap_or(0);
-        let b = self.kept(hi % self.n).unwrap_or(0);
         [(a, 1.0 - t), (b, t)]
     }
 }
@@ -180,8 +202,16 @@ impl Hierarchy {
 
 /// The next coarser level of a level with coordinates `coords` and constraints `fine`.
 fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
-    let ra = Axis::new(coords.rows, false);
-    let ca = Axis::new(coords.cols, coords.periodic);
+    // The rows and columns of point-held nodes stay in the coarse matrix.
+    let (mut pr, mut pc): (Vec<u32>, Vec<u32>) = fine
+        .points
+        .iter()
+        .map(|p| coords.node[p.node as usize])
+        .unzip();
+    pr.sort_unstable();
+    pc.sort_unstable();
+    let ra = Axis::new(coords.rows, false, &pr);
+    let ca = Axis::new(coords.cols, coords.periodic, &pc);
     if !ra.coarsen && !ca.coarsen {
         return None;
     }
@@ -539,12 +569,12 @@ mod tests {
     #[test]
     fn odd_ends_are_taken_as_spans_of_three() {
         // Open, 7 indices: 0 2 4 6 kept.
-        let a = Axis::new(7, false);
+        let a = Axis::new(7, false, &[]);
         let kept: Vec<Option<u32>> = (0..7).map(|i| a.kept(i)).collect();
         assert_eq!(kept, [Some(0), None, Some(1), None, Some(2), None, Some(3)]);
         assert_eq!(a.coarse_n(), 4);
         // Open, 6 indices: 0 2 5 kept, 3 and 4 at a third and two thirds of the last span.
-        let a = Axis::new(6, false);
+        let a = Axis::new(6, false, &[]);
         assert_eq!(a.coarse_n(), 3);
         assert_eq!(a.kept(5), Some(2));
         assert_eq!(a.kept(4), None);
@@ -552,13 +582,13 @@ mod tests {
         assert_eq!((p, q), (1, 2));
         assert!((w - 2.0 / 3.0).abs() < 1e-15 && (v - 1.0 / 3.0).abs() < 1e-15);
         // A ring of 11: 0 2 4 6 8 kept, 9 and 10 between 8 and 0 again.
-        let a = Axis::new(11, true);
+        let a = Axis::new(11, true, &[]);
         assert_eq!(a.coarse_n(), 5);
         let [(p, w), (q, v)] = a.parents(10);
         assert_eq!((p, q), (4, 0));
         assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
         // Too short to coarsen: identity.
-        assert_eq!(Axis::new(4, false).coarse_n(), 4);
+        assert_eq!(Axis::new(4, false, &[]).coarse_n(), 4);
     }
 
     /// A 17 x 17 quad matrix on the plane z = 0 with a spacing of 1, interior nodes displaced
