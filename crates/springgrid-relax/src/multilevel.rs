@@ -142,6 +142,8 @@ impl Axis {
 /// The matrix coordinates of one level's nodes.
 struct Coords {
     node: Vec<(u32, u32)>,
+    /// The level's cells (node indices), for which unit squares of the matrix they cover.
+    cells: Vec<Cell>,
     rows: u32,
     cols: u32,
     periodic: bool,
@@ -179,6 +181,7 @@ impl Hierarchy {
             periodic_cols.unwrap_or_else(|| node.iter().map(|&(_, c)| c + 1).max().unwrap_or(0));
         let mut coords = Coords {
             node: node.clone(),
+            cells: model.net.cells.clone(),
             rows,
             cols,
             periodic: periodic_cols.is_some(),
@@ -197,6 +200,103 @@ impl Hierarchy {
     #[cfg(test)]
     pub(crate) fn depth(&self) -> usize {
         self.levels.len()
+    }
+}
+
+/// Which unit squares of a level's matrix its cells cover (a square counts as covered when
+/// its centre lies in or on a cell, in matrix coordinates).
+struct Coverage {
+    rows: u32,
+    cols: u32,
+    periodic: bool,
+    square: Vec<bool>,
+}
+
+/// Twice the signed area of `a b c` in matrix coordinates `(row, column)`.
+fn cross(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+}
+
+/// Whether `p` lies in the convex polygon `poly` (either orientation): strictly inside, or
+/// `on_edge` also on its boundary.
+fn inside(poly: &[(f64, f64)], p: (f64, f64), on_edge: bool) -> bool {
+    let eps = 1e-9;
+    let s: Vec<f64> = (0..poly.len())
+        .map(|k| cross(poly[k], poly[(k + 1) % poly.len()], p))
+        .collect();
+    let lim = if on_edge { -eps } else { eps };
+    s.iter().all(|&x| x >= lim) || s.iter().all(|&x| -x >= lim)
+}
+
+impl Coverage {
+    fn new(coords: &Coords) -> Self {
+        let (rows, cols) = (coords.rows, coords.cols);
+        let mut square = vec![false; (rows * cols) as usize];
+        for cell in &coords.cells {
+            let mut poly: Vec<(f64, f64)> = cell
+                .nodes()
+                .iter()
+                .map(|&v| {
+                    let (r, c) = coords.node[v as usize];
+                    (f64::from(r), f64::from(c))
+                })
+                .collect();
+            if coords.periodic {
+                // A cell across the seam: its low columns one period on.
+                let (lo, hi) = poly
+                    .iter()
+                    .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+                if hi - lo > f64::from(cols) / 2.0 {
+                    poly.iter_mut()
+                        .filter(|p| p.1 < f64::from(cols) / 2.0)
+                        .for_each(|p| p.1 += f64::from(cols));
+                }
+            }
+            let (r_lo, r_hi, c_lo, c_hi) = poly.iter().fold(
+                (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+                |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+            );
+            for r in r_lo as u32..r_hi as u32 {
+                for c in c_lo as u32..c_hi as u32 {
+                    let centre = (f64::from(r) + 0.5, f64::from(c) + 0.5);
+                    if r < rows && inside(&poly, centre, true) {
+                        square[(r * cols + c % cols) as usize] = true;
+                    }
+                }
+            }
+        }
+        Self {
+            rows,
+            cols,
+            periodic: coords.periodic,
+            square,
+        }
+    }
+
+    fn at(&self, r: u32, c: u32) -> bool {
+        let c = if self.periodic { c % self.cols } else { c };
+        r < self.rows && c < self.cols && self.square[(r * self.cols + c) as usize]
+    }
+
+    /// Whether every unit square of rows `r0..r1` and columns `c0..c1` is covered.
+    fn covers_rect(&self, r0: u32, r1: u32, c0: u32, c1: u32) -> bool {
+        (r0..r1).all(|r| (c0..c1).all(|c| self.at(r, c)))
+    }
+
+    /// Whether every unit square whose centre lies strictly inside the triangle `t` (matrix
+    /// corners) is covered.
+    fn covers(&self, t: [(u32, u32); 3]) -> bool {
+        let poly = t.map(|(r, c)| (f64::from(r), f64::from(c)));
+        let r0 = t.iter().map(|p| p.0).min().unwrap_or(0);
+        let r1 = t.iter().map(|p| p.0).max().unwrap_or(0);
+        let c0 = t.iter().map(|p| p.1).min().unwrap_or(0);
+        let c1 = t.iter().map(|p| p.1).max().unwrap_or(0);
+        (r0..r1).all(|r| {
+            (c0..c1).all(|c| {
+                let centre = (f64::from(r) + 0.5, f64::from(c) + 0.5);
+                !inside(&poly, centre, false) || self.at(r, c)
+            })
+        })
     }
 }
 
@@ -238,16 +338,39 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     }
     let at = |a: u32, b: u32| slot[slot_of(a, b)];
     // The coarse matrix's cells: quads, or triangles where a corner is missing.
+    // A coarse cell only where the finer cells cover it: across a trimmed notch or hole a
+    // coarse spring would join nodes the finer net does not, and pull them over the trim.
+    let covered = Coverage::new(coords);
     let mut cells = Vec::new();
     let cell_cols = if ca.periodic { cc } else { cc - 1 };
     for a in 0..cr - 1 {
         for b in 0..cell_cols {
             let b1 = (b + 1) % cc;
             let q = [at(a, b), at(a, b1), at(a + 1, b1), at(a + 1, b)];
-            let present: Vec<u32> = q.iter().copied().filter(|&v| v != u32::MAX).collect();
+            // The corners in the finer matrix (a ring's last column unwrapped).
+            let (r0, r1) = (ra.keep[a as usize], ra.keep[a as usize + 1]);
+            let c0 = ca.keep[b as usize];
+            let c1 = ca.keep.get(b as usize + 1).copied().unwrap_or(ca.n);
+            let corner = [(r0, c0), (r0, c1), (r1, c1), (r1, c0)];
+            let present: Vec<usize> = (0..4).filter(|&k| q[k] != u32::MAX).collect();
+            let tri = |k: [usize; 3]| {
+                covered
+                    .covers(k.map(|i| corner[i]))
+                    .then_some(Cell::Tri(k.map(|i| q[i])))
+            };
             match present.len() {
-                4 => cells.push(Cell::Quad(q)),
-                3 => cells.push(Cell::Tri([present[0], present[1], present[2]])),
+                4 if covered.covers_rect(r0, r1, c0, c1) => cells.push(Cell::Quad(q)),
+                4 => {
+                    let mut halves: Vec<Cell> = [[0, 1, 2], [0, 2, 3]]
+                        .into_iter()
+                        .filter_map(tri)
+                        .collect();
+                    if halves.is_empty() {
+                        halves = [[0, 1, 3], [1, 2, 3]].into_iter().filter_map(tri).collect();
+                    }
+                    cells.extend(halves);
+                }
+                3 => cells.extend(tri([present[0], present[1], present[2]])),
                 _ => {}
             }
         }
@@ -331,6 +454,7 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     };
     let next = Coords {
         node,
+        cells: level.net.cells.clone(),
         rows: cr,
         cols: cc,
         periodic: ca.periodic,
@@ -496,7 +620,9 @@ pub(crate) fn run(
     if residual < options.tolerance {
         return Ok(Outcome::Stopped(0, residual, true, false));
     }
-    let mut best = (residual, st.x.clone());
+    // The best state met, with its warm-start hints: a curve's projection searches near its
+    // hint, and the hints of a diverged state would pull the restored nodes to far arcs.
+    let mut best = (residual, st.x.clone(), st.hints.clone());
     let mut coarse = Coarse {
         models: h
             .levels
@@ -525,9 +651,13 @@ pub(crate) fn run(
         if it > 0 {
             smooth(model, st, None, PRE_SWEEPS);
             residual = self::residual(model, st, None);
+            if std::env::var("SG_ML_TRACE").is_ok() {
+                eprintln!("cycle {it} residual {residual:.3e} n {}", st.x.len());
+            }
             if !progress(it, residual) {
                 if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
                     st.x.copy_from_slice(&best.1);
+                    st.hints.clone_from(&best.2);
                 }
                 return Ok(Outcome::Stopped(it, residual, false, true));
             }
@@ -537,6 +667,7 @@ pub(crate) fn run(
             if residual < best.0 {
                 best.0 = residual;
                 best.1.copy_from_slice(&st.x);
+                best.2.clone_from(&st.hints);
             }
             let diverging = !residual.is_finite() || residual > GROWTH * best.0;
             if it == options.max_iterations && !diverging {
@@ -544,6 +675,7 @@ pub(crate) fn run(
             }
             if diverging || it >= MAX_CYCLES {
                 st.x.copy_from_slice(&best.1);
+                st.hints.clone_from(&best.2);
                 return Err(it);
             }
         } else {
