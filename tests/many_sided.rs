@@ -49,3 +49,27 @@ fn a_grouping_that_is_not_four_sides_is_refused() {
     };
     assert!(e.to_string().contains("adding up to 7"), "{e}");
 }
+
+#[test]
+fn multilevel_keeps_merged_vertices_in_its_coarse_levels() {
+    // Regression: the coarse levels dropped the point constraint of a merged side's vertex
+    // at an odd matrix index, the boundary slid past the 153° kink and seven-sided M3 folded
+    // (min q 0.327 against Verlet's 0.370).
+    let ex = Example::SevenSided;
+    let mesh = ex.default_mesh();
+    let verlet = ex.grid_options().with_pattern(springgrid::Pattern::M3);
+    let mut multilevel = verlet;
+    multilevel.node_adjustment.solver = springgrid::relaxation::Solver::Multilevel;
+    multilevel.relaxation.solver = springgrid::relaxation::Solver::Multilevel;
+    let m = generate(&mesh, &multilevel).unwrap();
+    let v = generate(&mesh, &verlet).unwrap();
+    invariants::check(&mesh, &m);
+    let folded = m
+        .warnings
+        .iter()
+        .any(|w| w.kind == springgrid::WarningKind::FoldedCells);
+    assert!(!folded, "{:?}", m.warnings);
+    assert!(m.relaxation.converged && m.relaxation.time_step == 0.0, "{:?}", m.relaxation);
+    let (mm, mv) = (m.quality.q_min.unwrap(), v.quality.q_min.unwrap());
+    assert!(mm > mv - 0.02, "min q {mm} against Verlet's {mv}");
+}

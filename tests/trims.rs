@@ -219,3 +219,37 @@ fn bad_trims_are_refused_with_their_reason() {
     .to_string();
     assert!(e.contains("removed"), "{e}");
 }
+
+/// `Solver::Multilevel` on both stages against the paper's Verlet on the same example.
+fn multilevel_against_verlet(ex: Example, pattern: Pattern) -> (GridResult, GridResult) {
+    let mesh = ex.default_mesh();
+    let inputs = ex.grid_inputs();
+    let verlet = ex.grid_options().with_pattern(pattern);
+    let mut multilevel = verlet;
+    multilevel.node_adjustment.solver = springgrid::relaxation::Solver::Multilevel;
+    multilevel.relaxation.solver = springgrid::relaxation::Solver::Multilevel;
+    let run = |o: &GridOptions| generate_with(&mesh, &inputs, o, &mut |_, _, _| true).unwrap();
+    let m = run(&multilevel);
+    invariants::check(&mesh, &m);
+    (m, run(&verlet))
+}
+
+#[test]
+fn multilevel_does_not_fold_trimmed_triangle_grids() {
+    // Regression: a multilevel run that diverged on a trimmed grid handed Verlet its best
+    // positions but the diverged state's curve hints, and the trim nodes were projected onto
+    // far parts of their trims (patch-outline M3 mean q 0.924 with folded cells, trimmed Sun
+    // Valley M3 min q 0.021).
+    for ex in [Example::PatchOutline, Example::SunValleyTrimmed] {
+        let (m, v) = multilevel_against_verlet(ex, Pattern::M3);
+        let kinds: Vec<_> = m.warnings.iter().map(|w| w.kind).collect();
+        assert!(
+            !kinds.contains(&springgrid::WarningKind::FoldedCells),
+            "{}: {kinds:?}",
+            ex.name()
+        );
+        let (qm, qv) = (m.quality.q_mean.unwrap(), v.quality.q_mean.unwrap());
+        let (mm, mv) = (m.quality.q_min.unwrap(), v.quality.q_min.unwrap());
+        assert!(qm > qv - 0.002 && mm > mv - 0.02, "{}: {qm} {mm} against Verlet's {qv} {mv}", ex.name());
+    }
+}

@@ -57,8 +57,8 @@ struct Axis {
 
 impl Axis {
     /// The axis of `n` indices that keeps every index in `forced` (the rows or columns of
-    /// point-held nodes: a coarse level without them lets the boundary slide past a corner
-    /// or a merged side's vertex) and every second index between them. A span between two
+    /// point-held boundary nodes: a coarse level without them lets the boundary slide past a
+    /// merged side's vertex) and every second index between them. A span between two
     /// forced indices is taken in steps of two, the last one of three when the span is odd:
     /// a coarse cell of half the size would hold compressed springs, which buckle.
     fn new(n: u32, periodic: bool, forced: &[u32]) -> Self {
@@ -302,10 +302,12 @@ impl Coverage {
 
 /// The next coarser level of a level with coordinates `coords` and constraints `fine`.
 fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
-    // The rows and columns of point-held nodes stay in the coarse matrix.
+    // The rows and columns of point-held boundary nodes (corners, merged sides' vertices)
+    // stay in the coarse matrix: without them its boundary slides past the point.
     let (mut pr, mut pc): (Vec<u32>, Vec<u32>) = fine
         .points
         .iter()
+        .filter(|p| fine.node_curve[p.node as usize].is_some())
         .map(|p| coords.node[p.node as usize])
         .unzip();
     pr.sort_unstable();
@@ -651,9 +653,6 @@ pub(crate) fn run(
         if it > 0 {
             smooth(model, st, None, PRE_SWEEPS);
             residual = self::residual(model, st, None);
-            if std::env::var("SG_ML_TRACE").is_ok() {
-                eprintln!("cycle {it} residual {residual:.3e} n {}", st.x.len());
-            }
             if !progress(it, residual) {
                 if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
                     st.x.copy_from_slice(&best.1);
@@ -719,6 +718,18 @@ mod tests {
         let [(p, w), (q, v)] = a.parents(10);
         assert_eq!((p, q), (4, 0));
         assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
+        // A forced index (a point-held node's row) is kept, the spans either side in twos
+        // and threes: 13 indices forced at 5 keep 0 2 5 7 9 12.
+        let a = Axis::new(13, false, &[5]);
+        let kept: Vec<u32> = (0..13).filter(|&i| a.kept(i).is_some()).collect();
+        assert_eq!(kept, [0, 2, 5, 7, 9, 12]);
+        let [(p, w), (q, v)] = a.parents(4);
+        assert_eq!((p, q), (1, 2));
+        assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
+        // Adjacent forced indices make a span of one.
+        let a = Axis::new(11, true, &[3, 4]);
+        let kept: Vec<u32> = (0..11).filter(|&i| a.kept(i).is_some()).collect();
+        assert_eq!(kept, [0, 3, 4, 6, 8]);
         // Too short to coarsen: identity.
         assert_eq!(Axis::new(4, false, &[]).coarse_n(), 4);
     }
