@@ -61,15 +61,19 @@ fn multilevel_keeps_merged_vertices_in_its_coarse_levels() {
     let mut multilevel = verlet;
     multilevel.node_adjustment.solver = springgrid::relaxation::Solver::Multilevel;
     multilevel.relaxation.solver = springgrid::relaxation::Solver::Multilevel;
-    let m = generate(&mesh, &multilevel).unwrap();
-    let v = generate(&mesh, &verlet).unwrap();
+    let m = generate(&mesh, &multilevel, &mut |_, _, _| true).unwrap();
+    let v = generate(&mesh, &verlet, &mut |_, _, _| true).unwrap();
     invariants::check(&mesh, &m);
     let folded = m
         .warnings
         .iter()
         .any(|w| w.kind == springgrid::WarningKind::FoldedCells);
     assert!(!folded, "{:?}", m.warnings);
-    assert!(m.relaxation.converged && m.relaxation.time_step == 0.0, "{:?}", m.relaxation);
+    assert!(
+        m.relaxation.converged && m.relaxation.time_step == 0.0,
+        "{:?}",
+        m.relaxation
+    );
     let (mm, mv) = (m.quality.q_min.unwrap(), v.quality.q_min.unwrap());
     assert!(mm > mv - 0.02, "min q {mm} against Verlet's {mv}");
 }

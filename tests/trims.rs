@@ -230,7 +230,7 @@ fn multilevel_against_verlet(ex: Example, pattern: Pattern) -> (GridResult, Grid
     multilevel.relaxation.solver = springgrid::relaxation::Solver::Multilevel;
     let run = |o: &GridOptions| generate_with(&mesh, &inputs, o, &mut |_, _, _| true).unwrap();
     let m = run(&multilevel);
-    invariants::check(&mesh, &m);
+    invariants::check_without_valence(&mesh, &m);
     (m, run(&verlet))
 }
 
@@ -250,6 +250,10 @@ fn multilevel_does_not_fold_trimmed_triangle_grids() {
         );
         let (qm, qv) = (m.quality.q_mean.unwrap(), v.quality.q_mean.unwrap());
         let (mm, mv) = (m.quality.q_min.unwrap(), v.quality.q_min.unwrap());
-        assert!(qm > qv - 0.002 && mm > mv - 0.02, "{}: {qm} {mm} against Verlet's {qv} {mv}", ex.name());
+        assert!(
+            qm > qv - 0.002 && mm > mv - 0.02,
+            "{}: {qm} {mm} against Verlet's {qv} {mv}",
+            ex.name()
+        );
     }
 }

@@ -7,23 +7,24 @@ use springgrid_geometry::{Cell, DVec3};
 use crate::options::SpringCoefficients;
 use crate::spring_net::SpringNet;
 
-/// Adds the force of a linear spring between nodes `i` and `j` (Eq. 1).
+/// Adds the force of a linear spring between nodes `i` and `j` (Eq. 1), given
+/// `d = x_j - x_i` and its length.
 #[inline]
-fn spring(x: &[DVec3], f: &mut [DVec3], i: u32, j: u32, k: f64, e: f64) {
-    let d = x[j as usize] - x[i as usize];
-    let len = d.length();
+fn spring(f: &mut [DVec3], i: usize, j: usize, d: DVec3, len: f64, k: f64, e: f64) {
     if len <= 0.0 {
         return;
     }
     // Force on i along d: k (|d| - e) d/|d| (a stretched spring pulls i toward j).
     let t = d * (k * (len - e) / len);
-    f[i as usize] += t;
-    f[j as usize] -= t;
+    f[i] += t;
+    f[j] -= t;
 }
 
 /// Reused per-step buffers.
 #[derive(Debug, Default)]
 pub(crate) struct Scratch {
+    /// Per edge `(a, b)`, `x_b - x_a`: computed once, for the length and the force.
+    d: Vec<DVec3>,
     len: Vec<f64>,
     tension: Vec<f64>,
 }
@@ -43,12 +44,12 @@ pub(crate) fn edge_springs(
     s: &mut Scratch,
 ) -> f64 {
     let edges = &net.edges;
+    // Structure of arrays: the differences once, then the lengths from them (the same bits
+    // as `distance`, whose operand order does not change a length).
+    s.d.clear();
+    s.d.extend(edges.iter().map(|&(a, b)| x[b as usize] - x[a as usize]));
     s.len.clear();
-    s.len.extend(
-        edges
-            .iter()
-            .map(|&(a, b)| x[a as usize].distance(x[b as usize])),
-    );
+    s.len.extend(s.d.iter().map(|d| d.length()));
     let l_mean = if edges.is_empty() {
         0.0
     } else {
@@ -80,17 +81,19 @@ pub(crate) fn edge_springs(
             s.tension[e as usize] += c.k_f * (s.len[e as usize] - e_f);
         }
         if let (Cell::Quad([a, b, cc, d]), true) = (cell, c.k_v > 0.0) {
-            let ev = (x[*a as usize].distance(x[*cc as usize])
-                + x[*b as usize].distance(x[*d as usize]))
-                / 2.0;
-            spring(x, f, *a, *cc, c.k_v, ev);
-            spring(x, f, *b, *d, c.k_v, ev);
+            // Eq. (6): both diagonals at their mean length, each length computed once.
+            let (a, b, cc, d) = (*a as usize, *b as usize, *cc as usize, *d as usize);
+            let (d1, d2) = (x[cc] - x[a], x[d] - x[b]);
+            let (l1, l2) = (d1.length(), d2.length());
+            let ev = (l1 + l2) / 2.0;
+            spring(f, a, cc, d1, l1, c.k_v, ev);
+            spring(f, b, d, d2, l2, c.k_v, ev);
         }
     }
     for (n, &(a, b)) in edges.iter().enumerate() {
         let len = s.len[n];
         if len > 0.0 {
-            let t = (x[b as usize] - x[a as usize]) * (s.tension[n] / len);
+            let t = s.d[n] * (s.tension[n] / len);
             f[a as usize] += t;
             f[b as usize] -= t;
         }

@@ -363,10 +363,8 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
             match present.len() {
                 4 if covered.covers_rect(r0, r1, c0, c1) => cells.push(Cell::Quad(q)),
                 4 => {
-                    let mut halves: Vec<Cell> = [[0, 1, 2], [0, 2, 3]]
-                        .into_iter()
-                        .filter_map(tri)
-                        .collect();
+                    let mut halves: Vec<Cell> =
+                        [[0, 1, 2], [0, 2, 3]].into_iter().filter_map(tri).collect();
                     if halves.is_empty() {
                         halves = [[0, 1, 3], [1, 2, 3]].into_iter().filter_map(tri).collect();
                     }
