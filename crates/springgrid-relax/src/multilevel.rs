@@ -42,77 +42,99 @@ const MIN_COARSE_NODES: usize = 24;
 /// A matrix direction with fewer indices is not coarsened (a ring's columns: twice that).
 const MIN_AXIS: u32 = 5;
 
-/// One direction of a level's matrix: its index count, whether it wraps, whether it is
-/// coarsened.
-#[derive(Clone, Copy)]
+/// One direction of a level's matrix: its index count, whether it wraps, and the fine
+/// indices the next coarser level keeps.
+#[derive(Clone)]
 struct Axis {
     n: u32,
     periodic: bool,
     coarsen: bool,
+    /// The kept fine indices, ascending.
+    keep: Vec<u32>,
+    /// Per fine index, its coarse index, or `u32::MAX` when not kept.
+    coarse: Vec<u32>,
 }
 
 impl Axis {
-    fn new(n: u32, periodic: bool) -> Self {
+    /// The axis of `n` indices that keeps every index in `forced` (the rows or columns of
+    /// point-held boundary nodes: a coarse level without them lets the boundary slide past a
+    /// merged side's vertex) and every second index between them. A span between two
+    /// forced indices is taken in steps of two, the last one of three when the span is odd:
+    /// a coarse cell of half the size would hold compressed springs, which buckle.
+    fn new(n: u32, periodic: bool, forced: &[u32]) -> Self {
         let coarsen = if periodic {
             n >= 2 * MIN_AXIS
         } else {
             n >= MIN_AXIS
         };
+        let keep: Vec<u32> = if !coarsen {
+            (0..n).collect()
+        } else {
+            let mut f: Vec<u32> = forced.iter().copied().filter(|&i| i < n).collect();
+            if periodic {
+                f.push(0);
+            } else {
+                f.extend([0, n - 1]);
+            }
+            f.sort_unstable();
+            f.dedup();
+            let mut keep = Vec::new();
+            for (k, &lo) in f.iter().enumerate() {
+                // The next forced index (a ring: the first again, one period on).
+                let hi = match f.get(k + 1) {
+                    Some(&hi) => hi,
+                    None if periodic => f[0] + n,
+                    None => {
+                        keep.push(lo);
+                        break;
+                    }
+                };
+                let mut i = lo;
+                while hi - i >= 4 {
+                    keep.push(i);
+                    i += 2;
+                }
+                keep.push(i);
+            }
+            keep
+        };
+        let mut coarse = vec![u32::MAX; n as usize];
+        for (k, &i) in keep.iter().enumerate() {
+            coarse[i as usize] = k as u32;
+        }
         Self {
             n,
             periodic,
             coarsen,
+            keep,
+            coarse,
         }
     }
 
-    /// The last kept index before the end (open: the last index; a ring: index 0 again).
-    /// An odd span at the end is taken as three indices rather than one: a coarse cell of
-    /// half the size would hold compressed springs, which buckle.
-    fn last_even(self) -> u32 {
-        // Largest even index whose span to the end is 2 or 3 (open), or to index n (ring).
-        let end = if self.periodic { self.n } else { self.n - 1 };
-        if end % 2 == 0 { end - 2 } else { end - 3 }
+    /// The coarse index of fine index `i`, when it is kept.
+    fn kept(&self, i: u32) -> Option<u32> {
+        let k = self.coarse[i as usize];
+        (k != u32::MAX).then_some(k)
     }
 
-    /// The coarse index of fine index `i`, when it is kept: the even ones up to
-    /// [`Axis::last_even`], and the last of an open direction.
-    fn kept(self, i: u32) -> Option<u32> {
-        if !self.coarsen {
-            Some(i)
-        } else if i % 2 == 0 && i <= self.last_even() {
-            Some(i / 2)
-        } else if !self.periodic && i + 1 == self.n {
-            Some(self.last_even() / 2 + 1)
-        } else {
-            None
-        }
-    }
-
-    fn coarse_n(self) -> u32 {
-        match (self.coarsen, self.periodic) {
-            (false, _) => self.n,
-            (true, true) => self.last_even() / 2 + 1,
-            (true, false) => self.last_even() / 2 + 2,
-        }
+    fn coarse_n(&self) -> u32 {
+        self.keep.len() as u32
     }
 
     /// The coarse indices fine index `i` is interpolated from, with their weights (linear
     /// in the index).
-    fn parents(self, i: u32) -> [(u32, f64); 2] {
+    fn parents(&self, i: u32) -> [(u32, f64); 2] {
         if let Some(k) = self.kept(i) {
             return [(k, 1.0), (k, 0.0)];
         }
-        let last = self.last_even();
-        let (lo, hi) = if i < last {
-            (i - 1, i + 1)
-        } else if self.periodic {
-            (last, self.n)
-        } else {
-            (last, self.n - 1)
+        // The kept indices either side (a ring: past the last kept, the first again).
+        let after = self.keep.partition_point(|&k| k < i);
+        let (lo, a) = (self.keep[after - 1], after as u32 - 1);
+        let (hi, b) = match self.keep.get(after) {
+            Some(&hi) => (hi, after as u32),
+            None => (self.keep[0] + self.n, 0),
         };
         let t = f64::from(i - lo) / f64::from(hi - lo);
-        let a = self.kept(lo).unwrap_or(0);
-        let b = self.kept(hi % self.n).unwrap_or(0);
         [(a, 1.0 - t), (b, t)]
     }
 }
@@ -120,6 +142,8 @@ impl Axis {
 /// The matrix coordinates of one level's nodes.
 struct Coords {
     node: Vec<(u32, u32)>,
+    /// The level's cells (node indices), for which unit squares of the matrix they cover.
+    cells: Vec<Cell>,
     rows: u32,
     cols: u32,
     periodic: bool,
@@ -157,6 +181,7 @@ impl Hierarchy {
             periodic_cols.unwrap_or_else(|| node.iter().map(|&(_, c)| c + 1).max().unwrap_or(0));
         let mut coords = Coords {
             node: node.clone(),
+            cells: model.net.cells.clone(),
             rows,
             cols,
             periodic: periodic_cols.is_some(),
@@ -178,10 +203,117 @@ impl Hierarchy {
     }
 }
 
+/// Which unit squares of a level's matrix its cells cover (a square counts as covered when
+/// its centre lies in or on a cell, in matrix coordinates).
+struct Coverage {
+    rows: u32,
+    cols: u32,
+    periodic: bool,
+    square: Vec<bool>,
+}
+
+/// Twice the signed area of `a b c` in matrix coordinates `(row, column)`.
+fn cross(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+}
+
+/// Whether `p` lies in the convex polygon `poly` (either orientation): strictly inside, or
+/// `on_edge` also on its boundary.
+fn inside(poly: &[(f64, f64)], p: (f64, f64), on_edge: bool) -> bool {
+    let eps = 1e-9;
+    let s: Vec<f64> = (0..poly.len())
+        .map(|k| cross(poly[k], poly[(k + 1) % poly.len()], p))
+        .collect();
+    let lim = if on_edge { -eps } else { eps };
+    s.iter().all(|&x| x >= lim) || s.iter().all(|&x| -x >= lim)
+}
+
+impl Coverage {
+    fn new(coords: &Coords) -> Self {
+        let (rows, cols) = (coords.rows, coords.cols);
+        let mut square = vec![false; (rows * cols) as usize];
+        for cell in &coords.cells {
+            let mut poly: Vec<(f64, f64)> = cell
+                .nodes()
+                .iter()
+                .map(|&v| {
+                    let (r, c) = coords.node[v as usize];
+                    (f64::from(r), f64::from(c))
+                })
+                .collect();
+            if coords.periodic {
+                // A cell across the seam: its low columns one period on.
+                let (lo, hi) = poly
+                    .iter()
+                    .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+                if hi - lo > f64::from(cols) / 2.0 {
+                    poly.iter_mut()
+                        .filter(|p| p.1 < f64::from(cols) / 2.0)
+                        .for_each(|p| p.1 += f64::from(cols));
+                }
+            }
+            let (r_lo, r_hi, c_lo, c_hi) = poly.iter().fold(
+                (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+                |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+            );
+            for r in r_lo as u32..r_hi as u32 {
+                for c in c_lo as u32..c_hi as u32 {
+                    let centre = (f64::from(r) + 0.5, f64::from(c) + 0.5);
+                    if r < rows && inside(&poly, centre, true) {
+                        square[(r * cols + c % cols) as usize] = true;
+                    }
+                }
+            }
+        }
+        Self {
+            rows,
+            cols,
+            periodic: coords.periodic,
+            square,
+        }
+    }
+
+    fn at(&self, r: u32, c: u32) -> bool {
+        let c = if self.periodic { c % self.cols } else { c };
+        r < self.rows && c < self.cols && self.square[(r * self.cols + c) as usize]
+    }
+
+    /// Whether every unit square of rows `r0..r1` and columns `c0..c1` is covered.
+    fn covers_rect(&self, r0: u32, r1: u32, c0: u32, c1: u32) -> bool {
+        (r0..r1).all(|r| (c0..c1).all(|c| self.at(r, c)))
+    }
+
+    /// Whether every unit square whose centre lies strictly inside the triangle `t` (matrix
+    /// corners) is covered.
+    fn covers(&self, t: [(u32, u32); 3]) -> bool {
+        let poly = t.map(|(r, c)| (f64::from(r), f64::from(c)));
+        let r0 = t.iter().map(|p| p.0).min().unwrap_or(0);
+        let r1 = t.iter().map(|p| p.0).max().unwrap_or(0);
+        let c0 = t.iter().map(|p| p.1).min().unwrap_or(0);
+        let c1 = t.iter().map(|p| p.1).max().unwrap_or(0);
+        (r0..r1).all(|r| {
+            (c0..c1).all(|c| {
+                let centre = (f64::from(r) + 0.5, f64::from(c) + 0.5);
+                !inside(&poly, centre, false) || self.at(r, c)
+            })
+        })
+    }
+}
+
 /// The next coarser level of a level with coordinates `coords` and constraints `fine`.
 fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
-    let ra = Axis::new(coords.rows, false);
-    let ca = Axis::new(coords.cols, coords.periodic);
+    // The rows and columns of point-held boundary nodes (corners, merged sides' vertices)
+    // stay in the coarse matrix: without them its boundary slides past the point.
+    let (mut pr, mut pc): (Vec<u32>, Vec<u32>) = fine
+        .points
+        .iter()
+        .filter(|p| fine.node_curve[p.node as usize].is_some())
+        .map(|p| coords.node[p.node as usize])
+        .unzip();
+    pr.sort_unstable();
+    pc.sort_unstable();
+    let ra = Axis::new(coords.rows, false, &pr);
+    let ca = Axis::new(coords.cols, coords.periodic, &pc);
     if !ra.coarsen && !ca.coarsen {
         return None;
     }
@@ -208,16 +340,37 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     }
     let at = |a: u32, b: u32| slot[slot_of(a, b)];
     // The coarse matrix's cells: quads, or triangles where a corner is missing.
+    // A coarse cell only where the finer cells cover it: across a trimmed notch or hole a
+    // coarse spring would join nodes the finer net does not, and pull them over the trim.
+    let covered = Coverage::new(coords);
     let mut cells = Vec::new();
     let cell_cols = if ca.periodic { cc } else { cc - 1 };
     for a in 0..cr - 1 {
         for b in 0..cell_cols {
             let b1 = (b + 1) % cc;
             let q = [at(a, b), at(a, b1), at(a + 1, b1), at(a + 1, b)];
-            let present: Vec<u32> = q.iter().copied().filter(|&v| v != u32::MAX).collect();
+            // The corners in the finer matrix (a ring's last column unwrapped).
+            let (r0, r1) = (ra.keep[a as usize], ra.keep[a as usize + 1]);
+            let c0 = ca.keep[b as usize];
+            let c1 = ca.keep.get(b as usize + 1).copied().unwrap_or(ca.n);
+            let corner = [(r0, c0), (r0, c1), (r1, c1), (r1, c0)];
+            let present: Vec<usize> = (0..4).filter(|&k| q[k] != u32::MAX).collect();
+            let tri = |k: [usize; 3]| {
+                covered
+                    .covers(k.map(|i| corner[i]))
+                    .then_some(Cell::Tri(k.map(|i| q[i])))
+            };
             match present.len() {
-                4 => cells.push(Cell::Quad(q)),
-                3 => cells.push(Cell::Tri([present[0], present[1], present[2]])),
+                4 if covered.covers_rect(r0, r1, c0, c1) => cells.push(Cell::Quad(q)),
+                4 => {
+                    let mut halves: Vec<Cell> =
+                        [[0, 1, 2], [0, 2, 3]].into_iter().filter_map(tri).collect();
+                    if halves.is_empty() {
+                        halves = [[0, 1, 3], [1, 2, 3]].into_iter().filter_map(tri).collect();
+                    }
+                    cells.extend(halves);
+                }
+                3 => cells.extend(tri([present[0], present[1], present[2]])),
                 _ => {}
             }
         }
@@ -301,6 +454,7 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     };
     let next = Coords {
         node,
+        cells: level.net.cells.clone(),
         rows: cr,
         cols: cc,
         periodic: ca.periodic,
@@ -466,7 +620,9 @@ pub(crate) fn run(
     if residual < options.tolerance {
         return Ok(Outcome::Stopped(0, residual, true, false));
     }
-    let mut best = (residual, st.x.clone());
+    // The best state met, with its warm-start hints: a curve's projection searches near its
+    // hint, and the hints of a diverged state would pull the restored nodes to far arcs.
+    let mut best = (residual, st.x.clone(), st.hints.clone());
     let mut coarse = Coarse {
         models: h
             .levels
@@ -498,6 +654,7 @@ pub(crate) fn run(
             if !progress(it, residual) {
                 if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
                     st.x.copy_from_slice(&best.1);
+                    st.hints.clone_from(&best.2);
                 }
                 return Ok(Outcome::Stopped(it, residual, false, true));
             }
@@ -507,6 +664,7 @@ pub(crate) fn run(
             if residual < best.0 {
                 best.0 = residual;
                 best.1.copy_from_slice(&st.x);
+                best.2.clone_from(&st.hints);
             }
             let diverging = !residual.is_finite() || residual > GROWTH * best.0;
             if it == options.max_iterations && !diverging {
@@ -514,6 +672,7 @@ pub(crate) fn run(
             }
             if diverging || it >= MAX_CYCLES {
                 st.x.copy_from_slice(&best.1);
+                st.hints.clone_from(&best.2);
                 return Err(it);
             }
         } else {
@@ -539,12 +698,12 @@ mod tests {
     #[test]
     fn odd_ends_are_taken_as_spans_of_three() {
         // Open, 7 indices: 0 2 4 6 kept.
-        let a = Axis::new(7, false);
+        let a = Axis::new(7, false, &[]);
         let kept: Vec<Option<u32>> = (0..7).map(|i| a.kept(i)).collect();
         assert_eq!(kept, [Some(0), None, Some(1), None, Some(2), None, Some(3)]);
         assert_eq!(a.coarse_n(), 4);
         // Open, 6 indices: 0 2 5 kept, 3 and 4 at a third and two thirds of the last span.
-        let a = Axis::new(6, false);
+        let a = Axis::new(6, false, &[]);
         assert_eq!(a.coarse_n(), 3);
         assert_eq!(a.kept(5), Some(2));
         assert_eq!(a.kept(4), None);
@@ -552,13 +711,25 @@ mod tests {
         assert_eq!((p, q), (1, 2));
         assert!((w - 2.0 / 3.0).abs() < 1e-15 && (v - 1.0 / 3.0).abs() < 1e-15);
         // A ring of 11: 0 2 4 6 8 kept, 9 and 10 between 8 and 0 again.
-        let a = Axis::new(11, true);
+        let a = Axis::new(11, true, &[]);
         assert_eq!(a.coarse_n(), 5);
         let [(p, w), (q, v)] = a.parents(10);
         assert_eq!((p, q), (4, 0));
         assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
+        // A forced index (a point-held node's row) is kept, the spans either side in twos
+        // and threes: 13 indices forced at 5 keep 0 2 5 7 9 12.
+        let a = Axis::new(13, false, &[5]);
+        let kept: Vec<u32> = (0..13).filter(|&i| a.kept(i).is_some()).collect();
+        assert_eq!(kept, [0, 2, 5, 7, 9, 12]);
+        let [(p, w), (q, v)] = a.parents(4);
+        assert_eq!((p, q), (1, 2));
+        assert!((w - 1.0 / 3.0).abs() < 1e-15 && (v - 2.0 / 3.0).abs() < 1e-15);
+        // Adjacent forced indices make a span of one.
+        let a = Axis::new(11, true, &[3, 4]);
+        let kept: Vec<u32> = (0..11).filter(|&i| a.kept(i).is_some()).collect();
+        assert_eq!(kept, [0, 3, 4, 6, 8]);
         // Too short to coarsen: identity.
-        assert_eq!(Axis::new(4, false).coarse_n(), 4);
+        assert_eq!(Axis::new(4, false, &[]).coarse_n(), 4);
     }
 
     /// A 17 x 17 quad matrix on the plane z = 0 with a spacing of 1, interior nodes displaced
