@@ -95,9 +95,13 @@ pub fn connect(
         m: matrix,
         rising_first: options.phase == DiagonalPhase::Rising,
         end_rows: [None, None],
+        bands: 1,
     };
     if options.pattern.is_triangular() {
         builder.end_rows = builder.end_rows_for_corners(options.pattern == Pattern::M4);
+    }
+    if options.pattern == Pattern::M3 {
+        builder.bands = builder.m3_bands();
     }
     Ok(match options.pattern {
         Pattern::M1 => builder.m1(),
@@ -113,6 +117,9 @@ struct Builder<'a> {
     /// Whether the first and the last cell row lean rising, where corner angles override
     /// the pattern's own lean ([`Builder::end_rows_for_corners`]).
     end_rows: [Option<bool>; 2],
+    /// M3's lean bands: runs of whole cell rows with one lean, alternating from the first
+    /// row's lean to the last row's ([`Builder::m3_bands`]); 1 is the paper's single lean.
+    bands: usize,
 }
 
 /// How much more obtuse (radians, 5°) the corner an end cell row leaves unsplit must be than
@@ -125,6 +132,15 @@ const CORNER_LEAN_MARGIN: f64 = 5.0 * std::f64::consts::PI / 180.0;
 /// `patch-outline` onto worse cuts). M4 has no such preference and re-leans its end row
 /// whenever the margin alone says so.
 const CORNER_OBTUSE_CUT: f64 = 100.0 * std::f64::consts::PI / 180.0;
+
+/// Cell rows per lean band (about 6) where M3 still cuts a corner over [`CORNER_OBTUSE_CUT`]
+/// after its end rows chose their lean. One lean shears the relaxed lattice by half a cell per
+/// row; the side boundaries hold their columns, so over many rows the lattice turns near the
+/// sides and its rows crowd into the cut corner (seven-sided at 0.8 m rows: the rows by its
+/// 104° corner folded, min q 0.005). Bands of this height bound that shear to three cells and
+/// leave M3 one diagonal direction over each band; 4 to 8 rows measured alike there (min q
+/// 0.74-0.75, mean q 0.988-0.992), 2 and 3 rows approach M4.
+const M3_BAND_ROWS: f64 = 6.0;
 
 impl Builder<'_> {
     fn idx(&self, r: usize, c: usize) -> u32 {
@@ -249,26 +265,69 @@ impl Builder<'_> {
         [first, top]
     }
 
+    /// How many lean bands M3's cell rows form. One lean where it splits or cuts only corners
+    /// up to [`CORNER_OBTUSE_CUT`]; the two halves of the rows where the end rows chose
+    /// different leans for their corners; and bands of about [`M3_BAND_ROWS`] rows (an odd
+    /// count when both end rows lean alike, an even one when not) where an end row still cuts a
+    /// corner over [`CORNER_OBTUSE_CUT`]. Whole rows change lean, so interior nodes keep valence
+    /// 6 (a lean change inside a row would leave a valence 5 and a 7 at each end of the seam).
+    fn m3_bands(&self) -> usize {
+        let (rows, cols) = (self.m.rows, self.m.cols);
+        if self.m.periodic || rows < 3 || cols < 2 {
+            return 1;
+        }
+        let cell_rows = rows - 1;
+        let (first, last) = (self.end_lean(0), self.end_lean(1));
+        let halves = if first == last { 1 } else { 2 };
+        // Row 0 rising cuts (0, cols-1), falling (0, 0); the last row rising cuts
+        // (rows-1, 0), falling (rows-1, cols-1).
+        let cut_first = self.corner_angle(0, if first { cols - 1 } else { 0 });
+        let cut_last = self.corner_angle(rows - 1, if last { 0 } else { cols - 1 });
+        if cut_first.max(cut_last) <= CORNER_OBTUSE_CUT {
+            return halves;
+        }
+        let mut bands = (cell_rows as f64 / M3_BAND_ROWS).round().max(1.0) as usize;
+        if (bands % 2 == 1) != (first == last) {
+            bands += 1;
+        }
+        while bands > cell_rows {
+            bands -= 2;
+        }
+        bands.max(halves)
+    }
+
+    /// The lean of the first (`end` 0) or the last (`end` 1) cell row of M3.
+    fn end_lean(&self, end: usize) -> bool {
+        self.end_rows[end].unwrap_or(self.rising_first)
+    }
+
     /// Whether cell row `r` has rising diagonals `(r,c)-(r+1,c+1)`.
     ///
     /// M4 overrides only its end rows. M3's lattice shears the same way everywhere, so a lean
-    /// chosen for a corner holds the half of the rows nearer that corner: a lone flipped end
-    /// row would still leave the rows below it wanting a sharp corner where the patch has an
-    /// obtuse one.
+    /// chosen for a corner holds the band of rows nearer that corner ([`Builder::m3_bands`]):
+    /// a lone flipped end row would still leave the rows below it wanting a sharp corner where
+    /// the patch has an obtuse one.
     fn rising(&self, r: usize, alternate: bool) -> bool {
-        let cell_rows = self.m.rows.saturating_sub(1);
-        let (bottom, top) = if alternate {
-            (1, 1)
-        } else {
-            (cell_rows / 2, cell_rows - cell_rows / 2)
-        };
-        if let (Some(lean), true) = (self.end_rows[0], r < bottom) {
-            return lean;
+        if alternate {
+            let cell_rows = self.m.rows.saturating_sub(1);
+            if let (Some(lean), true) = (self.end_rows[0], r < 1) {
+                return lean;
+            }
+            if let (Some(lean), true) = (self.end_rows[1], r + 1 >= cell_rows) {
+                return lean;
+            }
+            return self.pattern_rising(r, alternate);
         }
-        if let (Some(lean), true) = (self.end_rows[1], r + top >= cell_rows) {
-            return lean;
-        }
-        self.pattern_rising(r, alternate)
+        let band = self.m3_band(r);
+        // Band 0 leans like the first row; the count's parity makes the last band lean like
+        // the last row.
+        (band % 2 == 0) == self.end_lean(0)
+    }
+
+    /// The band of M3 cell row `r`: band `k` starts at row `floor(k x cell_rows / bands)`.
+    fn m3_band(&self, r: usize) -> usize {
+        let cell_rows = self.m.rows.saturating_sub(1).max(1);
+        (((r + 1) * self.bands).saturating_sub(1) / cell_rows).min(self.bands - 1)
     }
 
     /// The pattern's own lean of cell row `r`.

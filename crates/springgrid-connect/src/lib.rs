@@ -275,6 +275,56 @@ mod tests {
         }
     }
 
+    /// Whether cell row `r` of a connected M3/M4 `cols`-column matrix leans rising: its first
+    /// cell's first triangle holds `(r+1, 1)`.
+    fn row_rises(cg: &ConnectedGrid, cols: usize, r: usize) -> bool {
+        let cell = &cg.grid.cells[2 * r * (cols - 1)];
+        cell.nodes().contains(&(((r + 1) * cols + 1) as u32))
+    }
+
+    /// A trapezoid whose last row has two 110° corners: whichever lean that row takes, it
+    /// cuts one of them, so M3 forms bands of whole rows (5 of about 6 rows for 24 cell rows,
+    /// an odd count since both end rows keep the pattern's lean), each row one lean, every
+    /// interior node at valence 6. A rectangle keeps one lean.
+    #[test]
+    fn m3_bands_rows_where_an_end_row_cuts_an_obtuse_corner() {
+        let h = 30.0;
+        let inset = h / 110f64.to_radians().tan().abs();
+        let p = [
+            DVec3::new(0.0, 0.0, 0.0),
+            DVec3::new(60.0, 0.0, 0.0),
+            DVec3::new(60.0 - inset, h, 0.0),
+            DVec3::new(inset, h, 0.0),
+        ];
+        assert!((angle_at(p, 2) - 110.0).abs() < 1e-9 && (angle_at(p, 3) - 110.0).abs() < 1e-9);
+        let (rows, cols) = (25, 30);
+        for phase in [DiagonalPhase::Rising, DiagonalPhase::Falling] {
+            let o = ConnectOptions::DEFAULT
+                .with_pattern(Pattern::M3)
+                .with_phase(phase);
+            let cg = connect(&quad_matrix(rows, cols, p), &o).unwrap();
+            check(&cg, 6);
+            let leans: Vec<bool> = (0..rows - 1).map(|r| row_rises(&cg, cols, r)).collect();
+            for (r, cell) in cg.grid.cells.chunks(2 * (cols - 1)).enumerate() {
+                // Every cell of a row leans alike: each cell's first triangle holds (r+1, c+1)
+                // when rising.
+                for (c, pair) in cell.chunks(2).enumerate() {
+                    let holds = pair[0].nodes().contains(&(((r + 1) * cols + c + 1) as u32));
+                    assert_eq!(holds, leans[r], "{phase:?}: row {r} cell {c}");
+                }
+            }
+            let changes = leans.windows(2).filter(|w| w[0] != w[1]).count();
+            assert_eq!(changes, 4, "{phase:?}: {leans:?}");
+            assert_eq!(leans[0], phase == DiagonalPhase::Rising);
+            assert_eq!(leans[0], leans[rows - 2]);
+            let rectangle = connect(&matrix(rows, cols, false), &o).unwrap();
+            assert!(
+                (0..rows - 1).all(|r| row_rises(&rectangle, cols, r) == leans[0]),
+                "{phase:?}"
+            );
+        }
+    }
+
     #[test]
     fn too_small() {
         assert!(connect(&matrix(1, 5, false), &ConnectOptions::DEFAULT).is_err());
