@@ -20,7 +20,8 @@
 //!   become equilateral by shearing the whole lattice, which the side boundaries resist.
 //!   Where that lean would cut off a clearly obtuse patch corner while splitting a sharper
 //!   one, the half of the rows nearer that corner leans the other way (M4 re-leans only its
-//!   end row): interior nodes keep valence 6 either way.
+//!   end row); where an end row still cuts a corner over 100°, the rows form lean bands of
+//!   about six rows, which bound the shear. Interior nodes keep valence 6 either way.
 //! - **M4**: the diagonal alternates from row to row, so relaxed rows shift by half a cell
 //!   against each other and the triangles become equilateral without accumulated shear.
 //!   [`DiagonalPhase`] picks which rows lean which way.
