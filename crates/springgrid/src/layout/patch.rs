@@ -198,20 +198,19 @@ pub(super) fn layout(
         } else {
             (measured_n, measured_m)
         };
-        // Graded counts always follow the curves; uniform ones only where the sides' estimate
-        // misses the curves by more than the mean edge's tolerance, so a patch whose sides
+        // Graded counts always follow the curves; uniform ones only where the sides' lengths
+        // miss the measured curves' by more than the mean edge's tolerance (lengths, not
+        // rounded counts: at coarse cells one count is more than 5 %), so a patch whose sides
         // stand for its curves keeps the counts its sides give.
-        let off = |a: usize, b: usize| (a as f64 + 1.0) / (b as f64 + 1.0);
-        let misses = |a: usize, b: usize| {
-            let r = off(a, b);
+        let misses = |measured: f64, sides: f64| {
             let t = GridOptions::COUNT_TOLERANCE;
-            !(1.0 / (1.0 + t)..=1.0 + t).contains(&r)
+            !(1.0 / (1.0 + t)..=1.0 + t).contains(&(measured / sides))
         };
         // `SizeControl::Off` asks for the paper's grid as published: uniform springs on the
         // counts the sides give.
         let recount = match options.size_control {
             SizeControl::Off => false,
-            _ => size_control || misses(measured_n, n) || misses(measured_m, m),
+            _ => size_control || misses(rows_len, row_len) || misses(columns_len, col_len),
         };
         if (measured_n, measured_m) != (n, m) && recount {
             (n, m) = (measured_n, measured_m);
