@@ -133,13 +133,35 @@ def test_a_run_stopped_before_the_limit_point_is_a_lower_bound():
     assert r.stopped_by == "max_steps" and r.lower_bound and not r.peak_reached
     assert r.ultimate_load < 0.9 * closed and r.load[-1] == r.ultimate_load
     table = st.Table([{"grid": "arch", "tube": "180x12", "ultimate": r.ultimate_load,
-                       "peak": r.peak_reached, "stopped_by": r.stopped_by}])
+                       "lower_bound": r.lower_bound, "stopped_by": r.stopped_by}])
     assert f"| >= {r.ultimate_load:.2f} |" in table.markdown()
 
 
 def _plastic_cantilever(L):
     return st.Frame(nodes=[[0, 0, 0], [L, 0, 0]], members=[[0, 1]], supports={0: st.FIXED},
                     loads=[[0, 0, 0], [0, 0, -1.0]])
+
+
+def test_a_deformation_limit_sets_the_capacity_when_no_limit_point_comes_first():
+    # an elastic cantilever has no limit point; stopped at a tip deflection of L / 200 the
+    # capacity is the load there, interpolated on the step, against P = 3 E I d / L^3 (48
+    # fibres around: 12 place them inside the wall's mean circle and lose 2.3 % of I)
+    L, d = 4.0, 0.02
+    r = st.ultimate_load(_plastic_cantilever(L), tube=TUBE, steel=st.Steel(elastic=True),
+                         imperfection=0, deformation_limit=d, fibers=(48, 2))
+    assert r.stopped_by == "deformation_limit" and r.criterion == "deformation limit"
+    assert not r.lower_bound and not r.peak_reached
+    assert r.ultimate_displacement == d and r.displacement[-2] < d <= r.displacement[-1]
+    exact = 3 * E * TUBE.inertia * d / L ** 3
+    assert abs(r.ultimate_load / exact - 1) < 0.005, (r.ultimate_load, exact)
+    row = {"grid": "cantilever", "tube": "180x12", "ultimate": r.ultimate_load,
+           "lower_bound": r.lower_bound, "criterion": r.criterion}
+    assert f"| {r.ultimate_load:.2f} |" in st.Table([row]).markdown()
+    # a hand-made frame has no deformation limit by default: the same run goes on to its
+    # step limit, a lower bound
+    free = st.ultimate_load(_plastic_cantilever(L), tube=TUBE, steel=st.Steel(elastic=True),
+                            imperfection=0, max_steps=6)
+    assert free.deformation_limit == 0 and free.stopped_by == "max_steps" and free.lower_bound
 
 
 def test_plastic_hinge_of_a_cantilever_is_reached_and_a_stop_short_of_it_is_a_lower_bound():

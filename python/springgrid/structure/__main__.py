@@ -12,6 +12,11 @@ import sys
 import time
 
 
+# the paper's ultimate loads for its Sun Valley models (section 9.2, Fig. 34), kN/m2: drawn as
+# reference lines beside ours (a magnitude to compare with: our Sun Valley is a reconstruction)
+PAPER_SUNVALLEY = {"180x12": 9.83, "219x12": 12.55, "245x12": 14.42}
+
+
 def _say(msg):
     print(f"springgrid.structure: {msg}", file=sys.stderr, flush=True)
 
@@ -35,6 +40,9 @@ def main(argv=None):
     ap.add_argument("--divisions", type=int, default=3, help="elements per member (default 3)")
     ap.add_argument("--control", default="displacement", choices=["displacement", "arc-length"])
     ap.add_argument("--max-steps", type=int, default=300)
+    ap.add_argument("--deformation-limit", type=float,
+                    help="largest tolerable vertical displacement (m) that sets the capacity "
+                    "when no limit point comes first (default span / 50; 0: none)")
     ap.add_argument("--out", default="out/structure", help="output folder")
     ap.add_argument("--quiet", action="store_true")
     a = ap.parse_args(argv)
@@ -66,14 +74,20 @@ def main(argv=None):
     step_report = None if a.quiet else True
     table = compare(grids, tubes, self_weight=a.self_weight, progress=None if a.quiet else _say,
                     imperfection=a.imperfection, divisions=a.divisions, control=a.control,
-                    max_steps=a.max_steps, progress_steps=step_report)
+                    max_steps=a.max_steps, deformation_limit=a.deformation_limit,
+                    progress_steps=step_report)
+    reference = None
+    if a.example == "sunvalley":
+        reference = {f"paper {t}: {PAPER_SUNVALLEY[t]}": PAPER_SUNVALLEY[t] for t in tubes
+                     if t in PAPER_SUNVALLEY}
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "structure.csv"), "w") as f:
         f.write(table.csv())
     with open(os.path.join(a.out, "structure.md"), "w") as f:
         f.write(table.markdown())
     for ext in ("png", "svg"):
-        plot_curves(table.results, os.path.join(a.out, f"load-displacement.{ext}"))
+        plot_curves(table.results, os.path.join(a.out, f"load-displacement.{ext}"),
+                    reference=reference)
     print(table.markdown())
     _say(f"wrote {a.out}/structure.csv, structure.md, load-displacement.png and .svg")
     return 0

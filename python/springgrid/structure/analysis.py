@@ -104,13 +104,18 @@ class UltimateResult:
       displacement of all nodes, as the paper's Fig. 34; load factor: kN/m2 for a grid);
     - `first_yield_load` ("a" in Fig. 34: the first extreme fibre at yield, interpolated
       between steps; None if nothing yielded), `first_yield_displacement`;
-    - `ultimate_load` ("b": the curve's maximum), `ultimate_displacement`;
+    - `ultimate_load` ("b": the capacity), `ultimate_displacement`: the lowest of the limit
+      load (the curve's maximum) and the load at the largest tolerable deformation, as
+      EN 1993-1-6 (8.7.2) defines the resistance from a nonlinear analysis;
     - `stopped_by`, how the run ended: "peak" (the load fell `drop` below a maximum on the
-      converged path, at a larger displacement), "plateau" (it levelled off), or
+      converged path, at a larger displacement), "plateau" (it levelled off),
+      "deformation_limit" (the largest vertical displacement reached `deformation_limit`
+      with the load still rising: the capacity is the load there, interpolated), or
       "no_convergence", "reversed" (the load fell with the path running back),
       "max_displacement", "max_steps": then the ultimate load is only the largest load
-      carried, a lower bound (`lower_bound` True, `peak_reached` False); `final_drop`: how
-      far (fraction of the maximum) the load had fallen at the last converged step;
+      carried, a lower bound (`lower_bound` True); `peak_reached` is True for "peak" and
+      "plateau" only; `criterion` names what set the capacity; `final_drop`: how far
+      (fraction of the maximum) the load had fallen at the last converged step;
     - `recoveries`: each failed step that a recovery got through, as (step, integrator,
       algorithm, step factor);
     - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
@@ -135,12 +140,20 @@ class UltimateResult:
     model_size: dict = field(default_factory=dict)
     recoveries: list = field(default_factory=list)
     final_drop: float = 0.0
+    deformation_limit: float = 0.0
 
     @property
     def lower_bound(self):
-        """True when the run ended before a limit point: `ultimate_load` is then only the
-        largest load carried."""
-        return not self.peak_reached
+        """True when the run ended before a limit point or the deformation limit:
+        `ultimate_load` is then only the largest load carried."""
+        return self.stopped_by not in ("peak", "plateau", "deformation_limit")
+
+    @property
+    def criterion(self):
+        """What set the capacity: "limit point", "plateau", "deformation limit" or, for a
+        lower bound, "lower bound"."""
+        return {"peak": "limit point", "plateau": "plateau",
+                "deformation_limit": "deformation limit"}.get(self.stopped_by, "lower bound")
 
     @property
     def label(self):
@@ -185,29 +198,34 @@ RECOVERY = (
     ("arc-length", "Newton", 0.5),
     ("arc-length", "NewtonLineSearch", 0.25),
     ("arc-length", "KrylovNewton", 0.125),
+    ("arc-length", "NewtonLineSearch", 1 / 32),
 )
 
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
                   divisions=3, supports="hinged", support_nodes=None, plan_load=False,
                   imperfection_mode=None, control="displacement", first_step=None,
-                  max_step=None, max_steps=300, max_displacement=None, drop=0.05,
+                  max_step=None, max_steps=300, max_displacement=None,
+                  deformation_limit=None, drop=0.05,
                   plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
-                  test="NormDispIncr", progress=None, name=""):
-    """Geometric (corotational) and material (fiber Steel01 tube) nonlinear analysis of
+                  test="NormDispIncr", tolerance=None, progress=None, name=""):
+    """Geometric (corotational) and material (fiber Steel02 tube) nonlinear analysis of
     `grid` with an initial imperfection, to its ultimate load: the limit point of the
-    load-displacement curve, followed a little down the descending branch.
+    load-displacement curve, followed a little down the descending branch, or the load at
+    the largest tolerable deformation when that comes first.
 
     - `imperfection`: amplitude in m (default span / 300, the span being the grid's larger
       plan extent), applied to the joints as the first vibration mode (`imperfection_shape`)
       or as the given `imperfection_mode` ((nodes, 3), largest translation 1); 0 for none;
     - `control`: "displacement" (displacement control of the node and direction that move most
-      under a small first load step, with steps that grow by 1.5 when Newton converges in 5
-      iterations or fewer and shrink by 0.6 when it takes 8 or more) or "arc-length" (OpenSees ArcLength) from the start;
+      under a small first load step, with steps that double when Newton converges in 3
+      iterations or fewer, grow by 1.5 in 4 or 5 and shrink by 0.6 when it takes 8 or more)
+      or "arc-length" (OpenSees ArcLength) from the start;
     - `recovery`: what is tried, in order, when a step fails ((integrator, algorithm, step
       factor) tuples, default `RECOVERY`: arc length with Newton, NewtonLineSearch and
-      KrylovNewton at 1/2, 1/4, 1/8 of the step); the first that converges carries on (arc
-      length, once reached, is kept). If none does, the run ends with "no_convergence";
+      KrylovNewton at 1/2, 1/4, 1/8 of the step, then NewtonLineSearch at 1/32); the first
+      that converges carries on (arc length, once reached, is kept). If none does, the run
+      ends with "no_convergence";
     - `element`: "force" (forceBeamColumn, the default: exact for elastic members, a plastic
       hinge within 0.1 % of Z fy) or "disp" (dispBeamColumn, displacement-based like the
       paper's BEAM188: it overestimates a plastic hinge, +9 % on a cantilever in 3
@@ -219,13 +237,21 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       its maximum at a larger displacement ("reversed" if the path ran back); "plateau"
       when the load has stayed within `plateau` (a fraction of its maximum) of the maximum
       over the last `plateau_length` of displacement (default 5 x `first_step`);
-      "max_displacement" at `max_displacement` (default span / 10); "max_steps";
-      "no_convergence" when no recovery converges. Only "peak" and "plateau" make
-      `ultimate_load` the capacity; otherwise it is the largest load carried, a lower bound
+      "deformation_limit" when the largest vertical displacement reaches
+      `deformation_limit` first (EN 1993-1-6, 8.7.2: the resistance is the lowest of the
+      limit load and the load at the largest tolerable deformation; default span / 50 for a
+      grid, none for a hand-made Frame; 0 for none); "max_displacement" at
+      `max_displacement` (default span / 10); "max_steps"; "no_convergence" when no
+      recovery converges. "peak", "plateau" and "deformation_limit" make `ultimate_load`
+      the capacity; otherwise it is the largest load carried, a lower bound
       (`UltimateResult.lower_bound`);
-    - `iterations`: Newton iterations per try of a step (`test`: "NormDispIncr" to 1e-8 x
-      span, or "EnergyIncr"); each iteration of Sun Valley's 60,000-DOF model costs about
-      1 s of CPU, so failed tries are kept short;
+    - `divisions`: elements per member (3 as the paper; 1 models each member as one
+      force-based element whose corotational chord follows the joints but not its own
+      bowing, so a member's own buckling is missed: about 3x faster, see the README for
+      how far the two agree on the Sun Valley);
+    - `iterations`: Newton iterations per try of a step (`test`: "NormDispIncr" to
+      `tolerance` x span, default 1e-8, or "EnergyIncr" to 1e-12 x span); each iteration of
+      Sun Valley's 60,000-DOF model costs about 1 s of CPU, so failed tries are kept short;
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
@@ -245,6 +271,9 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     first_step = span / 2000.0 if first_step is None else float(first_step)
     max_step = span / 400.0 if max_step is None else float(max_step)
     max_displacement = span / 10.0 if max_displacement is None else float(max_displacement)
+    if deformation_limit is None:  # a grid shell's; a hand-made frame has none by default
+        deformation_limit = span / 50.0 if frame.cells is not None else 0.0
+    deformation_limit = float(deformation_limit)
     plateau_length = 5 * first_step if plateau_length is None else float(plateau_length)
     report = _reporter(progress)
 
@@ -264,7 +293,9 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                       fibers=fibers, integration_points=integration_points, element=element)
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
            f"{len(frame.supports)} supports")
-    tol = 1e-8 * max(span, 1.0) if test == "NormDispIncr" else 1e-12 * max(span, 1.0)
+    if tolerance is None:
+        tolerance = 1e-8 if test == "NormDispIncr" else 1e-12
+    tol = float(tolerance) * max(span, 1.0)
 
     def setup():
         osb.analysis_setup(osb.constraints_for(frame))
@@ -367,6 +398,13 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
             # down the rising branch, and that fall proves nothing
             stopped = "peak" if v > peak_u else "reversed"
             break
+        if deformation_limit > 0 and v >= deformation_limit:
+            # the largest tolerable deformation (EN 1993-1-6, 8.7.2) reached before a limit
+            # point: the capacity is the load there, interpolated on the last step
+            w = (deformation_limit - curve_u[-2]) / max(v - curve_u[-2], 1e-300)
+            limit_load = curve_l[-2] + min(max(w, 0.0), 1.0) * (lam - curve_l[-2])
+            stopped = "deformation_limit"
+            break
         if uc >= max_displacement or v >= max_displacement:
             stopped = "max_displacement"
             break
@@ -374,27 +412,38 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
             stopped = "plateau"
             break
         # 4-5 Newton iterations are usual once the steel yields: grow unless it took more
-        if iters <= 5:
+        used = step
+        if iters <= 3:
+            step = min(step * 2.0, max_step)
+        elif iters <= 5:
             step = min(step * 1.5, max_step)
         elif iters >= 8:
             step *= 0.6
         # near the limit point (the curve's slope below `near_peak` of the first step's,
-        # still rising) steps no longer than the first, so the peak is not stepped over
+        # still rising) a step moves the curve no further than the first step did, so the
+        # peak is not stepped over; the control's units per metre of the curve come from
+        # the last step (arc length is a norm over every DOF and displacement control
+        # follows one node, neither is the curve's largest displacement)
         rise, run = curve_l[-1] - curve_l[-2], curve_u[-1] - curve_u[-2]
         if 0 <= rise and run > 0 and rise / run < near_peak * slope0:
-            step = min(step, first_step)
+            step = min(step, first_step * max(used / run, 1.0))
     curve_u, curve_l = np.array(curve_u), np.array(curve_l)
-    k = int(np.argmax(curve_l))
+    if stopped == "deformation_limit":
+        ultimate, ultimate_u = float(limit_load), deformation_limit
+    else:
+        k = int(np.argmax(curve_l))
+        ultimate, ultimate_u = float(curve_l[k]), float(curve_u[k])
     return UltimateResult(
         tube=tube, displacement=curve_u, load=curve_l, first_yield_load=yield_load,
-        first_yield_displacement=yield_disp, ultimate_load=float(curve_l[k]),
-        ultimate_displacement=float(curve_u[k]), peak_reached=stopped in ("peak", "plateau"),
+        first_yield_displacement=yield_disp, ultimate_load=ultimate,
+        ultimate_displacement=ultimate_u, peak_reached=stopped in ("peak", "plateau"),
         stopped_by=stopped, imperfection=amp, control=(node, dof), steps=steps,
         seconds=time.perf_counter() - t0, cpu_seconds=time.process_time() - c0,
         load_unit=frame.load_unit, name=frame.name,
         model_size={"nodes": built.node_count, "elements": len(built.elements),
                     "members": len(frame.members), "frame_nodes": len(frame.nodes)},
-        recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0)
+        recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0,
+        deformation_limit=deformation_limit)
 
 
 def _plateau(u, load, length, band):

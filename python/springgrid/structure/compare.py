@@ -13,14 +13,15 @@ COLUMNS = [
     ("steel_t", "steel (t)"), ("steel_kg_m2", "steel (kg/m2)"),
     ("deflection_mm", "deflection at 1 kN/m2 (mm)"), ("utilisation", "utilisation at 1 kN/m2"),
     ("first_yield", "first yield a (kN/m2)"), ("ultimate", "ultimate b (kN/m2)"),
-    ("peak", "peak reached"), ("stopped_by", "run ended by"), ("steps", "steps"),
+    ("criterion", "capacity by"), ("stopped_by", "run ended by"), ("steps", "steps"),
     ("cpu_seconds", "GMNAI CPU (s)"), ("seconds", "GMNAI wall (s)"),
 ]
 
 
 class Table:
     """Rows of dicts (keys as COLUMNS), with `markdown()` and `csv()`. In the markdown an
-    ultimate load that is only a lower bound (no peak or plateau reached) reads ">= b"."""
+    ultimate load that is only a lower bound (no limit point, plateau or deformation limit
+    reached) reads ">= b"."""
 
     def __init__(self, rows, results=None):
         self.rows = rows
@@ -34,7 +35,7 @@ class Table:
                 out.append("-")
             elif isinstance(v, bool):
                 out.append("yes" if v else "no")
-            elif key == "ultimate" and not row.get("peak"):
+            elif key == "ultimate" and row.get("lower_bound", not row.get("peak")):
                 out.append(f">= {v:.2f}")  # the run stopped short of a limit point
             elif isinstance(v, float):
                 out.append(f"{v:.3f}" if key in ("utilisation",) else f"{v:.2f}")
@@ -91,7 +92,8 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
                 "steel_kg_m2": tonnes * 1000 / area if area else None,
                 "deflection_mm": lin.max_deflection * 1000, "utilisation": lin.max_utilisation,
                 "first_yield": ult.first_yield_load, "ultimate": ult.ultimate_load,
-                "peak": ult.peak_reached, "stopped_by": ult.stopped_by, "steps": ult.steps,
+                "peak": ult.peak_reached, "lower_bound": ult.lower_bound,
+                "criterion": ult.criterion, "stopped_by": ult.stopped_by, "steps": ult.steps,
                 "cpu_seconds": ult.cpu_seconds, "seconds": ult.seconds,
             })
             results.append(ult)

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 def plot_curves(results, path, *, title=None, reference=None):
     """Draw each UltimateResult's load-displacement curve with its first-yield point "a" and
-    ultimate point "b" (the legend says how the run ended, and ">=" for a lower bound), and
+    ultimate point "b" (the legend says how the run ended, and ">=" for a lower bound; a
+    deformation limit that set "b" is a dotted vertical line), and
     save to `path` (.png or .svg by the suffix). `reference`: optional
     {label: load} drawn as dashed horizontal lines (the paper's capacities, say). Returns the
     path."""
@@ -18,6 +19,8 @@ def plot_curves(results, path, *, title=None, reference=None):
     for r in results:
         bound = ">= " if getattr(r, "lower_bound", False) else ""
         ended = r.stopped_by.replace("_", " ")
+        if r.stopped_by == "deformation_limit":
+            ended = f"at the deformation limit {r.deformation_limit:.3g} m"
         (line,) = ax.plot(r.displacement, r.load, marker=".", markersize=3, linewidth=1.4,
                           label=f"{r.label}: ultimate {bound}{r.ultimate_load:.2f} "
                                 f"{r.load_unit} ({ended})")
@@ -30,6 +33,10 @@ def plot_curves(results, path, *, title=None, reference=None):
         ax.plot([r.ultimate_displacement], [r.ultimate_load], "s", color=c)
         ax.annotate("b", (r.ultimate_displacement, r.ultimate_load),
                     textcoords="offset points", xytext=(4, 4), color=c)
+    limits = {r.deformation_limit for r in results
+              if getattr(r, "stopped_by", "") == "deformation_limit"}
+    for x in limits:
+        ax.axvline(x, linestyle=":", linewidth=0.8, color="grey")
     for label, value in (reference or {}).items():
         ax.axhline(value, linestyle="--", linewidth=0.8, color="grey")
         ax.annotate(label, (0, value), textcoords="offset points", xytext=(2, 2),
