@@ -8,6 +8,7 @@ use crate::surface_mesh::SurfaceMesh;
 
 /// Closest point on triangle `abc` to `p` and its barycentric coordinates (Ericson,
 /// *Real-Time Collision Detection*, 5.1.5).
+#[inline]
 pub fn closest_on_triangle(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> (DVec3, [f64; 3]) {
     let ab = b - a;
     let ac = c - a;
@@ -114,14 +115,16 @@ impl SurfaceIndex {
     /// The closest point found by walking from triangle `hint` across the edges the answer
     /// lies on, while the distance falls; `None` when the walk ends at a vertex or runs long,
     /// where only the full query is safe. Cost: a few triangle tests.
+    #[inline]
     fn walk(&self, p: DVec3, hint: u32) -> Option<SurfacePoint> {
         let mut t = hint;
-        let mut best: Option<SurfacePoint> = None;
+        // The previous triangle's distance (none before the first).
+        let mut best: Option<f64> = None;
         for _ in 0..WALK_STEPS {
             let [a, b, c] = self.tris[t as usize];
             let (q, w) = closest_on_triangle(p, a, b, c);
             let d = q.distance_squared(p);
-            if best.is_some_and(|bst| d >= bst.distance_squared) {
+            if best.is_some_and(|bst| d >= bst) {
                 return None;
             }
             let here = SurfacePoint {
@@ -130,17 +133,17 @@ impl SurfaceIndex {
                 barycentric: w,
                 distance_squared: d,
             };
-            let zeros = w.iter().filter(|&&x| x <= 0.0).count();
-            match zeros {
-                0 => return Some(here),
-                1 => {
-                    let i = w.iter().position(|&x| x <= 0.0).unwrap_or(0);
+            let out = [w[0] <= 0.0, w[1] <= 0.0, w[2] <= 0.0];
+            match out {
+                [false, false, false] => return Some(here),
+                [true, false, false] | [false, true, false] | [false, false, true] => {
+                    let i = usize::from(out[1]) + 2 * usize::from(out[2]);
                     // Edge k runs (t[k], t[k+1]); the one opposite vertex i is k = i + 1.
                     let across = self.neighbours[t as usize][(i + 1) % 3];
                     if across == crate::surface_mesh::NO_NEIGHBOUR {
                         return Some(here);
                     }
-                    best = Some(here);
+                    best = Some(d);
                     t = across;
                 }
                 _ => return None,
