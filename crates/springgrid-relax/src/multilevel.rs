@@ -482,15 +482,31 @@ fn residual(model: &Model<'_>, st: &mut State, tau: Option<&[DVec3]>) -> f64 {
 /// (the residual's), not the raw force: the coarse net's own force at its start, far from
 /// its own equilibrium, has large components the constraints absorb, and stepping along them
 /// would move the nodes where the fine residual asks for nothing.
-fn smooth(model: &Model<'_>, st: &mut State, tau: Option<&[DVec3]>, sweeps: usize) {
+///
+/// `evaluated`: `st.f` (and with `tau`, `st.g`) already hold the model's force (and
+/// constrained force) at `st.x`, so the first sweep need not evaluate them again, which it
+/// would only repeat exactly when the evaluation leaves the warm-start hints as they are
+/// ([`Model::forces_keep_hints`]).
+fn smooth(
+    model: &Model<'_>,
+    st: &mut State,
+    tau: Option<&[DVec3]>,
+    sweeps: usize,
+    evaluated: bool,
+) {
     let held = model.options.strict.points;
     let omega = OMEGA;
+    let mut fresh = evaluated && model.forces_keep_hints();
     for _ in 0..sweeps {
+        let reuse = std::mem::take(&mut fresh);
         match tau {
+            None if reuse => {}
             None => forces(model, st, None),
             Some(tau) => {
-                model.forces(st);
-                model.residual(st);
+                if !reuse {
+                    model.forces(st);
+                    model.residual(st);
+                }
                 st.f.iter_mut()
                     .zip(st.g.iter().zip(tau))
                     .for_each(|(f, (g, t))| *f = *g + *t);
@@ -528,7 +544,8 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
             Some(&c.tau[l - 1][..])
         };
         if l > 0 {
-            smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS);
+            // The state was evaluated at its restriction (below, one level up).
+            smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS, true);
             residual(fine_model, fine_st, fine_tau);
         }
         let level = &h.levels[l];
@@ -557,6 +574,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
         &mut c.states[depth - 1],
         Some(&c.tau[depth - 1]),
         COARSEST_SWEEPS,
+        true,
     );
     // Up: each level takes its coarse level's correction, then is smoothed again.
     for l in (0..depth).rev() {
@@ -577,7 +595,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
             *x += d;
         }
         // No projection here: the first sweep's own projection puts the nodes back.
-        smooth(fine_model, fine_st, fine_tau, POST_SWEEPS);
+        smooth(fine_model, fine_st, fine_tau, POST_SWEEPS, false);
     }
 }
 
@@ -649,7 +667,7 @@ pub(crate) fn run(
     // the end of a cycle needs no evaluation of its own.
     for it in 0..=options.max_iterations {
         if it > 0 {
-            smooth(model, st, None, PRE_SWEEPS);
+            smooth(model, st, None, PRE_SWEEPS, false);
             residual = self::residual(model, st, None);
             if !progress(it, residual) {
                 if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
@@ -676,7 +694,8 @@ pub(crate) fn run(
                 return Err(it);
             }
         } else {
-            smooth(model, st, None, PRE_SWEEPS);
+            // `evaluate` above left the forces at `st.x`.
+            smooth(model, st, None, PRE_SWEEPS, true);
             self::residual(model, st, None);
         }
         cycle(model, h, st, &mut coarse);

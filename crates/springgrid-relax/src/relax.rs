@@ -145,6 +145,14 @@ impl<'a> Model<'a> {
         self.residual(st)
     }
 
+    /// Whether [`Model::forces`] leaves the warm-start hints as they are (every constraint
+    /// strict: no constraint spring queries the surface or a curve), so that evaluating the
+    /// same positions again gives the same bits.
+    pub(crate) fn forces_keep_hints(&self) -> bool {
+        let strict = self.options.strict;
+        strict.surface && strict.curves
+    }
+
     /// Evaluates the forces `st.f` and the mean edge `st.l_mean` at `st.x`.
     pub(crate) fn forces(&self, st: &mut State) {
         let c = &self.options.coefficients;
