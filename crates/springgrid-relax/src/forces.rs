@@ -90,10 +90,11 @@ pub(crate) fn edge_springs(
             spring(f, b, d, d2, l2, c.k_v, ev);
         }
     }
-    for (n, &(a, b)) in edges.iter().enumerate() {
-        let len = s.len[n];
+    for ((&(a, b), &len), (&d, &tension)) in
+        edges.iter().zip(&s.len).zip(s.d.iter().zip(&s.tension))
+    {
         if len > 0.0 {
-            let t = s.d[n] * (s.tension[n] / len);
+            let t = d * (tension / len);
             f[a as usize] += t;
             f[b as usize] -= t;
         }
