@@ -120,14 +120,16 @@ pub fn generate_with(
     validate_options(options)?;
     let frame = Frame::of(mesh)?;
     let local = frame.mesh(mesh)?;
+    // One closest-point index for every run of the count search and the checks after it.
+    let surface = SurfaceIndex::new(&local);
     let mut result = run(
         &local,
+        &surface,
         &frame.inputs(inputs),
         &frame.options(options),
         progress,
     )
     .map_err(|e| frame.error_to_world(e))?;
-    let surface = SurfaceIndex::new(&local);
     crate::planar::planar_stage(&mut result, &surface, options, progress)?;
     let mut warnings = check(&Checked {
         grid: &result.grid,
@@ -191,11 +193,12 @@ pub const COUNT_SEARCH_MAX_NODES: usize = 20_000;
 /// the nearest in edge length when none is). Skipped above [`COUNT_SEARCH_MAX_NODES`].
 fn run(
     mesh: &SurfaceMesh,
+    surface: &SurfaceIndex,
     inputs: &GridInputs,
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<GridResult, GridError> {
-    let first = run_once(mesh, inputs, options, progress)?;
+    let first = run_once(mesh, surface, inputs, options, progress)?;
     let r = first.resolved;
     let GridSize::EdgeLength(l) = options.size else {
         return Ok(first);
@@ -244,7 +247,7 @@ fn run(
                 n: n as usize,
                 m: m as usize,
             });
-            let candidate = run_once(mesh, inputs, &o, progress)?;
+            let candidate = run_once(mesh, surface, inputs, &o, progress)?;
             tried += 1;
             let (a, b) = (score(&candidate), score(&best));
             if (a.0, a.1) > (b.0, b.1) {
@@ -263,16 +266,16 @@ fn run(
 /// already, filtering with trims, relaxation, quality).
 fn run_once(
     mesh: &SurfaceMesh,
+    surface: &SurfaceIndex,
     inputs: &GridInputs,
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<GridResult, GridError> {
     let topology = resolve_topology(mesh, options.topology, options.corners)?;
-    let surface = SurfaceIndex::new(mesh);
-    let anchors = inputs.validated_anchors(mesh, &surface)?;
+    let anchors = inputs.validated_anchors(mesh, surface)?;
     let layout = lay_out(mesh, topology, inputs, options, progress)?;
     finite(Stage::InitialGrid, &layout.nodes.positions)?;
-    let trims = inputs.plane_trims(mesh, &surface, &layout.plane)?;
+    let trims = inputs.plane_trims(mesh, surface, &layout.plane)?;
     let Layout {
         nodes: initial,
         mut curves,
@@ -292,8 +295,7 @@ fn run_once(
         }
         None => {
             let (report, adjusted) = adjust_nodes(
-                &initial, &hold, &curves, &anchors, &resolved, topology, &surface, options,
-                progress,
+                &initial, &hold, &curves, &anchors, &resolved, topology, surface, options, progress,
             )?;
             go(progress, Stage::Connection)?;
             let c = connect(
@@ -314,7 +316,7 @@ fn run_once(
     let mut trim_node = Vec::new();
     if !trims.is_empty() {
         go(progress, Stage::Filtering)?;
-        let node_uv = plane.project(mesh, &surface, &grid.nodes);
+        let node_uv = plane.project(mesh, surface, &grid.nodes);
         let f = filter(&grid, &node_uv, &trims, plane.period, &options.filter)
             .map_err(|e| GridError::InvalidInput(e.to_string()))?;
         lines = f.carry_lines(&lines);
@@ -329,7 +331,7 @@ fn run_once(
             inputs
                 .trims
                 .iter()
-                .map(|t| t.draped_polyline(&surface, spacing)),
+                .map(|t| t.draped_polyline(surface, spacing)),
         );
         trim_node = f.trim_node.iter().map(|t| t.map(|k| base + k)).collect();
         grid = f.grid;
@@ -374,7 +376,7 @@ fn run_once(
         Stage::Relaxation,
         &mut grid,
         &net,
-        &surface,
+        surface,
         &constraints,
         &relaxation_options,
         progress,
