@@ -20,6 +20,22 @@ fn spring(f: &mut [DVec3], i: usize, j: usize, d: DVec3, len: f64, k: f64, e: f6
     f[j] -= t;
 }
 
+/// The face-edge springs of one cell of `N` sides (Eq. 5): each edge's tension gets
+/// `k_f (l - e_f)`, `e_f` the mean current length of the cell's edges. The lengths are read
+/// once (a cell of fixed size: no slice bounds per edge).
+#[inline]
+fn face_edges<const N: usize>(len: &[f64], tension: &mut [f64], edges: [u32; N], k_f: f64) {
+    let l = edges.map(|e| len[e as usize]);
+    let mut e_f = 0.0;
+    for &li in &l {
+        e_f += li;
+    }
+    e_f /= N as f64;
+    for (&e, &li) in edges.iter().zip(&l) {
+        tension[e as usize] += k_f * (li - e_f);
+    }
+}
+
 /// Reused per-step buffers.
 #[derive(Debug, Default)]
 pub(crate) struct Scratch {
@@ -70,15 +86,9 @@ pub(crate) fn edge_springs(
         }
     }
     for (cell, ce) in net.cells.iter().zip(&net.cell_edges) {
-        let sides = cell.len();
-        // Eq. (5): slack = the mean current edge length of this cell.
-        let mut e_f = 0.0;
-        for &e in &ce[..sides] {
-            e_f += s.len[e as usize];
-        }
-        e_f /= sides as f64;
-        for &e in &ce[..sides] {
-            s.tension[e as usize] += c.k_f * (s.len[e as usize] - e_f);
+        match cell {
+            Cell::Tri(_) => face_edges(&s.len, &mut s.tension, [ce[0], ce[1], ce[2]], c.k_f),
+            Cell::Quad(_) => face_edges(&s.len, &mut s.tension, *ce, c.k_f),
         }
         if let (Cell::Quad([a, b, cc, d]), true) = (cell, c.k_v > 0.0) {
             // Eq. (6): both diagonals at their mean length, each length computed once.
