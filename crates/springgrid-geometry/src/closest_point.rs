@@ -8,7 +8,7 @@ use crate::surface_mesh::SurfaceMesh;
 
 /// Closest point on triangle `abc` to `p` and its barycentric coordinates (Ericson,
 /// *Real-Time Collision Detection*, 5.1.5).
-#[inline]
+#[inline(always)]
 pub fn closest_on_triangle(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> (DVec3, [f64; 3]) {
     let ab = b - a;
     let ac = c - a;
@@ -160,16 +160,26 @@ impl SurfaceIndex {
     /// relaxation is the common case. Otherwise the hierarchy is searched, seeded with the
     /// hint's distance so that few boxes are opened.
     pub fn closest_point(&self, p: DVec3, hint: Option<u32>) -> SurfacePoint {
+        let hint = hint.filter(|&t| (t as usize) < self.tris.len());
+        if let Some(t) = hint {
+            if let Some(hit) = self.walk(p, t) {
+                return hit;
+            }
+        }
+        self.closest_point_searched(p, hint)
+    }
+
+    /// The hierarchy search of [`Self::closest_point`], seeded with the hint's own answer:
+    /// out of line, so that the walk's common answer stays cheap.
+    #[inline(never)]
+    fn closest_point_searched(&self, p: DVec3, hint: Option<u32>) -> SurfacePoint {
         let mut best = SurfacePoint {
             point: p,
             triangle: 0,
             barycentric: [1.0, 0.0, 0.0],
             distance_squared: f64::INFINITY,
         };
-        if let Some(t) = hint.filter(|&t| (t as usize) < self.tris.len()) {
-            if let Some(hit) = self.walk(p, t) {
-                return hit;
-            }
+        if let Some(t) = hint {
             self.test(p, t, &mut best);
         }
         self.search(p, best)
