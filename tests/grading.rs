@@ -45,6 +45,24 @@ fn run(mesh: &SurfaceMesh, pattern: Pattern, l: f64) -> springgrid::GridResult {
     generate(mesh, &options, &mut |_, _, _| true).unwrap()
 }
 
+/// Grading switched on by itself, no folded quad, no fold or poor-cell warning, min q >= 0.5.
+fn assert_graded_without_folds_or_slivers(g: &springgrid::GridResult, what: &str) {
+    let q = &g.quality;
+    assert!(
+        g.resolved.size_control,
+        "{what}: grading was not switched on"
+    );
+    assert_eq!(q.folded_quads, 0, "{what}");
+    assert!(
+        g.warnings
+            .iter()
+            .all(|w| w.kind != WarningKind::FoldedCells && w.kind != WarningKind::PoorCells),
+        "{what}: {:?}",
+        g.warnings
+    );
+    assert!(q.q_min.unwrap() >= 0.5, "{what}: min q {:?}", q.q_min);
+}
+
 #[test]
 fn narrowing_and_tapering_surfaces_grade_without_folds_or_slivers() {
     for r in [2.0, 3.0, 4.0] {
@@ -53,20 +71,7 @@ fn narrowing_and_tapering_surfaces_grade_without_folds_or_slivers() {
                 let g = run(&mesh, pattern, 2.0);
                 let q = &g.quality;
                 let what = format!("{name} 1:{r} {pattern}");
-                assert!(
-                    g.resolved.size_control,
-                    "{what}: grading was not switched on"
-                );
-                assert_eq!(q.folded_quads, 0, "{what}");
-                assert!(
-                    g.warnings
-                        .iter()
-                        .all(|w| w.kind != WarningKind::FoldedCells
-                            && w.kind != WarningKind::PoorCells),
-                    "{what}: {:?}",
-                    g.warnings
-                );
-                assert!(q.q_min.unwrap() >= 0.5, "{what}: min q {:?}", q.q_min);
+                assert_graded_without_folds_or_slivers(&g, &what);
                 assert!(q.q_mean.unwrap() >= 0.97, "{what}: mean q {:?}", q.q_mean);
                 let mean = q.edge_length_mean.unwrap();
                 assert!((mean - 2.0).abs() <= 0.1, "{what}: mean edge {mean}");
@@ -279,20 +284,7 @@ fn the_diagrid_grades_without_folds_or_slivers() {
             let g = run(&mesh, Pattern::M2, 2.0);
             let what = format!("{name} 1:{r} M2");
             invariants::check(&mesh, &g);
-            let q = &g.quality;
-            assert!(
-                g.resolved.size_control,
-                "{what}: grading was not switched on"
-            );
-            assert_eq!(q.folded_quads, 0, "{what}");
-            assert!(
-                g.warnings
-                    .iter()
-                    .all(|w| w.kind != WarningKind::FoldedCells && w.kind != WarningKind::PoorCells),
-                "{what}: {:?}",
-                g.warnings
-            );
-            assert!(q.q_min.unwrap() >= 0.5, "{what}: min q {:?}", q.q_min);
+            assert_graded_without_folds_or_slivers(&g, &what);
         }
     }
 }

@@ -219,15 +219,16 @@ fn shape_quality(a: DVec2, b: DVec2, c: DVec2) -> f64 {
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_sharp_corner_on_a_straight_trim_is_cut_and_a_mild_one_kept() {
-        // The trim is the line y = 0 through x1 = 0 and x2 = 1; v sticks out above it, b is
-        // inside below. The cells above v were removed, so v-x1 and v-x2 are created edges.
-        //        w     w2
-        //          v
-        //   x1 ---------- x2      (the trim)
-        //          b
-        let mut uv = vec![
+    /// A corner v sticking out above the trim y = 0 (x1 = 0, x2 = 2), b inside below it;
+    /// the cells above v were removed, so v-x1 and v-x2 are created edges:
+    /// ```text
+    ///        w     w2
+    ///          v
+    ///   x1 ---------- x2      (the trim)
+    ///          b
+    /// ```
+    fn corner_on_a_trim() -> (Vec<DVec2>, Vec<Cell>) {
+        let uv = vec![
             DVec2::new(0.0, 0.0),  // 0 x1
             DVec2::new(2.0, 0.0),  // 1 x2
             DVec2::new(1.0, -1.7), // 2 b
@@ -241,6 +242,12 @@ mod tests {
             Cell::Tri([0, 3, 4]),
             Cell::Tri([3, 1, 5]),
         ];
+        (uv, input)
+    }
+
+    #[test]
+    fn a_sharp_corner_on_a_straight_trim_is_cut_and_a_mild_one_kept() {
+        let (mut uv, input) = corner_on_a_trim();
         let on_trim = |p: DVec2| DVec2::new(p.x, 0.0);
         let fresh = || vec![Some(input[0]), Some(input[1]), None, None];
         // On the trim, v flattens the corner's two triangles (q 0.76) while x1 b x2 is
@@ -263,20 +270,7 @@ mod tests {
     /// kept the 0.263 triangle of `sunvalley-trimmed` M3.
     #[test]
     fn a_clockwise_corner_is_cut_as_its_mirror_image() {
-        let ccw = vec![
-            DVec2::new(0.0, 0.0),  // 0 x1
-            DVec2::new(2.0, 0.0),  // 1 x2
-            DVec2::new(1.0, -1.7), // 2 b
-            DVec2::new(1.0, 0.5),  // 3 v
-            DVec2::new(0.0, 1.5),  // 4 w
-            DVec2::new(2.0, 1.5),  // 5 w2
-        ];
-        let input = vec![
-            Cell::Tri([3, 0, 2]),
-            Cell::Tri([3, 2, 1]),
-            Cell::Tri([0, 3, 4]),
-            Cell::Tri([3, 1, 5]),
-        ];
+        let (ccw, input) = corner_on_a_trim();
         let on_trim = |p: DVec2| DVec2::new(p.x, 0.0);
         let fresh = || vec![Some(input[0]), Some(input[1]), None, None];
         for b_y in [-1.7, -0.8] {

@@ -35,7 +35,7 @@ class Table:
                 out.append("-")
             elif isinstance(v, bool):
                 out.append("yes" if v else "no")
-            elif key == "ultimate" and row.get("lower_bound", not row.get("peak")):
+            elif key == "ultimate" and row.get("lower_bound"):
                 out.append(f">= {v:.2f}")  # the run stopped short of a limit point
             elif isinstance(v, float):
                 out.append(f"{v:.3f}" if key in ("utilisation",) else f"{v:.2f}")
@@ -92,8 +92,7 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
                 "steel_kg_m2": tonnes * 1000 / area if area else None,
                 "deflection_mm": lin.max_deflection * 1000, "utilisation": lin.max_utilisation,
                 "first_yield": ult.first_yield_load, "ultimate": ult.ultimate_load,
-                "peak": ult.peak_reached, "lower_bound": ult.lower_bound,
-                "criterion": ult.criterion, "stopped_by": ult.stopped_by, "steps": ult.steps,
+                "lower_bound": ult.lower_bound, "criterion": ult.criterion, "stopped_by": ult.stopped_by, "steps": ult.steps,
                 "cpu_seconds": ult.cpu_seconds, "seconds": ult.seconds,
             })
             results.append(ult)
