@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Held-out surfaces (never used for tuning): every pattern with default settings at a 2 m edge.
+
+    python3 scripts/held_out.py [OUT_DIR]
+
+Writes two OBJ meshes, a twisted arched strip tapering 26 m -> 9 m over 45 m (twist 25 deg) and
+a skewed saddle whose waist narrows 1:3.5 off centre, runs `springgrid generate` (release
+build) with M1-M4 on each, and prints mean q, min q, mean delta, singular vertices, mean edge
+against the request and the warning count from the command's report."""
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+root = Path(__file__).resolve().parent.parent
+out = Path(sys.argv[1] if len(sys.argv) > 1 else root / "out" / "held-out")
+out.mkdir(parents=True, exist_ok=True)
+EDGE = 2.0
+
+
+def write(path, f, nu=90, nv=40):
+    with open(path, "w") as o:
+        for j in range(nv + 1):
+            for i in range(nu + 1):
+                x, y, z = f(i / nu, j / nv)
+                o.write(f"v {x:.6f} {y:.6f} {z:.6f}\n")
+        for j in range(nv):
+            for i in range(nu):
+                a = j * (nu + 1) + i + 1
+                o.write(f"f {a} {a + 1} {a + nu + 2}\nf {a} {a + nu + 2} {a + nu + 1}\n")
+
+
+def twisted_taper(u, v):
+    w = 26.0 + (9.0 - 26.0) * u
+    t = math.radians(25.0) * u
+    s = (v - 0.5) * w
+    return 45.0 * u, s * math.cos(t), 6.0 * math.sin(math.pi * u) + s * math.sin(t)
+
+
+def skew_waist(u, v):
+    w = 21.0 * (1 - 0.714 * math.exp(-((u - 0.35) / 0.2) ** 2))
+    s = (v - 0.5) * w + 4.0 * u
+    return 36.0 * u, s, 0.004 * ((36.0 * u - 18) ** 2 - 1.5 * s ** 2)
+
+
+subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "springgrid-cli"], cwd=root,
+               check=True)
+exe = root / "target" / "release" / "springgrid"
+print("| surface | pattern | mean q | min q | mean δ (°) | singular | mean l / requested | warnings |")
+print("|---|---|---:|---:|---:|---:|---:|---:|")
+for name, f in [("twisted-taper", twisted_taper), ("skew-waist", skew_waist)]:
+    mesh = out / f"{name}.obj"
+    write(mesh, f)
+    for p in ["m1", "m2", "m3", "m4"]:
+        r = subprocess.run([str(exe), "generate", str(mesh), "--pattern", p, "--edge-length",
+                            str(EDGE), "--out", str(out / f"{name}-{p}")],
+                           capture_output=True, text=True, check=True)
+        t = r.stdout + r.stderr
+
+        def num(label):
+            m = re.search(label + r"\s+([-\d.]+|NaN|nan)", t)
+            return m[1] if m else "?"
+        warnings = sum("warning" in line.lower() for line in t.splitlines())
+        edge = float(num("mean edge length")) / EDGE
+        q_mean, delta = num(r"mean q \(Eq. 23\)"), num(r"mean delta \(deg\)")
+        print(f"| {name} | {p.upper()} | {q_mean} | {num('min q')} | {delta} | "
+              f"{num('singular vertices')} | {edge:.3f} | {warnings} |")
