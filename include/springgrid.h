@@ -212,8 +212,8 @@
 #define SG_LINES_BLENDED 1
 
 /**
- * Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag
- * (the default). (ABI 3.)
+ * Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag.
+ * (ABI 3.)
  */
 #define SG_SOLVER_VERLET 0
 
@@ -227,7 +227,7 @@
 /**
  * Relaxation solver: nonlinear multigrid (FAS V-cycles) on the node matrix; on a grid
  * without matrix coordinates (`sg_relax` of a foreign grid) it runs the paper's Verlet.
- * (ABI 3.)
+ * The default of `sg_relax_options_default`. (ABI 3.)
  */
 #define SG_SOLVER_MULTILEVEL 2
 
@@ -646,8 +646,9 @@ typedef struct {
    */
   double time_step;
   /**
-   * `SG_SOLVER_VERLET` (the default, the paper's), `SG_SOLVER_PROJECTIVE`
-   * (experimental) or `SG_SOLVER_MULTILEVEL`. Every solver stops on the same residual.
+   * `SG_SOLVER_MULTILEVEL` (the default of `sg_relax_options_default`),
+   * `SG_SOLVER_VERLET` (the paper's) or `SG_SOLVER_PROJECTIVE` (experimental). Every
+   * solver stops on the same residual.
    */
   uint32_t solver;
 } sg_relax_options;
@@ -1668,7 +1669,8 @@ sg_spring_coefficients sg_spring_coefficients_default(void);
 
 /**
  * The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
- * 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the Verlet solver.
+ * 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the multilevel
+ * solver (which runs Verlet on a grid without matrix coordinates).
  * Never fails.
  */
 sg_relax_options sg_relax_options_default(void);

@@ -232,6 +232,7 @@ fn held_out_trims_keep_half_along_the_trims() {
     for (ex, trims) in [(Example::SunValley, &holes), (Example::Patch, &outline)] {
         for pattern in [Pattern::M3, Pattern::M4] {
             let (mesh, r) = run_with_trims(ex, trims, pattern);
+            eprintln!("HELD {ex:?} {pattern} {}", r.quality);
             check_trimmed_by(ex, trims, &mesh, &r);
             assert!(
                 r.quality.q_mean.unwrap() >= 0.98,
@@ -239,6 +240,42 @@ fn held_out_trims_keep_half_along_the_trims() {
                 r.quality
             );
         }
+    }
+}
+
+/// Two of the `trim_sweep` example's seeded random trims (parameters rounded), on which a
+/// multilevel relaxation that stalled handed Verlet its best state and the trim's cells fell
+/// to min q 0.13 (Sun Valley M1) and 0.24 (patch M3): a stalled run on a trimmed matrix now
+/// goes on from its start. On the same outline M4 left a triangle flattened against the trim
+/// at q 0.33 with either solver; it is shaved off (`springgrid_filter::flat_trim_triangles`).
+#[test]
+fn a_stalled_multilevel_run_on_a_trimmed_grid_keeps_its_trim_cells() {
+    let hole = vec![(
+        TrimKind::Hole,
+        loop_uv((0.6081, 0.5502), (0.1415, 0.0792), 1.9982, 0.0911, 200),
+    )];
+    let squircle: Vec<(f64, f64)> = (0..200)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 200.0;
+            let f = |x: f64| x.abs().sqrt().copysign(x);
+            (
+                0.5 + 0.1027 * 2.5 * f(a.cos()),
+                0.5 + 0.1184 * 2.5 * f(a.sin()),
+            )
+        })
+        .collect();
+    let outline = vec![(TrimKind::Outline, squircle)];
+    for (ex, trims, pattern) in [
+        (Example::SunValley, &hole, Pattern::M1),
+        (Example::Patch, &outline, Pattern::M3),
+        (Example::Patch, &outline, Pattern::M4),
+    ] {
+        let (mesh, r) = run_with_trims(ex, trims, pattern);
+        assert_eq!(
+            r.relaxation.solver,
+            springgrid::relaxation::Solver::Multilevel
+        );
+        check_trimmed_by(ex, trims, &mesh, &r);
     }
 }
 
@@ -323,18 +360,33 @@ fn bad_trims_are_refused_with_their_reason() {
     assert!(e.contains("removed"), "{e}");
 }
 
-/// `Solver::Multilevel` on both stages against the paper's Verlet on the same example.
-fn multilevel_against_verlet(ex: Example, pattern: Pattern) -> (GridResult, GridResult) {
+/// The default (Verlet node adjustment, multilevel final relaxation) and `Solver::Multilevel`
+/// on both stages, against the paper's Verlet on both, on the same example.
+fn multilevel_against_verlet(ex: Example, pattern: Pattern) -> [GridResult; 3] {
+    use springgrid::relaxation::Solver;
     let mesh = ex.default_mesh();
     let inputs = ex.grid_inputs();
-    let verlet = ex.grid_options().with_pattern(pattern);
-    let mut multilevel = verlet;
-    multilevel.node_adjustment.solver = springgrid::relaxation::Solver::Multilevel;
-    multilevel.relaxation.solver = springgrid::relaxation::Solver::Multilevel;
+    let default = ex.grid_options().with_pattern(pattern);
+    assert_eq!(
+        (default.node_adjustment.solver, default.relaxation.solver),
+        (Solver::Verlet, Solver::Multilevel)
+    );
+    let both = |s: Solver| {
+        let mut o = default;
+        o.node_adjustment.solver = s;
+        o.relaxation.solver = s;
+        o
+    };
     let run = |o: &GridOptions| generate_with(&mesh, &inputs, o, &mut |_, _, _| true).unwrap();
-    let m = run(&multilevel);
-    invariants::check_without_valence(&mesh, &m);
-    (m, run(&verlet))
+    let r = [
+        run(&default),
+        run(&both(Solver::Multilevel)),
+        run(&both(Solver::Verlet)),
+    ];
+    for g in &r[..2] {
+        invariants::check_without_valence(&mesh, g);
+    }
+    r
 }
 
 #[test]
@@ -344,19 +396,24 @@ fn multilevel_does_not_fold_trimmed_triangle_grids() {
     // far parts of their trims (patch-outline M3 mean q 0.924 with folded cells, trimmed Sun
     // Valley M3 min q 0.021).
     for ex in [Example::PatchOutline, Example::SunValleyTrimmed] {
-        let (m, v) = multilevel_against_verlet(ex, Pattern::M3);
-        let kinds: Vec<_> = m.warnings.iter().map(|w| w.kind).collect();
-        assert!(
-            !kinds.contains(&springgrid::WarningKind::FoldedCells),
-            "{}: {kinds:?}",
-            ex.name()
-        );
-        let (qm, qv) = (m.quality.q_mean.unwrap(), v.quality.q_mean.unwrap());
-        let (mm, mv) = (m.quality.q_min.unwrap(), v.quality.q_min.unwrap());
-        assert!(
-            qm > qv - 0.002 && mm > mv - 0.02,
-            "{}: {qm} {mm} against Verlet's {qv} {mv}",
-            ex.name()
-        );
+        let [d, m, v] = multilevel_against_verlet(ex, Pattern::M3);
+        let (qv, mv) = (v.quality.q_mean.unwrap(), v.quality.q_min.unwrap());
+        for (name, g, min_q_band) in [("default", &d, 0.02), ("multilevel", &m, 0.06)] {
+            let kinds: Vec<_> = g.warnings.iter().map(|w| w.kind).collect();
+            assert!(
+                !kinds.contains(&springgrid::WarningKind::FoldedCells),
+                "{} {name}: {kinds:?}",
+                ex.name()
+            );
+            let (q, mq) = (g.quality.q_mean.unwrap(), g.quality.q_min.unwrap());
+            eprintln!("{} {name}: {q} {mq} against Verlet's {qv} {mv}", ex.name());
+            // Multilevel node adjustment converges and moves where the trims cut the cells
+            // (why the default keeps Verlet's 100 steps there): its min q is a wider band.
+            assert!(
+                q > qv - 0.002 && mq > mv - min_q_band,
+                "{} {name}: {q} {mq} against Verlet's {qv} {mv}",
+                ex.name()
+            );
+        }
     }
 }

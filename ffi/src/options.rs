@@ -71,8 +71,8 @@ pub const SG_LINES_STRAIGHT: u32 = 0;
 /// Initial lines: bent like the two sides they run between (the default).
 pub const SG_LINES_BLENDED: u32 = 1;
 
-/// Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag
-/// (the default). (ABI 3.)
+/// Relaxation solver: the paper's dynamic relaxation, explicit Verlet integration with drag.
+/// (ABI 3.)
 pub const SG_SOLVER_VERLET: u32 = 0;
 /// Relaxation solver: preconditioned descent with one prefactored sparse solve per step
 /// (projective dynamics' global step). Experimental: it does not yet converge on every
@@ -80,7 +80,7 @@ pub const SG_SOLVER_VERLET: u32 = 0;
 pub const SG_SOLVER_PROJECTIVE: u32 = 1;
 /// Relaxation solver: nonlinear multigrid (FAS V-cycles) on the node matrix; on a grid
 /// without matrix coordinates (`sg_relax` of a foreign grid) it runs the paper's Verlet.
-/// (ABI 3.)
+/// The default of `sg_relax_options_default`. (ABI 3.)
 pub const SG_SOLVER_MULTILEVEL: u32 = 2;
 
 /// Elastic coefficients of the springs (paper section 4.3), N/m, and the drag, kg/s.
@@ -139,8 +139,9 @@ pub struct sg_relax_options {
     pub mass: f64,
     /// Time step, s; 0 (the default) takes half the explicit stability limit.
     pub time_step: f64,
-    /// `SG_SOLVER_VERLET` (the default, the paper's), `SG_SOLVER_PROJECTIVE`
-    /// (experimental) or `SG_SOLVER_MULTILEVEL`. Every solver stops on the same residual.
+    /// `SG_SOLVER_MULTILEVEL` (the default of `sg_relax_options_default`),
+    /// `SG_SOLVER_VERLET` (the paper's) or `SG_SOLVER_PROJECTIVE` (experimental). Every
+    /// solver stops on the same residual.
     pub solver: u32,
 }
 
@@ -793,7 +794,8 @@ pub extern "C" fn sg_spring_coefficients_default() -> sg_spring_coefficients {
 }
 
 /// The relaxation defaults (`RelaxOptions::DEFAULT`): paper coefficients, everything strict,
-/// 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the Verlet solver.
+/// 10,000 steps (a guard), tolerance 3e-4, automatic mass and time step, the multilevel
+/// solver (which runs Verlet on a grid without matrix coordinates).
 /// Never fails.
 #[unsafe(no_mangle)]
 pub extern "C" fn sg_relax_options_default() -> sg_relax_options {

@@ -36,9 +36,9 @@ namespace SpringGrid.Native
 
     /// <summary>What the surface is gridded as (SG_TOPOLOGY_*, ABI 2). Auto: two boundary loops are a
     /// ring, one loop with three corners is three-sided, else a patch.</summary>
-    /// <summary>Relaxation solver (SG_SOLVER_*): Verlet is the paper's dynamic relaxation (the
-    /// default); Projective a prefactored sparse solve per step (experimental); Multilevel
-    /// nonlinear multigrid on the node matrix.</summary>
+    /// <summary>Relaxation solver (SG_SOLVER_*): Multilevel, nonlinear multigrid on the node
+    /// matrix (the default); Verlet, the paper's dynamic relaxation; Projective, a prefactored
+    /// sparse solve per step (experimental).</summary>
     public enum Solver : uint { Verlet = 0, Projective = 1, Multilevel = 2 }
 
     public enum Topology : uint { Auto = 0, Patch = 1, Ring = 2, ThreeSided = 3 }

@@ -261,7 +261,7 @@ internal static class BindingTests
         Equal(10000L, o.Relaxation.MaxIterations, "relaxation steps");
         Equal(280.0, o.Relaxation.Coefficients.Kg, "k_g"); Equal(9000.0, o.Relaxation.Coefficients.Kp, "k_p");
         Equal(27.0, o.Relaxation.Coefficients.Drag, "drag"); Equal(0.8, o.Relaxation.Coefficients.Fg, "f_g");
-        Equal(3e-4, o.Relaxation.Tolerance, "tolerance");
+        Equal(1e-4, o.Relaxation.Tolerance, "tolerance");
         Equal(Solver.Verlet, o.NodeAdjustment.Solver, "node adjustment solver");
         True(o.Relaxation.StrictSurface && o.Relaxation.StrictCurves && o.Relaxation.StrictPoints, "strict");
         // ABI 2
@@ -492,12 +492,13 @@ internal static class BindingTests
 
     private static void TestSolverReachesTheLibrary()
     {
-        Equal(Solver.Verlet, RelaxOptions.Default().Solver, "default solver");
+        Equal(Solver.Multilevel, RelaxOptions.Default().Solver, "default solver");
         using (var s = Surface.FromExample(Example.Patch, 30, 20))
         {
             var o = GenerateOptions.Default();
             o.N = 8; o.M = 6;
-            Equal(Solver.Verlet, o.Relaxation.Solver, "default relaxation solver");
+            Equal(Solver.Multilevel, o.Relaxation.Solver, "default relaxation solver");
+            Equal(Solver.Verlet, o.NodeAdjustment.Solver, "default node adjustment solver");
             var v = GridGenerator.Generate(s, o).Report;
             o.NodeAdjustment.Solver = Solver.Projective;
             o.Relaxation.Solver = Solver.Projective;

@@ -107,6 +107,9 @@ def generate_kwargs():
         "planar": None,
     }
     d.update(relax_kwargs(g.relaxation))
+    # One solver for both relaxations when given; None keeps each stage's own default
+    # (Verlet for node adjustment's 100 steps, multilevel for the final relaxation).
+    d["solver"] = None
     d.update(filter_kwargs(g.filter))
     d.update(trims=None, anchors=None,
              input_tolerance=_lib.lib().sg_grid_inputs_default().tolerance)
@@ -221,12 +224,17 @@ def generate_struct(kw):
         g.sides.first = _count(first, "sides first")
     fill_filter(g.filter, kw)
     base = relax_kwargs(g.relaxation)
+    solver = kw["solver"]
+    kw = dict(kw, solver=base["solver"])
     fill_relax(g.relaxation, base, kw)
     # The coefficients and strictness apply to both relaxations; node adjustment keeps its
-    # own step limit.
-    na = dict(kw, max_iterations=kw["node_adjustment_iterations"])
+    # own step limit (and solver, unless one is given for both).
+    na = dict(kw, max_iterations=kw["node_adjustment_iterations"],
+              solver=_name(_lib.SOLVERS, g.node_adjustment.solver))
     fill_relax(g.node_adjustment, dict(relax_kwargs(g.node_adjustment), **{
-        k: base[k] for k in base if k != "max_iterations"}), na)
+        k: base[k] for k in base if k not in ("max_iterations", "solver")}), na)
+    if solver is not None:
+        g.relaxation.solver = g.node_adjustment.solver = enum(_lib.SOLVERS, solver, "solver")
     return g
 
 

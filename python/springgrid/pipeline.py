@@ -107,9 +107,11 @@ def _generate(surface, *, pattern, n, m, edge_length, corners, size_control, lin
     on `k_g` of a ring's uniform-length pull. `sides` groups the boundary curves into four
     sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. The spring
     coefficients, strictness,
-    `tolerance`, `mass`, `time_step` and `solver` ("verlet", the paper's, "multilevel", or "projective",
-    experimental) apply to both relaxations; `max_iterations` is the
-    final relaxation's step limit and `node_adjustment_iterations` the first's.
+    `tolerance`, `mass` and `time_step` apply to both relaxations, and so does `solver`
+    when given ("multilevel", "verlet", the paper's, or "projective", experimental; None,
+    the default, keeps the library's: Verlet for node adjustment's steps, multilevel for
+    the final relaxation); `max_iterations` is the final relaxation's step limit and
+    `node_adjustment_iterations` the first's.
 
     `trims`: Trim loops on the untrimmed surface (a bare list of points is a hole). The grid
     is generated untrimmed, filtered (stage "filtering", Eqs. 18-19, thresholds
@@ -187,7 +189,7 @@ def relax(surface, grid, *, curves=None, node_curve=None, points=None, progress=
 
     `curves`: polylines (lists of (x, y, z)); `node_curve`: per node the index of its curve
     or None (all nodes, or None for no curve constraints); `points`: {node: (x, y, z)}.
-    `solver`: "verlet" (the paper's), "multilevel" or "projective" (experimental).
+    `solver`: "multilevel" (the default), "verlet" (the paper's) or "projective" (experimental).
     Keyword defaults are `sg_relax_options_default()`'s. Returns (Grid, RelaxReport).
     """
     kw = {k: v for k, v in locals().items()

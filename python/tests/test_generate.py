@@ -98,7 +98,15 @@ def test_options_are_passed(patch):
 
 
 def test_solver_reaches_the_library(patch):
-    assert sg.defaults()["solver"] == "verlet" and sg.defaults("relax")["solver"] == "verlet"
+    assert sg.defaults()["solver"] is None and sg.defaults("relax")["solver"] == "multilevel"
+    # Each stage keeps its own default unless one solver is given for both.
+    from springgrid import options as so
+    g = so.generate_struct(sg.defaults())
+    assert (g.node_adjustment.solver, g.relaxation.solver) == (0, 2)
+    g = so.generate_struct(dict(sg.defaults(), solver="multilevel"))
+    assert (g.node_adjustment.solver, g.relaxation.solver) == (2, 2)
+    g = so.generate_struct(dict(sg.defaults(), solver="verlet"))
+    assert (g.node_adjustment.solver, g.relaxation.solver) == (0, 0)
     v = sg.generate(patch, n=8, m=6).report
     p = sg.generate(patch, n=8, m=6, solver="Projective").report
     assert p.relaxation.iterations > 0 and p.node_adjustment.iterations > 0

@@ -55,7 +55,8 @@ def test_struct_sizes_are_plausible():
     d = sg.options_defaults()
     assert d["generate"]["n"] == d["generate"]["m"] == 20
     assert d["relax"]["max_iterations"] == 10000
-    assert d["relax"]["solver"] == _lib.SOLVERS["verlet"]
+    assert d["relax"]["solver"] == _lib.SOLVERS["multilevel"]
+    assert d["generate"]["node_adjustment"]["solver"] == _lib.SOLVERS["verlet"]
     assert d["generate"]["node_adjustment"]["max_iterations"] == 100
     assert d["connect"] == {"pattern": 4, "phase": 1}
     assert ctypes.sizeof(_lib.sg_corners) == 20

@@ -595,7 +595,7 @@ static void test_relax(void) {
     sg_constraints con = {curve_points, counts, 4, node_curve, gn, point_nodes, point_targets, points};
 
     sg_relax_options ro = sg_relax_options_default();
-    CHECK(ro.max_iterations == 10000 && ro.tolerance == 3e-4 && ro.mass == 0 && ro.time_step == 0 &&
+    CHECK(ro.max_iterations == 10000 && ro.tolerance == 1e-4 && ro.mass == 0 && ro.time_step == 0 &&
           ro.strict.surface && ro.strict.curves && ro.strict.points);
     sg_spring_coefficients k = sg_spring_coefficients_default();
     CHECK(k.k_g == 280 && k.k_f == 280 && k.k_v == 280 && k.k_s == 3000 && k.k_c == 3000 &&
@@ -829,11 +829,11 @@ static void *run_job(void *arg) {
  * runs the patch example end to end and reports how each relaxation ended. */
 static void test_solver(void) {
     sg_relax_options ro = sg_relax_options_default();
-    CHECK(ro.solver == SG_SOLVER_VERLET);
+    CHECK(ro.solver == SG_SOLVER_MULTILEVEL);
     sg_surface *s = NULL;
     EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &s), SG_OK);
     sg_generate_options o = sg_generate_options_default();
-    CHECK(o.node_adjustment.solver == SG_SOLVER_VERLET && o.relaxation.solver == SG_SOLVER_VERLET);
+    CHECK(o.node_adjustment.solver == SG_SOLVER_VERLET && o.relaxation.solver == SG_SOLVER_MULTILEVEL);
     o.n = 8;
     o.m = 6;
     sg_grid_result *r = UNTOUCHED;

@@ -225,11 +225,13 @@ pub struct SpringArgs {
     #[arg(long, default_value_t = springgrid::RelaxOptions::DEFAULT_MAX_ITERATIONS,
           value_parser = iterations)]
     pub max_iterations: usize,
-    /// Solver of both relaxations (node adjustment and final): `verlet`, the paper's dynamic
-    /// relaxation, `multilevel`, nonlinear multigrid on the node matrix, or `projective`, a
-    /// prefactored sparse solve per step (experimental).
-    #[arg(long, default_value_t = Solver::Verlet)]
-    pub solver: Solver,
+    /// Solver of both relaxations (node adjustment and final): `multilevel`, nonlinear
+    /// multigrid on the node matrix, `verlet`, the paper's dynamic relaxation, or
+    /// `projective`, a prefactored sparse solve per step (experimental) [default: the
+    /// library's, verlet for node adjustment's 100 steps and multilevel for the final
+    /// relaxation]
+    #[arg(long)]
+    pub solver: Option<Solver>,
 }
 
 /// The caps of the surface mesh reader (they bound memory and time whatever the file holds).

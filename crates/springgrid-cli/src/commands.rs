@@ -295,8 +295,10 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         .with_coefficients(coefficients(&a.springs))
         .with_max_nodes(a.max_nodes);
     options.relaxation.max_iterations = a.springs.max_iterations;
-    options.node_adjustment.solver = a.springs.solver;
-    options.relaxation.solver = a.springs.solver;
+    if let Some(s) = a.springs.solver {
+        options.node_adjustment.solver = s;
+        options.relaxation.solver = s;
+    }
     options.size_control = a.size_control;
     options.line_pair = match a.line_pair {
         LinePairArg::Auto => None,

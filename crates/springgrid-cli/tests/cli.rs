@@ -525,7 +525,10 @@ fn the_solver_reaches_both_relaxations() {
         .args(["generate", "--quiet", "--n", "8", "--m", "6", "--out"])
         .arg(&out));
     assert!(o.status.success(), "{}", text(&o));
-    assert_eq!(json_of(&out)["relaxation"]["solver"], "verlet");
+    // Without --solver each stage keeps the library's own.
+    let json = json_of(&out);
+    assert_eq!(json["node_adjustment"]["solver"], "verlet");
+    assert_eq!(json["relaxation"]["solver"], "multilevel");
     let o = run(bin().args(["generate", "--quiet", "--solver", "jacobi"]));
     assert!(!o.status.success());
     assert!(

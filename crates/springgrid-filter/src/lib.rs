@@ -111,6 +111,7 @@ mod loop_buckets;
 mod options;
 mod region;
 mod rule;
+mod shave;
 mod trim;
 mod validate;
 
@@ -119,6 +120,7 @@ pub use filter::{Filtered, filter};
 pub use options::FilterOptions;
 pub use region::inside_area;
 pub use rule::CellFate;
+pub use shave::{NodeHold, flat_trim_triangles};
 pub use springgrid_geometry::DVec2;
 pub use trim::{TrimKind, TrimLoop};
 pub use validate::validate_trims;

@@ -168,7 +168,7 @@ mod tests {
             assert_eq!(s.to_string().to_uppercase().parse::<Solver>(), Ok(s));
         }
         assert!("newton".parse::<Solver>().is_err());
-        assert_eq!(RelaxOptions::DEFAULT.solver, Solver::Verlet);
+        assert_eq!(RelaxOptions::DEFAULT.solver, Solver::Multilevel);
     }
 
     #[test]

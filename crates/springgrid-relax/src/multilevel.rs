@@ -169,6 +169,9 @@ impl Level {
 /// The coarse levels below a grid, finest first.
 pub(crate) struct Hierarchy {
     levels: Vec<Level>,
+    /// Whether the fine matrix lacks slots (a trimmed grid, or a diagrid's alternate nodes):
+    /// a stalled run then goes on from its start, not from its best state.
+    holed: bool,
 }
 
 impl Hierarchy {
@@ -179,6 +182,7 @@ impl Hierarchy {
         let rows = node.iter().map(|&(r, _)| r + 1).max()?;
         let cols =
             periodic_cols.unwrap_or_else(|| node.iter().map(|&(_, c)| c + 1).max().unwrap_or(0));
+        let holed = (node.len() as u64) < u64::from(rows) * u64::from(cols);
         let mut coords = Coords {
             node: node.clone(),
             cells: model.net.cells.clone(),
@@ -193,7 +197,7 @@ impl Hierarchy {
             coords = next;
             constraints = &levels.last()?.constraints;
         }
-        (!levels.is_empty()).then_some(Self { levels })
+        (!levels.is_empty()).then_some(Self { levels, holed })
     }
 
     /// Number of coarse levels.
@@ -626,7 +630,12 @@ const GROWTH: f64 = 20.0;
 ///
 /// Returns `Err(cycles)` when the run stalls (no convergence in [`MAX_CYCLES`]) or its residual
 /// grows [`GROWTH`] times over its best: `st` then holds the best state met, for the caller to
-/// finish with Verlet.
+/// finish with Verlet; on a holed matrix ([`Hierarchy::holed`]: trimmed) it holds the state the
+/// run started from instead. The best state of a stalled run on a trimmed grid can hold the
+/// trim nodes in an arrangement Verlet does not recover from (seeded random trims, `trim_sweep`
+/// example: 2 of 64 runs fell from min q 0.75 / 0.69 along the trim to 0.13 / 0.24), while on
+/// a full matrix it is Verlet's best start (patch M3: 132 steps after the cycles against 1,132
+/// from the start).
 pub(crate) fn run(
     model: &Model<'_>,
     h: &Hierarchy,
@@ -641,6 +650,7 @@ pub(crate) fn run(
     // The best state met, with its warm-start hints: a curve's projection searches near its
     // hint, and the hints of a diverged state would pull the restored nodes to far arcs.
     let mut best = (residual, st.x.clone(), st.hints.clone());
+    let start = h.holed.then(|| (st.x.clone(), st.hints.clone()));
     let mut coarse = Coarse {
         models: h
             .levels
@@ -689,8 +699,9 @@ pub(crate) fn run(
                 break;
             }
             if diverging || it >= MAX_CYCLES {
-                st.x.copy_from_slice(&best.1);
-                st.hints.clone_from(&best.2);
+                let (x, hints) = start.as_ref().map_or((&best.1, &best.2), |s| (&s.0, &s.1));
+                st.x.copy_from_slice(x);
+                st.hints.clone_from(hints);
                 return Err(it);
             }
         } else {

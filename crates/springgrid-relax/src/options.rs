@@ -149,7 +149,6 @@ pub enum Solver {
     /// The paper's dynamic relaxation (section 4.3): explicit Verlet integration of the
     /// resultant force with drag (Eqs. 12-13), strict constraints by projection after each
     /// step. Its step count grows with the node count (about with its square root).
-    #[default]
     Verlet,
     /// Preconditioned descent with one prefactored sparse solve per step, in the manner of
     /// projective dynamics' global step: the step is the spring force in the directions the
@@ -169,7 +168,9 @@ pub enum Solver {
     /// without them (or on a grid too small to coarsen) it runs [`Solver::Verlet`]. A run
     /// that stalls (60 cycles without converging, or a residual 20 times its best) goes on
     /// from its best state with Verlet for the steps left; its report then counts cycles
-    /// plus steps and gives Verlet's mass and time step (0 otherwise).
+    /// plus steps and gives Verlet's mass and time step (0 otherwise). The default: it
+    /// converges in 10-15 cycles at any size and measures best (README, "Solvers").
+    #[default]
     Multilevel,
 }
 
@@ -214,7 +215,7 @@ pub struct RelaxOptions {
     pub coefficients: SpringCoefficients,
     /// Which constraints are strict.
     pub strict: Strictness,
-    /// The solver. Default value: [`Solver::Verlet`], the paper's.
+    /// The solver. Default value: [`Solver::Multilevel`] ([`Solver::Verlet`] is the paper's).
     /// Absent from a serialized options object, it takes the default.
     #[serde(default)]
     pub solver: Solver,
@@ -246,16 +247,17 @@ impl RelaxOptions {
     pub const DEFAULT_MAX_ITERATIONS: usize = 10_000;
     /// The largest step limit accepted.
     pub const MAX_ITERATIONS_CAP: usize = 1_000_000;
-    /// Default residual tolerance (relative to the mean edge length): 3e-4. Measured with the
-    /// paper's Verlet on the built-in examples (README "Defaults and why"): 1e-4 lowers the
-    /// Sun Valley's M4 mean q from 0.9992 to 0.9989 and costs up to 2,800 steps; 1e-3 costs
-    /// the patch's M3 0.003 of mean q; 3e-3 leaves M3 short of equilibrium by 0.015.
-    pub const DEFAULT_TOLERANCE: f64 = 3e-4;
+    /// Default residual tolerance (relative to the mean edge length): 1e-4. Measured with the
+    /// default multilevel solver on the built-in examples (README "Defaults and why"): at
+    /// 3e-4 the three-sided lattice stops 0.001 of mean q short of its equilibrium (0.9973
+    /// against 0.9983 at 1e-5), at 1e-4 it is within 0.0003; with the paper's Verlet 1e-4
+    /// costs up to 2,800 steps where 3e-4 took a few hundred.
+    pub const DEFAULT_TOLERANCE: f64 = 1e-4;
     /// All defaults.
     pub const DEFAULT: Self = Self {
         coefficients: SpringCoefficients::DEFAULT,
         strict: Strictness::ALL,
-        solver: Solver::Verlet,
+        solver: Solver::Multilevel,
         max_iterations: Self::DEFAULT_MAX_ITERATIONS,
         tolerance: Self::DEFAULT_TOLERANCE,
         mass: None,

@@ -22,7 +22,8 @@
 //! 135 steps from 1k to 16k nodes; the relaxation of the connected M4 grid reaches the
 //! converged Verlet grid's quality but its residual stalls at 1e-3 to 1e-2, and a step costs
 //! five to ten Verlet steps (the triangular solves with three right-hand sides), so it is not
-//! yet faster than [`Solver::Verlet`](crate::Solver::Verlet), which stays the default.
+//! yet faster than [`Solver::Verlet`](crate::Solver::Verlet) or the default
+//! [`Solver::Multilevel`](crate::Solver::Multilevel).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;

@@ -21,6 +21,10 @@ fn main() {
     let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
     let scale = env("SOLVER_TABLE_SCALE").unwrap_or(1.0);
     let tolerance = env("SOLVER_TABLE_TOL");
+    // SOLVER_TABLE_ADJUST_TOL sets node adjustment's tolerance, SOLVER_TABLE_RING_GRID_EDGE
+    // the ring's grid-edge factor.
+    let adjust_tolerance = env("SOLVER_TABLE_ADJUST_TOL");
+    let ring_grid_edge = env("SOLVER_TABLE_RING_GRID_EDGE");
     // SOLVER_TABLE_EXAMPLES: a comma-separated list of example names (default: all).
     let only = std::env::var("SOLVER_TABLE_EXAMPLES").ok();
     println!(
@@ -44,6 +48,12 @@ fn main() {
             }
             if let Some(t) = tolerance {
                 o.relaxation.tolerance = t;
+            }
+            if let Some(t) = adjust_tolerance {
+                o.node_adjustment.tolerance = t;
+            }
+            if let Some(f) = ring_grid_edge.filter(|_| e.is_ring()) {
+                o.ring_grid_edge = f;
             }
             o.node_adjustment.solver = adjust;
             o.relaxation.solver = if inputs.trims.is_empty() {

@@ -7,7 +7,7 @@ use springgrid_geometry::CornerSpec;
 use springgrid_initial::{InitialGridOptions, LinePair, LineShape};
 use springgrid_lscm::LscmOptions;
 use springgrid_planar::PlanarWeights;
-use springgrid_relax::{RelaxOptions, SpringCoefficients};
+use springgrid_relax::{RelaxOptions, Solver, SpringCoefficients};
 
 /// How large the cells are.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -138,10 +138,13 @@ pub struct GridOptions {
     /// coefficient follow their own grid curve, so cells grade with the surface instead of
     /// being pulled to one size. Default: [`SizeControl::Auto`] (on where the surface narrows).
     pub size_control: SizeControl,
-    /// Factor on the grid-edge coefficient `k_g` for rings. A ring of fixed count around has
-    /// cells that must grade with its circumference to stay regular, which the uniform-length
-    /// pull of the grid-edge springs (Eq. 2) fights; the face and visual springs, which are
-    /// scale-free, keep the cells regular. Default: [`GridOptions::DEFAULT_RING_GRID_EDGE`].
+    /// Factor on node adjustment's grid-edge coefficient `k_g` for rings. A ring of fixed
+    /// count around has cells that must grade with its circumference to stay regular, which
+    /// the uniform-length pull of the grid-edge springs (Eq. 2) fights; the face and visual
+    /// springs, which are scale-free, keep the cells regular. The ring's final relaxation has
+    /// no grid-edge springs at all ([`GridOptions::RING_RELAXATION_GRID_EDGE`]): the grading
+    /// is node adjustment's, the connected grid only made regular. Default:
+    /// [`GridOptions::DEFAULT_RING_GRID_EDGE`].
     pub ring_grid_edge: f64,
     /// Filtering against trim curves (Eqs. 18-19). Default: the paper's thresholds.
     #[serde(skip)]
@@ -180,6 +183,14 @@ impl GridOptions {
     /// the final relaxation, with the pattern's own cells, decides the cell shapes.
     pub const DEFAULT_ADJUSTMENT_ITERATIONS: usize = 100;
 
+    /// Solver of node adjustment: the paper's Verlet for its 100 steps. Its result is only
+    /// the set of nodes the pattern connects; run to convergence (with
+    /// [`Solver::Multilevel`]) it spreads them differently and moves where the trims cut
+    /// the cells (README, "Solvers": a held-out outline's M4 min q along the trim 0.53 ->
+    /// 0.32). The final relaxation converges with [`Solver::Multilevel`], the default of
+    /// [`RelaxOptions`].
+    pub const DEFAULT_ADJUSTMENT_SOLVER: Solver = Solver::Verlet;
+
     /// Ratio of the longest to the shortest grid curve across (or along) a patch beyond which
     /// [`SizeControl::Auto`] grades the cells: 1.5, below which a structured grid of uniform
     /// cells stays regular (measured on the built-in examples, README "Grading").
@@ -192,6 +203,12 @@ impl GridOptions {
 
     /// Default [`GridOptions::ring_grid_edge`]: measured on `sunvalley` (README, "Rings").
     pub const DEFAULT_RING_GRID_EDGE: f64 = 0.05;
+
+    /// Factor on the final relaxation's grid-edge coefficient for rings: none. Measured on
+    /// `sunvalley` with the converging solvers (README, "Rings"): 0.05 there, the former
+    /// default, settles M4 at mean q 0.9988; 0 at 0.9992, and the trimmed ring's M3/M4 keep
+    /// their min q.
+    pub const RING_RELAXATION_GRID_EDGE: f64 = 0.0;
 
     /// Default [`GridOptions::max_nodes`]: a million nodes, about a gigabyte and a minute.
     pub const DEFAULT_MAX_NODES: usize = 1_000_000;
@@ -215,7 +232,8 @@ impl GridOptions {
         size_control: SizeControl::Auto,
         lscm: LscmOptions::DEFAULT,
         node_adjustment: RelaxOptions::DEFAULT
-            .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS),
+            .with_max_iterations(Self::DEFAULT_ADJUSTMENT_ITERATIONS)
+            .with_solver(Self::DEFAULT_ADJUSTMENT_SOLVER),
         relaxation: RelaxOptions::DEFAULT,
         planar: None,
         planar_weights: PlanarWeights::DEFAULT,
@@ -281,10 +299,22 @@ impl GridOptions {
 }
 
 impl GridOptions {
-    /// A stage's relaxation options as run on `topology` (rings weaken the grid-edge springs).
-    pub fn stage_relax_options(&self, topology: Topology, mut stage: RelaxOptions) -> RelaxOptions {
+    /// Node adjustment's options as run on `topology` (a ring weakens its grid-edge springs
+    /// by [`GridOptions::ring_grid_edge`]).
+    pub fn node_adjustment_options(&self, topology: Topology) -> RelaxOptions {
+        let mut stage = self.node_adjustment;
         if topology == Topology::Ring {
             stage.coefficients.k_g *= self.ring_grid_edge;
+        }
+        stage
+    }
+
+    /// The final relaxation's options as run on `topology` (a ring's has no grid-edge springs,
+    /// [`GridOptions::RING_RELAXATION_GRID_EDGE`]).
+    pub fn relaxation_options(&self, topology: Topology) -> RelaxOptions {
+        let mut stage = self.relaxation;
+        if topology == Topology::Ring {
+            stage.coefficients.k_g *= Self::RING_RELAXATION_GRID_EDGE;
         }
         stage
     }

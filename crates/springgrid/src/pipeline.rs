@@ -4,7 +4,7 @@
 //! three-sided surface); every later stage is this module's, the same for all of them.
 
 use springgrid_connect::{ConnectOptions, ConnectedGrid, Pattern, connect};
-use springgrid_filter::filter;
+use springgrid_filter::{NodeHold, filter, flat_trim_triangles};
 use springgrid_geometry::{
     CornerSpec, DVec3, Grid, NodeMatrix, Polyline, SurfaceIndex, SurfaceMesh,
 };
@@ -314,6 +314,8 @@ fn run_once(
         mut lines,
     } = connected;
     let mut trim_node = Vec::new();
+    // The first trim curve's index in `curves` (the curves after the surface's own).
+    let mut first_trim_curve = u32::MAX;
     if !trims.is_empty() {
         go(progress, Stage::Filtering)?;
         let node_uv = plane.project(mesh, surface, &grid.nodes);
@@ -326,6 +328,7 @@ fn run_once(
             .map(|&o| matrix_node[o as usize])
             .collect();
         let base = curves.len() as u32;
+        first_trim_curve = base;
         let spacing = 0.25 * mesh.mean_edge();
         curves.extend(
             inputs
@@ -348,31 +351,35 @@ fn run_once(
         }
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
-    let mut net = SpringNet::new(&grid)
-        .with_lines(lines.clone())
-        .with_matrix_nodes(
-            matrix_node.clone(),
-            initial.periodic.then_some(initial.cols as u32),
-        )
-        .map_err(GridError::InvalidOptions)?;
-    // Size control follows the adjusted node matrix's grid curves; a connected layout has
-    // none, and refuses size control (its `resolved.size_control` is false).
-    if let (true, Some(adjusted)) = (resolved.size_control, &adjusted) {
-        let c = &options.relaxation.coefficients;
-        let (slack, k) = size_control_springs(
-            adjusted,
-            &matrix_node,
-            net.edges(),
-            c.f_g,
-            c.k_g,
-            options.pattern.is_diagrid(),
-        );
-        net = net
-            .with_edge_springs(slack, k)
+    let spring_net = |grid: &Grid, lines: &[[u32; 3]]| -> Result<SpringNet, GridError> {
+        let mut net = SpringNet::new(grid)
+            .with_lines(lines.to_vec())
+            .with_matrix_nodes(
+                matrix_node.clone(),
+                initial.periodic.then_some(initial.cols as u32),
+            )
             .map_err(GridError::InvalidOptions)?;
-    }
-    let relaxation_options = options.stage_relax_options(topology, options.relaxation);
-    let relaxation = relax_stage(
+        // Size control follows the adjusted node matrix's grid curves; a connected layout
+        // has none, and refuses size control (its `resolved.size_control` is false).
+        if let (true, Some(adjusted)) = (resolved.size_control, &adjusted) {
+            let c = &options.relaxation.coefficients;
+            let (slack, k) = size_control_springs(
+                adjusted,
+                &matrix_node,
+                net.edges(),
+                c.f_g,
+                c.k_g,
+                options.pattern.is_diagrid(),
+            );
+            net = net
+                .with_edge_springs(slack, k)
+                .map_err(GridError::InvalidOptions)?;
+        }
+        Ok(net)
+    };
+    let relaxation_options = options.relaxation_options(topology);
+    let net = spring_net(&grid, &lines)?;
+    let mut relaxation = relax_stage(
         Stage::Relaxation,
         &mut grid,
         &net,
@@ -383,8 +390,39 @@ fn run_once(
     )?;
     finite(Stage::Relaxation, &grid.nodes)?;
 
+    let mut quality = evaluate(&grid);
+    if first_trim_curve != u32::MAX {
+        let shaved =
+            shave_flat_trim_triangles(&grid, &quality, &lines, &constraints, first_trim_curve);
+        if let Some((mut g, l, c)) = shaved {
+            // The same stage going on: its steps count on from the first run's.
+            let net = spring_net(&g, &l)?;
+            let done = relaxation.iterations;
+            let again = relax_stage(
+                Stage::Relaxation,
+                &mut g,
+                &net,
+                surface,
+                &c,
+                &relaxation_options,
+                &mut |stage, it, r| progress(stage, done + it, r),
+            )?;
+            finite(Stage::Relaxation, &g.nodes)?;
+            let q = evaluate(&g);
+            // Kept only where the lowest cell along the trims rose.
+            let trim_min = |g: &Grid, q: &QualityReport, c: &Constraints| {
+                trim_min_q(g, q, c, first_trim_curve)
+            };
+            if trim_min(&g, &q, &c) > trim_min(&grid, &quality, &constraints) {
+                relaxation = RelaxReport {
+                    iterations: relaxation.iterations + again.iterations,
+                    ..again
+                };
+                (grid, lines, constraints, quality) = (g, l, c, q);
+            }
+        }
+    }
     go(progress, Stage::Quality)?;
-    let quality = evaluate(&grid);
     Ok(GridResult {
         grid,
         quality,
@@ -400,6 +438,91 @@ fn run_once(
         planar: None,
         warnings: Vec::new(),
     })
+}
+
+/// Below this q a triangle flattened against a trim is shaved off (issue 10's rule along the
+/// trims).
+const SHAVE_BELOW_Q: f64 = 0.5;
+
+/// The grid, lines and constraints with the flat triangles on the trims shaved off
+/// ([`springgrid_filter::flat_trim_triangles`]): each removed, its apex held on the trim
+/// curve from then on and the grid lines through the apex or along the base dropped; `None`
+/// when there is none.
+fn shave_flat_trim_triangles(
+    grid: &Grid,
+    quality: &QualityReport,
+    lines: &[[u32; 3]],
+    constraints: &Constraints,
+    first_trim_curve: u32,
+) -> Option<(Grid, Vec<[u32; 3]>, Constraints)> {
+    let pointed: std::collections::HashSet<u32> =
+        constraints.points.iter().map(|p| p.node).collect();
+    let hold: Vec<NodeHold> = (0..grid.nodes.len() as u32)
+        .map(|v| match constraints.node_curve[v as usize] {
+            _ if pointed.contains(&v) => NodeHold::Point,
+            Some(c) => NodeHold::Curve {
+                c,
+                trim: c >= first_trim_curve,
+            },
+            None => NodeHold::Free,
+        })
+        .collect();
+    let found = flat_trim_triangles(grid, &quality.cell_q, &hold, SHAVE_BELOW_Q);
+    if found.is_empty() {
+        return None;
+    }
+    let mut g = grid.clone();
+    let mut c = constraints.clone();
+    let mut gone = vec![false; g.cells.len()];
+    for &(cell, apex, curve) in &found {
+        gone[cell] = true;
+        c.node_curve[apex as usize] = Some(curve);
+    }
+    let mut k = 0;
+    g.cells.retain(|_| {
+        k += 1;
+        !gone[k - 1]
+    });
+    // A line through an apex, or along a shaved triangle's base (an edge no cell has now).
+    let apexes: Vec<u32> = found.iter().map(|f| f.1).collect();
+    let bases: Vec<(u32, u32)> = found
+        .iter()
+        .map(|&(cell, apex, _)| {
+            let v: Vec<u32> = grid.cells[cell]
+                .nodes()
+                .iter()
+                .copied()
+                .filter(|&x| x != apex)
+                .collect();
+            (v[0].min(v[1]), v[0].max(v[1]))
+        })
+        .collect();
+    let on_base = |a: u32, b: u32| bases.contains(&(a.min(b), a.max(b)));
+    let l = lines
+        .iter()
+        .filter(|l| !apexes.contains(&l[1]) && !on_base(l[0], l[1]) && !on_base(l[1], l[2]))
+        .copied()
+        .collect();
+    Some((g, l, c))
+}
+
+/// The lowest q of a cell with a node on a trim curve (curves from `first_trim_curve` on).
+fn trim_min_q(
+    grid: &Grid,
+    quality: &QualityReport,
+    constraints: &Constraints,
+    first_trim_curve: u32,
+) -> f64 {
+    grid.cells
+        .iter()
+        .zip(&quality.cell_q)
+        .filter(|(cell, _)| {
+            cell.nodes()
+                .iter()
+                .any(|&v| constraints.node_curve[v as usize].is_some_and(|c| c >= first_trim_curve))
+        })
+        .map(|(_, &q)| q)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Node adjustment (paper 5.2): the initial node matrix relaxed as a quad grid, its boundary
@@ -432,7 +555,7 @@ fn adjust_nodes(
             .with_edge_springs(slack, k)
             .map_err(GridError::InvalidOptions)?;
     }
-    let adjustment_options = options.stage_relax_options(topology, options.node_adjustment);
+    let adjustment_options = options.node_adjustment_options(topology);
     let report = relax_stage(
         Stage::NodeAdjustment,
         &mut quad,
