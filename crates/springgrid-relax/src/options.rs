@@ -167,9 +167,11 @@ pub enum Solver {
     /// nodes' matrix coordinates ([`SpringNet::with_matrix_nodes`](crate::SpringNet::with_matrix_nodes));
     /// without them (or on a grid too small to coarsen) it runs [`Solver::Verlet`]. A run
     /// that stalls (60 cycles without converging, or a residual 20 times its best) goes on
-    /// from its best state with Verlet for the steps left; its report then counts cycles
-    /// plus steps and gives Verlet's mass and time step (0 otherwise). The default: it
-    /// converges in 10-15 cycles at any size and measures best (README, "Solvers").
+    /// with Verlet for the steps left, from its best state (on a matrix with missing slots,
+    /// a trimmed grid's, from the state it started from); its report then counts cycles
+    /// plus steps and gives Verlet's mass and time step (0 otherwise). The default of
+    /// [`RelaxOptions`]: it converges in 10-20 cycles at any size on an untrimmed grid
+    /// (README, "Solvers").
     #[default]
     Multilevel,
 }
