@@ -100,6 +100,33 @@ def test_pinned_column_reaches_the_euler_load():
     assert half < 1.2 * 0.5 * pe * L / (E * TUBE.area)
 
 
+def test_auto_divisions_split_a_slender_compressed_member_and_it_reaches_the_euler_load():
+    # a pinned 8 m column of two 4 m members (relative slenderness 0.72 each, compressed):
+    # "auto" splits both into 3 elements (EN 1993-1-1 5.3.2(6): lambda_bar > 0.5), and the
+    # 6 elements reach pi^2 EI / L^2 within the 2 % of the column test above
+    L = 8.0
+    f = _column(L, 2)
+    pe = st.euler_load(TUBE, L)
+    assert list(st.member_divisions(f, TUBE)) == [3, 3]
+    assert np.allclose(st.slenderness(f, TUBE), 4.0 / TUBE.radius_of_gyration / 93.91,
+                       rtol=1e-3)
+    r = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=L / 1000,
+                         max_displacement=L / 10)
+    assert list(r.divisions) == [3, 3] and r.model_size["elements"] == 6
+    assert abs(r.ultimate_load / pe - 1) < 0.02, (r.ultimate_load, pe)
+    assert r.unsplit_ncr == 0 and r.compression_ratio.max() > 0.2  # a quarter of 4 m's N_cr
+    # one element per member cannot bow between the joints: it overshoots the Euler load by
+    # far more than the 2 %, and says that its unsplit members went past N_cr / 4
+    one = st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=L / 1000,
+                           max_displacement=L / 10, divisions=1)
+    assert one.ultimate_load > 1.1 * pe and one.unsplit_ncr > 0.25
+    # stocky members (6 x 1.33 m, lambda_bar 0.24) and members in tension stay one element
+    assert list(st.member_divisions(_column(L, 6), TUBE)) == [1] * 6
+    pulled = st.Frame(nodes=f.nodes, members=f.members, supports=f.supports, loads=-f.loads)
+    assert list(st.member_divisions(pulled, TUBE)) == [1, 1]
+    assert list(st.member_divisions(f, TUBE, divisions=2)) == [2, 2]
+
+
 def test_shallow_two_bar_arch_snaps_through_at_its_closed_form():
     # von Mises truss: bars pinned at the supports and at the apex, half-span a, rise h
     # (h = 4 radii of gyration: the bars do not buckle before the snap)
@@ -174,18 +201,26 @@ def test_plastic_hinge_of_a_cantilever_is_reached_and_a_stop_short_of_it_is_a_lo
     assert r.stopped_by == "plateau" and not r.lower_bound
     assert abs(r.ultimate_load / plastic - 1) < 0.01, (r.ultimate_load, plastic)
     assert abs(r.first_yield_load / (fy * TUBE.section_modulus / L) - 1) < 0.01
+    # "auto" keeps this member (in bending, no compression) in one element; the paper's
+    # three give the same hinge
+    assert list(r.divisions) == [1]
+    r3 = st.ultimate_load(f, tube=TUBE, imperfection=0, divisions=3)
+    assert r3.stopped_by == "plateau" and abs(r3.ultimate_load / plastic - 1) < 0.01
     # bilinear perfectly plastic steel (Steel01, no hardening at all) makes the hinge's
-    # fiber section singular: forceBeamColumn cannot go on, and without recoveries the run
-    # says so
-    epp = st.ultimate_load(f, tube=TUBE, imperfection=0, recovery=(),
+    # fiber section singular: forceBeamColumn in 3 elements cannot go on, and without
+    # recoveries the run says so
+    epp = st.ultimate_load(f, tube=TUBE, imperfection=0, recovery=(), divisions=3,
                            steel=st.Steel(hardening=0.0, model="Steel01"))
     assert epp.stopped_by == "no_convergence" and epp.lower_bound and not epp.peak_reached
-    assert epp.ultimate_load <= r.ultimate_load * 1.001 and not epp.recoveries
+    assert not epp.recoveries
     # with the recoveries, arc length takes the failed step and the run reaches the plateau
-    rec = st.ultimate_load(f, tube=TUBE, imperfection=0,
+    rec = st.ultimate_load(f, tube=TUBE, imperfection=0, divisions=3,
                            steel=st.Steel(hardening=0.0, model="Steel01"))
     assert rec.recoveries and rec.recoveries[0][1] == "arc-length"
     assert rec.stopped_by == "plateau" and not rec.lower_bound
+    # the stalled run's lower bound is below the same steel's capacity (Steel01's sharp
+    # knee carries a little more than Steel02's rounded one at the same deflection)
+    assert epp.ultimate_load <= rec.ultimate_load * 1.001
     assert abs(rec.ultimate_load / plastic - 1) < 0.01, (rec.ultimate_load, plastic)
 
 

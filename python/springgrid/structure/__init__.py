@@ -17,7 +17,7 @@ Needs the `[structure]` extra (openseespy, numpy, matplotlib for plots).
 """
 
 from .analysis import (LinearResult, UltimateResult, euler_load, imperfection_shape, linear,
-                       ultimate_load)
+                       member_divisions, slenderness, ultimate_load)
 from .compare import Table, compare
 from .model import (FIXED, HINGED, Frame, Steel, Tube, cell_edges, frame_from_grid,
                     read_obj_grid, tributary_areas)
@@ -25,6 +25,7 @@ from .plot import plot_curves
 
 __all__ = [
     "Tube", "Steel", "Frame", "HINGED", "FIXED", "frame_from_grid", "tributary_areas",
-    "cell_edges", "read_obj_grid", "linear", "ultimate_load", "imperfection_shape",
+    "cell_edges", "read_obj_grid", "linear", "ultimate_load", "member_divisions", "slenderness",
+    "imperfection_shape",
     "euler_load", "LinearResult", "UltimateResult", "compare", "Table", "plot_curves",
 ]

@@ -17,6 +17,18 @@ import time
 PAPER_SUNVALLEY = {"180x12": 9.83, "219x12": 12.55, "245x12": 14.42}
 
 
+def _divisions(text):
+    if text == "auto":
+        return text
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"an int or 'auto', got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError("at least 1 element per member")
+    return value
+
+
 def _say(msg):
     print(f"springgrid.structure: {msg}", file=sys.stderr, flush=True)
 
@@ -37,7 +49,9 @@ def main(argv=None):
     ap.add_argument("--self-weight", action="store_true", help="apply 78.5 kN/m3 steel first")
     ap.add_argument("--plan-load", action="store_true", help="load per plan area, not surface")
     ap.add_argument("--imperfection", type=float, help="amplitude in m (default span / 300)")
-    ap.add_argument("--divisions", type=int, default=3, help="elements per member (default 3)")
+    ap.add_argument("--divisions", type=_divisions, default="auto",
+                    help="elements per member: an int for all, or 'auto' (default: 3 for the "
+                    "compressed members with relative slenderness above 0.5, 1 for the rest)")
     ap.add_argument("--control", default="displacement", choices=["displacement", "arc-length"])
     ap.add_argument("--max-steps", type=int, default=300)
     ap.add_argument("--deformation-limit", type=float,

@@ -50,16 +50,84 @@ def _self_weight_total(built):
     return np.array([0.0, 0.0, -built.weight.sum()])
 
 
-def linear(grid, *, tube, load=1.0, steel=None, self_weight=False, divisions=3,
+# divisions="auto": a member is split (into AUTO_SPLIT elements, the paper's count) when it is
+# compressed under the reference load and its relative slenderness exceeds AUTO_SLENDERNESS
+AUTO_SLENDERNESS = 0.5
+AUTO_SPLIT = 3
+
+
+def member_divisions(frame, tube, steel=None, divisions="auto", self_weight=False):
+    """Elements per member, an int array. An int `divisions` applies to every member;
+    "auto" splits into `AUTO_SPLIT` (3) elements the members that could buckle on their own
+    and keeps the rest in one element:
+
+    a member is split when it is in compression in a linear analysis under the reference load
+    (and self-weight when asked) and its relative slenderness lambda_bar = sqrt(A fy / N_cr),
+    N_cr = pi^2 E I / L^2 of the member length, exceeds 0.5. The source is EN 1993-1-1:2005,
+    5.3.2(6), eq. (5.8): a compression member's bow imperfection, and with it its own
+    second-order (P-delta) effect, must be in the global analysis when lambda_bar > 0.5
+    sqrt(A fy / N_Ed), i.e. when N_Ed > N_cr / 4. A member's compression never exceeds its
+    squash load A fy, so a member with lambda_bar <= 0.5 never reaches N_cr / 4, and a
+    member in tension does not buckle: one force-based element (exact for the spread of
+    plasticity, blind only to its own bowing) is enough for both. The sign is taken from
+    the linear analysis because the rule must be known before the run; `ultimate_load`
+    reports how far the unsplit members' compression got (`UltimateResult.unsplit_ncr`),
+    so a member whose force changed sign on the way is seen."""
+    steel = _steel(steel)
+    m = len(frame.members)
+    if not isinstance(divisions, str):
+        out = np.broadcast_to(np.asarray(divisions, dtype=np.int64), (m,)).copy()
+        if np.any(out < 1):
+            raise ValueError("divisions must be at least 1 element per member")
+        return out
+    if divisions != "auto":
+        raise ValueError(f"divisions must be an int, one per member, or 'auto', got "
+                         f"{divisions!r}")
+    axial = linear_axial(frame, tube, steel, self_weight=self_weight)
+    lam = slenderness(frame, tube, steel)
+    squash = tube.area * steel.fy_kpa
+    split = (axial < -1e-6 * squash) & (lam > AUTO_SLENDERNESS)
+    return np.where(split, AUTO_SPLIT, 1).astype(np.int64)
+
+
+def slenderness(frame, tube, steel=None):
+    """Each member's relative slenderness sqrt(A fy / N_cr), N_cr = pi^2 E I / L^2 of its
+    length (EN 1993-1-1 6.3.1.2; pinned ends, the conservative end for a grid's joints)."""
+    steel = _steel(steel)
+    pe = math.pi ** 2 * steel.E_kpa * tube.inertia / frame.member_lengths() ** 2
+    return np.sqrt(tube.area * steel.fy_kpa / pe)
+
+
+def linear_axial(frame, tube, steel=None, self_weight=False):
+    """Each member's axial force (kN, tension positive) in a linear elastic analysis under
+    the reference load (load factor 1) and self-weight when asked, one element per member."""
+    steel = _steel(steel)
+    o = osb.ops()
+    built = osb.build(frame, tube, steel, nonlinear=False, divisions=1)
+    osb.add_reference_load(frame)
+    if self_weight:
+        osb.add_self_weight(built)
+    osb.analysis_setup(osb.constraints_for(frame))
+    o.test("NormDispIncr", 1e-10, 10)
+    o.algorithm("Linear")
+    o.integrator("LoadControl", 1.0)
+    o.analysis("Static")
+    if o.analyze(1) != 0:
+        raise RuntimeError("the linear analysis failed: is the frame a mechanism?")
+    return np.array([-o.eleResponse(tag, "localForce")[0] for tag in built.elements])
+
+
+def linear(grid, *, tube, load=1.0, steel=None, self_weight=False, divisions="auto",
            supports="hinged", support_nodes=None, plan_load=False):
     """Linear elastic analysis of `grid` (a Grid, GridResult, (nodes, cells) or a Frame) with
     `tube` ((diameter, thickness) mm, "180x12" or a Tube) members under a uniform vertical
     `load` in kN/m2 (lumped by tributary area), self-weight (78.5 kN/m3) when `self_weight`.
-    Members are split into `divisions` elements (self-weight lumps to their nodes).
-    Returns a LinearResult."""
+    Members are split into `divisions` elements (an int, one per member, or "auto" as
+    `member_divisions`; self-weight lumps to their nodes). Returns a LinearResult."""
     t0 = time.perf_counter()
     tube, steel = Tube.parse(tube), _steel(steel)
     frame = as_frame(grid, supports=supports, support_nodes=support_nodes, plan_load=plan_load)
+    divisions = member_divisions(frame, tube, steel, divisions, self_weight=self_weight)
     o = osb.ops()
     built = osb.build(frame, tube, steel, nonlinear=False, divisions=divisions)
     osb.add_reference_load(frame, scale=load)
@@ -118,6 +186,11 @@ class UltimateResult:
       (fraction of the maximum) the load had fallen at the last converged step;
     - `recoveries`: each failed step that a recovery got through, as (step, integrator,
       algorithm, step factor);
+    - `divisions`: elements per member (int array), `compression_ratio`: each member's
+      largest compression over the converged path over its Euler load pi^2 EI / L^2;
+      `unsplit_ncr`: the largest of these among the members in one element (which cannot
+      show their own buckling: above 0.25, EN 1993-1-1 5.3.2(6)'s N_cr / 4, such a member
+      should have been split, and the capacity may be too high);
     - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
       wall-clock and `cpu_seconds` of this process (OpenSees runs in it, single-threaded)."""
 
@@ -141,6 +214,9 @@ class UltimateResult:
     recoveries: list = field(default_factory=list)
     final_drop: float = 0.0
     deformation_limit: float = 0.0
+    divisions: np.ndarray = None
+    compression_ratio: np.ndarray = None
+    unsplit_ncr: float = 0.0
 
     @property
     def lower_bound(self):
@@ -192,23 +268,31 @@ def imperfection_shape(frame, tube, steel=None):
 
 # Tried in order when a step fails (OpenSees has gone back to the last converged state):
 # (integrator, algorithm, step factor). "same" keeps the integrator; "arc-length" switches to
-# OpenSees ArcLength for the rest of the run (it follows the path through a limit point and
-# a snap-back of the control node, which displacement control cannot).
+# OpenSees ArcLength (it follows the path through a limit point and a snap-back of the
+# control node, which displacement control cannot), "displacement" to displacement control;
+# the integrator a recovery switched to is kept for the rest of the run. The last entry,
+# displacement control with twice the iterations, is a safety net: on the Sun Valley in 3
+# elements per member (with the NormDispIncr test) the arc-length tries all stalled at
+# 0.89 m where a 2.5 mm displacement-controlled step converged in 11 Newton iterations
+# (scripts/structure_diagnose.py).
 RECOVERY = (
     ("arc-length", "Newton", 0.5),
     ("arc-length", "NewtonLineSearch", 0.25),
     ("arc-length", "KrylovNewton", 0.125),
     ("arc-length", "NewtonLineSearch", 1 / 32),
+    ("displacement", "Newton", 1 / 16),
 )
+RECOVERY_ITERATIONS = 2  # the last recovery's iterations, x `iterations`
 
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
-                  divisions=3, supports="hinged", support_nodes=None, plan_load=False,
+                  divisions="auto", supports="hinged", support_nodes=None, plan_load=False,
                   imperfection_mode=None, control="displacement", first_step=None,
                   max_step=None, max_steps=300, max_displacement=None,
                   deformation_limit=None, drop=0.05,
-                  plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
+                  plateau=0.005, plateau_length=None, near_peak=0.25,
+                  fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
-                  test="NormDispIncr", tolerance=None, progress=None, name=""):
+                  test=None, tolerance=None, progress=None, name=""):
     """Geometric (corotational) and material (fiber Steel02 tube) nonlinear analysis of
     `grid` with an initial imperfection, to its ultimate load: the limit point of the
     load-displacement curve, followed a little down the descending branch, or the load at
@@ -222,14 +306,18 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       iterations or fewer, grow by 1.5 in 4 or 5 and shrink by 0.6 when it takes 8 or more)
       or "arc-length" (OpenSees ArcLength) from the start;
     - `recovery`: what is tried, in order, when a step fails ((integrator, algorithm, step
-      factor) tuples, default `RECOVERY`: arc length with Newton, NewtonLineSearch and
-      KrylovNewton at 1/2, 1/4, 1/8 of the step, then NewtonLineSearch at 1/32); the first
-      that converges carries on (arc length, once reached, is kept). If none does, the run
-      ends with "no_convergence";
+      factor) tuples, integrator "same", "arc-length" or "displacement"; default
+      `RECOVERY`: arc length with Newton, NewtonLineSearch and KrylovNewton at 1/2, 1/4,
+      1/8 of the step, NewtonLineSearch at 1/32, then displacement control with Newton at
+      1/16 and twice the iterations); the first that converges carries on (its integrator is
+      kept). If none converges, the run ends with "no_convergence";
     - `element`: "force" (forceBeamColumn, the default: exact for elastic members, a plastic
       hinge within 0.1 % of Z fy) or "disp" (dispBeamColumn, displacement-based like the
       paper's BEAM188: it overestimates a plastic hinge, +9 % on a cantilever in 3
-      elements, +6 % in 6);
+      elements, +6 % in 6) or "mixed" (mixedBeamColumn -geomNonlinear, P-delta inside the
+      element: a pinned member in one element with integration_points=4 buckles at about
+      1.03 pi^2 EI / L^2, 0.87 with 3 points; experimental: on the Sun Valley in one
+      element per member Newton needed short steps, 0.25 m in 144 s of CPU);
     - `first_step`, `max_step`: the control displacement's first and largest step (m; default
       span / 2000 and span / 400); once the curve's slope is below `near_peak` of the
       elastic one, steps are at most `first_step`, so the limit point is not stepped over;
@@ -245,13 +333,23 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       recovery converges. "peak", "plateau" and "deformation_limit" make `ultimate_load`
       the capacity; otherwise it is the largest load carried, a lower bound
       (`UltimateResult.lower_bound`);
-    - `divisions`: elements per member (3 as the paper; 1 models each member as one
-      force-based element whose corotational chord follows the joints but not its own
-      bowing, so a member's own buckling is missed: about 3x faster, see the README for
-      how far the two agree on the Sun Valley);
-    - `iterations`: Newton iterations per try of a step (`test`: "NormDispIncr" to
-      `tolerance` x span, default 1e-8, or "EnergyIncr" to 1e-12 x span); each iteration of
-      Sun Valley's 60,000-DOF model costs about 1 s of CPU, so failed tries are kept short;
+    - `divisions`: elements per member: "auto" (default, `member_divisions`: 3 elements,
+      the paper's count, for the members in compression with relative slenderness above
+      0.5, which could buckle on their own, EN 1993-1-1 5.3.2(6); 1 for the rest), an int
+      for all (3 as the paper everywhere; 1 models each member as one force-based element
+      whose corotational chord follows the joints but not its own bowing, so a member's
+      own buckling is missed) or one count per member;
+    - `iterations`: Newton iterations per try of a step; `test`: "EnergyIncr" (half the
+      displacement increment times the unbalance, to `tolerance` x span, default 1e-12, in
+      kN m; the default for a grid) or "NormDispIncr" (the displacement increment's norm
+      over every translation and rotation, to `tolerance` x span, default 1e-8; the
+      default for a hand-made frame, where it is the stricter and reached). The energy test
+      weighs each degree of freedom's move by the force that drives it: where a member in 3
+      elements has yielded right through in tension (the Sun Valley's long ring members
+      at 0.9 m), its interior nodes' rotations are held by almost nothing (a tangent of
+      1e-4 E) and Newton lets them wander for many iterations on no force at all, which the
+      displacement norm counts and the energy does not. Each iteration of the Sun Valley's
+      60,000-DOF 3-element model costs about 1.25 s of CPU, so failed tries are kept short;
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
@@ -260,9 +358,9 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     if control not in ("displacement", "arc-length"):
         raise ValueError(f"control must be 'displacement' or 'arc-length', got {control!r}")
     for kind, _, factor in recovery:
-        if kind not in ("same", "arc-length") or not factor > 0:
-            raise ValueError(f"recovery entries are ('same' | 'arc-length', algorithm, "
-                             f"factor > 0), got {(kind, factor)!r}")
+        if kind not in ("same", "arc-length", "displacement") or not factor > 0:
+            raise ValueError(f"recovery entries are ('same' | 'arc-length' | 'displacement', "
+                             f"algorithm, factor > 0), got {(kind, factor)!r}")
     frame = as_frame(grid, supports=supports, support_nodes=support_nodes, plan_load=plan_load)
     if name:
         frame.name = name
@@ -289,10 +387,15 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                       pinned=frame.pinned, cells=frame.cells, span=frame.span,
                       load_unit=frame.load_unit, name=frame.name)
     o = osb.ops()
+    divisions = member_divisions(frame, tube, steel, divisions, self_weight=self_weight)
+    pe = math.pi ** 2 * steel.E_kpa * tube.inertia / frame.member_lengths() ** 2
     built = osb.build(frame, tube, steel, nonlinear=True, divisions=divisions,
                       fibers=fibers, integration_points=integration_points, element=element)
+    split = int((divisions > 1).sum())
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
-           f"{len(frame.supports)} supports")
+           f"{len(frame.supports)} supports, {split} of {len(frame.members)} members split")
+    if test is None:
+        test = "EnergyIncr" if frame.cells is not None else "NormDispIncr"
     if tolerance is None:
         tolerance = 1e-8 if test == "NormDispIncr" else 1e-12
     tol = float(tolerance) * max(span, 1.0)
@@ -301,6 +404,13 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         osb.analysis_setup(osb.constraints_for(frame))
         o.test(test, tol, iterations)
         o.algorithm("Newton")
+
+    compression = np.zeros(len(frame.members))
+
+    def track_compression():
+        # each member's largest compression so far (localForce[0] > 0 at end i: compression)
+        n = np.array([o.eleResponse(t, "localForce")[0] for t in built.elements])
+        np.maximum.at(compression, built.member_of, np.maximum(n, 0.0))
 
     setup()
     u_dead = np.zeros((built.node_count, 3))
@@ -345,12 +455,15 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         return float(np.abs(u[:, 2]).max()), float(o.getLoadFactor(1)), \
             float(abs(o.nodeDisp(node + 1, dof) - u_dead[node, dof - 1]))
 
-    state = {"mode": control, "algorithm": "Newton"}
+    state = {"mode": control, "algorithm": "Newton", "iterations": iterations}
 
-    def attempt(mode, algorithm, s):
+    def attempt(mode, algorithm, s, its=iterations):
         if algorithm != state["algorithm"]:
             o.algorithm(*algorithm.split())
             state["algorithm"] = algorithm
+        if its != state["iterations"]:
+            o.test(test, tol, its)
+            state["iterations"] = its
         if mode == "arc-length":
             o.integrator("ArcLength", s * arc_scale, 0.0)
         else:
@@ -364,11 +477,12 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     slope0 = l0 / max(v0, 1e-300)  # the elastic stiffness (load per m) of the probe step
     while steps < max_steps:
         if not attempt(state["mode"], state["algorithm"], step):
-            for kind, algorithm, factor in recovery:
+            for k, (kind, algorithm, factor) in enumerate(recovery):
                 mode = state["mode"] if kind == "same" else kind
+                its = iterations * (RECOVERY_ITERATIONS if k == len(recovery) - 1 else 1)
                 report(f"step {steps + 1} failed at {step:.3g} m: trying {mode} "
                        f"{algorithm} at {step * factor:.3g} m")
-                if attempt(mode, algorithm, step * factor):
+                if attempt(mode, algorithm, step * factor, its):
                     recoveries.append((steps + 1, mode, algorithm, factor))
                     state["mode"] = mode
                     step *= factor
@@ -378,6 +492,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                 break
         steps += 1
         iters = o.testIter()
+        track_compression()
         v, lam, uc = record()
         curve_u.append(v)
         curve_l.append(lam)
@@ -428,6 +543,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         if 0 <= rise and run > 0 and rise / run < near_peak * slope0:
             step = min(step, first_step * max(used / run, 1.0))
     curve_u, curve_l = np.array(curve_u), np.array(curve_l)
+    ratio = compression / pe
+    unsplit = ratio[divisions == 1]
     if stopped == "deformation_limit":
         ultimate, ultimate_u = float(limit_load), deformation_limit
     else:
@@ -443,7 +560,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         model_size={"nodes": built.node_count, "elements": len(built.elements),
                     "members": len(frame.members), "frame_nodes": len(frame.nodes)},
         recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0,
-        deformation_limit=deformation_limit)
+        deformation_limit=deformation_limit, divisions=divisions, compression_ratio=ratio,
+        unsplit_ncr=float(unsplit.max()) if len(unsplit) else 0.0)
 
 
 def _plateau(u, load, length, band):

@@ -13,7 +13,8 @@ COLUMNS = [
     ("steel_t", "steel (t)"), ("steel_kg_m2", "steel (kg/m2)"),
     ("deflection_mm", "deflection at 1 kN/m2 (mm)"), ("utilisation", "utilisation at 1 kN/m2"),
     ("first_yield", "first yield a (kN/m2)"), ("ultimate", "ultimate b (kN/m2)"),
-    ("criterion", "capacity by"), ("stopped_by", "run ended by"), ("steps", "steps"),
+    ("criterion", "capacity by"), ("stopped_by", "run ended by"),
+    ("split", "members split"), ("unsplit_ncr", "unsplit N/Ncr"), ("steps", "steps"),
     ("cpu_seconds", "GMNAI CPU (s)"), ("seconds", "GMNAI wall (s)"),
 ]
 
@@ -38,7 +39,7 @@ class Table:
             elif key == "ultimate" and row.get("lower_bound"):
                 out.append(f">= {v:.2f}")  # the run stopped short of a limit point
             elif isinstance(v, float):
-                out.append(f"{v:.3f}" if key in ("utilisation",) else f"{v:.2f}")
+                out.append(f"{v:.3f}" if key in ("utilisation", "unsplit_ncr") else f"{v:.2f}")
             else:
                 out.append(str(v))
         return out
@@ -59,7 +60,7 @@ class Table:
 
 
 def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progress_steps=None,
-            divisions=3, **ultimate_kw):
+            divisions="auto", **ultimate_kw):
     """Every grid x tube: steel weight, linear deflection and utilisation at 1 kN/m2, the
     first-yield and ultimate loads of `ultimate_load` (keywords passed on). `grids`:
     {name: grid or Frame}; `tubes`: Tubes or "180x12" strings. Returns a Table whose
@@ -92,7 +93,9 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
                 "steel_kg_m2": tonnes * 1000 / area if area else None,
                 "deflection_mm": lin.max_deflection * 1000, "utilisation": lin.max_utilisation,
                 "first_yield": ult.first_yield_load, "ultimate": ult.ultimate_load,
-                "lower_bound": ult.lower_bound, "criterion": ult.criterion, "stopped_by": ult.stopped_by, "steps": ult.steps,
+                "lower_bound": ult.lower_bound, "criterion": ult.criterion,
+                "stopped_by": ult.stopped_by, "split": int((ult.divisions > 1).sum()),
+                "unsplit_ncr": ult.unsplit_ncr, "steps": ult.steps,
                 "cpu_seconds": ult.cpu_seconds, "seconds": ult.seconds,
             })
             results.append(ult)

@@ -39,20 +39,38 @@ def ops():
 @dataclass
 class Built:
     """What `build` made: every OpenSees node's coordinates (row k is tag k + 1), each
-    element's (tag, member index), the supported tags, and the element count per member."""
+    element's (tag, member index), the supported tags, and the element count per member
+    (`divisions`: an int, or one count per member)."""
 
     coords: np.ndarray
     elements: list
     member_of: np.ndarray
     support_tags: list
     node_count: int
-    divisions: int
+    divisions: object
 
 
-def layout(frame: Frame, divisions: int):
+# the nonlinear beam-columns `build` offers: OpenSees element and its extra arguments.
+# "mixed" is Denavit and Hajjar's mixed (Hellinger-Reissner) beam-column with geometric
+# nonlinearity inside the element (-geomNonlinear: the axial force works on the member's own
+# bowing, P-delta between its end nodes), so one element per member sees the member buckle;
+# forceBeamColumn and dispBeamColumn are geometrically linear inside (their corotational
+# chord follows the end nodes only). "mixed" is experimental (see ultimate_load's `element`).
+ELEMENTS = {
+    "force": ("forceBeamColumn", ()),
+    "disp": ("dispBeamColumn", ()),
+    "mixed": ("mixedBeamColumn", ("-geomNonlinear",)),
+}
+
+
+def layout(frame: Frame, divisions):
     """Coordinates of every model node (frame nodes, then member interior nodes, then extra
-    end nodes of pinned joints) and each member's chain of node indices (0-based)."""
+    end nodes of pinned joints) and each member's chain of node indices (0-based).
+    `divisions`: elements per member, one count for all or one per member."""
     n = len(frame.nodes)
+    per_member = np.broadcast_to(np.asarray(divisions, dtype=np.int64), (len(frame.members),))
+    if np.any(per_member < 1):
+        raise ValueError("divisions must be at least 1 element per member")
     coords = [frame.nodes]
     chains = []
     extra = []
@@ -78,8 +96,9 @@ def layout(frame: Frame, divisions: int):
     for m, (a, b) in enumerate(frame.members):
         pa, pb = frame.nodes[a], frame.nodes[b]
         mids = []
-        for k in range(1, divisions):
-            inner.append(pa + (pb - pa) * (k / divisions))
+        d = int(per_member[m])
+        for k in range(1, d):
+            inner.append(pa + (pb - pa) * (k / d))
             mids.append(next_index)
             next_index += 1
         chains[m] = [chains[m][0]] + mids + [chains[m][1]]
@@ -130,9 +149,9 @@ def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=
                 tube.outer_radius, 0.0, 360.0)
         o.beamIntegration("Lobatto", 1, 1, int(integration_points))
 
-    if element not in ("force", "disp"):
-        raise ValueError(f"element must be 'force' or 'disp', got {element!r}")
-    beam = "forceBeamColumn" if element == "force" else "dispBeamColumn"
+    if element not in ELEMENTS:
+        raise ValueError(f"element must be one of {sorted(ELEMENTS)}, got {element!r}")
+    beam, beam_args = ELEMENTS[element]
     elements = []
     member_of = []
     weight = np.zeros(len(coords))
@@ -144,7 +163,7 @@ def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=
         for i, j in zip(chain[:-1], chain[1:]):
             tag += 1
             if nonlinear:
-                o.element(beam, tag, i + 1, j + 1, transf, 1)
+                o.element(beam, tag, i + 1, j + 1, transf, 1, *beam_args)
             else:
                 o.element("elasticBeamColumn", tag, i + 1, j + 1, A, E, G, J, I, I, transf)
             elements.append(tag)
