@@ -292,7 +292,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                   plateau=0.005, plateau_length=None, near_peak=0.25,
                   fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
-                  test=None, tolerance=None, progress=None, name=""):
+                  test=None, tolerance=None, element_iterations=None, progress=None,
+                  name=""):
     """Geometric (corotational) and material (fiber Steel02 tube) nonlinear analysis of
     `grid` with an initial imperfection, to its ultimate load: the limit point of the
     load-displacement curve, followed a little down the descending branch, or the load at
@@ -350,6 +351,10 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       1e-4 E) and Newton lets them wander for many iterations on no force at all, which the
       displacement norm counts and the energy does not. Each iteration of the Sun Valley's
       60,000-DOF 3-element model costs about 1.25 s of CPU, so failed tries are kept short;
+    - `element_iterations`: (iterations, tolerance) of forceBeamColumn's own state
+      determination; default (50, 1e-10) for a grid (with OpenSees' 10 and 1e-12 an element
+      of a split member that had yielded through failed it on the Sun Valley, 219 x 12 and
+      245 x 12 at 1.14 m, and no step could go on), OpenSees' own for a hand-made frame;
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
@@ -387,10 +392,13 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                       pinned=frame.pinned, cells=frame.cells, span=frame.span,
                       load_unit=frame.load_unit, name=frame.name)
     o = osb.ops()
+    if element_iterations is None and frame.cells is not None:
+        element_iterations = (50, 1e-10)
     divisions = member_divisions(frame, tube, steel, divisions, self_weight=self_weight)
     pe = math.pi ** 2 * steel.E_kpa * tube.inertia / frame.member_lengths() ** 2
     built = osb.build(frame, tube, steel, nonlinear=True, divisions=divisions,
-                      fibers=fibers, integration_points=integration_points, element=element)
+                      fibers=fibers, integration_points=integration_points, element=element,
+                      element_iterations=element_iterations)
     split = int((divisions > 1).sum())
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
            f"{len(frame.supports)} supports, {split} of {len(frame.members)} members split")

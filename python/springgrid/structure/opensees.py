@@ -108,7 +108,8 @@ def layout(frame: Frame, divisions):
 
 
 def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=3,
-          offsets=None, fibers=(12, 2), integration_points=3, masses=False, element="force"):
+          offsets=None, fibers=(12, 2), integration_points=3, masses=False, element="force",
+          element_iterations=None):
     """Build the model in the OpenSees interpreter (after `wipe`). `nonlinear`: corotational
     geometry and fiber sections (else linear geometry and elastic sections), in `element`
     "force" (forceBeamColumn) or "disp" (dispBeamColumn) beam-columns; `offsets`: added
@@ -152,6 +153,11 @@ def build(frame: Frame, tube: Tube, steel: Steel, *, nonlinear=False, divisions=
     if element not in ELEMENTS:
         raise ValueError(f"element must be one of {sorted(ELEMENTS)}, got {element!r}")
     beam, beam_args = ELEMENTS[element]
+    if element_iterations is not None and element == "force":
+        # forceBeamColumn's own state determination: (iterations, tolerance), OpenSees'
+        # default (10, 1e-12)
+        beam_args = tuple(beam_args) + ("-iter", int(element_iterations[0]),
+                                         float(element_iterations[1]))
     elements = []
     member_of = []
     weight = np.zeros(len(coords))
