@@ -289,8 +289,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                   imperfection_mode=None, control="displacement", first_step=None,
                   max_step=None, max_steps=300, max_displacement=None,
                   deformation_limit=None, drop=0.05,
-                  plateau=0.005, plateau_length=None, near_peak=0.25,
-                  fibers=(12, 2),
+                  plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
                   test=None, tolerance=None, element_iterations=None, progress=None,
                   name=""):
@@ -345,11 +344,12 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       kN m; the default for a grid) or "NormDispIncr" (the displacement increment's norm
       over every translation and rotation, to `tolerance` x span, default 1e-8; the
       default for a hand-made frame, where it is the stricter and reached). The energy test
-      weighs each degree of freedom's move by the force that drives it: where a member in 3
-      elements has yielded right through in tension (the Sun Valley's long ring members
-      at 0.9 m), its interior nodes' rotations are held by almost nothing (a tangent of
-      1e-4 E) and Newton lets them wander for many iterations on no force at all, which the
-      displacement norm counts and the energy does not. Each iteration of the Sun Valley's
+      weighs each degree of freedom's move by the force that drives it. On the Sun Valley
+      in 3 elements per member the displacement norm stalled at 0.89 m (2e-5 to 8e-4 after
+      10 iterations, 9 iterations of wandering before converging on a 2.5 mm step) where
+      the largest moves were the interior nodes of long ring members yielded right through
+      in tension, held by a tangent of 1e-4 E; with the energy test the same region takes
+      4-5 iterations a step (docs/structure-divisions.md). Each iteration of the Sun Valley's
       60,000-DOF 3-element model costs about 1.25 s of CPU, so failed tries are kept short;
     - `element_iterations`: (iterations, tolerance) of forceBeamColumn's own state
       determination; default (50, 1e-10) for a grid (with OpenSees' 10 and 1e-12 an element
