@@ -212,14 +212,13 @@ def test_plastic_hinge_of_a_cantilever_is_reached_and_a_stop_short_of_it_is_a_lo
     epp = st.ultimate_load(f, tube=TUBE, imperfection=0, recovery=(), divisions=3,
                            steel=st.Steel(hardening=0.0, model="Steel01"))
     assert epp.stopped_by == "no_convergence" and epp.lower_bound and not epp.peak_reached
-    assert not epp.recoveries
+    assert epp.ultimate_load <= r3.ultimate_load * 1.001 and not epp.recoveries
     # with the recoveries, arc length takes the failed step and the run reaches the plateau
     rec = st.ultimate_load(f, tube=TUBE, imperfection=0, divisions=3,
                            steel=st.Steel(hardening=0.0, model="Steel01"))
     assert rec.recoveries and rec.recoveries[0][1] == "arc-length"
     assert rec.stopped_by == "plateau" and not rec.lower_bound
-    # the stalled run's lower bound is below the same steel's capacity (Steel01's sharp
-    # knee carries a little more than Steel02's rounded one at the same deflection)
+    # and the stalled run's lower bound is below the same steel's plateau too
     assert epp.ultimate_load <= rec.ultimate_load * 1.001
     assert abs(rec.ultimate_load / plastic - 1) < 0.01, (rec.ultimate_load, plastic)
 
