@@ -98,6 +98,19 @@ def slenderness(frame, tube, steel=None):
     return np.sqrt(tube.area * steel.fy_kpa / pe)
 
 
+def _solve_linear(frame, what):
+    """One linear static step of the built model under its load pattern; `what` ends the
+    error's message (why a linear analysis fails)."""
+    o = osb.ops()
+    osb.analysis_setup(osb.constraints_for(frame))
+    o.test("NormDispIncr", 1e-10, 10)
+    o.algorithm("Linear")
+    o.integrator("LoadControl", 1.0)
+    o.analysis("Static")
+    if o.analyze(1) != 0:
+        raise RuntimeError(f"the linear analysis failed: is the frame a mechanism{what}?")
+
+
 def linear_axial(frame, tube, steel=None, self_weight=False):
     """Each member's axial force (kN, tension positive) in a linear elastic analysis under
     the reference load (load factor 1) and self-weight when asked, one element per member."""
@@ -107,13 +120,7 @@ def linear_axial(frame, tube, steel=None, self_weight=False):
     osb.add_reference_load(frame)
     if self_weight:
         osb.add_self_weight(built)
-    osb.analysis_setup(osb.constraints_for(frame))
-    o.test("NormDispIncr", 1e-10, 10)
-    o.algorithm("Linear")
-    o.integrator("LoadControl", 1.0)
-    o.analysis("Static")
-    if o.analyze(1) != 0:
-        raise RuntimeError("the linear analysis failed: is the frame a mechanism?")
+    _solve_linear(frame, "")
     return np.array([-o.eleResponse(tag, "localForce")[0] for tag in built.elements])
 
 
@@ -135,14 +142,7 @@ def linear(grid, *, tube, load=1.0, steel=None, self_weight=False, divisions="au
     if self_weight:
         osb.add_self_weight(built)
         applied = applied + _self_weight_total(built)
-    osb.analysis_setup(osb.constraints_for(frame))
-    o.test("NormDispIncr", 1e-10, 10)
-    o.algorithm("Linear")
-    o.integrator("LoadControl", 1.0)
-    o.analysis("Static")
-    if o.analyze(1) != 0:
-        raise RuntimeError("the linear analysis failed: is the frame a mechanism "
-                           "(too few supports, or a pinned joint left free to spin)?")
+    _solve_linear(frame, " (too few supports, or a pinned joint left free to spin)")
     u = osb.displacements(built)[: len(frame.nodes)]
     o.reactions()
     # only held DOFs carry reactions (a pinned joint's node reports its members' share too)
