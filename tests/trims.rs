@@ -182,6 +182,17 @@ fn trimmed_sun_valley_triangles_keep_half_along_the_trims() {
 
 /// A closed loop of `count` points about `(cu, cv)` with half-axes `(ru, rv)` turned by `turn`
 /// radians, its radius waved by `wave cos(3a + 0.4)`.
+/// A squircle centred on the parameter square, half-widths `(ru, rv)`, `count` points.
+fn squircle_uv((ru, rv): (f64, f64), count: usize) -> Vec<(f64, f64)> {
+    (0..count)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / count as f64;
+            let f = |x: f64| x.abs().sqrt().copysign(x);
+            (0.5 + ru * f(a.cos()), 0.5 + rv * f(a.sin()))
+        })
+        .collect()
+}
+
 fn loop_uv(
     (cu, cv): (f64, f64),
     (ru, rv): (f64, f64),
@@ -221,14 +232,7 @@ fn held_out_trims_keep_half_along_the_trims() {
             loop_uv((0.8, 0.5), (0.035, 0.2), 0.0, 0.0, 160),
         ),
     ];
-    let squircle: Vec<(f64, f64)> = (0..240)
-        .map(|k| {
-            let a = std::f64::consts::TAU * k as f64 / 240.0;
-            let f = |x: f64| x.abs().sqrt().copysign(x);
-            (0.5 + 0.38 * f(a.cos()), 0.5 + 0.36 * f(a.sin()))
-        })
-        .collect();
-    let outline = vec![(TrimKind::Outline, squircle)];
+    let outline = vec![(TrimKind::Outline, squircle_uv((0.38, 0.36), 240))];
     for (ex, trims) in [(Example::SunValley, &holes), (Example::Patch, &outline)] {
         for pattern in [Pattern::M3, Pattern::M4] {
             let (mesh, r) = run_with_trims(ex, trims, pattern);
@@ -254,17 +258,10 @@ fn a_stalled_multilevel_run_on_a_trimmed_grid_keeps_its_trim_cells() {
         TrimKind::Hole,
         loop_uv((0.6081, 0.5502), (0.1415, 0.0792), 1.9982, 0.0911, 200),
     )];
-    let squircle: Vec<(f64, f64)> = (0..200)
-        .map(|k| {
-            let a = std::f64::consts::TAU * k as f64 / 200.0;
-            let f = |x: f64| x.abs().sqrt().copysign(x);
-            (
-                0.5 + 0.1027 * 2.5 * f(a.cos()),
-                0.5 + 0.1184 * 2.5 * f(a.sin()),
-            )
-        })
-        .collect();
-    let outline = vec![(TrimKind::Outline, squircle)];
+    let outline = vec![(
+        TrimKind::Outline,
+        squircle_uv((0.1027 * 2.5, 0.1184 * 2.5), 200),
+    )];
     for (ex, trims, pattern) in [
         (Example::SunValley, &hole, Pattern::M1),
         (Example::Patch, &outline, Pattern::M3),

@@ -471,18 +471,19 @@ fn shave_flat_trim_triangles(
     if found.is_empty() {
         return None;
     }
-    let mut g = grid.clone();
     let mut c = constraints.clone();
-    let mut gone = vec![false; g.cells.len()];
+    let mut gone = vec![false; grid.cells.len()];
     for &(cell, apex, curve) in &found {
         gone[cell] = true;
         c.node_curve[apex as usize] = Some(curve);
     }
-    let mut k = 0;
-    g.cells.retain(|_| {
-        k += 1;
-        !gone[k - 1]
-    });
+    let g = Grid {
+        nodes: grid.nodes.clone(),
+        cells: (grid.cells.iter().zip(&gone))
+            .filter(|(_, gone)| !**gone)
+            .map(|(cell, _)| *cell)
+            .collect(),
+    };
     // A line through an apex, or along a shaved triangle's base (an edge no cell has now).
     let apexes: Vec<u32> = found.iter().map(|f| f.1).collect();
     let bases: Vec<(u32, u32)> = found
