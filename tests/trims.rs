@@ -276,6 +276,28 @@ fn a_stalled_multilevel_run_on_a_trimmed_grid_keeps_its_trim_cells() {
     }
 }
 
+/// A trimmed grid's final relaxation converges in hundreds of steps: its multilevel cycles
+/// stall on the holed matrix, and Verlet (100 steps from the start) then the projective solver
+/// finish (before: Verlet alone, 1,612 steps on patch-outline M1, 2,075 on the trimmed Sun
+/// Valley M3, 2,674 on patch-outline M3).
+#[test]
+fn trimmed_grids_converge_in_hundreds_of_steps() {
+    for (ex, pattern, limit) in [
+        (Example::PatchOutline, Pattern::M1, 400),
+        (Example::SunValleyTrimmed, Pattern::M3, 500),
+        (Example::PatchOutline, Pattern::M3, 1000),
+    ] {
+        let (mesh, r) = run(ex, pattern);
+        let rel = &r.relaxation;
+        assert!(
+            rel.converged && !rel.hit_step_limit && rel.iterations <= limit,
+            "{} {pattern}: {rel:?}",
+            ex.name()
+        );
+        check_trimmed(ex, &mesh, &r);
+    }
+}
+
 #[test]
 fn patch_with_a_hole() {
     for pattern in [Pattern::M4, Pattern::M1, Pattern::M2] {

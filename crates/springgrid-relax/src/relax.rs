@@ -227,6 +227,85 @@ impl<'a> Model<'a> {
     }
 }
 
+/// Verlet steps a stalled multilevel run on a holed matrix takes from its start before the
+/// projective solver: they settle the nodes next to the trims where the paper's integration
+/// puts them. The projective step straight from the start can carry a trim's nodes past one
+/// another along the curve into another equilibrium (a seeded random outline of the
+/// `trim_sweep` example, patch M3: min q along the trim 0.37 against 0.69); 50 steps were
+/// enough there, 100 and 200 gave the same 64 runs.
+const HOLED_SETTLE_STEPS: usize = 100;
+
+/// Step limit of the projective solver after those steps; Verlet takes the steps left when it
+/// has not converged by then.
+const HOLED_PROJECTIVE_ITERATIONS: usize = 500;
+
+/// Where a multilevel run on a holed matrix ([`multilevel::Hierarchy::holed`]: a trimmed
+/// grid, or a diagrid's) stalled after `cycles`, `st` back at its start: Verlet for
+/// [`HOLED_SETTLE_STEPS`], the projective solver to the tolerance (at most
+/// [`HOLED_PROJECTIVE_ITERATIONS`]), Verlet for the steps left if it did not get there, all
+/// counted on from the cycles. Measured on 64 seeded random trims (`trim_sweep` example) at
+/// the default 1e-4: 22,786 steps in all against 101,023 with Verlet alone after the cycles
+/// (at most 1,020 in one run against 10,000), mean q within 0.0002, and where the lowest q
+/// along a trim differs it is Verlet's own figure at 1e-5 (Verlet stops short).
+fn holed_fallback(
+    model: &Model<'_>,
+    st: &mut State,
+    cycles: usize,
+    (mass, dt): (f64, f64),
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Outcome {
+    let options = model.options;
+    let left = |done: usize| options.max_iterations.saturating_sub(done);
+    let with_limit = |n: usize| RelaxOptions {
+        max_iterations: n,
+        ..*options
+    };
+    let settle = with_limit(left(cycles).min(HOLED_SETTLE_STEPS));
+    let settle_model = Model {
+        options: &settle,
+        ..model.clone()
+    };
+    let mut done = cycles;
+    match verlet::run(&settle_model, st, mass, dt, &mut |it, r| {
+        progress(done + it, r)
+    }) {
+        Outcome::Stopped(it, r, converged, cancelled)
+            if converged || cancelled || it >= left(done) =>
+        {
+            return Outcome::Stopped(done + it, r, converged, cancelled);
+        }
+        Outcome::Stopped(it, ..) => done += it,
+        Outcome::Diverged(it) => return Outcome::Diverged(done + it),
+    }
+    let projective = with_limit(left(done).min(HOLED_PROJECTIVE_ITERATIONS));
+    let projective_model = Model {
+        options: &projective,
+        ..model.clone()
+    };
+    let saved = (st.x.clone(), st.hints.clone());
+    match projective::run(&projective_model, st, &mut |it, r| progress(done + it, r)) {
+        Ok(Outcome::Stopped(it, r, converged, cancelled))
+            if converged || cancelled || it >= left(done) =>
+        {
+            return Outcome::Stopped(done + it, r, converged, cancelled);
+        }
+        Ok(Outcome::Stopped(it, ..)) => done += it,
+        // A factorization refused or a diverged step: Verlet from the settled state.
+        Ok(Outcome::Diverged(_)) | Err(_) => (st.x, st.hints) = saved,
+    }
+    let rest = with_limit(left(done));
+    let rest_model = Model {
+        options: &rest,
+        ..model.clone()
+    };
+    match verlet::run(&rest_model, st, mass, dt, &mut |it, r| {
+        progress(done + it, r)
+    }) {
+        Outcome::Stopped(it, r, c, k) => Outcome::Stopped(done + it, r, c, k),
+        Outcome::Diverged(it) => Outcome::Diverged(done + it),
+    }
+}
+
 /// A solver's outcome before the report is completed.
 pub(crate) enum Outcome {
     /// Converged, cancelled or at the step limit: `(iterations, residual, converged, cancelled)`.
@@ -300,6 +379,11 @@ pub fn relax(
             match multilevel::Hierarchy::new(&model) {
                 Some(h) => match multilevel::run(&model, &h, &mut st, progress) {
                     Ok(outcome) => outcome,
+                    Err(cycles) if h.holed() => {
+                        report.mass = mass;
+                        report.time_step = dt;
+                        holed_fallback(&model, &mut st, cycles, (mass, dt), progress)
+                    }
                     Err(cycles) => {
                         report.mass = mass;
                         report.time_step = dt;

@@ -4,7 +4,9 @@
 //! a trim, and a summary: how many cases fall below the 0.5 rule.
 //! `cargo run --release -p springgrid --example trim_sweep -- [CASES] [ADJUST RELAX]`;
 //! with `TRIM_SWEEP_DEBUG=1` each cell below 0.5 on a trim is listed with its nodes (`T` on the
-//! trim, `B` on another curve) and how many cells each node is in.
+//! trim, `B` on another curve) and how many cells each node is in; `TRIM_SWEEP_TOL` sets the
+//! final relaxation's tolerance (1e-5: near the equilibrium, to tell a solver stopping short
+//! from a worse grid).
 use springgrid::relaxation::Solver;
 use springgrid::{Example, GridInputs, GridSize, Pattern, Trim, TrimKind, generate_with};
 
@@ -85,6 +87,9 @@ fn main() {
         let mesh = ex.default_mesh();
         for pattern in [Pattern::M1, Pattern::M2, Pattern::M3, Pattern::M4] {
             let mut o = ex.grid_options().with_pattern(pattern);
+            if let Ok(t) = std::env::var("TRIM_SWEEP_TOL") {
+                o.relaxation.tolerance = t.parse().expect("a tolerance");
+            }
             o.size = GridSize::EdgeLength(ex.default_edge_length());
             if let Some((a, r)) = solvers {
                 o.node_adjustment.solver = a;
