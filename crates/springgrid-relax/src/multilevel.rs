@@ -8,7 +8,8 @@
 //! face-edge, visual and fairness springs) with the same constraints: the surface, a
 //! boundary node's curve, a corner's or anchor's point. One V-cycle on level `l`:
 //!
-//! 1. smooth: damped Jacobi sweeps `x_i ← Π_i(x_i + ω (F_i + τ_i) / K_i)`;
+//! 1. smooth: damped Jacobi sweeps `x_i ← Π_i(x_i + ω (F_i + τ_i) / K_i)` (`ω` 1, and 0.5
+//!    from the first cycle that raises the residual on);
 //! 2. restrict: the coarse nodes start where their fine nodes are, `x⁰`, and get the constant
 //!    force `τ = Pᵀ g - g_c(x⁰)`, with `g` the fine level's constrained force (the one the
 //!    residual measures) and `g_c` the coarse net's own: at `x⁰` the coarse net feels exactly
@@ -28,9 +29,17 @@ use crate::constraints::{Constraints, PointConstraint};
 use crate::relax::{Model, Outcome, State};
 use crate::spring_net::SpringNet;
 
-/// Damping of the Jacobi smoother. `K_i`, the sum of the coefficients on node `i`, bounds
-/// the diagonal of the springs' stiffness from above, so `ω < 1` is stable.
-const OMEGA: f64 = 0.5;
+/// Damping of the Jacobi smoother at the start of a run. `K_i`, the sum of the coefficients
+/// on node `i`, bounds the diagonal of the springs' stiffness from above, so the full step
+/// `ω = 1` is the largest the bound allows. Measured at the default tolerance (1e-4, patch
+/// M4, default stages): 18 -> 9 cycles at 8k nodes, 26 -> 13 at 64k, against 0.5; on the
+/// every-pattern table the same figures to the digits printed.
+const OMEGA: f64 = 1.0;
+/// The damping a run drops to, for good, on the first cycle that raises the fine residual:
+/// with 1.0 throughout, some runs stalled into the fallback (waist M1 84 -> 508 steps, waist
+/// M3 76 -> 620, three-sided M1 128 -> 184), which 0.5 (the damping of the sixth and seventh
+/// sessions) does not.
+const OMEGA_SAFE: f64 = 0.5;
 /// Jacobi sweeps before and after each coarse correction.
 const PRE_SWEEPS: usize = 2;
 const POST_SWEEPS: usize = 2;
@@ -500,11 +509,10 @@ fn smooth(
     model: &Model<'_>,
     st: &mut State,
     tau: Option<&[DVec3]>,
-    sweeps: usize,
+    (sweeps, omega): (usize, f64),
     evaluated: bool,
 ) {
     let held = model.options.strict.points;
-    let omega = OMEGA;
     let mut fresh = evaluated && model.forces_keep_hints();
     for _ in 0..sweeps {
         let reuse = std::mem::take(&mut fresh);
@@ -541,7 +549,7 @@ struct Coarse<'a> {
 
 /// The rest of one V-cycle from the fine level `st`, already smoothed and its constrained
 /// force in `st.g` (by [`run`], which tests its residual there): down the hierarchy and back.
-fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
+fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>, omega: f64) {
     let depth = h.levels.len();
     // Down: smooth each level, then hand its residual to the next as a constant force.
     for l in 0..depth {
@@ -554,7 +562,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
         };
         if l > 0 {
             // The state was evaluated at its restriction (below, one level up).
-            smooth(fine_model, fine_st, fine_tau, PRE_SWEEPS, true);
+            smooth(fine_model, fine_st, fine_tau, (PRE_SWEEPS, omega), true);
             residual(fine_model, fine_st, fine_tau);
         }
         let level = &h.levels[l];
@@ -582,7 +590,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
         &c.models[depth - 1],
         &mut c.states[depth - 1],
         Some(&c.tau[depth - 1]),
-        COARSEST_SWEEPS,
+        (COARSEST_SWEEPS, omega),
         true,
     );
     // Up: each level takes its coarse level's correction, then is smoothed again.
@@ -604,7 +612,7 @@ fn cycle(model: &Model<'_>, h: &Hierarchy, st: &mut State, c: &mut Coarse<'_>) {
             *x += d;
         }
         // No projection here: the first sweep's own projection puts the nodes back.
-        smooth(fine_model, fine_st, fine_tau, POST_SWEEPS, false);
+        smooth(fine_model, fine_st, fine_tau, (POST_SWEEPS, omega), false);
     }
 }
 
@@ -679,12 +687,17 @@ pub(crate) fn run(
             .map(|l| vec![DVec3::ZERO; l.fine.len()])
             .collect(),
     };
+    let mut omega = OMEGA;
     // Each cycle starts with the fine level's pre-smoothing, whose residual is the one tested:
     // the end of a cycle needs no evaluation of its own.
     for it in 0..=options.max_iterations {
         if it > 0 {
-            smooth(model, st, None, PRE_SWEEPS, false);
+            smooth(model, st, None, (PRE_SWEEPS, omega), false);
+            let last = residual;
             residual = self::residual(model, st, None);
+            if residual > last {
+                omega = OMEGA_SAFE;
+            }
             if !progress(it, residual) {
                 if !residual.is_finite() || st.x.iter().any(|p| !p.is_finite()) {
                     st.x.copy_from_slice(&best.1);
@@ -712,10 +725,10 @@ pub(crate) fn run(
             }
         } else {
             // `evaluate` above left the forces at `st.x`.
-            smooth(model, st, None, PRE_SWEEPS, true);
+            smooth(model, st, None, (PRE_SWEEPS, omega), true);
             self::residual(model, st, None);
         }
-        cycle(model, h, st, &mut coarse);
+        cycle(model, h, st, &mut coarse, omega);
     }
     Ok(Outcome::Stopped(
         options.max_iterations,

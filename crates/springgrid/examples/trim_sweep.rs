@@ -90,6 +90,9 @@ fn main() {
             if let Ok(t) = std::env::var("TRIM_SWEEP_TOL") {
                 o.relaxation.tolerance = t.parse().expect("a tolerance");
             }
+            if let Ok(t) = std::env::var("TRIM_SWEEP_ADJUST_TOL") {
+                o.node_adjustment.tolerance = t.parse().expect("a tolerance");
+            }
             o.size = GridSize::EdgeLength(ex.default_edge_length());
             if let Some((a, r)) = solvers {
                 o.node_adjustment.solver = a;
