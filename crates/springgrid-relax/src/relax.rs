@@ -293,7 +293,22 @@ fn holed_fallback(
         // A factorization refused or a diverged step: Verlet from the settled state.
         Ok(Outcome::Diverged(_)) | Err(_) => (st.x, st.hints) = saved,
     }
-    let rest = with_limit(left(done));
+    verlet_after(model, st, done, (mass, dt), progress)
+}
+
+/// The paper's Verlet for the steps `model`'s options leave after `done`, counted on from
+/// them.
+fn verlet_after(
+    model: &Model<'_>,
+    st: &mut State,
+    done: usize,
+    (mass, dt): (f64, f64),
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Outcome {
+    let rest = RelaxOptions {
+        max_iterations: model.options.max_iterations.saturating_sub(done),
+        ..*model.options
+    };
     let rest_model = Model {
         options: &rest,
         ..model.clone()
@@ -358,24 +373,6 @@ pub fn relax(
         Solver::Projective => projective::run(&model, &mut st, progress)?,
         Solver::Multilevel => {
             let (mass, dt) = integration_constants(&model.stiffness, options);
-            let verlet_from =
-                |st: &mut State, done: usize, progress: &mut dyn FnMut(usize, f64) -> bool| {
-                    // The paper's Verlet for the steps left, counted after the cycles done.
-                    let rest = RelaxOptions {
-                        max_iterations: options.max_iterations - done,
-                        ..*options
-                    };
-                    let rest_model = Model {
-                        options: &rest,
-                        ..model.clone()
-                    };
-                    match verlet::run(&rest_model, st, mass, dt, &mut |it, r| {
-                        progress(done + it, r)
-                    }) {
-                        Outcome::Stopped(it, r, c, k) => Outcome::Stopped(done + it, r, c, k),
-                        Outcome::Diverged(it) => Outcome::Diverged(done + it),
-                    }
-                };
             match multilevel::Hierarchy::new(&model) {
                 Some(h) => match multilevel::run(&model, &h, &mut st, progress) {
                     Ok(outcome) => outcome,
@@ -387,14 +384,14 @@ pub fn relax(
                     Err(cycles) => {
                         report.mass = mass;
                         report.time_step = dt;
-                        verlet_from(&mut st, cycles, progress)
+                        verlet_after(&model, &mut st, cycles, (mass, dt), progress)
                     }
                 },
                 None => {
                     // No matrix coordinates (or too small to coarsen): the paper's Verlet.
                     report.mass = mass;
                     report.time_step = dt;
-                    verlet_from(&mut st, 0, progress)
+                    verlet_after(&model, &mut st, 0, (mass, dt), progress)
                 }
             }
         }
