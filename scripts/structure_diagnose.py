@@ -9,7 +9,8 @@ a log (a force-based element that cannot find compatible forces says so there).
 
     python scripts/structure_diagnose.py --tube 180x12 --divisions 3 --out out/diagnose
 
-Writes OUT/state.npz (the last converged states) and OUT/opensees.log, and a report on stdout.
+Writes OUT/state.npz (the last converged states), OUT/opensees.log and, after a stop, OUT/trace.log
+(one Newton step traced: `trace`), and a report on stdout.
 One OpenSees analysis at a time: it is a single-threaded process."""
 
 from __future__ import annotations
@@ -39,6 +40,9 @@ def main(argv=None):
     ap.add_argument("--keep", type=int, default=4, help="converged states kept")
     ap.add_argument("--replay-iterations", type=int, default=30)
     ap.add_argument("--kw", default="{}", help="extra ultimate_load keywords, JSON")
+    ap.add_argument("--trace-step", type=float, default=0.005,
+                    help="the traced displacement-controlled step after a stop (m)")
+    ap.add_argument("--trace-iterations", type=int, default=12)
     a = ap.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
     o = osb.ops()
@@ -94,6 +98,7 @@ def main(argv=None):
     examine(o, b, fr, tube, states)
     compression_history(o, fr, tube, history, os.path.join(a.out, "compression.npz"))
     if r.stopped_by == "no_convergence":
+        trace(o, r, b, fr, os.path.join(a.out, "trace.log"), a.trace_step, a.trace_iterations)
         replay(o, a, r, b, fr, log)
 
 
@@ -219,6 +224,54 @@ def compression_history(o, fr, tube, history, path):
         print(f"  step {k + 1}: load {history['load'][k]:.3f}, disp {history['disp'][k]:.3f}, "
               f"max N/Pe {ratio[k].max():.3f}, members > 0.1: {(ratio[k] > 0.1).sum()}, "
               f"> 0.25: {(ratio[k] > 0.25).sum()}")
+
+
+def trace(o, r, b, fr, path, step, iterations):
+    """One displacement-controlled Newton step from the last converged state with the
+    convergence test printing every iteration's correction and residual vectors (OpenSees'
+    print flag 4), mapped back to model nodes: where Newton's corrections and the
+    out-of-balance forces sit, iteration by iteration (an interior node of a split member
+    names its member). It fails like the run did, and OpenSees goes back to the last
+    converged state."""
+    import re
+
+    eq = {}
+    for k in range(b.node_count):
+        for d, e in enumerate(o.nodeDOFs(k + 1)):
+            if e >= 0:
+                eq[e] = (k, d)
+    interior = {}
+    for t, m in zip(b.elements, b.member_of):
+        for v in o.eleNodes(t):
+            if v - 1 >= len(fr.nodes):
+                interior[v - 1] = int(m)
+    node, dof = r.control
+    o.logFile(path, "-noEcho")
+    o.test("EnergyIncr", 1e-12 * fr.span, iterations, 4)
+    o.algorithm("Newton")
+    sign = 1.0 if o.nodeDisp(node + 1, dof) > 0 else -1.0
+    o.integrator("DisplacementControl", node + 1, dof, sign * step)
+    ok = o.analyze(1)
+    o.logFile(os.devnull, "-noEcho")
+    text = open(path).read()
+    its = re.findall(r"iteration: (\d+) current EnergyIncr: (\S+) \(max[^\n]*\s*Norm deltaX: "
+                     r"(\S+), Norm R: (\S+)\s*deltaX: ([^\n]*)\s*deltaR: ([^\n]*)", text)
+    names = "ux uy uz rx ry rz".split()
+
+    def where(e):
+        k, d = eq[e]
+        return f"{k}{'' if k not in interior else f'(m{interior[k]})'} {names[d]}"
+
+    print(f"\ntrace: a {step} m displacement-controlled Newton step, "
+          f"{'converged' if ok == 0 else 'failed'} (log {path}); per iteration: energy, "
+          f"|dx|, |R|, the largest corrections and residuals at (model node (member if "
+          f"interior), dof)")
+    for it, energy, nx, nr, xs, rs in its:
+        x, res = np.array(xs.split(), float), np.array(rs.split(), float)
+        top_x = [f"{where(e)} {x[e]:.2e}" for e in np.argsort(-np.abs(x))[:3]]
+        top_r = [f"{where(e)} {res[e]:.2e}" for e in np.argsort(-np.abs(res))[:3]]
+        print(f"  {it}: {float(energy):.2e}, {float(nx):.2e}, {float(nr):.3g} | dx: "
+              f"{'; '.join(top_x)} | R: {'; '.join(top_r)}")
 
 
 def replay(o, a, r, b, fr, log):

@@ -100,6 +100,24 @@ def test_pinned_column_reaches_the_euler_load():
     assert half < 1.2 * 0.5 * pe * L / (E * TUBE.area)
 
 
+def test_the_force_test_finds_the_same_euler_load_and_a_bad_test_name_is_refused():
+    # "Unbalance" (a grid's default: out-of-balance force below 1e-4 of the applied load's
+    # norm, or the displacement correction below 1e-8 x span) on the column of the test
+    # above: where both tests converge they give the same curve, so the same Euler load
+    L = 8.0
+    f = _column(L, 6)
+    kw = dict(tube=TUBE, steel=st.Steel(elastic=True), imperfection=L / 1000, divisions=1,
+              max_displacement=L / 10)
+    disp = st.ultimate_load(f, **kw)
+    force = st.ultimate_load(f, test="Unbalance", **kw)
+    assert disp.test == "NormDispIncr" and force.test == "Unbalance"
+    assert abs(force.ultimate_load / st.euler_load(TUBE, L) - 1) < 0.02
+    assert abs(force.ultimate_load / disp.ultimate_load - 1) < 1e-3, (force.ultimate_load,
+                                                                      disp.ultimate_load)
+    with pytest.raises(ValueError, match="test must be"):
+        st.ultimate_load(f, test="NormUnbalance", **kw)
+
+
 def test_auto_divisions_split_a_slender_compressed_member_and_it_reaches_the_euler_load():
     # a pinned 8 m column of two 4 m members (relative slenderness 0.72 each, compressed):
     # "auto" splits both into 3 elements (EN 1993-1-1 5.3.2(6): lambda_bar > 0.5), and the
@@ -221,6 +239,15 @@ def test_plastic_hinge_of_a_cantilever_is_reached_and_a_stop_short_of_it_is_a_lo
     # and the stalled run's lower bound is below the same steel's plateau too
     assert epp.ultimate_load <= rec.ultimate_load * 1.001
     assert abs(rec.ultimate_load / plastic - 1) < 0.01, (rec.ultimate_load, plastic)
+    # a grid's default steel (plateau slope E / 1000, GRID_HARDENING) still makes a plastic
+    # hinge: the plateau within 1 % of Z fy / L, above E / 10000's but by less than 1 %
+    grid_steel = st.ultimate_load(f, tube=TUBE, imperfection=0,
+                                  steel=st.Steel(hardening=st.GRID_HARDENING))
+    assert r.steel.hardening == 1e-4 and grid_steel.steel.hardening == st.GRID_HARDENING
+    assert grid_steel.stopped_by == "plateau"
+    assert abs(grid_steel.ultimate_load / plastic - 1) < 0.01, (grid_steel.ultimate_load,
+                                                                plastic)
+    assert r.ultimate_load < grid_steel.ultimate_load < 1.01 * r.ultimate_load
 
 
 @pytest.fixture(scope="module")
@@ -246,6 +273,9 @@ def test_sunvalley_capacity_grows_with_the_tube(coarse_sunvalley, tmp_path):
     assert ult[0] < ult[1] < ult[2], ult
     for row, res in zip(table.rows, table.results):
         assert res.first_yield_load is not None and 0 < res.first_yield_load < res.ultimate_load
+        # a grid's defaults: the force test and the E / 1000 plateau slope
+        assert res.test == "Unbalance" and res.steel.hardening == st.GRID_HARDENING
+        assert not res.lower_bound, (res.stopped_by, res.ultimate_load)
         assert row["utilisation"] > 0 and row["steel_t"] > 0
     assert table.markdown().count("\n") == 5 and "245x12" in table.csv()
     png = st.plot_curves(table.results, str(tmp_path / "curves.png"))

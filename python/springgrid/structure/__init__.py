@@ -16,8 +16,8 @@ a linear analysis, and the geometric and material nonlinear analysis with an imp
 Needs the `[structure]` extra (openseespy, numpy, matplotlib for plots).
 """
 
-from .analysis import (LinearResult, UltimateResult, euler_load, imperfection_shape, linear,
-                       member_divisions, slenderness, ultimate_load)
+from .analysis import (GRID_HARDENING, LinearResult, UltimateResult, euler_load,
+                       imperfection_shape, linear, member_divisions, slenderness, ultimate_load)
 from .compare import Table, compare
 from .model import (FIXED, HINGED, Frame, Steel, Tube, cell_edges, frame_from_grid,
                     read_obj_grid, tributary_areas)
@@ -26,6 +26,6 @@ from .plot import plot_curves
 __all__ = [
     "Tube", "Steel", "Frame", "HINGED", "FIXED", "frame_from_grid", "tributary_areas",
     "cell_edges", "read_obj_grid", "linear", "ultimate_load", "member_divisions", "slenderness",
-    "imperfection_shape",
+    "imperfection_shape", "GRID_HARDENING",
     "euler_load", "LinearResult", "UltimateResult", "compare", "Table", "plot_curves",
 ]

@@ -48,6 +48,8 @@ def main(argv=None):
     ap.add_argument("--supports", default="hinged", choices=["hinged", "fixed"])
     ap.add_argument("--self-weight", action="store_true", help="apply 78.5 kN/m3 steel first")
     ap.add_argument("--plan-load", action="store_true", help="load per plan area, not surface")
+    ap.add_argument("--hardening", type=float, help="steel's post-yield slope over E (default "
+                    "1e-3 for a grid's GMNAI, GRID_HARDENING; 1e-4 is the plateau of Steel())")
     ap.add_argument("--imperfection", type=float, help="amplitude in m (default span / 300)")
     ap.add_argument("--divisions", type=_divisions, default="auto",
                     help="elements per member: an int for all, or 'auto' (default: 3 for the "
@@ -86,7 +88,11 @@ def main(argv=None):
     tubes = [t.strip() for t in a.tubes.split(",") if t.strip()]
 
     step_report = None if a.quiet else True
-    table = compare(grids, tubes, self_weight=a.self_weight, progress=None if a.quiet else _say,
+    steel = None
+    if a.hardening is not None:
+        from .model import Steel
+        steel = Steel(hardening=a.hardening)
+    table = compare(grids, tubes, steel=steel, self_weight=a.self_weight, progress=None if a.quiet else _say,
                     imperfection=a.imperfection, divisions=a.divisions, control=a.control,
                     max_steps=a.max_steps, deformation_limit=a.deformation_limit,
                     progress_steps=step_report)

@@ -191,6 +191,8 @@ class UltimateResult:
       `unsplit_ncr`: the largest of these among the members in one element (which cannot
       show their own buckling: above 0.25, EN 1993-1-1 5.3.2(6)'s N_cr / 4, such a member
       should have been split, and the capacity may be too high);
+    - `test`: the convergence test used ("Unbalance", "EnergyIncr", "NormDispIncr"), `steel`
+      the steel (a grid's default has `GRID_HARDENING`);
     - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
       wall-clock and `cpu_seconds` of this process (OpenSees runs in it, single-threaded)."""
 
@@ -217,6 +219,8 @@ class UltimateResult:
     divisions: np.ndarray = None
     compression_ratio: np.ndarray = None
     unsplit_ncr: float = 0.0
+    test: str = ""
+    steel: Steel = None
 
     @property
     def lower_bound(self):
@@ -261,6 +265,11 @@ def imperfection_shape(frame, tube, steel=None):
     if not peak > 0:
         raise RuntimeError("the first mode has no translation")
     shape /= peak
+    # ARPACK's start vector comes from a seed that runs on between calls in one process: the
+    # same frame's mode differs in its last digits from one call to the next, and a GMNAI's
+    # adaptive steps can turn that into a different path (219 x 12 took 30 steps alone and
+    # 39 as the batch command's second tube); rounded, the mode is the same each time
+    shape = np.round(shape, 6)
     if np.sum(shape * frame.loads) < 0:
         shape = -shape
     return shape
@@ -284,14 +293,30 @@ RECOVERY = (
 )
 RECOVERY_ITERATIONS = 2  # the last recovery's iterations, x `iterations`
 
+# A grid shell's default steel in `ultimate_load`: Steel02 with a post-yield slope of E / 1000
+# instead of `Steel`'s E / 10000 (EN 1993-1-5 C.6's "nominal plateau slope"; its linear
+# hardening model is E / 100). On the Sun Valley (2.5 m, `auto`) the members of the outer
+# ring and to the supports yield right through in tension from about 1.25 m of deflection
+# (member 4097: N = A fy, four of the six members at its joint at A fy); a split member's
+# interior nodes are then held along the member and in rotation by the plateau tangent
+# alone, 1e-4 of the elastic stiffness, while a move of theirs unloads one of its elements
+# elastically: Newton's predictor slides them by centimetres, the next residual is the
+# member's squash load, and no step, integrator or algorithm converges (219 x 12 and 245 x
+# 12 stopped at 1.39 and 1.38 m). With E / 1000 all three tubes reach the deformation limit;
+# the price is measured: +1.9 to +2.0 % of load at 2 m (219 x 12 in one element per member
+# 18.83 -> 19.19 kN/m2, 180 x 12 `auto` 15.17 -> 15.47), first yield within 0.01 kN/m2.
+# docs/structure-divisions.md has the account; `steel=Steel()` restores E / 10000.
+GRID_HARDENING = 1e-3
+
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
                   divisions="auto", supports="hinged", support_nodes=None, plan_load=False,
                   imperfection_mode=None, control="displacement", first_step=None,
-                  max_step=None, max_steps=300, max_displacement=None,
+                  max_step=None, min_step=None, max_steps=300, max_displacement=None,
                   deformation_limit=None, drop=0.05,
                   plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
-                  test=None, tolerance=None, element_iterations=None, progress=None,
+                  test=None, tolerance=None, unbalance=1e-5, element_iterations=None,
+                  progress=None,
                   name=""):
     """Geometric (corotational) and material (fiber Steel02 tube) nonlinear analysis of
     `grid` with an initial imperfection, to its ultimate load: the limit point of the
@@ -321,6 +346,9 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     - `first_step`, `max_step`: the control displacement's first and largest step (m; default
       span / 2000 and span / 400); once the curve's slope is below `near_peak` of the
       elastic one, steps are at most `first_step`, so the limit point is not stepped over;
+      `min_step`: the shortest step a run goes on with after a recovery cut one (the
+      recovery's own tries go shorter; default first_step / 2 for a grid, none for a
+      hand-made frame);
     - the run ends with "peak" when the load on the converged path has fallen `drop` below
       its maximum at a larger displacement ("reversed" if the path ran back); "plateau"
       when the load has stayed within `plateau` (a fraction of its maximum) of the maximum
@@ -339,18 +367,28 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       for all (3 as the paper everywhere; 1 models each member as one force-based element
       whose corotational chord follows the joints but not its own bowing, so a member's
       own buckling is missed) or one count per member;
-    - `iterations`: Newton iterations per try of a step; `test`: "EnergyIncr" (half the
-      displacement increment times the unbalance, to `tolerance` x span, default 1e-12, in
-      kN m; the default for a grid) or "NormDispIncr" (the displacement increment's norm
-      over every translation and rotation, to `tolerance` x span, default 1e-8; the
-      default for a hand-made frame, where it is the stricter and reached). The energy test
-      weighs each degree of freedom's move by the force that drives it. On the Sun Valley
-      in 3 elements per member the displacement norm stalled at 0.89 m (2e-5 to 8e-4 after
-      10 iterations, 9 iterations of wandering before converging on a 2.5 mm step) where
-      the largest moves were the interior nodes of long ring members yielded right through
-      in tension, held by a tangent of 1e-4 E; with the energy test the same region takes
-      4-5 iterations a step (docs/structure-divisions.md). Each iteration of the Sun Valley's
-      60,000-DOF 3-element model costs about 1.25 s of CPU, so failed tries are kept short;
+    - `iterations`: Newton iterations per try of a step; `test`: "Unbalance" (the default
+      for a grid: OpenSees' NormDispOrUnbalance, converged when the out-of-balance force's
+      norm is below `unbalance`, default 1e-4, of the applied load's norm at the last
+      converged load factor, or the displacement correction's norm below `tolerance` x span,
+      default 1e-8; ANSYS and Abaqus stop at 5e-3 of the force by default), "EnergyIncr"
+      (half the displacement increment times the unbalance, to `tolerance` x span, default
+      1e-12, in kN m; the former grid default) or "NormDispIncr" (the displacement
+      increment's norm over every translation and rotation, to `tolerance` x span, default
+      1e-8; the default for a hand-made frame, where it is the stricter and reached). On the
+      Sun Valley (2.5 m, `auto`) the energy test stalled from 1.27 m on (180 x 12): Newton
+      ran a limit cycle of period 7 on the two interior nodes of one split ring member at its
+      squash load in tension (rotations of 1-6 mrad back and forth, the unbalance 0.3 to 270
+      kN), smaller steps made it worse (5 mm failed in 30 iterations where 20 mm converged
+      in 6: more fibres sit at their loading / unloading kink), and the run crawled in
+      1-5 mm steps to a stop at 1.33 m; the force test takes those steps in 2-4 iterations.
+      It also removed 219 x 12's "peak" (a 6 % load drop in one arc-length step at 1.25 m,
+      not reproduced: the load rises smoothly through it). Each iteration of the Sun
+      Valley's 60,000-DOF 3-element model costs about 1.25 s of CPU, so failed tries are kept
+      short;
+    - `steel`: default `Steel()` for a hand-made frame and, for a grid, Steel02 with a
+      plateau slope of E / 1000 (`GRID_HARDENING`: with E / 10000 a split member yielded
+      right through in tension stops Newton; +2 % of load at 2 m);
     - `element_iterations`: (iterations, tolerance) of forceBeamColumn's own state
       determination; default (50, 1e-10) for a grid (with OpenSees' 10 and 1e-12 an element
       of a split member that had yielded through failed it on the Sun Valley, 219 x 12 and
@@ -359,7 +397,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
     t0, c0 = time.perf_counter(), time.process_time()
-    tube, steel = Tube.parse(tube), _steel(steel)
+    tube = Tube.parse(tube)
     if control not in ("displacement", "arc-length"):
         raise ValueError(f"control must be 'displacement' or 'arc-length', got {control!r}")
     for kind, _, factor in recovery:
@@ -369,10 +407,15 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     frame = as_frame(grid, supports=supports, support_nodes=support_nodes, plan_load=plan_load)
     if name:
         frame.name = name
+    if steel is None:  # a grid shell's default plateau slope is GRID_HARDENING (see there)
+        steel = Steel(hardening=GRID_HARDENING) if frame.cells is not None else Steel()
     span = frame.span
     amp = span / 300.0 if imperfection is None else float(imperfection)
     first_step = span / 2000.0 if first_step is None else float(first_step)
     max_step = span / 400.0 if max_step is None else float(max_step)
+    if min_step is None:  # a grid shell's steps go back up to half the first after a cut
+        min_step = first_step / 2 if frame.cells is not None else 0.0
+    min_step = float(min_step)
     max_displacement = span / 10.0 if max_displacement is None else float(max_displacement)
     if deformation_limit is None:  # a grid shell's; a hand-made frame has none by default
         deformation_limit = span / 50.0 if frame.cells is not None else 0.0
@@ -403,14 +446,30 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     report(f"model: {built.node_count} nodes, {len(built.elements)} elements, "
            f"{len(frame.supports)} supports, {split} of {len(frame.members)} members split")
     if test is None:
-        test = "EnergyIncr" if frame.cells is not None else "NormDispIncr"
+        test = "Unbalance" if frame.cells is not None else "NormDispIncr"
+    if test not in ("EnergyIncr", "NormDispIncr", "Unbalance"):
+        raise ValueError(f"test must be 'EnergyIncr', 'NormDispIncr' or 'Unbalance', got "
+                         f"{test!r}")
     if tolerance is None:
-        tolerance = 1e-8 if test == "NormDispIncr" else 1e-12
+        tolerance = 1e-12 if test == "EnergyIncr" else 1e-8
     tol = float(tolerance) * max(span, 1.0)
+    # "Unbalance": converged when the out-of-balance force's norm is below `unbalance` of
+    # the applied load's norm (at the last converged load factor, at least the reference
+    # load's), or the displacement correction's norm below `tolerance` x span
+    ref_norm = float(np.linalg.norm(frame.loads))
+    unbalance_tol = float(unbalance)
+
+    def issue_test(its, lam=1.0):
+        if test == "Unbalance":
+            # all six arguments: openseespy refuses the test with fewer
+            o.test("NormDispOrUnbalance", tol, unbalance_tol * ref_norm * max(abs(lam), 1.0),
+                   its, 0, 2, -1)
+        else:
+            o.test(test, tol, its)
 
     def setup():
         osb.analysis_setup(osb.constraints_for(frame))
-        o.test(test, tol, iterations)
+        issue_test(iterations)
         o.algorithm("Newton")
 
     compression = np.zeros(len(frame.members))
@@ -469,8 +528,11 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         if algorithm != state["algorithm"]:
             o.algorithm(*algorithm.split())
             state["algorithm"] = algorithm
-        if its != state["iterations"]:
-            o.test(test, tol, its)
+        if test == "Unbalance":
+            issue_test(its, o.getLoadFactor(1))
+            state["iterations"] = its
+        elif its != state["iterations"]:
+            issue_test(its)
             state["iterations"] = its
         if mode == "arc-length":
             o.integrator("ArcLength", s * arc_scale, 0.0)
@@ -550,6 +612,11 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         rise, run = curve_l[-1] - curve_l[-2], curve_u[-1] - curve_u[-2]
         if 0 <= rise and run > 0 and rise / run < near_peak * slope0:
             step = min(step, first_step * max(used / run, 1.0))
+        # a recovery's short step is for the failed step only: on the Sun Valley shorter
+        # steps put more yielded fibres at their loading / unloading kink (5 mm failed in
+        # 30 Newton iterations where 20 mm converged in 6) and a run cut to 1-2 cm steps
+        # crawled at 6-10 iterations each where a sibling path took 5 cm in 3
+        step = max(step, min_step)
     curve_u, curve_l = np.array(curve_u), np.array(curve_l)
     ratio = compression / pe
     unsplit = ratio[divisions == 1]
@@ -569,7 +636,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                     "members": len(frame.members), "frame_nodes": len(frame.nodes)},
         recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0,
         deformation_limit=deformation_limit, divisions=divisions, compression_ratio=ratio,
-        unsplit_ncr=float(unsplit.max()) if len(unsplit) else 0.0)
+        unsplit_ncr=float(unsplit.max()) if len(unsplit) else 0.0, test=test, steel=steel)
 
 
 def _plateau(u, load, length, band):

@@ -65,8 +65,10 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
     first-yield and ultimate loads of `ultimate_load` (keywords passed on). `grids`:
     {name: grid or Frame}; `tubes`: Tubes or "180x12" strings. Returns a Table whose
     `results` are the UltimateResults in row order. `progress`: a callable(message) per
-    analysis; `progress_steps`: passed to ultimate_load as its `progress`."""
-    steel = steel or Steel()
+    analysis; `progress_steps`: passed to ultimate_load as its `progress`. `steel`: None
+    (default) leaves each analysis its own default (`ultimate_load`'s for a grid has a
+    plateau slope of E / 1000, `GRID_HARDENING`)."""
+    unit_weight = (steel or Steel()).unit_weight
     rows, results = [], []
     for name, grid in grids.items():
         frame = as_frame(grid, name=name) if not hasattr(grid, "members") else grid
@@ -86,7 +88,7 @@ def compare(grids, tubes, *, steel=None, self_weight=False, progress=None, progr
             ult = ultimate_load(frame, tube=tube, steel=steel, self_weight=self_weight,
                                 name=name, divisions=divisions, progress=progress_steps,
                                 **ultimate_kw)
-            tonnes = tube.area * length * steel.unit_weight / 9.81
+            tonnes = tube.area * length * unit_weight / 9.81
             rows.append({
                 "grid": name, "tube": tube.label, "nodes": len(frame.nodes),
                 "members": len(frame.members), "steel_t": tonnes,
