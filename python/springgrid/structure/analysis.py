@@ -307,6 +307,7 @@ RECOVERY_ITERATIONS = 2  # the last recovery's iterations, x `iterations`
 # 18.83 -> 19.19 kN/m2, 180 x 12 `auto` 15.17 -> 15.47), first yield within 0.01 kN/m2.
 # docs/structure-divisions.md has the account; `steel=Steel()` restores E / 10000.
 GRID_HARDENING = 1e-3
+MAX_INCREASES = 3  # "Unbalance": OpenSees' maxIncr, how often a try's norms may grow
 
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
                   divisions="auto", supports="hinged", support_nodes=None, plan_load=False,
@@ -459,11 +460,14 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
     ref_norm = float(np.linalg.norm(frame.loads))
     unbalance_tol = float(unbalance)
 
+    # a try whose norms keep growing (OpenSees' maxIncr, MAX_INCREASES) is given up before
+    # its last iteration (a diverging or cycling try; on the Sun Valley the batch command's
+    # three runs kept every step and iteration count and spent 1-16 s less CPU each)
     def issue_test(its, lam=1.0):
         if test == "Unbalance":
             # all six arguments: openseespy refuses the test with fewer
             o.test("NormDispOrUnbalance", tol, unbalance_tol * ref_norm * max(abs(lam), 1.0),
-                   its, 0, 2, -1)
+                   its, 0, 2, MAX_INCREASES)
         else:
             o.test(test, tol, its)
 
