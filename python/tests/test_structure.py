@@ -101,7 +101,7 @@ def test_pinned_column_reaches_the_euler_load():
 
 
 def test_the_force_test_finds_the_same_euler_load_and_a_bad_test_name_is_refused():
-    # "Unbalance" (a grid's default: out-of-balance force below 1e-4 of the applied load's
+    # "Unbalance" (a grid's default: out-of-balance force below 1e-5 of the applied load's
     # norm, or the displacement correction below 1e-8 x span) on the column of the test
     # above: where both tests converge they give the same curve, so the same Euler load
     L = 8.0

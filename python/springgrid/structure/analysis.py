@@ -370,7 +370,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       own buckling is missed) or one count per member;
     - `iterations`: Newton iterations per try of a step; `test`: "Unbalance" (the default
       for a grid: OpenSees' NormDispOrUnbalance, converged when the out-of-balance force's
-      norm is below `unbalance`, default 1e-4, of the applied load's norm at the last
+      norm is below `unbalance`, default 1e-5, of the applied load's norm at the last
       converged load factor, or the displacement correction's norm below `tolerance` x span,
       default 1e-8; ANSYS and Abaqus stop at 5e-3 of the force by default), "EnergyIncr"
       (half the displacement increment times the unbalance, to `tolerance` x span, default
