@@ -645,11 +645,11 @@ const GROWTH: f64 = 20.0;
 /// grows [`GROWTH`] times over its best: `st` then holds the best state met, for the caller to
 /// finish with Verlet; on a holed matrix ([`Hierarchy::holed`]: trimmed) it holds the state the
 /// run started from instead, which the caller finishes with Verlet's first steps and the
-/// projective solver (`relax::holed_fallback`). The best state of a stalled run on a trimmed grid can hold the
-/// trim nodes in an arrangement Verlet does not recover from (seeded random trims, `trim_sweep`
-/// example: 2 of 64 runs fell from min q 0.75 / 0.69 along the trim to 0.13 / 0.24), while on
-/// a full matrix it is Verlet's best start (patch M3: 132 steps after the cycles against 1,132
-/// from the start).
+/// projective solver (`relax::holed_fallback`). The best state of a stalled run on a trimmed
+/// grid can hold the trim nodes in an arrangement Verlet does not recover from (seeded random
+/// trims, `trim_sweep` example: 2 of 64 runs fell from min q 0.75 / 0.69 along the trim to
+/// 0.13 / 0.24), while on a full matrix it is Verlet's best start (patch M3: 132 steps after
+/// the cycles against 1,132 from the start).
 pub(crate) fn run(
     model: &Model<'_>,
     h: &Hierarchy,

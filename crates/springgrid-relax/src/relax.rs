@@ -254,59 +254,52 @@ fn holed_fallback(
     (mass, dt): (f64, f64),
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Outcome {
-    let options = model.options;
-    let left = |done: usize| options.max_iterations.saturating_sub(done);
-    let with_limit = |n: usize| RelaxOptions {
-        max_iterations: n,
-        ..*options
-    };
-    let settle = with_limit(left(cycles).min(HOLED_SETTLE_STEPS));
-    let settle_model = Model {
-        options: &settle,
-        ..model.clone()
-    };
-    let mut done = cycles;
-    match verlet::run(&settle_model, st, mass, dt, &mut |it, r| {
-        progress(done + it, r)
-    }) {
-        Outcome::Stopped(it, r, converged, cancelled)
-            if converged || cancelled || it >= left(done) =>
-        {
-            return Outcome::Stopped(done + it, r, converged, cancelled);
+    let max = model.options.max_iterations;
+    let settle_until = max.min(cycles + HOLED_SETTLE_STEPS);
+    let done = match verlet_until(model, st, cycles, settle_until, (mass, dt), progress) {
+        Outcome::Stopped(it, r, converged, cancelled) if converged || cancelled || it >= max => {
+            return Outcome::Stopped(it, r, converged, cancelled);
         }
-        Outcome::Stopped(it, ..) => done += it,
-        Outcome::Diverged(it) => return Outcome::Diverged(done + it),
-    }
-    let projective = with_limit(left(done).min(HOLED_PROJECTIVE_ITERATIONS));
+        Outcome::Stopped(it, ..) => it,
+        diverged @ Outcome::Diverged(_) => return diverged,
+    };
+    let projective = RelaxOptions {
+        max_iterations: (max - done).min(HOLED_PROJECTIVE_ITERATIONS),
+        ..*model.options
+    };
     let projective_model = Model {
         options: &projective,
         ..model.clone()
     };
     let saved = (st.x.clone(), st.hints.clone());
-    match projective::run(&projective_model, st, &mut |it, r| progress(done + it, r)) {
+    let done = match projective::run(&projective_model, st, &mut |it, r| progress(done + it, r)) {
         Ok(Outcome::Stopped(it, r, converged, cancelled))
-            if converged || cancelled || it >= left(done) =>
+            if converged || cancelled || done + it >= max =>
         {
             return Outcome::Stopped(done + it, r, converged, cancelled);
         }
-        Ok(Outcome::Stopped(it, ..)) => done += it,
+        Ok(Outcome::Stopped(it, ..)) => done + it,
         // A factorization refused or a diverged step: Verlet from the settled state.
-        Ok(Outcome::Diverged(_)) | Err(_) => (st.x, st.hints) = saved,
-    }
-    verlet_after(model, st, done, (mass, dt), progress)
+        Ok(Outcome::Diverged(_)) | Err(_) => {
+            (st.x, st.hints) = saved;
+            done
+        }
+    };
+    verlet_until(model, st, done, max, (mass, dt), progress)
 }
 
-/// The paper's Verlet for the steps `model`'s options leave after `done`, counted on from
-/// them.
-fn verlet_after(
+/// The paper's Verlet from iteration `done` on to iteration `until` at most (its steps counted
+/// on from `done`).
+fn verlet_until(
     model: &Model<'_>,
     st: &mut State,
     done: usize,
+    until: usize,
     (mass, dt): (f64, f64),
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Outcome {
     let rest = RelaxOptions {
-        max_iterations: model.options.max_iterations.saturating_sub(done),
+        max_iterations: until.saturating_sub(done),
         ..*model.options
     };
     let rest_model = Model {
@@ -384,14 +377,28 @@ pub fn relax(
                     Err(cycles) => {
                         report.mass = mass;
                         report.time_step = dt;
-                        verlet_after(&model, &mut st, cycles, (mass, dt), progress)
+                        verlet_until(
+                            &model,
+                            &mut st,
+                            cycles,
+                            options.max_iterations,
+                            (mass, dt),
+                            progress,
+                        )
                     }
                 },
                 None => {
                     // No matrix coordinates (or too small to coarsen): the paper's Verlet.
                     report.mass = mass;
                     report.time_step = dt;
-                    verlet_after(&model, &mut st, 0, (mass, dt), progress)
+                    verlet_until(
+                        &model,
+                        &mut st,
+                        0,
+                        options.max_iterations,
+                        (mass, dt),
+                        progress,
+                    )
                 }
             }
         }

@@ -36,11 +36,11 @@ fn main() {
     {
         opts.relaxation.tolerance = t;
     }
+    let trace = std::env::var("STAGE_TIMES_TRACE").is_ok();
     for _ in 0..3 {
         let t0 = Instant::now();
         // (stage, its start in seconds); the first entry is the set-up before any stage.
         let mut starts: Vec<(Option<Stage>, f64)> = vec![(None, 0.0)];
-        let trace = std::env::var("STAGE_TIMES_TRACE").is_ok();
         let r = generate(&mesh, &opts, &mut |stage, iteration, residual| {
             if trace && stage == Stage::Relaxation {
                 eprint!("{iteration}:{residual:.1e} ");

@@ -6,7 +6,7 @@
 //! with `TRIM_SWEEP_DEBUG=1` each cell below 0.5 on a trim is listed with its nodes (`T` on the
 //! trim, `B` on another curve) and how many cells each node is in; `TRIM_SWEEP_TOL` sets the
 //! final relaxation's tolerance (1e-5: near the equilibrium, to tell a solver stopping short
-//! from a worse grid).
+//! from a worse grid), `TRIM_SWEEP_ADJUST_TOL` node adjustment's.
 use springgrid::relaxation::Solver;
 use springgrid::{Example, GridInputs, GridSize, Pattern, Trim, TrimKind, generate_with};
 
