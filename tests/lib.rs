@@ -15,4 +15,5 @@ mod stages;
 mod surfaces;
 mod three_sided;
 mod trims;
+mod uniform;
 mod waist;

@@ -164,6 +164,11 @@ pub struct GenerateArgs {
     /// Output folder for grid.obj, grid.json and grid.svg.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Uniform member lengths: one lattice of equal cells over a conformal map of the whole
+    /// surface, cut by its boundary, instead of a grid tiled from its sides. Every interior
+    /// node stays regular; the cells along the boundary are cut.
+    #[arg(long)]
+    pub uniform: bool,
     /// Planar quads (M1, M2): after the relaxation, make every quad planar to TOL (diagonal
     /// distance over mean diagonal; 0.001, the default, is 0.1 %, about 1 mm per metre),
     /// balanced against staying on the surface and keeping the cells' shape.

@@ -315,6 +315,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     options.ring_grid_edge = a.ring_grid_edge;
     options.filter.cut_corners = !a.keep_trim_corners;
     options.planar = a.planar;
+    options.uniform = a.uniform;
     options.planar_weights = springgrid::PlanarWeights::DEFAULT
         .with_surface(a.planar_surface)
         .with_regularity(a.planar_regularity);

@@ -2,6 +2,7 @@
 //! surface mesh and its LSCM parameterization to an `(m + 2) x (n + 2)` node matrix.
 #![forbid(unsafe_code)]
 
+mod conformal_lattice;
 mod global_search_reference;
 mod initial_grid;
 mod line_samples;
@@ -11,6 +12,10 @@ mod side_curve;
 mod three_patch;
 mod triangle_lattice;
 
+pub use conformal_lattice::{
+    ConformalLattice, LatticeCells, boundary_alignment, cone_fit, cone_lattice, conformal_lattice,
+    lattice_symmetry, mean_map_scale, signed_map_area,
+};
 pub use initial_grid::{
     InitialGrid, InitialGridError, InitialGridOptions, LinePair, LineShape, initial_grid,
     initial_grid_with_progress,

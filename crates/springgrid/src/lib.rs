@@ -44,7 +44,7 @@ pub use options::{GridOptions, GridSize, SizeControl, Topology};
 pub use pipeline::{
     COUNT_SEARCH_MAX_NODES, GridResult, STEP_LIMIT_RESIDUAL, generate, generate_with,
 };
-pub use stage::{Resolved, Stage};
+pub use stage::{Resolved, Stage, UniformCone};
 pub use warnings::{
     CAPPED_CELL_Q, EDGE_LENGTH_MISMATCH, FLAT_CORNER_DEG, GridWarning, OFF_SURFACE_RELATIVE,
     POOR_CELL_Q, SHARP_CORNER_DEG, WarningKind,

@@ -172,6 +172,12 @@ pub struct GridOptions {
     /// Default: [`PlanarWeights::DEFAULT`].
     #[serde(default)]
     pub planar_weights: PlanarWeights,
+    /// Uniform member lengths (issue 15): one lattice of equal cells over a conformal map of
+    /// the surface, cut by its boundary, instead of a node matrix tiled from its sides; every
+    /// interior node is regular and the count changes across the surface by itself
+    /// (`layout::uniform`). Default: off.
+    #[serde(default)]
+    pub uniform: bool,
 }
 
 impl GridOptions {
@@ -237,6 +243,7 @@ impl GridOptions {
         relaxation: RelaxOptions::DEFAULT,
         planar: None,
         planar_weights: PlanarWeights::DEFAULT,
+        uniform: false,
     };
 
     /// Sets the size.
@@ -290,6 +297,11 @@ impl GridOptions {
         self.planar = tol;
         self
     }
+    /// Uniform member lengths on or off ([`GridOptions::uniform`]).
+    pub const fn with_uniform(mut self, on: bool) -> Self {
+        self.uniform = on;
+        self
+    }
     /// Sets the fairness coefficient of both relaxations.
     pub const fn with_fairness(mut self, k: f64) -> Self {
         self.node_adjustment.coefficients.k_fair = k;
@@ -310,10 +322,11 @@ impl GridOptions {
     }
 
     /// The final relaxation's options as run on `topology` (a ring's has no grid-edge springs,
-    /// [`GridOptions::RING_RELAXATION_GRID_EDGE`]).
+    /// [`GridOptions::RING_RELAXATION_GRID_EDGE`], unless its lengths are uniform).
     pub fn relaxation_options(&self, topology: Topology) -> RelaxOptions {
         let mut stage = self.relaxation;
-        if topology == Topology::Ring {
+        // Uniform lengths keep the grid-edge springs' uniform pull at full strength.
+        if topology == Topology::Ring && !self.uniform {
             stage.coefficients.k_g *= Self::RING_RELAXATION_GRID_EDGE;
         }
         stage

@@ -340,6 +340,10 @@ fn run_once(
         grid = f.grid;
     }
 
+    if options.uniform {
+        // A uniform lattice is cut by the surface's own loops (curve 0 on), a trim's way.
+        first_trim_curve = 0;
+    }
     finite(Stage::Connection, &grid.nodes)?;
     go(progress, Stage::Relaxation)?;
     let mut constraints = hold.constraints(&initial, &matrix_node, &curves);

@@ -69,6 +69,23 @@ pub struct Resolved {
     /// How many `(n, m)` were run to choose these (1: the formula's alone; more when a
     /// graded grid searched its neighbouring counts).
     pub counts_tried: usize,
+    /// The uniform lattice's cone, with [`crate::GridOptions::uniform`]; `None` otherwise.
+    #[serde(default)]
+    pub uniform: Option<UniformCone>,
+}
+
+/// The cone a uniform lattice was laid on (`layout::uniform`): the conformal map `ζ` taken
+/// to the power `β = 1 + turn / units`, so the lattice takes `turn / units` of a turn's
+/// nodes fewer (or more) round a ring's inside than round its outside than a flat lattice
+/// would. A patch's lattice is flat: `turn` 0, `β` 1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct UniformCone {
+    /// Lattice symmetry units (60° for triangles, 90° for squares) added to the full turn.
+    pub turn: i32,
+    /// The cone's angle over a full turn, `1 + turn / units`.
+    pub beta: f64,
+    /// The best cone of the map before rounding to whole units (`None` for a patch).
+    pub best_beta: Option<f64>,
 }
 
 impl Resolved {
@@ -95,6 +112,25 @@ impl Resolved {
         } else {
             "uniform grid-edge springs (Eq. 2)".to_string()
         };
+        if let Some(u) = self.uniform {
+            let cone = if u.turn == 0 {
+                "flat".to_string()
+            } else {
+                format!(
+                    "a cone of {:.3} turns ({:+} lattice symmetry units{})",
+                    u.beta,
+                    u.turn,
+                    u.best_beta
+                        .map_or_else(String::new, |b| format!(", the best fit {b:.3}"))
+                )
+            };
+            return format!(
+                "{} topology, pattern {}, uniform lengths: one lattice of equal cells over the \
+                 conformal map, {cone}, cut by the boundary",
+                self.topology.name(),
+                self.pattern,
+            );
+        }
         let search = if self.counts_tried > 1 {
             format!(
                 "; n = {}, m = {} the best of {} neighbouring counts",

@@ -7,6 +7,7 @@
 mod patch;
 mod ring;
 mod three_sided;
+mod uniform;
 
 use springgrid_connect::ConnectedGrid;
 use springgrid_geometry::{CornerSpec, DVec3, NodeMatrix, Polyline, SurfaceMesh, curve_vertices};
@@ -154,6 +155,14 @@ pub(crate) fn lay_out(
     options: &GridOptions,
     progress: &mut dyn FnMut(Stage, usize, f64) -> bool,
 ) -> Result<Layout, GridError> {
+    if options.uniform {
+        let topology = match topology {
+            Topology::Auto => Topology::Patch,
+            t => t,
+        };
+        uniform::refuse(options, topology)?;
+        return uniform::layout(mesh, topology, options, progress);
+    }
     match topology {
         Topology::Ring => {
             ring::refuse(options)?;

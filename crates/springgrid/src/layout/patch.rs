@@ -240,6 +240,7 @@ pub(super) fn layout(
             size_control,
             curve_ratio: ratio,
             counts_tried: 1,
+            uniform: None,
         },
         plane: Plane {
             uv: param.uv,

@@ -141,6 +141,7 @@ pub(super) fn layout(
             size_control: options.size_control == SizeControl::On,
             curve_ratio: 1.0,
             counts_tried: 1,
+            uniform: None,
         },
         plane: Plane {
             uv,

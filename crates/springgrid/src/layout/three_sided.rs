@@ -238,6 +238,7 @@ fn lattice(
             size_control: false,
             curve_ratio: 1.0,
             counts_tried: 1,
+            uniform: None,
         },
         plane: Plane {
             uv: param.uv,
