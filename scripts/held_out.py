@@ -7,7 +7,6 @@ Writes two OBJ meshes, a twisted arched strip tapering 26 m -> 9 m over 45 m (tw
 a skewed saddle whose waist narrows 1:3.5 off centre, runs `springgrid generate` (release
 build) with M1-M4 on each, and prints mean q, min q, mean delta, singular vertices, mean edge
 against the request and the warning count from the command's report."""
-import math
 import re
 import subprocess
 import sys
@@ -19,29 +18,7 @@ out.mkdir(parents=True, exist_ok=True)
 EDGE = 2.0
 
 
-def write(path, f, nu=90, nv=40):
-    with open(path, "w") as o:
-        for j in range(nv + 1):
-            for i in range(nu + 1):
-                x, y, z = f(i / nu, j / nv)
-                o.write(f"v {x:.6f} {y:.6f} {z:.6f}\n")
-        for j in range(nv):
-            for i in range(nu):
-                a = j * (nu + 1) + i + 1
-                o.write(f"f {a} {a + 1} {a + nu + 2}\nf {a} {a + nu + 2} {a + nu + 1}\n")
-
-
-def twisted_taper(u, v):
-    w = 26.0 + (9.0 - 26.0) * u
-    t = math.radians(25.0) * u
-    s = (v - 0.5) * w
-    return 45.0 * u, s * math.cos(t), 6.0 * math.sin(math.pi * u) + s * math.sin(t)
-
-
-def skew_waist(u, v):
-    w = 21.0 * (1 - 0.714 * math.exp(-((u - 0.35) / 0.2) ** 2))
-    s = (v - 0.5) * w + 4.0 * u
-    return 36.0 * u, s, 0.004 * ((36.0 * u - 18) ** 2 - 1.5 * s ** 2)
+from held_out_surfaces import SURFACES, write  # noqa: E402
 
 
 subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "springgrid-cli"], cwd=root,
@@ -49,7 +26,7 @@ subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "springgrid-cli"
 exe = root / "target" / "release" / "springgrid"
 print("| surface | pattern | mean q | min q | mean δ (°) | singular | mean l / requested | warnings |")
 print("|---|---|---:|---:|---:|---:|---:|---:|")
-for name, f in [("twisted-taper", twisted_taper), ("skew-waist", skew_waist)]:
+for name, f in SURFACES:
     mesh = out / f"{name}.obj"
     write(mesh, f)
     for p in ["m1", "m2", "m3", "m4"]:

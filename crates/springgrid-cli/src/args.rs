@@ -87,6 +87,8 @@ pub enum ColourArg {
     Delta,
     /// Quads coloured by planarity (diagonal distance over mean diagonal).
     Planarity,
+    /// Cells coloured by their mean member length against the grid's mean edge.
+    Length,
 }
 
 #[derive(Debug, Args)]

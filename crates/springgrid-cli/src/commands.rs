@@ -350,6 +350,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
         ColourArg::Q => ColourBy::Regularity,
         ColourArg::Delta => ColourBy::Fluency,
         ColourArg::Planarity => ColourBy::Planarity,
+        ColourArg::Length => ColourBy::Length,
     };
     let schedule = result
         .schedule(&springgrid::ScheduleOptions::DEFAULT)

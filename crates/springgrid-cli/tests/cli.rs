@@ -794,3 +794,43 @@ fn generate_writes_the_schedule() {
     let svg = std::fs::read_to_string(out.join("lengths.svg")).unwrap();
     assert_eq!(svg.matches("class=\"bar\"").count(), 20);
 }
+
+#[test]
+fn uniform_lengths_and_the_length_picture() {
+    let dir = temp_dir("uniform");
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--example",
+            "sunvalley",
+            "--uniform",
+            "--colour",
+            "length",
+            "--out",
+        ])
+        .arg(dir.join("u")));
+    assert!(o.status.success(), "{}", text(&o));
+    let j = json_of(&dir.join("u"));
+    assert_eq!(j["settings"]["requested"]["uniform"], true);
+    let cone = &j["settings"]["resolved"]["uniform"];
+    assert_eq!(cone["turn"], -2, "{cone}");
+    assert!(j["schedule"]["length"]["cv"].as_f64().unwrap() <= 0.12);
+    assert_eq!(j["quality"]["singular_vertices"], 0);
+    let svg = std::fs::read_to_string(dir.join("u").join("grid.svg")).unwrap();
+    assert!(svg.contains("mean member length"), "the length legend");
+    // A node-matrix option it cannot honour is refused, naming it.
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--uniform",
+            "--planar",
+            "--pattern",
+            "m1",
+            "--out",
+        ])
+        .arg(dir.join("p")));
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("planar"), "{}", text(&o));
+}

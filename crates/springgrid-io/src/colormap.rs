@@ -87,6 +87,16 @@ pub fn planarity_position(planarity: f64) -> f64 {
     unit(1.0 - planarity / PLANARITY_BAD)
 }
 
+/// Relative deviation of a cell's mean member length from the grid's mean at or above which
+/// the cell takes the bad end of the ramp: 50 %.
+pub const LENGTH_BAD: f64 = 0.5;
+
+/// Position on the ramp (0 bad, 1 good) of a cell whose mean member length is `ratio` times
+/// the grid's mean: `1` → 1, `≤ 0.5` or `≥ 1.5` → 0.
+pub fn length_position(ratio: f64) -> f64 {
+    unit(1.0 - (ratio - 1.0).abs() / LENGTH_BAD)
+}
+
 /// Position on the ramp (0 bad, 1 good) of a cell regularity `q`: `q ≤ 0.5` → 0, `q = 1` → 1.
 pub fn regularity_position(q: f64) -> f64 {
     unit((q - Q_BAD) / (Q_GOOD - Q_BAD))

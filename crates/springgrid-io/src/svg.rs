@@ -7,8 +7,8 @@ use springgrid_geometry::{DVec3, Grid};
 use springgrid_quality::QualityReport;
 
 use crate::colormap::{
-    DELTA_BAD_DEGREES, PLANARITY_BAD, Q_BAD, Rgb, fluency_position, planarity_position,
-    regularity_position, viridis,
+    DELTA_BAD_DEGREES, LENGTH_BAD, PLANARITY_BAD, Q_BAD, Rgb, fluency_position, length_position,
+    planarity_position, regularity_position, viridis,
 };
 
 /// What the cell colours show.
@@ -22,6 +22,9 @@ pub enum ColourBy {
     /// Each quad's planarity ([`springgrid_planar::quad_planarity`]: diagonal distance over
     /// mean diagonal): `≥ 1 %` dark purple, `0` (planar) yellow. Triangles are grey.
     Planarity,
+    /// Each cell's mean member length against the grid's mean edge length: the mean
+    /// yellow, `50 %` or more shorter or longer dark purple (uniform lengths, issue 15).
+    Length,
 }
 
 /// How the 3D grid is projected onto the picture.
@@ -351,6 +354,17 @@ fn cell_colour(grid: &Grid, report: &QualityReport, by: ColourBy, c: usize) -> O
             }
             springgrid_geometry::Cell::Tri(_) => None,
         },
+        ColourBy::Length => {
+            let mean = report.edge_length_mean.filter(|m| *m > 0.0)?;
+            let v = grid.cells.get(c)?.nodes();
+            let sum: f64 = (0..v.len())
+                .map(|k| {
+                    grid.nodes[v[k] as usize].distance(grid.nodes[v[(k + 1) % v.len()] as usize])
+                })
+                .sum();
+            let ratio = sum / v.len() as f64 / mean;
+            ratio.is_finite().then(|| viridis(length_position(ratio)))
+        }
     }
 }
 
@@ -371,6 +385,7 @@ fn write_legend(
         ColourBy::Planarity => {
             "quad planarity: diagonal distance over mean diagonal, %; 0 is planar"
         }
+        ColourBy::Length => "cell's mean member length off the grid's mean edge, %; 0 is the mean",
     };
     let _ = writeln!(svg, r#"<g id="legend">"#);
     let _ = writeln!(
@@ -436,6 +451,17 @@ fn write_legend(
                 (planarity_position(p), label)
             })
             .collect(),
+        ColourBy::Length => (0..=5)
+            .map(|k| {
+                let d = LENGTH_BAD * (1.0 - 0.2 * f64::from(k));
+                let label = if k == 0 {
+                    format!("≥{:.0}", 100.0 * d)
+                } else {
+                    format!("{:.0}", 100.0 * d)
+                };
+                (length_position(1.0 + d), label)
+            })
+            .collect(),
     };
     let bar_bottom = bar_top + font;
     for (t, label) in ticks {
@@ -456,6 +482,7 @@ fn write_legend(
             ColourBy::Regularity => "no q",
             ColourBy::Fluency => "no δ (no regular interior vertex)",
             ColourBy::Planarity => "triangle (planar)",
+            ColourBy::Length => "no length",
         };
         let _ = writeln!(
             svg,

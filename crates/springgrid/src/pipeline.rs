@@ -314,6 +314,8 @@ fn run_once(
         mut lines,
     } = connected;
     let mut trim_node = Vec::new();
+    // Per node of the trimmed grid, its node before (a connected layout's hold is per node).
+    let mut trimmed_from: Option<Vec<u32>> = None;
     // The first trim curve's index in `curves` (the curves after the surface's own).
     let mut first_trim_curve = u32::MAX;
     if !trims.is_empty() {
@@ -337,6 +339,7 @@ fn run_once(
                 .map(|t| t.draped_polyline(surface, spacing)),
         );
         trim_node = f.trim_node.iter().map(|t| t.map(|k| base + k)).collect();
+        trimmed_from = Some(f.node_origin);
         grid = f.grid;
     }
 
@@ -347,6 +350,26 @@ fn run_once(
     finite(Stage::Connection, &grid.nodes)?;
     go(progress, Stage::Relaxation)?;
     let mut constraints = hold.constraints(&initial, &matrix_node, &curves);
+    if let (Hold::Nodes { .. }, Some(origin)) = (&hold, &trimmed_from) {
+        // A connected layout's hold names the nodes before the trims cut them.
+        let mut new_index = vec![u32::MAX; constraints.node_curve.len()];
+        for (i, &o) in origin.iter().enumerate() {
+            new_index[o as usize] = i as u32;
+        }
+        constraints.node_curve = origin
+            .iter()
+            .map(|&o| constraints.node_curve[o as usize])
+            .collect();
+        constraints.points = constraints
+            .points
+            .iter()
+            .filter(|p| new_index[p.node as usize] != u32::MAX)
+            .map(|p| PointConstraint {
+                node: new_index[p.node as usize],
+                target: p.target,
+            })
+            .collect();
+    }
     for (i, t) in trim_node.iter().enumerate() {
         // A node on a created boundary follows its trim; one still on the surface's own
         // boundary keeps that curve.

@@ -219,3 +219,33 @@ fn pixel_formatting() {
     assert_eq!(Px(f64::NAN).to_string(), "0");
     assert_eq!(Escaped("a\u{0}b'\"").to_string(), "a b&apos;&quot;");
 }
+
+#[test]
+fn length_fills_follow_each_cells_members() {
+    // A unit square and a 2 x 1 rectangle: seven edges 1, 1, 1, 1, 2, 1, 2 (the shared one
+    // once), mean 9 / 7; the square's mean member is 1, the rectangle's 1.5.
+    let grid = Grid {
+        nodes: vec![
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::Y,
+            DVec3::new(3.0, 0.0, 0.0),
+            DVec3::new(3.0, 1.0, 0.0),
+        ],
+        cells: vec![Cell::Quad([0, 1, 2, 3]), Cell::Quad([1, 4, 5, 2])],
+    };
+    let report = evaluate(&grid);
+    let mean = report.edge_length_mean.unwrap();
+    assert!((mean - 9.0 / 7.0).abs() < 1e-12);
+    let options = SvgOptions::DEFAULT
+        .with_view(View::Top)
+        .with_colour_by(ColourBy::Length);
+    let svg = grid_svg(&grid, &report, &options);
+    for (ratio, what) in [(1.0 / mean, "square"), (1.5 / mean, "rectangle")] {
+        let fill = viridis(length_position(ratio)).to_string();
+        assert!(svg.contains(&format!("fill=\"{fill}\"")), "{what}: {fill}");
+    }
+    assert!(svg.contains("≥50") && svg.contains("mean member length"));
+    assert!((length_position(1.0) - 1.0).abs() < 1e-12 && length_position(1.6) == 0.0);
+}
