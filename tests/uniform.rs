@@ -163,3 +163,61 @@ fn uniform_refuses_what_a_node_matrix_alone_honours() {
         assert!(e.to_string().contains(name), "{e}");
     }
 }
+
+/// A tube 800 times as long as its radius lays flat as an annulus of outer radius e^800,
+/// beyond a double: refused with a message, nothing made.
+#[test]
+fn a_ring_too_long_to_lay_flat_is_refused() {
+    let mesh = ring_of(
+        |u, v| {
+            let t = std::f64::consts::TAU * u;
+            DVec3::new(t.cos(), t.sin(), 800.0 * v)
+        },
+        16,
+        40,
+    );
+    let options = GridOptions::DEFAULT
+        .with_size(GridSize::EdgeLength(5.0))
+        .with_uniform(true);
+    let e = generate(&mesh, &options, &mut |_, _, _| true).unwrap_err();
+    assert!(e.to_string().contains("without uniform lengths"), "{e}");
+}
+
+mod properties {
+    use proptest::prelude::*;
+
+    use super::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+        /// Any ring between a cone and a funnel, off-centre, at any length a handful of cells
+        /// wide: a uniform triangle grid with every inside node regular, on the surface, its
+        /// cut nodes on the loops, nothing folded (the invariants of every grid). (M1 can
+        /// fold a cut corner triangle on such narrow rings, with a warning: README.)
+        #[test]
+        fn uniform_rings_are_regular_inside(
+            half_angle in 15.0f64..75.0, flare in -0.6f64..0.6, inner in 6.0f64..15.0,
+            width in 8.0f64..20.0, shift in 0.0f64..0.3,
+        ) {
+            let (s, c) = half_angle.to_radians().sin_cos();
+            let mesh = ring_of(
+                |u, v| {
+                    let t = std::f64::consts::TAU * u;
+                    let slant = inner + width * v;
+                    // A cone bent by `flare` (a funnel below 0, a dome above).
+                    let r = s * slant * (1.0 + flare * v * v);
+                    DVec3::new(r * t.cos() + shift * width * v, r * t.sin(), -c * slant)
+                },
+                64,
+                16,
+            );
+            let options = GridOptions::DEFAULT
+                .with_size(GridSize::EdgeLength(width / 6.0))
+                .with_uniform(true);
+            let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
+            invariants::check(&mesh, &r);
+            prop_assert!(r.relaxation.converged);
+        }
+    }
+}

@@ -364,6 +364,29 @@ pub fn cone_lattice(
     }
     let reach = reach as i64;
     let plane = |a: i64, b: i64| spacing * (a as f64 * e1 + b as f64 * e2);
+    // Row b's lattice points within the annulus of radii lo..hi (plane units): `a` in at most
+    // two runs, found from |a e1 + b e2|² = (a + b e1·e2)² + (b e1 × e2)² (e1 a unit vector),
+    // so the enumeration costs the nodes it finds, however thin or wide the ring.
+    let (dot, cross) = (e1.dot(e2), e1.perp_dot(e2).abs());
+    let runs = |b: i64, lo: f64, hi: f64| -> [(i64, i64); 2] {
+        let half = |r: f64| {
+            let u = r / spacing;
+            let d = u * u - (b as f64 * cross).powi(2);
+            (d >= 0.0).then(|| d.sqrt())
+        };
+        let centre = -(b as f64) * dot;
+        match (half(hi), half(lo)) {
+            (None, _) => [(1, 0), (1, 0)],
+            (Some(o), None) => [
+                ((centre - o).ceil() as i64, (centre + o).floor() as i64),
+                (1, 0),
+            ],
+            (Some(o), Some(i)) => [
+                ((centre - o).ceil() as i64, (centre - i).ceil() as i64 - 1),
+                ((centre + i).floor() as i64 + 1, (centre + o).floor() as i64),
+            ],
+        }
+    };
     // A plane point's angle from the seam, in [0, 2π).
     let angle = |w: DVec2| (w.y.atan2(w.x) - SEAM_ANGLE).rem_euclid(TAU);
     let sheets = beta.ceil() as i64;
@@ -371,16 +394,18 @@ pub fn cone_lattice(
     let mut nodes: Vec<(i64, i64, f64)> = Vec::new();
     for sheet in 0..sheets {
         for b in -reach..=reach {
-            for a in -reach..=reach {
-                let w = plane(a, b);
-                let r = w.length();
-                if r < w_lo || r > w_hi {
-                    continue;
-                }
-                let phi = angle(w) + TAU * sheet as f64;
-                if phi < sector {
-                    id.insert((a, b, sheet), nodes.len() as u32);
-                    nodes.push((a, b, phi));
+            for (first, last) in runs(b, w_lo, w_hi) {
+                for a in first..=last {
+                    let w = plane(a, b);
+                    let r = w.length();
+                    if r < w_lo || r > w_hi {
+                        continue;
+                    }
+                    let phi = angle(w) + TAU * sheet as f64;
+                    if phi < sector {
+                        id.insert((a, b, sheet), nodes.len() as u32);
+                        nodes.push((a, b, phi));
+                    }
                 }
             }
         }
@@ -452,28 +477,44 @@ pub fn cone_lattice(
     let mut out = Vec::new();
     for sheet in 0..sheets {
         for b in -reach..reach {
-            for a in -reach..reach {
-                for shape in shapes {
-                    let corners: Vec<(i64, i64)> =
-                        shape.iter().map(|&(da, db)| (a + da, b + db)).collect();
-                    let centre = corners.iter().map(|&(a, b)| plane(a, b)).sum::<DVec2>()
-                        / corners.len() as f64;
-                    let r = centre.length();
-                    if r < w_lo || r > w_hi {
-                        continue;
-                    }
-                    let phi = angle(centre) + TAU * sheet as f64;
-                    if phi >= sector {
-                        continue;
-                    }
-                    let ids: Option<Vec<u32>> = corners
-                        .iter()
-                        .map(|&c| find(c, continued(phi, centre, plane(c.0, c.1))))
-                        .collect();
-                    match ids.as_deref() {
-                        Some(&[p, q, r]) => out.push(Cell::Tri([p, q, r])),
-                        Some(&[p, q, r, s]) => out.push(Cell::Quad([p, q, r, s])),
-                        _ => {}
+            // Cells whose corners lie in rows b and b + 1: their `a` within two spacings of
+            // row b's nodes.
+            let widen = 2.0 * spacing;
+            // Each run from one further left (a cell's corner a + 1), merged when they meet.
+            let mut spans: Vec<(i64, i64)> = Vec::with_capacity(2);
+            for (f, l) in runs(b, (w_lo - widen).max(0.0), w_hi + widen) {
+                if f > l {
+                    continue;
+                }
+                match spans.last_mut() {
+                    Some(last) if f - 1 <= last.1 + 1 => last.1 = last.1.max(l),
+                    _ => spans.push((f - 1, l)),
+                }
+            }
+            for (first, last) in spans {
+                for a in first..=last {
+                    for shape in shapes {
+                        let corners: Vec<(i64, i64)> =
+                            shape.iter().map(|&(da, db)| (a + da, b + db)).collect();
+                        let centre = corners.iter().map(|&(a, b)| plane(a, b)).sum::<DVec2>()
+                            / corners.len() as f64;
+                        let r = centre.length();
+                        if r < w_lo || r > w_hi {
+                            continue;
+                        }
+                        let phi = angle(centre) + TAU * sheet as f64;
+                        if phi >= sector {
+                            continue;
+                        }
+                        let ids: Option<Vec<u32>> = corners
+                            .iter()
+                            .map(|&c| find(c, continued(phi, centre, plane(c.0, c.1))))
+                            .collect();
+                        match ids.as_deref() {
+                            Some(&[p, q, r]) => out.push(Cell::Tri([p, q, r])),
+                            Some(&[p, q, r, s]) => out.push(Cell::Quad([p, q, r, s])),
+                            _ => {}
+                        }
                     }
                 }
             }

@@ -379,13 +379,19 @@ fn run_once(
     }
     anchor_nodes(&mut constraints, &grid.nodes, &matrix_node, &anchors)?;
     let spring_net = |grid: &Grid, lines: &[[u32; 3]]| -> Result<SpringNet, GridError> {
-        let mut net = SpringNet::new(grid)
-            .with_lines(lines.to_vec())
-            .with_matrix_nodes(
-                matrix_node.clone(),
-                initial.periodic.then_some(initial.cols as u32),
-            )
-            .map_err(GridError::InvalidOptions)?;
+        let mut net = SpringNet::new(grid).with_lines(lines.to_vec());
+        // A uniform lattice has no node matrix to coarsen (a ring's is cut and turned at its
+        // seam): the multilevel solver runs Verlet there. Measured on the examples, Verlet
+        // converges in 176-1,504 steps where multilevel stalled on the cut matrix and fell
+        // back, and on a narrow funnel the fallback drifted round the ring to the step limit.
+        if !options.uniform {
+            net = net
+                .with_matrix_nodes(
+                    matrix_node.clone(),
+                    initial.periodic.then_some(initial.cols as u32),
+                )
+                .map_err(GridError::InvalidOptions)?;
+        }
         // Size control follows the adjusted node matrix's grid curves; a connected layout
         // has none, and refuses size control (its `resolved.size_control` is false).
         if let (true, Some(adjusted)) = (resolved.size_control, &adjusted) {

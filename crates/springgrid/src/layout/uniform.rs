@@ -68,12 +68,21 @@ fn conformal_plane(
     let (mut uv, distortion) = if topology == Topology::Ring {
         let map = annulus_map(mesh)?;
         let k = std::f64::consts::TAU / map.period;
-        let uv = map
+        let uv: Vec<DVec2> = map
             .radial
             .iter()
             .zip(&map.angular)
             .map(|(&r, &t)| (k * r).exp() * DVec2::from_angle(k * t))
             .collect();
+        if !uv.iter().all(|p: &DVec2| p.is_finite()) {
+            return Err(GridError::InvalidInput(format!(
+                "with uniform lengths a ring is laid flat as an annulus of radii 1 and \
+                 e^(2π / {:.4}), too wide to represent for a ring this long against its \
+                 circumference: grid it without uniform lengths (its rows keep their count, \
+                 which on a tube is already uniform)",
+                map.period
+            )));
+        }
         (uv, None)
     } else {
         let param = springgrid_lscm::lscm(mesh, &options.lscm)?;
