@@ -39,7 +39,7 @@
  * against an older header (a changed struct layout, a renumbered constant). Bindings compare
  * it with `sg_abi_version()` at load time.
  */
-#define SG_ABI_VERSION 4
+#define SG_ABI_VERSION 5
 
 /**
  * The same as `SG_ABI_VERSION`.
@@ -769,6 +769,16 @@ typedef struct {
    * otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4. (ABI 4.)
    */
   double planar;
+  /**
+   * Uniform member lengths (issue 15): one lattice of equal cells over a conformal map of
+   * the surface, cut by its boundary, instead of a node matrix tiled from its sides; every
+   * interior node is regular and the count changes across the surface by itself. The
+   * cone it was laid on is `sg_generate_report::uniform_turn` and `uniform_beta`. False
+   * (the default): off. With it on, `line_pair`, `phase`, `lines`, `rho`, `size_control`
+   * and `planar` must keep their defaults (else `SG_INVALID_ARGUMENT`, the message naming
+   * them). (ABI 5.)
+   */
+  bool uniform;
 } sg_generate_options;
 
 /**
@@ -958,6 +968,18 @@ typedef struct {
    * `sg_grid_result_warning`. (ABI 3.)
    */
   size_t warnings;
+  /**
+   * With `sg_generate_options::uniform`, the cone the lattice was laid on: the lattice
+   * symmetry units (60 degrees for triangles, 90 for squares) added to the full turn, 0
+   * for a patch's flat lattice; 0 when `uniform` is off. (ABI 5.)
+   */
+  int32_t uniform_turn;
+  /**
+   * With `sg_generate_options::uniform`, the cone's angle over a full turn,
+   * `1 + uniform_turn / units` (1 for a patch's flat lattice); 0 when `uniform` is off, so
+   * a caller can tell. (ABI 5.)
+   */
+  double uniform_beta;
 } sg_generate_report;
 
 /**

@@ -14,6 +14,11 @@ IEEE-754 binary64 bits) followed by its cells (4 node indices per cell, a triang
 faces of its grid.json the same way (serde_json writes each f64 so it reads back to the same
 bits) and compares.
 
+A name `NAME+FLAG` (e.g. `sunvalley+uniform`) is the example's own defaults with one switch
+on: `springgrid generate --example NAME --FLAG` on the command line, the binding's option of
+that name (`uniform`) in the dumps. VARIANTS lists those each binding writes after the
+examples.
+
 Usage: example_grids.py check DUMP... [--cli PATH]   (default PATH: target/release/springgrid)
        example_grids.py cli OUT                       (write the command line's own dump)
 """
@@ -64,10 +69,15 @@ def read_dump(path):
     return out
 
 
+#: The `NAME+FLAG` lines every binding's dump has after the examples' own.
+VARIANTS = ["sunvalley+uniform"]
+
+
 def cli_line(cli, name, tmp):
     folder = os.path.join(tmp, name)
-    subprocess.run([cli, "generate", "--quiet", "--example", name, "--out", folder],
-                   check=True, stdout=subprocess.DEVNULL)
+    example, *flags = name.split("+")
+    subprocess.run([cli, "generate", "--quiet", "--example", example, "--out", folder]
+                   + [f"--{f}" for f in flags], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(folder, "grid.json")) as f:
         g = json.load(f)
     return dump_line(name, g["nodes"], g["faces"]).split(maxsplit=1)[1]
@@ -98,6 +108,7 @@ def main(argv=None):
     for p, d in dumps.items():
         if list(d) != names:
             bad.append(f"{p}: examples {list(d)}, not {names}")
+    bad += [f"no {v} line: each binding's dump ends with VARIANTS" for v in VARIANTS if v not in names]
     with tempfile.TemporaryDirectory() as tmp:
         for n in names:
             want = cli_line(a.cli, n, tmp)
@@ -107,7 +118,10 @@ def main(argv=None):
     if bad:
         print("\n".join(bad), file=sys.stderr)
         return 1
-    print(f"{len(names)} examples, the same grid bit for bit from the command line and "
+    variants = [n for n in names if "+" in n]
+    print(f"{len(names) - len(variants)} examples and {len(variants)} variant"
+          f"{'' if len(variants) == 1 else 's'} ({', '.join(variants)}), the same grid bit for bit "
+          f"from the command line and "
           f"{', '.join(os.path.basename(p) for p in dumps)}")
     return 0
 

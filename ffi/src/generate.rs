@@ -46,6 +46,14 @@ pub struct sg_generate_report {
     /// edge length, a step limit): 0 for a clean grid; read them with
     /// `sg_grid_result_warning`. (ABI 3.)
     pub warnings: usize,
+    /// With `sg_generate_options::uniform`, the cone the lattice was laid on: the lattice
+    /// symmetry units (60 degrees for triangles, 90 for squares) added to the full turn, 0
+    /// for a patch's flat lattice; 0 when `uniform` is off. (ABI 5.)
+    pub uniform_turn: i32,
+    /// With `sg_generate_options::uniform`, the cone's angle over a full turn,
+    /// `1 + uniform_turn / units` (1 for a patch's flat lattice); 0 when `uniform` is off, so
+    /// a caller can tell. (ABI 5.)
+    pub uniform_beta: f64,
 }
 
 /// Warning: cells folded over (a non-convex or self-intersecting quad, or a cell facing
@@ -334,6 +342,8 @@ fn run(
             lscm_angle_distortion: r.lscm_angle_distortion.unwrap_or(f64::NAN),
             topology: topology_to(r.resolved.topology),
             warnings: r.warnings.len(),
+            uniform_turn: r.resolved.uniform.map_or(0, |u| u.turn),
+            uniform_beta: r.resolved.uniform.map_or(0.0, |u| u.beta),
         },
         warnings: r.warnings,
         grid: sg_grid {

@@ -64,7 +64,7 @@ pub const SPRINGGRID_VERSION_PATCH: u32 = 0;
 /// Version of the binary interface: raised on every change that breaks a caller compiled
 /// against an older header (a changed struct layout, a renumbered constant). Bindings compare
 /// it with `sg_abi_version()` at load time.
-pub const SG_ABI_VERSION: u32 = 4;
+pub const SG_ABI_VERSION: u32 = 5;
 /// The same as `SG_ABI_VERSION`.
 pub const SPRINGGRID_ABI_VERSION: u32 = SG_ABI_VERSION;
 

@@ -254,6 +254,14 @@ pub struct sg_generate_options {
     /// tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %). 0 (the default): off;
     /// otherwise finite and positive, and refused with `SG_INVALID_ARGUMENT` for M3/M4. (ABI 4.)
     pub planar: f64,
+    /// Uniform member lengths (issue 15): one lattice of equal cells over a conformal map of
+    /// the surface, cut by its boundary, instead of a node matrix tiled from its sides; every
+    /// interior node is regular and the count changes across the surface by itself. The
+    /// cone it was laid on is `sg_generate_report::uniform_turn` and `uniform_beta`. False
+    /// (the default): off. With it on, `line_pair`, `phase`, `lines`, `rho`, `size_control`
+    /// and `planar` must keep their defaults (else `SG_INVALID_ARGUMENT`, the message naming
+    /// them). (ABI 5.)
+    pub uniform: bool,
 }
 
 /// Boundary curves grouped into four sides (paper 7.2, Figs. 22-26). The boundary is split into
@@ -311,7 +319,7 @@ input_struct!(sg_generate_options:
     corners.given, size_control, lscm.pins_given,
     node_adjustment.strict.surface, node_adjustment.strict.curves, node_adjustment.strict.points,
     relaxation.strict.surface, relaxation.strict.curves, relaxation.strict.points,
-    filter.remove_ears, filter.cut_corners);
+    filter.remove_ears, filter.cut_corners, uniform);
 
 /// Refuses a value that is not finite and at least 0, naming the field.
 fn non_negative(v: f64, what: &str) -> Result<()> {
@@ -729,6 +737,7 @@ impl sg_generate_options {
             max_nodes: self.max_nodes,
             planar: (self.planar != 0.0).then_some(self.planar),
             planar_weights: springgrid::PlanarWeights::DEFAULT,
+            uniform: self.uniform,
         })
     }
 
@@ -766,6 +775,7 @@ impl sg_generate_options {
             },
             max_nodes: o.max_nodes,
             planar: o.planar.unwrap_or(0.0),
+            uniform: o.uniform,
         }
     }
 }

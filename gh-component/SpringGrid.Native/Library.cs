@@ -12,7 +12,7 @@ namespace SpringGrid.Native
     public static class Library
     {
         /// <summary>The <c>SG_ABI_VERSION</c> of the header this binding was written against.</summary>
-        public const uint ExpectedAbiVersion = 4;
+        public const uint ExpectedAbiVersion = 5;
 
         private static readonly object Gate = new object();
         private static bool loaded;

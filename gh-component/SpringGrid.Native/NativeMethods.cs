@@ -95,6 +95,8 @@ namespace SpringGrid.Native
         // ABI 3
         public UIntPtr max_nodes;
         public double planar;
+        // ABI 5
+        public byte uniform;
     }
 
     /// <summary>sg_side_grouping (ABI 2): boundary curves per side, all 0 for none.</summary>
@@ -167,6 +169,8 @@ namespace SpringGrid.Native
         public double lscm_angle_distortion;
         public uint topology; // ABI 2
         public UIntPtr warnings; // ABI 3
+        public int uniform_turn; // ABI 5
+        public double uniform_beta; // ABI 5: 0 when uniform is off
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -199,6 +199,13 @@ namespace SpringGrid.Native
         /// planar to this tolerance (diagonal distance over mean diagonal; 0.001 is 0.1 %).
         /// 0 (the default): off. Refused for M3 and M4.</summary>
         public double Planar;
+        /// <summary>Uniform member lengths (issue 15): one lattice of equal cells over a
+        /// conformal map of the surface, cut by its boundary, instead of a node matrix tiled
+        /// from its sides (every interior node regular). False (the default): off. With it on,
+        /// LinePair, Phase, Lines, Rho, SizeControl and Planar must keep their defaults (else
+        /// InvalidArgument, naming them). The cone it was laid on is
+        /// <see cref="GenerateReport.UniformTurn"/> and <see cref="GenerateReport.UniformBeta"/>. ABI 5.</summary>
+        public bool Uniform;
 
         /// <summary>The library's defaults (sg_generate_options_default).</summary>
         public static GenerateOptions Default()
@@ -226,6 +233,7 @@ namespace SpringGrid.Native
             FirstCurve = (int)o.sides.first;
             MaxNodes = (long)o.max_nodes.ToUInt64();
             Planar = o.planar;
+            Uniform = o.uniform != 0;
         }
 
         internal SgGenerateOptions ToNative()
@@ -265,6 +273,7 @@ namespace SpringGrid.Native
                     },
                 max_nodes = (UIntPtr)(ulong)MaxNodes,
                 planar = Planar,
+                uniform = RelaxOptions.B(Uniform),
             };
         }
     }

@@ -66,6 +66,13 @@ namespace SpringGrid.Native
         /// <summary>How many warnings the result has (sg_generate_report.warnings, ABI 3); they are
         /// <see cref="GridResult.Warnings"/>.</summary>
         public long WarningCount;
+        /// <summary>With <see cref="GenerateOptions.Uniform"/>, the cone the lattice was laid on:
+        /// lattice symmetry units (60 degrees for triangles, 90 for squares) added to the full
+        /// turn, 0 for a patch's flat lattice; 0 when Uniform is off. ABI 5.</summary>
+        public int UniformTurn;
+        /// <summary>With <see cref="GenerateOptions.Uniform"/>, the cone's angle over a full turn,
+        /// 1 + UniformTurn / units (1 for a patch); 0 when Uniform is off. ABI 5.</summary>
+        public double UniformBeta;
 
         internal GenerateReport(SgGenerateReport r)
         {
@@ -75,6 +82,7 @@ namespace SpringGrid.Native
             LscmAngleDistortion = r.lscm_angle_distortion;
             Topology = (Topology)r.topology;
             WarningCount = QualitySummary.L(r.warnings);
+            UniformTurn = r.uniform_turn; UniformBeta = r.uniform_beta;
         }
     }
 

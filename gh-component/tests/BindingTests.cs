@@ -76,6 +76,11 @@ internal static class BindingTests
         var lines = new List<string>();
         foreach (var n in names)
             lines.Add(GridHash.Line(n, Examples.Generate(Examples.FromName(n))));
+        // scripts/example_grids.py's VARIANTS: the Sun Valley's own defaults with Uniform on.
+        var uniform = Examples.Options(Example.SunValley);
+        uniform.Uniform = true;
+        using (var s = Surface.FromExample(Example.SunValley))
+            lines.Add(GridHash.Line("sunvalley+uniform", GridGenerator.Generate(s, uniform)));
         File.WriteAllLines(dump, lines);
     }
 
@@ -184,15 +189,15 @@ internal static class BindingTests
         var want = Environment.GetEnvironmentVariable("SPRINGGRID_EXPECTED_VERSION");
         if (!string.IsNullOrEmpty(want)) Equal(want, Library.Version, "version");
         Equal(Library.ExpectedAbiVersion, Library.AbiVersion, "ABI version");
-        Equal(4u, Library.ExpectedAbiVersion, "binding's ABI version");
+        Equal(5u, Library.ExpectedAbiVersion, "binding's ABI version");
     }
 
     private static void TestAbiMismatchIsAClearError()
     {
         var e = Throws<InvalidOperationException>(() => Library.CheckAbi(1), "ABI 1");
-        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 4"), e.Message);
-        Throws<InvalidOperationException>(() => Library.CheckAbi(3), "ABI 3");
-        Library.CheckAbi(4);
+        True(e.Message.Contains("ABI version 1") && e.Message.Contains("ABI version 5"), e.Message);
+        Throws<InvalidOperationException>(() => Library.CheckAbi(4), "ABI 4");
+        Library.CheckAbi(5);
     }
 
     private static void TestStatusNames()
@@ -244,7 +249,7 @@ internal static class BindingTests
             checkedLines++;
             seen.Add(p[0]);
         }
-        True(checkedLines >= 82, "layout file too short: " + checkedLines + " lines");
+        True(checkedLines >= 86, "layout file too short: " + checkedLines + " lines");
         True(seen.SetEquals(types.Keys), "layout.c checks every mirrored struct");
     }
 
@@ -853,6 +858,52 @@ internal static class BindingTests
             o.Topology = Topology.Auto;
             o.RingGridEdge = -1;
             Fails(Status.InvalidArgument, "ring_grid_edge", () => GridGenerator.Generate(s, o), "negative ring_grid_edge");
+        }
+    }
+
+    // ---- ABI 5: uniform member lengths
+
+    private static void TestUniformLengths()
+    {
+        // Off by default, and off in the report: beta 0.
+        var d = GenerateOptions.Default();
+        Equal(false, d.Uniform, "uniform off by default");
+        Equal((byte)0, d.ToNative().uniform, "uniform off in the native struct");
+        var o = Examples.Options(Example.SunValley);
+        Equal(false, o.Uniform, "the Sun Valley's own options: uniform off");
+        Equal(Pattern.M4, o.Pattern, "the Sun Valley's pattern");
+        using (var s = Surface.FromExample(Example.SunValley))
+        {
+            var plain = GridGenerator.Generate(s, o);
+            Equal(0, plain.Report.UniformTurn, "off: turn 0");
+            Equal(0.0, plain.Report.UniformBeta, "off: beta 0");
+            // On: a cone of -2 lattice units (2/3 of a turn) round the ring, members far more even.
+            o.Uniform = true;
+            Equal((byte)1, o.ToNative().uniform, "uniform on in the native struct");
+            var uniform = GridGenerator.Generate(s, o);
+            Equal(Topology.Ring, uniform.Report.Topology, "ring");
+            Equal(-2, uniform.Report.UniformTurn, "the Sun Valley's cone");
+            True(Math.Abs(uniform.Report.UniformBeta - 2.0 / 3.0) < 1e-12, "beta " + uniform.Report.UniformBeta);
+            Equal(0L, uniform.Summary.SingularVertices, "no irregular node");
+            double cvPlain = Schedule.Compute(plain).Summary.LengthCv, cvUniform = Schedule.Compute(uniform).Summary.LengthCv;
+            True(cvUniform < cvPlain && cvUniform <= 0.12 && cvPlain > 0.3, "member cv " + cvUniform + " against the default's " + cvPlain);
+            // With planar quads (M1, where planar alone is fine): refused, naming planar.
+            o.Pattern = Pattern.M1;
+            o.Planar = 0.001;
+            Fails(Status.InvalidArgument, "planar", () => GridGenerator.Generate(s, o), "uniform with planar");
+            o.Planar = 0;
+            o.SizeControl = true;
+            Fails(Status.InvalidArgument, "size_control", () => GridGenerator.Generate(s, o), "uniform with size control");
+        }
+        // A patch's lattice is flat.
+        using (var s = Surface.FromExample(Example.Patch, 30, 20))
+        {
+            var p = GenerateOptions.Default();
+            p.Size = SizeMode.EdgeLength;
+            p.EdgeLength = 3.0;
+            p.Uniform = true;
+            var r = GridGenerator.Generate(s, p);
+            True(r.Report.Topology == Topology.Patch && r.Report.UniformTurn == 0 && r.Report.UniformBeta == 1.0, "flat patch lattice");
         }
     }
 

@@ -57,7 +57,9 @@ internal static class CoreTests
         // Every example's grid through the plugin's Core, for scripts/example_grids.py (run.sh).
         var dump = Environment.GetEnvironmentVariable("SPRINGGRID_EXAMPLE_DUMP");
         if (dump == null) return;
-        File.WriteAllLines(dump, names.Select(n => GridHash.Line(n, ExampleGrids.Generate(n))).ToArray());
+        // Then scripts/example_grids.py's VARIANTS: the Sun Valley's own defaults with uniform on.
+        File.WriteAllLines(dump, names.Select(n => GridHash.Line(n, ExampleGrids.Generate(n)))
+            .Concat(new[] { GridHash.Line("sunvalley+uniform", ExampleGrids.Generate("sunvalley", uniform: true)) }).ToArray());
     }
 
     // ---- assertions
@@ -157,6 +159,7 @@ internal static class CoreTests
         Equal(o.Pattern, (Pattern)Rules.Pattern.Default, "pattern");
         Equal(o.SizeControl, Rules.SizeControl, "size control");
         Equal(o.Topology, (Topology)Rules.Topology.Default, "topology");
+        Equal(o.Uniform, Rules.Uniform, "uniform");
         var c = o.Relaxation.Coefficients;
         Equal(c.Kg, Rules.Kg.Default, "k_g"); Equal(c.Kf, Rules.Kf.Default, "k_f"); Equal(c.Kv, Rules.Kv.Default, "k_v");
         Equal(c.Drag, Rules.Drag.Default, "drag"); Equal(c.KFair, Rules.KFair.Default, "k_fair");
@@ -207,6 +210,10 @@ internal static class CoreTests
         True(Has(f, Level.Error, "Drag must be a finite number") && Has(f, Level.Error, "Pattern must be from 1 to 4"), string.Join("; ", f.Messages));
         i = new SpringGridInputs { Topology = 4 };
         True(Has(i.Check(false), Level.Error, "Topology must be from 0 to 3"), "topology 4");
+        // Uniform lengths: fine alone, an Error with size control (the library refuses the pair).
+        True(new SpringGridInputs { Uniform = true }.Check(false).Messages.Count == 0, "uniform alone is fine");
+        f = new SpringGridInputs { Uniform = true, SizeControl = true }.Check(false);
+        True(Has(f, Level.Error, "turn Size control off"), string.Join("; ", f.Messages));
     }
 
     private static void TestInputsDriveTheLibrary()
@@ -244,6 +251,14 @@ internal static class CoreTests
             var m = RuntimeMessages.FromException(Throws<SpringGridException>(() => GridGenerator.Generate(s, ro), "ring as patch"));
             True(m.Level == Level.Error && m.Text.Contains("boundary loop") && m.Text.EndsWith("(SG_INVALID_GEOMETRY)"), m.Text);
         }
+
+        // Uniform: the input reaches the library, which reports the cone (a patch's is flat).
+        var u = new SpringGridInputs { EdgeLength = 6.0, Uniform = true };
+        var uo = GenerateOptions.Default();
+        u.ApplyTo(uo);
+        True(uo.Uniform, "uniform applied");
+        using (var s = Surface.FromExample(Example.Patch, 24, 16)) r = GridGenerator.Generate(s, uo);
+        True(r.Report.UniformTurn == 0 && r.Report.UniformBeta == 1.0, "a patch's flat lattice: turn 0, beta 1");
     }
 
     private static void TestPins()

@@ -173,7 +173,7 @@ internal static class StubRunTests
         // relaxation inputs come from SpringGridComponentBase.RegisterRelaxInputs.
         var expected = new Dictionary<GH_Component, int[]>
         {
-            { new SpringGridComponent(), new[] { 9 + 6, 11 } },
+            { new SpringGridComponent(), new[] { 9 + 6 + 1, 11 } },
             { new RelaxGridComponent(), new[] { 3 + 6, 7 } },
             { new TrimGridComponent(), new[] { 5, 4 } },
             { new FlattenComponent(), new[] { 2, 4 } },
@@ -193,6 +193,9 @@ internal static class StubRunTests
         True(sg.Params.Input[4] is Param_Integer && sg.Params.Input[8] is Param_Integer, "Pattern and Topology are integer inputs");
         True(sg.Params.Input[3].Optional && sg.Params.Input[6].Optional, "Edge length and Anchors are optional");
         Equal(GH_ParamAccess.list, sg.Params.Input[6].Access, "Anchors access");
+        // Uniform (ABI 5) comes after the six relaxation inputs: the others keep their places.
+        True(sg.Params.Input[15].Optional && !(sg.Params.Input[15] is Param_Integer), "Uniform is the last input, optional");
+        Equal(GH_ParamAccess.item, sg.Params.Input[15].Access, "Uniform access");
     }
 
     public static void TestIconsAreEmbeddedAsTheComponentsLoadThem()

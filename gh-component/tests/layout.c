@@ -26,6 +26,7 @@ int main(void) {
     OFF(sg_generate_options, topology); OFF(sg_generate_options, ring_grid_edge); OFF(sg_generate_options, filter);
     OFF(sg_generate_options, sides);
     OFF(sg_generate_options, max_nodes); OFF(sg_generate_options, planar); /* ABI 3 */
+    OFF(sg_generate_options, uniform); /* ABI 5 */
     SIZE(sg_side_grouping); OFF(sg_side_grouping, counts); OFF(sg_side_grouping, first);
     SIZE(sg_filter_options); OFF(sg_filter_options, remove_at_most); OFF(sg_filter_options, keep_above);
     OFF(sg_filter_options, triangle_keep_above); OFF(sg_filter_options, remove_ears);
@@ -44,6 +45,8 @@ int main(void) {
     SIZE(sg_generate_report); OFF(sg_generate_report, line_pair); OFF(sg_generate_report, pattern);
     OFF(sg_generate_report, node_adjustment); OFF(sg_generate_report, relaxation);
     OFF(sg_generate_report, lscm_angle_distortion); OFF(sg_generate_report, topology);
+    OFF(sg_generate_report, warnings); OFF(sg_generate_report, uniform_turn); /* ABI 3, 5 */
+    OFF(sg_generate_report, uniform_beta);
     SIZE(sg_example_info); OFF(sg_example_info, default_edge_length); OFF(sg_example_info, corners);
     return 0;
 }

@@ -20,13 +20,14 @@ from ctypes import (
     c_char_p,
     c_double,
     c_int,
+    c_int32,
     c_size_t,
     c_uint32,
     c_void_p,
 )
 
 #: The header's `SG_ABI_VERSION`: the layouts below are those of this version.
-ABI_VERSION = 4
+ABI_VERSION = 5
 #: `SG_NO_NODE` (`UINT32_MAX`): a triangle's fourth cell entry, "no curve".
 NO_NODE = 0xFFFFFFFF
 #: `SG_EXAMPLE_MAX_RESOLUTION`.
@@ -169,6 +170,7 @@ class sg_generate_options(Structure):
         ("sides", sg_side_grouping),
         ("max_nodes", c_size_t),  # ABI 3
         ("planar", c_double),  # planar quads (issue 15)
+        ("uniform", c_bool),  # ABI 5: uniform member lengths (issue 15)
     ]
 
 
@@ -223,6 +225,8 @@ class sg_generate_report(Structure):
         ("lscm_angle_distortion", c_double),
         ("topology", c_uint32),  # ABI 2
         ("warnings", c_size_t),  # ABI 3
+        ("uniform_turn", c_int32),  # ABI 5: the uniform lattice's cone, 0 when off
+        ("uniform_beta", c_double),  # ABI 5: 0 when uniform is off
     ]
 
 

@@ -105,6 +105,7 @@ def generate_kwargs():
         "ring_grid_edge": g.ring_grid_edge,
         "sides": None,
         "planar": None,
+        "uniform": bool(g.uniform),
     }
     d.update(relax_kwargs(g.relaxation))
     # One solver for both relaxations when given; None keeps each stage's own default
@@ -214,6 +215,8 @@ def generate_struct(kw):
     g.ring_grid_edge = float(kw["ring_grid_edge"])
     # Planar quads (M1, M2): the tolerance, None for off.
     g.planar = 0.0 if kw["planar"] is None else float(kw["planar"])
+    # Uniform member lengths (issue 15): one lattice of equal cells over a conformal map.
+    g.uniform = bool(kw["uniform"])
     sides = kw["sides"]
     if sides is not None:
         counts, first = (sides, 0) if len(sides) == 4 else sides

@@ -93,7 +93,7 @@ def _generate(surface, *, pattern, n, m, edge_length, corners, size_control, lin
              k_f, k_v, k_s, k_c, k_p, drag, f_g, k_fair, strict_surface, strict_curves,
              strict_points, max_iterations, tolerance, mass, time_step, solver, remove_at_most,
              keep_above, triangle_keep_above, remove_ears, ear_keep_above, cut_corners, trims,
-             anchors, input_tolerance, planar, progress=None):
+             anchors, input_tolerance, planar, uniform, progress=None):
     """Runs the whole method on a four-sided patch or a ring (`sg_generate_with`); returns a
     GridResult.
 
@@ -105,7 +105,13 @@ def _generate(surface, *, pattern, n, m, edge_length, corners, size_control, lin
     indices or None (detected); `lscm_pins` two vertex indices or None. `topology` "auto"
     (one boundary loop is a patch, two a ring), "patch", "ring" or "three-sided"; `ring_grid_edge` the factor
     on `k_g` of a ring's uniform-length pull. `sides` groups the boundary curves into four
-    sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. The spring
+    sides (paper 7.2): four counts, or `(counts, first)`; it replaces `corners`. `planar`: a
+    planarity tolerance for M1/M2 quads, None for off. `uniform` (issue 15): uniform member
+    lengths, one lattice of equal cells over a conformal map of the surface cut by its
+    boundary (every interior node regular); the cone it was laid on is
+    `GridResult.report.uniform_turn` and `uniform_beta`; with it on, `line_pair`, `phase`,
+    `lines`, `rho`, `size_control` and `planar` must keep their defaults (InvalidArgument
+    otherwise, naming them). The spring
     coefficients, strictness,
     `tolerance`, `mass` and `time_step` apply to both relaxations, and so does `solver`
     when given ("multilevel", "verlet", the paper's, or "projective", experimental; None,

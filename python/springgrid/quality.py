@@ -73,7 +73,10 @@ class Report:
     `iterations` and `residual` are those of the final relaxation. `topology` is what the
     surface was gridded as, "patch", "ring" or "three-sided"; `lscm_angle_distortion` (radians) is NaN for a
     ring, which uses its cylinder map rather than LSCM. `warnings` is how many warnings the
-    result has (ABI 3); they are `GridResult.warnings`.
+    result has (ABI 3); they are `GridResult.warnings`. With `generate(uniform=True)`,
+    `uniform_turn` and `uniform_beta` are the cone the lattice was laid on (ABI 5): the
+    lattice symmetry units added to the full turn (0 for a patch's flat lattice) and the
+    cone's angle over a full turn, `1 + turn / units`; both 0 when uniform is off.
     """
 
     n: int
@@ -86,6 +89,8 @@ class Report:
     lscm_angle_distortion: float
     topology: str
     warnings: int = 0
+    uniform_turn: int = 0
+    uniform_beta: float = 0.0
 
     @property
     def iterations(self):
@@ -105,7 +110,8 @@ class Report:
         return cls(r.n, r.m, name(_lib.LINE_PAIRS, r.line_pair), name(_lib.PHASES, r.phase),
                    name(_lib.PATTERNS, r.pattern), RelaxReport._from(r.node_adjustment),
                    RelaxReport._from(r.relaxation), r.lscm_angle_distortion,
-                   name(_lib.TOPOLOGIES, r.topology), r.warnings)
+                   name(_lib.TOPOLOGIES, r.topology), r.warnings, r.uniform_turn,
+                   r.uniform_beta)
 
 
 @dataclass(frozen=True)

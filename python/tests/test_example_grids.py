@@ -66,8 +66,13 @@ def test_every_example_is_the_command_lines_grid(tmp_path):
         with sg.Surface.example(name) as s:
             r = sg.generate(s)
         lines.append(example_grids.dump_line(name, [tuple(p) for p in r.nodes], r.cells))
+    # scripts/example_grids.py's VARIANTS: the Sun Valley's own defaults with uniform on.
+    assert example_grids.VARIANTS == ["sunvalley+uniform"]
+    with sg.Surface.example("sunvalley") as s:
+        r = sg.generate(s, uniform=True)
+    lines.append(example_grids.dump_line("sunvalley+uniform", [tuple(p) for p in r.nodes], r.cells))
     dump.write_text("\n".join(lines) + "\n")
     p = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "example_grids.py"),
                         "check", str(dump), "--cli", cli], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
-    assert "10 examples, the same grid bit for bit" in p.stdout
+    assert "10 examples and 1 variant (sunvalley+uniform), the same grid bit for bit" in p.stdout

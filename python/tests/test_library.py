@@ -11,7 +11,7 @@ from springgrid import _lib
 
 def test_versions():
     assert sg.library_version().count(".") == 2
-    assert sg.abi_version() == sg.ABI_VERSION == 4
+    assert sg.abi_version() == sg.ABI_VERSION == 5
 
 
 def test_status_names():

@@ -1465,6 +1465,7 @@ static void test_options_refused(void) {
     CHECK(o.max_nodes == SG_DEFAULT_MAX_NODES && SG_DEFAULT_MAX_NODES == 1000000);
     /* Planar quads: off by default; refused for a triangle pattern and a bad tolerance. */
     CHECK(o.planar == 0.0);
+    CHECK(o.uniform == false); /* ABI 5; test_uniform */
     o.pattern = SG_PATTERN_M4;
     o.planar = 0.001;
     EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
@@ -1547,6 +1548,88 @@ static void test_options_refused(void) {
     CHECK(r == UNTOUCHED && error_contains("max_nodes"));
     o.max_nodes = 1000;
     EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    sg_grid_result_free(r);
+    sg_surface_free(s);
+}
+
+/* The coefficient of variation of a result's member lengths (sg_schedule), NaN on failure. */
+static double member_length_cv(const sg_grid_result *r) {
+    sg_grid *g = NULL;
+    sg_schedule *sc = NULL;
+    sg_schedule_summary sum;
+    double cv = NAN;
+    if (sg_grid_result_grid(r, &g) == SG_OK && sg_schedule_new(g, NULL, NULL, 0, &sc) == SG_OK
+        && sg_schedule_get_summary(sc, &sum) == SG_OK) {
+        cv = sum.length_cv;
+    }
+    sg_schedule_free(sc);
+    sg_grid_free(g);
+    return cv;
+}
+
+/* Uniform member lengths (ABI 5): off by default (the report's cone 0, 0); on the Sun Valley
+ * at its own edge length (M4) one lattice of equal cells on a cone of -2 lattice units (2/3
+ * of a turn), its members far more even than the default grid's and no irregular node; a
+ * patch's lattice is flat (turn 0, beta 1); with planar it is refused, naming planar, the
+ * out-parameter and the options left as they were. */
+static void test_uniform(void) {
+    sg_generate_options o = sg_generate_options_default();
+    CHECK(o.uniform == false);
+    sg_surface *s = NULL;
+    EXPECT(sg_example_surface(SG_EXAMPLE_SUNVALLEY, 0, 0, &s), SG_OK);
+    EXPECT(sg_example_generate_options(SG_EXAMPLE_SUNVALLEY, 0, 0, &o), SG_OK);
+    CHECK(o.uniform == false && o.pattern == SG_PATTERN_M4 && o.size == SG_SIZE_EDGE_LENGTH);
+    sg_grid_result *plain = NULL, *uniform = NULL;
+    sg_generate_report rep;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &plain), SG_OK);
+    EXPECT(sg_grid_result_get_report(plain, &rep), SG_OK);
+    CHECK(rep.uniform_turn == 0 && rep.uniform_beta == 0.0);
+    o.uniform = true;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &uniform), SG_OK);
+    EXPECT(sg_grid_result_get_report(uniform, &rep), SG_OK);
+    CHECK(rep.topology == SG_TOPOLOGY_RING && rep.pattern == SG_PATTERN_M4);
+    CHECK(rep.uniform_turn == -2 && fabs(rep.uniform_beta - 2.0 / 3.0) < 1e-12);
+    sg_quality_summary q;
+    EXPECT(sg_grid_result_get_summary(uniform, &q), SG_OK);
+    CHECK(q.singular_vertices == 0 && q.q_mean > 0.98);
+    double cv_plain = member_length_cv(plain), cv_uniform = member_length_cv(uniform);
+    CHECK(cv_uniform < cv_plain);
+    CHECK(cv_plain > 0.3 && cv_uniform <= 0.12);
+    sg_grid_result_free(plain);
+    sg_grid_result_free(uniform);
+
+    /* Uniform with planar quads (M1, so planar alone would be fine): refused, nothing changed. */
+    o.pattern = SG_PATTERN_M1;
+    o.planar = 0.001;
+    sg_generate_options before = o;
+    sg_grid_result *r = UNTOUCHED;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("planar") && error_contains("uniform lengths"));
+    /* (Field by field: a struct copy need not copy padding, which valgrind would see read.) */
+    CHECK(before.uniform == o.uniform && before.planar == o.planar && before.pattern == o.pattern
+          && before.size == o.size && before.edge_length == o.edge_length
+          && before.topology == o.topology && before.max_nodes == o.max_nodes);
+    /* ... and so is uniform with size control on. */
+    o.planar = 0.0;
+    o.size_control = true;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("size_control"));
+    /* A bool that is neither 0 nor 1 is refused, not read. */
+    o = sg_generate_options_default();
+    memset((unsigned char *)&o + offsetof(sg_generate_options, uniform), 7, 1);
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_INVALID_ARGUMENT);
+    CHECK(r == UNTOUCHED && error_contains("uniform") && error_contains("neither true"));
+    sg_surface_free(s);
+
+    /* A patch's lattice is flat. */
+    EXPECT(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &s), SG_OK);
+    o = sg_generate_options_default();
+    o.size = SG_SIZE_EDGE_LENGTH;
+    o.edge_length = 3.0;
+    o.uniform = true;
+    EXPECT(sg_generate(s, &o, NULL, NULL, &r), SG_OK);
+    EXPECT(sg_grid_result_get_report(r, &rep), SG_OK);
+    CHECK(rep.topology == SG_TOPOLOGY_PATCH && rep.uniform_turn == 0 && rep.uniform_beta == 1.0);
     sg_grid_result_free(r);
     sg_surface_free(s);
 }
@@ -1704,6 +1787,7 @@ int main(int argc, char **argv) {
     test_rings_trims_anchors();
     test_counts_checked_before_reading();
     test_options_refused();
+    test_uniform();
     test_warnings();
     test_scale_and_messages();
     test_free_null();

@@ -356,3 +356,92 @@ fn stages_through_the_abi_equal_the_pipeline() {
     sg_parameterization_free(p);
     sg_surface_free(s);
 }
+
+#[test]
+fn uniform_crosses_the_abi_both_ways_and_reports_its_cone() {
+    let d = sg_generate_options_default();
+    assert!(!d.uniform);
+    let on = sg_generate_options { uniform: true, ..d };
+    let rust = on.to_rust().unwrap();
+    assert_eq!(rust, GridOptions::DEFAULT.with_uniform(true));
+    assert_eq!(sg_generate_options::from_rust(&rust), on);
+
+    // On the patch: the Rust API's grid bit for bit, and its flat lattice in the report.
+    let o = sg_generate_options {
+        size: SG_SIZE_EDGE_LENGTH,
+        edge_length: 3.0,
+        ..on
+    };
+    let mesh = Example::Patch.mesh(30, 20);
+    let want = generate(
+        &mesh,
+        &GridOptions::DEFAULT
+            .with_size(GridSize::EdgeLength(3.0))
+            .with_uniform(true),
+        &mut |_, _, _| true,
+    )
+    .unwrap();
+    let cone = want.resolved.uniform.unwrap();
+    assert_eq!((cone.turn, cone.beta), (0, 1.0));
+    let (nodes, _, q) = generate_through_abi(&o);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let want_nodes: Vec<f64> = want.grid.nodes.iter().flat_map(|p| p.to_array()).collect();
+    assert_eq!(bits(&nodes), bits(&want_nodes));
+    assert_eq!(bits(&q), bits(&want.quality.cell_q));
+
+    let report = |o: &sg_generate_options| {
+        let mut s = null_mut();
+        assert_eq!(sg_example_surface(SG_EXAMPLE_PATCH, 30, 20, &mut s), SG_OK);
+        let mut r = null_mut();
+        assert_eq!(sg_generate(s, o, None, null_mut(), &mut r), SG_OK);
+        let mut rep = sg_generate_report::default();
+        assert_eq!(sg_grid_result_get_report(r, &mut rep), SG_OK);
+        sg_grid_result_free(r);
+        sg_surface_free(s);
+        rep
+    };
+    let rep = report(&o);
+    assert_eq!((rep.uniform_turn, rep.uniform_beta), (0, 1.0));
+    // Off: beta 0, so a caller can tell.
+    let rep = report(&sg_generate_options {
+        uniform: false,
+        ..o
+    });
+    assert_eq!((rep.uniform_turn, rep.uniform_beta), (0, 0.0));
+}
+
+#[test]
+fn uniform_with_planar_is_refused_naming_it() {
+    let mut s = null_mut();
+    assert_eq!(sg_example_surface(SG_EXAMPLE_PATCH, 12, 8, &mut s), SG_OK);
+    let o = sg_generate_options {
+        uniform: true,
+        pattern: SG_PATTERN_M1,
+        planar: 0.001,
+        ..sg_generate_options_default()
+    };
+    let untouched = std::ptr::dangling_mut::<sg_grid_result>();
+    let mut r = untouched;
+    assert_eq!(
+        sg_generate(s, &o, None, null_mut(), &mut r),
+        SG_INVALID_ARGUMENT
+    );
+    assert_eq!(r, untouched);
+    let e = last_error();
+    assert!(e.contains("planar") && e.contains("uniform lengths"), "{e}");
+    // A byte that is neither true nor false where `uniform` is: refused, not read.
+    let mut raw = std::mem::MaybeUninit::new(sg_generate_options_default());
+    // SAFETY: the offset is within the struct; the byte is only read as a byte (ptr.rs).
+    unsafe {
+        raw.as_mut_ptr()
+            .cast::<u8>()
+            .add(std::mem::offset_of!(sg_generate_options, uniform))
+            .write(7);
+    }
+    assert_eq!(
+        sg_generate(s, raw.as_ptr(), None, null_mut(), &mut r),
+        SG_INVALID_ARGUMENT
+    );
+    assert!(last_error().contains("uniform holds 7"), "{}", last_error());
+    sg_surface_free(s);
+}

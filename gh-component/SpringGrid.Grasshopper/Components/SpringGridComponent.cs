@@ -25,6 +25,8 @@ namespace SpringGrid.Grasshopper.Components
 
         private const int InSurface = 0, InN = 1, InM = 2, InEdge = 3, InPattern = 4, InSizeControl = 5,
             InAnchors = 6, InTrims = 7, InTopology = 8, InRelax = 9;
+        /// <summary>After the relaxation inputs, so the inputs before it keep their places.</summary>
+        private const int InUniform = InRelax + RelaxInputCount;
 
         protected override void RegisterInputParams(GH_InputParamManager p)
         {
@@ -38,7 +40,10 @@ namespace SpringGrid.Grasshopper.Components
             p.AddBooleanParameter("Use trims", "T", "Follow the Brep's own trims (holes removed, an outer trim kept inside); false grids the untrimmed surface", GH_ParamAccess.item, true);
             p.AddIntegerParameter("Topology", "Tp", "0 auto (two loops a ring, three corners three-sided, else a patch), 1 four-sided patch, 2 ring, 3 three-sided", GH_ParamAccess.item, Rules.Topology.Default);
             RegisterRelaxInputs(p);
+            p.AddBooleanParameter("Uniform", "U", "Uniform member lengths: one lattice of equal cells over a conformal map of the surface, "
+                + "cut by its boundary, instead of a grid tiled from its sides (Size control must be off)", GH_ParamAccess.item, Rules.Uniform);
             p[InEdge].Optional = true;
+            p[InUniform].Optional = true;
             p[InAnchors].Optional = true;
             var pattern = (Param_Integer)p[InPattern];
             pattern.AddNamedValue("M1 quads", 1);
@@ -86,6 +91,7 @@ namespace SpringGrid.Grasshopper.Components
             var relax = ReadRelaxInputs(da, InRelax);
             input.Relax.Kg = relax.Kg; input.Relax.Kf = relax.Kf; input.Relax.Kv = relax.Kv;
             input.Relax.Drag = relax.Drag; input.Relax.KFair = relax.KFair; input.Relax.MaxIterations = relax.MaxIterations;
+            da.GetData(InUniform, ref input.Uniform);
 
             var findings = input.Check(countsGiven: Params.Input[InN].SourceCount > 0 || Params.Input[InM].SourceCount > 0);
             double tol = ModelTolerance;

@@ -26,11 +26,13 @@ namespace SpringGrid.Grasshopper.Core
         }
 
         /// <summary>The example's grid with its own defaults; <paramref name="edgeLength"/> above 0
-        /// replaces the example's edge length, as the command line's --edge-length does.</summary>
-        public static GridResult Generate(string name, double edgeLength = 0)
+        /// replaces the example's edge length, as the command line's --edge-length does, and
+        /// <paramref name="uniform"/> turns uniform member lengths on, as its --uniform does.</summary>
+        public static GridResult Generate(string name, double edgeLength = 0, bool uniform = false)
         {
             var example = Parse(name);
             var options = Examples.Options(example);
+            options.Uniform = uniform;
             if (edgeLength > 0)
             {
                 options.Size = SizeMode.EdgeLength;

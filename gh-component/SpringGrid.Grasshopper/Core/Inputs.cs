@@ -82,6 +82,8 @@ namespace SpringGrid.Grasshopper.Core
         /// <summary>0 auto (two boundary loops a ring, one loop with three corners three-sided, else a
         /// patch), 1 patch, 2 ring, 3 three-sided (SG_TOPOLOGY_*).</summary>
         public static readonly IntRule Topology = new IntRule("Topology", 0, 0, 3);
+        /// <summary>Uniform member lengths (sg_generate_options.uniform, ABI 5): off by default.</summary>
+        public const bool Uniform = false;
 
         public static readonly NumberRule Kg = new NumberRule("k_g (grid springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
         public static readonly NumberRule Kf = new NumberRule("k_f (face springs)", 280, 0, 1e9, paperMin: 260, paperMax: 300);
@@ -126,6 +128,8 @@ namespace SpringGrid.Grasshopper.Core
         public int Pattern = Rules.Pattern.Default;
         public bool SizeControl = Rules.SizeControl;
         public int Topology = Rules.Topology.Default;
+        /// <summary>Uniform member lengths: one lattice of equal cells over a conformal map.</summary>
+        public bool Uniform = Rules.Uniform;
         public readonly RelaxInputs Relax = new RelaxInputs();
 
         public bool ByEdgeLength
@@ -146,6 +150,9 @@ namespace SpringGrid.Grasshopper.Core
             }
             Rules.Pattern.Check(Pattern, f);
             Rules.Topology.Check(Topology, f);
+            // The library refuses size control with uniform lengths (a lattice of equal cells
+            // grades itself); say so here, in the component's words.
+            if (Uniform && SizeControl) f.Error("Uniform lengths grade the cells by themselves: turn Size control off");
             Relax.Check(f);
             return f;
         }
@@ -164,6 +171,7 @@ namespace SpringGrid.Grasshopper.Core
             o.Pattern = (Native.Pattern)Pattern;
             o.SizeControl = SizeControl;
             o.Topology = (Native.Topology)Topology;
+            o.Uniform = Uniform;
             Relax.ApplyTo(o.Relaxation);
         }
     }
