@@ -282,6 +282,22 @@ def test_sunvalley_capacity_grows_with_the_tube(coarse_sunvalley, tmp_path):
     assert os.path.getsize(png) > 10_000
 
 
+def test_a_grids_solver_is_mumps_and_umfpack_follows_the_same_curve(coarse_sunvalley):
+    # a grid's default linear solver is GRID_SYSTEM (Mumps: its iterations are cheaper on a
+    # large grid); a hand-made frame's is UmfPack. Both pivoting LUs, they follow the same
+    # path: the same steps to the same loads (the first 8 steps, past first yield)
+    mumps = st.ultimate_load(coarse_sunvalley, tube="219x12", max_steps=8)
+    umf = st.ultimate_load(coarse_sunvalley, tube="219x12", max_steps=8, system="UmfPack")
+    assert mumps.system == st.GRID_SYSTEM == "Mumps" and umf.system == "UmfPack"
+    assert mumps.first_yield_load is not None and mumps.recoveries == umf.recoveries
+    assert len(mumps.load) == len(umf.load) == 10
+    assert np.allclose(mumps.load, umf.load, rtol=1e-6), (mumps.load, umf.load)
+    assert np.allclose(mumps.displacement, umf.displacement, rtol=1e-6)
+    f, _ = _two_bar_arch()
+    assert st.ultimate_load(f, tube=TUBE, steel=st.Steel(elastic=True), imperfection=0,
+                            max_steps=2).system == "UmfPack"
+
+
 def test_batch_command_on_an_obj_grid(tmp_path):
     from springgrid.structure.__main__ import main
 

@@ -16,7 +16,7 @@ a linear analysis, and the geometric and material nonlinear analysis with an imp
 Needs the `[structure]` extra (openseespy, numpy, matplotlib for plots).
 """
 
-from .analysis import (GRID_HARDENING, LinearResult, UltimateResult, euler_load,
+from .analysis import (GRID_HARDENING, GRID_SYSTEM, LinearResult, UltimateResult, euler_load,
                        imperfection_shape, linear, member_divisions, slenderness, ultimate_load)
 from .compare import Table, compare
 from .model import (FIXED, HINGED, Frame, Steel, Tube, cell_edges, frame_from_grid,
@@ -26,6 +26,6 @@ from .plot import plot_curves
 __all__ = [
     "Tube", "Steel", "Frame", "HINGED", "FIXED", "frame_from_grid", "tributary_areas",
     "cell_edges", "read_obj_grid", "linear", "ultimate_load", "member_divisions", "slenderness",
-    "imperfection_shape", "GRID_HARDENING",
+    "imperfection_shape", "GRID_HARDENING", "GRID_SYSTEM",
     "euler_load", "LinearResult", "UltimateResult", "compare", "Table", "plot_curves",
 ]

@@ -192,7 +192,7 @@ class UltimateResult:
       show their own buckling: above 0.25, EN 1993-1-1 5.3.2(6)'s N_cr / 4, such a member
       should have been split, and the capacity may be too high);
     - `test`: the convergence test used ("Unbalance", "EnergyIncr", "NormDispIncr"), `steel`
-      the steel (a grid's default has `GRID_HARDENING`);
+      the steel (a grid's default has `GRID_HARDENING`), `system` the linear solver;
     - `imperfection`: amplitude used (m), `control`: (node, dof) driven, `steps`; `seconds`
       wall-clock and `cpu_seconds` of this process (OpenSees runs in it, single-threaded)."""
 
@@ -221,6 +221,7 @@ class UltimateResult:
     unsplit_ncr: float = 0.0
     test: str = ""
     steel: Steel = None
+    system: str = ""
 
     @property
     def lower_bound(self):
@@ -308,6 +309,16 @@ RECOVERY_ITERATIONS = 2  # the last recovery's iterations, x `iterations`
 # docs/structure-divisions.md has the account; `steel=Steel()` restores E / 10000.
 GRID_HARDENING = 1e-3
 MAX_INCREASES = 3  # "Unbalance": OpenSees' maxIncr, how often a try's norms may grow
+# A grid's linear solver in `ultimate_load` (OpenSees `system`): MUMPS, a multifrontal LU
+# with pivoting like UmfPack. On the Sun Valley (2.5 m, `auto`, 2,402 nodes, 14,400 DOFs) a
+# Newton iteration costs 0.64 s of CPU with Mumps against 1.0-1.1 s with UmfPack (measured
+# back to back; Debian's reference BLAS, whose dgemm in UmfPack's frontal updates was 28 % of
+# a run's CPU), and the 180 x 12 run kept UmfPack's path step for step (the same 30 steps,
+# iterations, recoveries and 15.459 kN/m2). SparseSYM (LDL^T, no pivoting) costs 0.72-0.77 s.
+# A hand-made frame keeps UmfPack: its solves cost nothing, and on the perfectly plastic
+# cantilever (a singular hinge section, test_plastic_hinge_...) UmfPack's recoveries reach
+# the plateau where Mumps and SparseSYM stop on the knife-edge step.
+GRID_SYSTEM = "Mumps"
 
 def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=False,
                   divisions="auto", supports="hinged", support_nodes=None, plan_load=False,
@@ -317,7 +328,7 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                   plateau=0.005, plateau_length=None, near_peak=0.25, fibers=(12, 2),
                   integration_points=3, iterations=10, recovery=RECOVERY, element="force",
                   test=None, tolerance=None, unbalance=1e-5, element_iterations=None,
-                  progress=None,
+                  system=None, progress=None,
                   name=""):
     """Geometric (corotational) and material (fiber Steel02 tube) nonlinear analysis of
     `grid` with an initial imperfection, to its ultimate load: the limit point of the
@@ -395,6 +406,9 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
       of a split member that had yielded through failed it on the Sun Valley, 219 x 12 and
       245 x 12 at 1.14 m, and no step could go on), OpenSees' own for a hand-made frame;
     - `self_weight`: applied first and held; the load factor is then the load on top of it;
+    - `system`: OpenSees' linear solver for the nonlinear run ("UmfPack", "Mumps",
+      "SparseSYM", ...); default `GRID_SYSTEM` ("Mumps") for a grid, "UmfPack" for a
+      hand-made frame;
     - `progress`: True for a line on stderr per step, or a callable(step, load, displacement).
     Returns an UltimateResult (loads in kN/m2 for a grid)."""
     t0, c0 = time.perf_counter(), time.process_time()
@@ -471,8 +485,11 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
         else:
             o.test(test, tol, its)
 
+    if system is None:  # see GRID_SYSTEM
+        system = GRID_SYSTEM if frame.cells is not None else "UmfPack"
+
     def setup():
-        osb.analysis_setup(osb.constraints_for(frame))
+        osb.analysis_setup(osb.constraints_for(frame), system=system)
         issue_test(iterations)
         o.algorithm("Newton")
 
@@ -640,7 +657,8 @@ def ultimate_load(grid, *, tube, imperfection=None, steel=None, self_weight=Fals
                     "members": len(frame.members), "frame_nodes": len(frame.nodes)},
         recoveries=recoveries, final_drop=float(1 - curve_l[-1] / peak) if peak > 0 else 0.0,
         deformation_limit=deformation_limit, divisions=divisions, compression_ratio=ratio,
-        unsplit_ncr=float(unsplit.max()) if len(unsplit) else 0.0, test=test, steel=steel)
+        unsplit_ncr=float(unsplit.max()) if len(unsplit) else 0.0, test=test, steel=steel,
+        system=system)
 
 
 def _plateau(u, load, length, band):

@@ -222,11 +222,13 @@ def constraints_for(frame):
     return ("Penalty", 1e12, 1e12)
 
 
-def analysis_setup(constraints=("Plain",), numberer="RCM"):
+def analysis_setup(constraints=("Plain",), numberer="RCM", system="UmfPack"):
+    """Constraint handler, numberer and linear solver (`system`: an OpenSees system name,
+    with its options after a space, e.g. "Mumps")."""
     o = ops()
     o.constraints(*[c if i == 0 else float(c) for i, c in enumerate(constraints)])
     o.numberer(numberer)
-    o.system("UmfPack")
+    o.system(*system.split())
 
 
 def displacements(built):
