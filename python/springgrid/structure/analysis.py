@@ -311,10 +311,13 @@ GRID_HARDENING = 1e-3
 MAX_INCREASES = 3  # "Unbalance": OpenSees' maxIncr, how often a try's norms may grow
 # A grid's linear solver in `ultimate_load` (OpenSees `system`): MUMPS, a multifrontal LU
 # with pivoting like UmfPack. On the Sun Valley (2.5 m, `auto`, 2,402 nodes, 14,400 DOFs) a
-# Newton iteration costs 0.64 s of CPU with Mumps against 1.0-1.1 s with UmfPack (measured
-# back to back; Debian's reference BLAS, whose dgemm in UmfPack's frontal updates was 28 % of
-# a run's CPU), and the 180 x 12 run kept UmfPack's path step for step (the same 30 steps,
-# iterations, recoveries and 15.459 kN/m2). SparseSYM (LDL^T, no pivoting) costs 0.72-0.77 s.
+# Newton iteration costs 0.64 s of CPU with Mumps against 1.0-1.1 s with UmfPack (one step's
+# tries back to back; Debian's reference BLAS, whose dgemm in UmfPack's frontal updates was
+# 28 % of a run's CPU), and whole runs back to back on a loaded machine took 0.63-0.69 of
+# UmfPack's CPU (180 x 12 208 -> 135 s, 219 x 12 208 -> 144 s, 245 x 12 147 -> 95 s) on
+# UmfPack's path step for step (the same steps, iterations, recoveries and capacities to
+# 1e-3 kN/m2); in 3 elements per member (60,000 DOFs) the first 3 steps' loads agree to 5
+# digits. SparseSYM (LDL^T, no pivoting) costs 0.72-0.77 s per iteration.
 # A hand-made frame keeps UmfPack: its solves cost nothing, and on the perfectly plastic
 # cantilever (a singular hinge section, test_plastic_hinge_...) UmfPack's recoveries reach
 # the plateau where Mumps and SparseSYM stop on the knife-edge step.
