@@ -72,17 +72,7 @@ pub fn conformal_lattice(
     max_nodes: usize,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<ConformalLattice, InitialGridError> {
-    if !(spacing.is_finite() && spacing > 0.0) {
-        return Err(InitialGridError::TooFewLines { n: 0, m: 0 });
-    }
-    // The map first: its count and finiteness.
-    validate(
-        (0, 0),
-        Some(0),
-        None,
-        (uv.len(), mesh.positions().len()),
-        uv.iter().map(|p| p.is_finite()),
-    )?;
+    check_request(mesh, uv, spacing)?;
     // The lattice is built along u and v in the plane turned by -rotation (and a further
     // -45° for diamonds), then turned back.
     let turned = rotation
@@ -242,6 +232,21 @@ pub fn conformal_lattice(
     })
 }
 
+/// A lattice request's checks before anything is built: a finite, positive spacing (else
+/// [`InitialGridError::TooFewLines`]) and a map of one finite point per mesh vertex.
+fn check_request(mesh: &SurfaceMesh, uv: &[DVec2], spacing: f64) -> Result<(), InitialGridError> {
+    if !(spacing.is_finite() && spacing > 0.0) {
+        return Err(InitialGridError::TooFewLines { n: 0, m: 0 });
+    }
+    validate(
+        (0, 0),
+        Some(0),
+        None,
+        (uv.len(), mesh.positions().len()),
+        uv.iter().map(|p| p.is_finite()),
+    )
+}
+
 /// The turn (radians) that lines a lattice of `cells` up with the boundary loops of `uv`'s
 /// mesh best: the mean direction of the loops' edges modulo the lattice's symmetry
 /// (`arg(Σ l e^(i n φ)) / n` over edges of plane length `l` and direction `φ`, `n` =
@@ -304,16 +309,7 @@ pub fn cone_lattice(
 ) -> Result<ConformalLattice, InitialGridError> {
     use std::collections::HashMap;
     use std::f64::consts::{FRAC_1_SQRT_2, TAU};
-    if !(spacing.is_finite() && spacing > 0.0) {
-        return Err(InitialGridError::TooFewLines { n: 0, m: 0 });
-    }
-    validate(
-        (0, 0),
-        Some(0),
-        None,
-        (uv.len(), mesh.positions().len()),
-        uv.iter().map(|p| p.is_finite()),
-    )?;
+    check_request(mesh, uv, spacing)?;
     let units = lattice_symmetry(cells);
     let k = k.max(1 - units);
     let beta = 1.0 + f64::from(k) / f64::from(units);

@@ -109,10 +109,9 @@ fn legend_ticks_and_caption_numbers() {
     assert_eq!(svg.matches(&format!("fill=\"{NO_VALUE}\"")).count(), 3 + 1);
 }
 
-#[test]
-fn fills_follow_the_quality() {
-    // One perfect square and one 2 x 1 rectangle (q = 0.8), top view.
-    let grid = Grid {
+/// A unit square beside a 2 x 1 rectangle, in the plane z = 0.
+fn square_and_rectangle() -> Grid {
+    Grid {
         nodes: vec![
             DVec3::ZERO,
             DVec3::X,
@@ -122,7 +121,13 @@ fn fills_follow_the_quality() {
             DVec3::new(3.0, 1.0, 0.0),
         ],
         cells: vec![Cell::Quad([0, 1, 2, 3]), Cell::Quad([1, 4, 5, 2])],
-    };
+    }
+}
+
+#[test]
+fn fills_follow_the_quality() {
+    // One perfect square and one 2 x 1 rectangle (q = 0.8), top view.
+    let grid = square_and_rectangle();
     let report = evaluate(&grid);
     let svg = grid_svg(&grid, &report, &SvgOptions::DEFAULT.with_view(View::Top));
     let perfect = viridis(1.0).to_string();
@@ -224,17 +229,7 @@ fn pixel_formatting() {
 fn length_fills_follow_each_cells_members() {
     // A unit square and a 2 x 1 rectangle: seven edges 1, 1, 1, 1, 2, 1, 2 (the shared one
     // once), mean 9 / 7; the square's mean member is 1, the rectangle's 1.5.
-    let grid = Grid {
-        nodes: vec![
-            DVec3::ZERO,
-            DVec3::X,
-            DVec3::new(1.0, 1.0, 0.0),
-            DVec3::Y,
-            DVec3::new(3.0, 0.0, 0.0),
-            DVec3::new(3.0, 1.0, 0.0),
-        ],
-        cells: vec![Cell::Quad([0, 1, 2, 3]), Cell::Quad([1, 4, 5, 2])],
-    };
+    let grid = square_and_rectangle();
     let report = evaluate(&grid);
     let mean = report.edge_length_mean.unwrap();
     assert!((mean - 9.0 / 7.0).abs() < 1e-12);
