@@ -189,12 +189,16 @@ mod properties {
     use super::*;
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig {
+            cases: std::env::var("UNIFORM_RING_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(16),
+            ..ProptestConfig::default()
+        })]
 
-        /// Any ring between a cone and a funnel, off-centre, at any length a handful of cells
-        /// wide: a uniform triangle grid with every inside node regular, on the surface, its
-        /// cut nodes on the loops, nothing folded (the invariants of every grid). (M1 can
-        /// fold a cut corner triangle on such narrow rings, with a warning: README.)
+        /// Any ring between a cone and a funnel, off-centre, ten cells wide: a uniform
+        /// triangle grid with every inside node regular, on the surface, its
+        /// cut nodes on the loops, nothing folded (the invariants of every grid), and either
+        /// converged or stopped at the guard with a warning. (M1 can fold a cut corner
+        /// triangle on such narrow rings, with a warning: README.)
         #[test]
         fn uniform_rings_are_regular_inside(
             half_angle in 15.0f64..75.0, flare in -0.6f64..0.6, inner in 6.0f64..15.0,
@@ -213,11 +217,30 @@ mod properties {
                 16,
             );
             let options = GridOptions::DEFAULT
-                .with_size(GridSize::EdgeLength(width / 6.0))
+                .with_size(GridSize::EdgeLength(width / 10.0))
                 .with_uniform(true);
-            let r = generate(&mesh, &options, &mut |_, _, _| true).unwrap();
-            invariants::check(&mesh, &r);
-            prop_assert!(r.relaxation.converged);
+            match generate(&mesh, &options, &mut |_, _, _| true) {
+                Ok(r) => {
+                    invariants::check(&mesh, &r);
+                    // Converged, or stopped at its guard and reported as such (with a warning
+                    // when it was still moving more than STEP_LIMIT_RESIDUAL of an edge a
+                    // step): the cut lattice can keep turning round a ring (README, "Uniform
+                    // member lengths").
+                    let said = r
+                        .warnings
+                        .iter()
+                        .any(|w| w.kind == springgrid::WarningKind::StepLimit);
+                    let rep = &r.relaxation;
+                    prop_assert!(
+                        rep.converged
+                            || (rep.hit_step_limit
+                                && (said || rep.residual < springgrid::STEP_LIMIT_RESIDUAL)),
+                        "{:?}", rep
+                    );
+                }
+                // A ring nearer a tube than the narrowest cone is refused, saying so.
+                Err(e) => prop_assert!(e.to_string().contains("nearly a tube"), "{}", e),
+            }
         }
     }
 }

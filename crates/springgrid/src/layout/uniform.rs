@@ -124,7 +124,19 @@ pub(super) fn layout(
     };
     let k = match best_beta {
         Some(beta) => {
-            (((beta - 1.0) * f64::from(units)).round() as i32).clamp(1 - units, 2 * units)
+            let k = ((beta - 1.0) * f64::from(units)).round();
+            if k < f64::from(1 - units) {
+                // Nearer a cylinder than the narrowest cone the lattice closes on (1/6 of a
+                // turn for triangles): the lattice would turn round the ring for ever under
+                // the misfit (a best cone of 0.006 kept moving 3e-4 of an edge a step to the
+                // 10,000-step guard). A tube's own rows already keep their length.
+                return Err(GridError::InvalidOptions(format!(
+                    "uniform lengths: this ring is nearly a tube (its best cone is {beta:.3} \
+                     of a turn, below the narrowest the lattice closes on, 1/{units}): grid \
+                     it without uniform lengths, whose rows keep their length round a tube"
+                )));
+            }
+            (k as i32).min(2 * units)
         }
         _ => 0,
     };
@@ -185,7 +197,8 @@ pub(super) fn layout(
         .max_by(|&a, &b| area(&polygons[a]).total_cmp(&area(&polygons[b])))
         .unwrap_or(0);
     let trims: Vec<TrimLoop> = polygons
-        .into_iter()
+        .iter()
+        .cloned()
         .enumerate()
         .map(|(k, p)| {
             if k == outer {
@@ -217,6 +230,26 @@ pub(super) fn layout(
             "a member length of {length} leaves no cell inside the surface: choose a shorter one"
         )));
     }
+    // Every boundary node on a loop: the filter names the loop of each node on an edge it
+    // cut; a node on the lattice's own edge (next to a ring's apex, when the hole is under
+    // about a cell across) takes the loop nearest it in the plane.
+    let mut node_curve = f.trim_node.clone();
+    for (i, on_boundary) in f.grid.boundary_nodes().into_iter().enumerate() {
+        if on_boundary && node_curve[i].is_none() {
+            let p = lattice.uv[f.node_origin[i] as usize];
+            node_curve[i] = (0..polygons.len())
+                .min_by(|&a, &b| {
+                    let d = |k: usize| {
+                        polygons[k]
+                            .iter()
+                            .map(|q| q.distance_squared(p))
+                            .fold(f64::INFINITY, f64::min)
+                    };
+                    d(a).total_cmp(&d(b))
+                })
+                .map(|k| k as u32);
+        }
+    }
     let lines = f.carry_lines(&lattice.lines);
     let matrix_node: Vec<(u32, u32)> = f
         .node_origin
@@ -233,7 +266,7 @@ pub(super) fn layout(
         },
         curves,
         hold: Hold::Nodes {
-            node_curve: f.trim_node.clone(),
+            node_curve,
             points: Vec::new(),
         },
         connected: Some(ConnectedGrid {
