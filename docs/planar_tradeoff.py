@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The planarity trade-off (issue 15 item 1): quad planarity against the nodes' distance from
-the surface against regularity q, for a few planarity weights, on the built-in doubly curved
-patch (M1 at 2.5 m) and Sun Valley (M1 at its default size).
+the surface against regularity q, for a few planarity weights of each solver (projection,
+sliding) and the default (auto), on the built-in doubly curved patch (M1 at 2.5 m) and Sun
+Valley (M1 at its default size).
 
 Runs the release `springgrid` binary (build it first: cargo build --release -p springgrid-cli),
 or the one given as the first argument. Writes docs/planar_tradeoff.md (the table) and
@@ -23,16 +24,24 @@ CASES = [
     ("patch", ["--example", "patch", "--edge-length", "2.5"]),
     ("sunvalley", ["--example", "sunvalley"]),
 ]
-# (label, extra arguments): off, then the weights from a strong surface pull and regularity
-# to none at all.
+# (label, extra arguments): off; the projection solver with weights from a strong surface
+# pull and regularity to none at all; the sliding solver with less and more regularity; the
+# default (auto: sliding, and projection too where sliding misses, the flatter kept).
+P = ["--planar", "--planar-solver", "projection"]
+S = ["--planar", "--planar-solver", "sliding"]
 SETTINGS = [
     ("relaxed (no --planar)", []),
-    ("surface 2, regularity 0.1", ["--planar", "--planar-surface", "2", "--planar-regularity", "0.1"]),
-    ("surface 0.1, regularity 0.01", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0.01"]),
-    ("surface 0.1, regularity 0.001", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0.001"]),
-    ("default: surface 0.1, regularity 0.003", ["--planar"]),
-    ("surface 1, regularity 0", ["--planar", "--planar-surface", "1", "--planar-regularity", "0"]),
-    ("surface 0.1, regularity 0", ["--planar", "--planar-surface", "0.1", "--planar-regularity", "0"]),
+    ("projection: surface 2, regularity 0.1", P + ["--planar-surface", "2", "--planar-regularity", "0.1"]),
+    ("projection: surface 0.1, regularity 0.01", P + ["--planar-surface", "0.1", "--planar-regularity", "0.01"]),
+    ("projection: surface 0.1, regularity 0.001", P + ["--planar-surface", "0.1", "--planar-regularity", "0.001"]),
+    ("projection: surface 0.1, regularity 0.003", P),
+    ("projection: surface 1, regularity 0", P + ["--planar-surface", "1", "--planar-regularity", "0"]),
+    ("projection: surface 0.1, regularity 0", P + ["--planar-surface", "0.1", "--planar-regularity", "0"]),
+    ("sliding: regularity 0.01", S + ["--planar-regularity", "0.01"]),
+    ("sliding: regularity 0.003", S),
+    ("sliding: regularity 0.001", S + ["--planar-regularity", "0.001"]),
+    ("sliding: regularity 0.0003", S + ["--planar-regularity", "0.0003"]),
+    ("default (auto)", ["--planar"]),
 ]
 
 
@@ -100,14 +109,18 @@ for target, colour, label in [(0.5, "#b5367a", "patch target 0.5 %"), (0.1, "#e1
         svg.append(f'<line x1="{M}" y1="{Y(target):.1f}" x2="{W-M}" y2="{Y(target):.1f}" stroke="{colour}" stroke-dasharray="5,4"/>')
         svg.append(f'<text x="{W-M}" y="{Y(target)-4:.1f}" text-anchor="end" fill="{colour}">{label}</text>')
 for name, _ in CASES:
+    # One polyline per solver, both from the relaxed grid; the default's point alone.
+    for family, dash in [("projection", ""), ("sliding", ' stroke-dasharray="6,3"')]:
+        line = [(100 * r["dist"], 100 * r["max"]) for n, lab, r in rows
+                if n == name and (lab.startswith(family) or lab.startswith("relaxed"))]
+        path = " ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y in line)
+        svg.append(f'<polyline points="{path}" fill="none" stroke="{colours[name]}" stroke-width="1.5"{dash}/>')
     pts = [(100 * r["dist"], 100 * r["max"], r["q"]) for n, _, r in rows if n == name]
-    path = " ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y, _ in pts)
-    svg.append(f'<polyline points="{path}" fill="none" stroke="{colours[name]}" stroke-width="1.5"/>')
     for x, y, q in pts:
         svg.append(f'<circle cx="{X(x):.1f}" cy="{Y(y):.1f}" r="4" fill="{colours[name]}"/>')
         svg.append(f'<text x="{X(x)+6:.1f}" y="{Y(y)-6:.1f}" fill="{colours[name]}">{q:.3f}</text>')
 for k, (name, _) in enumerate(CASES):
-    svg.append(f'<text x="{W-M-150}" y="{M+18*k}" fill="{colours[name]}">— {name}</text>')
+    svg.append(f'<text x="{W-M-230}" y="{M+18*k}" fill="{colours[name]}">— {name} (dashed: sliding)</text>')
 svg.append("</svg>")
 (root / "docs/images").mkdir(parents=True, exist_ok=True)
 (root / "docs/images/planar_tradeoff.svg").write_text("\n".join(svg) + "\n")

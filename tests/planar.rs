@@ -141,3 +141,56 @@ fn triangle_patterns_and_bad_tolerances_are_refused() {
         );
     }
 }
+
+/// Issue 15's Sun Valley target, default settings plus `--planar`: M1, max planarity at most
+/// 0.1 % with every node within 5 cm of the surface. The sliding solver lets the nodes slide
+/// along the funnel toward its conjugate net; the projection solver alone stops at 0.40 %.
+#[test]
+fn sun_valley_m1_planar_meets_the_issue_target() {
+    let ex = Example::SunValley;
+    let mesh = ex.default_mesh();
+    let o = ex
+        .grid_options()
+        .with_pattern(Pattern::M1)
+        .with_planar(Some(0.001));
+    let r = generate(&mesh, &o, &mut |_, _, _| true).unwrap();
+    let p = r.planar.as_ref().expect("a planarity report");
+    r.grid.check_invariants().unwrap();
+    assert!(p.reached && p.after.max <= 0.001, "{p:?}");
+    assert_eq!(p.solver, springgrid::PlanarSolver::Sliding);
+    let surface = SurfaceIndex::new(&mesh);
+    let far = r
+        .grid
+        .nodes
+        .iter()
+        .map(|&n| surface.closest_point_exact(n).distance_squared.sqrt())
+        .fold(0.0f64, f64::max);
+    assert!(far <= 0.05, "{far}");
+    // Regularity and fluency kept: mean q 0.9945, mean δ 5.95° (relaxed 0.9990, 5.91°).
+    assert!(r.quality.q_mean.unwrap() >= 0.99, "{:?}", r.quality);
+    assert!(
+        r.quality.delta_mean.unwrap() <= 1.05 * 5.91,
+        "{:?}",
+        r.quality
+    );
+    assert_eq!(r.quality.folded_quads, 0);
+    assert!(
+        !r.warnings.iter().any(|w| w.kind == WarningKind::Planarity),
+        "{:?}",
+        r.warnings
+    );
+    // Boundary nodes stay on their curves.
+    let c = &r.constraints;
+    for (i, curve) in c.node_curve.iter().enumerate() {
+        if let Some(k) = curve {
+            let (q, _) = c.curves[*k as usize].closest_point(r.grid.nodes[i]);
+            assert!(q.distance(r.grid.nodes[i]) < 1e-9, "node {i} off its curve");
+        }
+    }
+    // The projection solver alone, for the record: it keeps the edges and misses.
+    let mut proj = o;
+    proj.planar_solver = springgrid::PlanarSolver::Projection;
+    let q = generate(&mesh, &proj, &mut |_, _, _| true).unwrap();
+    let qp = q.planar.as_ref().unwrap();
+    assert!(!qp.reached && qp.after.max > 2.0 * p.after.max, "{qp:?}");
+}

@@ -737,6 +737,7 @@ impl sg_generate_options {
             max_nodes: self.max_nodes,
             planar: (self.planar != 0.0).then_some(self.planar),
             planar_weights: springgrid::PlanarWeights::DEFAULT,
+            planar_solver: springgrid::PlanarSolver::Auto,
             uniform: self.uniform,
         })
     }

@@ -185,6 +185,12 @@ pub struct GenerateArgs {
     /// relative to the quad-plane projection's (keeps q).
     #[arg(long, default_value_t = springgrid::PlanarWeights::DEFAULT_REGULARITY, value_parser = non_negative)]
     pub planar_regularity: f64,
+    /// Planarity stage's solver: sliding (the nodes slide along the surface toward a net whose
+    /// quads can be planar, the cells kept square), projection (the nodes keep their places
+    /// and leave the surface to flatten the quads), or auto (the default: sliding, and where
+    /// it stops short of the tolerance projection too, the flatter grid kept).
+    #[arg(long, default_value = "auto", value_parser = planar_solver)]
+    pub planar_solver: springgrid::PlanarSolver,
     /// What the picture is coloured by.
     #[arg(long, value_enum, default_value = "q")]
     pub colour: ColourArg,
@@ -339,6 +345,10 @@ fn number(s: &str) -> Result<f64, String> {
 }
 
 /// A finite number above 0.
+fn planar_solver(s: &str) -> Result<springgrid::PlanarSolver, String> {
+    s.parse()
+}
+
 fn positive(s: &str) -> Result<f64, String> {
     let x = number(s)?;
     if x.is_finite() && x > 0.0 {

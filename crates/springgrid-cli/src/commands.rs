@@ -319,6 +319,7 @@ fn generate_cmd(a: GenerateArgs, quiet: bool) -> Result<Outcome, String> {
     options.planar_weights = springgrid::PlanarWeights::DEFAULT
         .with_surface(a.planar_surface)
         .with_regularity(a.planar_regularity);
+    options.planar_solver = a.planar_solver;
     let mut inputs = match a.input {
         Some(_) => GridInputs::default(),
         None => a.example.grid_inputs(),
@@ -391,7 +392,7 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
     say!("chosen: {}", r.resolved.why());
     if let Some(p) = &r.planar {
         say!(
-            "planarity: {} quads, mean {:.3} %, max {:.3} % (was {:.3} %, {:.3} %), tolerance {:.3} % {}, nodes up to {:.4} off the surface (mean {:.4}), {} steps",
+            "planarity: {} quads, mean {:.3} %, max {:.3} % (was {:.3} %, {:.3} %), tolerance {:.3} % {}, nodes up to {:.4} off the surface (mean {:.4}), {} steps, {} solver{}",
             p.after.quads,
             100.0 * p.after.mean,
             100.0 * p.after.max,
@@ -405,7 +406,13 @@ fn print_result(name: &str, r: &GridResult, seconds: f64) {
             },
             p.max_surface_distance,
             p.mean_surface_distance,
-            p.iterations
+            p.iterations,
+            p.solver.name(),
+            if p.guarded {
+                ", stiffening stopped by the regularity guard"
+            } else {
+                ""
+            }
         );
     }
     say!("{}", r.quality);

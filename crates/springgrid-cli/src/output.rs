@@ -108,6 +108,10 @@ struct PlanarJson {
     max_move: f64,
     settled: bool,
     hit_step_limit: bool,
+    /// The solver whose grid was kept (`sliding` or `projection`).
+    solver: &'static str,
+    /// Whether the sliding solver's regularity guard stopped its stiffening.
+    guarded: bool,
 }
 
 /// Writes `grid.obj`, `grid.json` and `grid.svg` into `dir`, and the schedule's
@@ -182,6 +186,8 @@ pub fn write_all(
             max_move: p.max_move,
             settled: p.settled,
             hit_step_limit: p.hit_step_limit,
+            solver: p.solver.name(),
+            guarded: p.guarded,
         }),
     };
     let json_path = dir.join("grid.json");

@@ -834,3 +834,61 @@ fn uniform_lengths_and_the_length_picture() {
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("planar"), "{}", text(&o));
 }
+
+#[test]
+fn planar_sun_valley_slides_to_the_target_and_says_which_solver() {
+    let dir = temp_dir("planar");
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--example",
+            "sunvalley",
+            "--pattern",
+            "m1",
+            "--planar",
+            "--colour",
+            "planarity",
+            "--out",
+        ])
+        .arg(dir.join("s")));
+    assert!(o.status.success(), "{}", text(&o));
+    let j = json_of(&dir.join("s"));
+    let p = &j["planarity"];
+    assert_eq!(p["solver"], "sliding", "{p}");
+    assert_eq!(p["reached"], true, "{p}");
+    assert!(p["max"].as_f64().unwrap() <= 0.001, "{p}");
+    assert!(p["max_surface_distance"].as_f64().unwrap() <= 0.05, "{p}");
+    assert_eq!(j["settings"]["requested"]["planar_solver"], "Auto");
+    // The projection solver by name keeps its own answer, short of the tolerance here.
+    let o = run(bin()
+        .args([
+            "generate",
+            "-q",
+            "--example",
+            "sunvalley",
+            "--pattern",
+            "m1",
+            "--planar",
+            "--planar-solver",
+            "projection",
+            "--out",
+        ])
+        .arg(dir.join("p")));
+    assert!(o.status.success(), "{}", text(&o));
+    let j = json_of(&dir.join("p"));
+    assert_eq!(j["planarity"]["solver"], "projection");
+    assert_eq!(j["planarity"]["reached"], false);
+    // An unknown solver is refused, naming the choices.
+    let o = run(bin().args([
+        "generate",
+        "-q",
+        "--pattern",
+        "m1",
+        "--planar",
+        "--planar-solver",
+        "newton",
+    ]));
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("sliding"), "{}", text(&o));
+}

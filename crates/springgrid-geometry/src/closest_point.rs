@@ -107,6 +107,16 @@ impl SurfaceIndex {
         }
     }
 
+    /// The unit normal of triangle `t` (by the right-hand rule on its vertex order; zero for
+    /// a degenerate triangle).
+    ///
+    /// # Panics
+    /// If `t` is not a triangle of the index.
+    pub fn triangle_normal(&self, t: u32) -> DVec3 {
+        let [a, b, c] = self.tris[t as usize];
+        (b - a).cross(c - a).normalize_or_zero()
+    }
+
     /// Number of triangles indexed.
     pub fn triangle_count(&self) -> usize {
         self.tris.len()

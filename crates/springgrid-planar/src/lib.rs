@@ -12,7 +12,9 @@
 mod options;
 mod planarity;
 mod planarize;
+mod sliding;
 
-pub use options::{PlanarOptions, PlanarWeights};
+pub use options::{PlanarOptions, PlanarSolver, PlanarWeights};
 pub use planarity::{PlanaritySummary, cell_planarity, quad_planarity};
 pub use planarize::{PlanarError, PlanarReport, planarize};
+pub use sliding::{FAIRNESS, GUARD_MEAN_Q, GUARD_MIN_Q, PLANE_START, SHAPE, SURFACE};

@@ -50,6 +50,49 @@ impl Default for PlanarWeights {
     }
 }
 
+/// Which solver [`crate::planarize`] runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum PlanarSolver {
+    /// The sliding solver, and where it stops short of the tolerance the projection solver
+    /// too from the same grid; the flatter of the two grids is kept (the report's `solver`
+    /// says which). The default.
+    #[default]
+    Auto,
+    /// Damped Gauss-Newton on all nodes at once, the nodes free to slide along the surface
+    /// toward a conjugate net, the cells kept square and the lines fair, stiffened only as
+    /// far as a regularity guard allows (`sliding`'s module description).
+    Sliding,
+    /// Jacobi-averaged projections (Kangaroo2 / ShapeOp style), each edge and diagonal held
+    /// near its relaxed length: the nodes keep their places on the surface and leave it to
+    /// flatten the quads (the planarity stage of the eighth session).
+    Projection,
+}
+
+impl PlanarSolver {
+    /// The solver's name on the command line.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Projection => "projection",
+            Self::Sliding => "sliding",
+        }
+    }
+}
+
+impl std::str::FromStr for PlanarSolver {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "auto" => Ok(Self::Auto),
+            "projection" => Ok(Self::Projection),
+            "sliding" => Ok(Self::Sliding),
+            _ => Err(format!(
+                "unknown planarity solver {s:?}: auto (the default), sliding or projection"
+            )),
+        }
+    }
+}
+
 /// Options of [`crate::planarize`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PlanarOptions {
@@ -79,6 +122,11 @@ pub struct PlanarOptions {
     ///
     /// Default value: [`PlanarOptions::DEFAULT_MAX_STIFFENING`]. Range: `>= 1`.
     pub max_stiffening: f64,
+    /// The solver.
+    ///
+    /// Default value: [`PlanarSolver::Auto`].
+    #[serde(default)]
+    pub solver: PlanarSolver,
 }
 
 impl PlanarOptions {
@@ -99,6 +147,7 @@ impl PlanarOptions {
         max_iterations: Self::DEFAULT_MAX_ITERATIONS,
         settled: Self::DEFAULT_SETTLED,
         max_stiffening: Self::DEFAULT_MAX_STIFFENING,
+        solver: PlanarSolver::Auto,
     };
 
     /// Sets the tolerance.
@@ -117,6 +166,13 @@ impl PlanarOptions {
     #[must_use]
     pub const fn with_max_iterations(mut self, n: usize) -> Self {
         self.max_iterations = n;
+        self
+    }
+
+    /// Sets the solver.
+    #[must_use]
+    pub const fn with_solver(mut self, s: PlanarSolver) -> Self {
+        self.solver = s;
         self
     }
 

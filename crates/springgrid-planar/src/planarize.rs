@@ -18,7 +18,7 @@
 use springgrid_geometry::{Cell, DVec3, Grid, SurfaceIndex};
 use springgrid_relax::Constraints;
 
-use crate::options::PlanarOptions;
+use crate::options::{PlanarOptions, PlanarSolver};
 use crate::planarity::{PlanaritySummary, cell_planarity, quad_planarity};
 
 /// Why [`planarize`] refused; the grid is left unchanged.
@@ -41,8 +41,11 @@ impl std::error::Error for PlanarError {}
 /// How [`planarize`] ended.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanarReport {
-    /// Steps taken.
+    /// Steps taken (both solvers' under [`PlanarSolver::Auto`]).
     pub iterations: usize,
+    /// The solver whose grid was kept.
+    #[serde(default)]
+    pub solver: PlanarSolver,
     /// The tolerance asked for.
     pub tolerance: f64,
     /// The quads' planarity before the stage.
@@ -67,6 +70,12 @@ pub struct PlanarReport {
     /// Whether the nodes stopped moving short of the tolerance with the plane weight at its
     /// cap: the weights allow no more planarity.
     pub settled: bool,
+    /// Whether the sliding solver's regularity guard stopped the stiffening: a stiffer plane
+    /// weight folded a quad or took the quads' q below the guard
+    /// ([`crate::GUARD_MEAN_Q`], [`crate::GUARD_MIN_Q`]), so the grid is the last one that
+    /// passed (the relaxed grid when the first weight already failed).
+    #[serde(default)]
+    pub guarded: bool,
     /// Whether the step limit stopped the solver.
     pub hit_step_limit: bool,
     /// Whether `progress` cancelled it.
@@ -94,6 +103,7 @@ pub fn planarize(
     grid: &mut Grid,
     surface: &SurfaceIndex,
     constraints: &Constraints,
+    lines: &[[u32; 3]],
     options: &PlanarOptions,
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<PlanarReport, PlanarError> {
@@ -125,6 +135,84 @@ pub fn planarize(
             Cell::Tri(_) => None,
         })
         .collect();
+    let report = PlanarReport {
+        tolerance: options.tolerance,
+        before,
+        ..PlanarReport::default()
+    };
+    let start = report.clone();
+    let projection = |grid: &mut Grid,
+                      progress: &mut dyn FnMut(usize, f64) -> bool|
+     -> Result<PlanarReport, PlanarError> {
+        let mut r = PlanarReport {
+            solver: PlanarSolver::Projection,
+            ..start.clone()
+        };
+        project(
+            grid,
+            surface,
+            constraints,
+            &quads,
+            options,
+            progress,
+            &mut r,
+        );
+        finish(grid, surface, &x0, options, r)
+    };
+    if options.solver == PlanarSolver::Projection {
+        return projection(grid, progress);
+    }
+    let mut sliding = PlanarReport {
+        solver: PlanarSolver::Sliding,
+        ..report
+    };
+    let mut slid = grid.clone();
+    crate::sliding::run(
+        &mut slid,
+        surface,
+        constraints,
+        lines,
+        &quads,
+        options,
+        progress,
+        &mut sliding,
+    )?;
+    let sliding = finish(&slid, surface, &x0, options, sliding)?;
+    if options.solver == PlanarSolver::Sliding || sliding.reached || sliding.cancelled {
+        *grid = slid;
+        return Ok(sliding);
+    }
+    // Short of the tolerance: the projection solver from the same grid, the flatter kept.
+    let mut projected = grid.clone();
+    let steps = sliding.iterations;
+    let other = projection(&mut projected, &mut |it, worst| progress(steps + it, worst))?;
+    if other.cancelled || other.after.max < sliding.after.max {
+        *grid = projected;
+        Ok(PlanarReport {
+            iterations: steps + other.iterations,
+            ..other
+        })
+    } else {
+        *grid = slid;
+        Ok(PlanarReport {
+            iterations: steps + other.iterations,
+            ..sliding
+        })
+    }
+}
+
+/// The projection solver's steps (the module's description), filling the report's
+/// iterations, plane weight and stop flags.
+fn project(
+    grid: &mut Grid,
+    surface: &SurfaceIndex,
+    constraints: &Constraints,
+    quads: &[[u32; 4]],
+    options: &PlanarOptions,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+    report: &mut PlanarReport,
+) {
+    let n = grid.nodes.len();
     // Regularity springs: every edge and every quad diagonal, at its relaxed length.
     let mut springs: Vec<(u32, u32, f64)> = grid
         .edges()
@@ -164,12 +252,7 @@ pub fn planarize(
             .map(|q| quad_planarity(q.map(|i| nodes[i as usize])))
             .fold(0.0f64, f64::max)
     };
-    let mut report = PlanarReport {
-        tolerance: options.tolerance,
-        before,
-        ..PlanarReport::default()
-    };
-    let mut worst = before.max;
+    let mut worst = report.before.max;
     let mut plane_weight = 1.0f64;
     let mut next = grid.nodes.clone();
     let mut acc = vec![DVec3::ZERO; n];
@@ -191,7 +274,7 @@ pub fn planarize(
             acc[i] += w.surface * hit.point;
             weight[i] += w.surface;
         }
-        for q in &quads {
+        for q in quads {
             let p = q.map(|i| nodes[i as usize]);
             let centre = 0.25 * (p[0] + p[1] + p[2] + p[3]);
             let normal = (p[2] - p[0]).cross(p[3] - p[1]).normalize_or_zero();
@@ -247,12 +330,23 @@ pub fn planarize(
     }
 
     report.plane_weight = plane_weight;
+}
+
+/// The report's planarity, surface distances and moves after either solver.
+fn finish(
+    grid: &Grid,
+    surface: &SurfaceIndex,
+    x0: &[DVec3],
+    options: &PlanarOptions,
+    mut report: PlanarReport,
+) -> Result<PlanarReport, PlanarError> {
+    let n = grid.nodes.len();
     report.cell_planarity = cell_planarity(grid);
     report.after = PlanaritySummary::of(&report.cell_planarity);
     report.reached = report.after.max <= options.tolerance;
     report.missed_by = (report.after.max - options.tolerance).max(0.0);
     let (mut sum, mut max) = (0.0, 0.0f64);
-    for (&p, &p0) in grid.nodes.iter().zip(&x0) {
+    for (&p, &p0) in grid.nodes.iter().zip(x0) {
         let d = surface.closest_point_exact(p).distance_squared.sqrt();
         sum += d;
         max = max.max(d);
@@ -264,13 +358,13 @@ pub fn planarize(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use springgrid_geometry::{Polyline, SurfaceMesh};
     use springgrid_relax::PointConstraint;
 
     /// The surface `z = f(x, y)` over `[0, 3]²`, `k x k` squares split in two.
-    fn height_field(k: usize, f: impl Fn(f64, f64) -> f64) -> SurfaceMesh {
+    pub(crate) fn height_field(k: usize, f: impl Fn(f64, f64) -> f64) -> SurfaceMesh {
         let s = 3.0 / k as f64;
         let mut p = Vec::new();
         for j in 0..=k {
@@ -292,7 +386,7 @@ mod tests {
     }
 
     /// A `(c + 1) x (c + 1)` node grid of unit quads over `[0, c]²` at height `f`.
-    fn quad_grid(c: usize, f: impl Fn(f64, f64) -> f64) -> Grid {
+    pub(crate) fn quad_grid(c: usize, f: impl Fn(f64, f64) -> f64) -> Grid {
         let mut nodes = Vec::new();
         for j in 0..=c {
             for i in 0..=c {
@@ -324,12 +418,14 @@ mod tests {
         c: &Constraints,
         o: &PlanarOptions,
     ) -> PlanarReport {
-        planarize(grid, surface, c, o, &mut |_, _| true).unwrap()
+        // The projection solver's tests; the sliding solver's are in `sliding`.
+        let o = o.with_solver(crate::PlanarSolver::Projection);
+        planarize(grid, surface, c, &[], &o, &mut |_, _| true).unwrap()
     }
 
     /// The twisted surface z = 0.1 (x - 1.5)(y - 1.5) (a hyperbolic paraboloid), on which
     /// the unit quads of a 3 x 3 grid are skew by up to 3.5 %.
-    fn twisted() -> (Grid, SurfaceIndex) {
+    pub(crate) fn twisted() -> (Grid, SurfaceIndex) {
         let f = |x: f64, y: f64| 0.1 * (x - 1.5) * (y - 1.5);
         (quad_grid(3, f), SurfaceIndex::new(&height_field(24, f)))
     }
@@ -485,7 +581,7 @@ mod tests {
             PlanarOptions::DEFAULT
                 .with_weights(crate::PlanarWeights::DEFAULT.with_regularity(-1.0)),
         ] {
-            let e = planarize(&mut g, &surface, &c, &o, &mut |_, _| true);
+            let e = planarize(&mut g, &surface, &c, &[], &o, &mut |_, _| true);
             assert!(
                 matches!(e, Err(PlanarError::InvalidInput(_))),
                 "{o:?}: {e:?}"
@@ -495,6 +591,7 @@ mod tests {
             &mut g,
             &surface,
             &Constraints::surface_only(3),
+            &[],
             &PlanarOptions::DEFAULT,
             &mut |_, _| true,
         );
@@ -510,6 +607,7 @@ mod tests {
             &mut g,
             &surface,
             &Constraints::surface_only(16),
+            &[],
             &PlanarOptions::DEFAULT,
             &mut |it, _| {
                 calls += 1;

@@ -57,7 +57,7 @@ pub use springgrid_geometry::{
 };
 pub use springgrid_initial::{self as initial, InitialGridOptions, LinePair, LineShape};
 pub use springgrid_lscm::{self as lscm, LscmOptions};
-pub use springgrid_planar::{self as planarity, PlanarReport, PlanarWeights};
+pub use springgrid_planar::{self as planarity, PlanarReport, PlanarSolver, PlanarWeights};
 pub use springgrid_quality::{self as quality, QualityReport};
 pub use springgrid_relax::{self as relaxation, RelaxOptions, SpringCoefficients, Strictness};
 pub use springgrid_schedule::{self as scheduling, Schedule, ScheduleError, ScheduleOptions};

@@ -6,7 +6,7 @@ use springgrid_filter::FilterOptions;
 use springgrid_geometry::CornerSpec;
 use springgrid_initial::{InitialGridOptions, LinePair, LineShape};
 use springgrid_lscm::LscmOptions;
-use springgrid_planar::PlanarWeights;
+use springgrid_planar::{PlanarSolver, PlanarWeights};
 use springgrid_relax::{RelaxOptions, Solver, SpringCoefficients};
 
 /// How large the cells are.
@@ -172,6 +172,9 @@ pub struct GridOptions {
     /// Default: [`PlanarWeights::DEFAULT`].
     #[serde(default)]
     pub planar_weights: PlanarWeights,
+    /// The planarity stage's solver. Default: [`PlanarSolver::Auto`].
+    #[serde(default)]
+    pub planar_solver: PlanarSolver,
     /// Uniform member lengths (issue 15): one lattice of equal cells over a conformal map of
     /// the surface, cut by its boundary, instead of a node matrix tiled from its sides; every
     /// interior node is regular and the count changes across the surface by itself
@@ -243,6 +246,7 @@ impl GridOptions {
         relaxation: RelaxOptions::DEFAULT,
         planar: None,
         planar_weights: PlanarWeights::DEFAULT,
+        planar_solver: PlanarSolver::Auto,
         uniform: false,
     };
 

@@ -32,12 +32,14 @@ pub(crate) fn planar_stage(
     go(progress, Stage::Planarity)?;
     let planar_options = PlanarOptions::DEFAULT
         .with_tolerance(tolerance)
-        .with_weights(options.planar_weights);
+        .with_weights(options.planar_weights)
+        .with_solver(options.planar_solver);
     let mut cancelled = false;
     let report = planarize(
         &mut result.grid,
         surface,
         &result.constraints,
+        &result.lines,
         &planar_options,
         &mut |it, worst| {
             let go_on = progress(Stage::Planarity, it, worst);
