@@ -5,7 +5,9 @@ iteration. Keyword overrides as scripts/structure_run.py's (JSON):
 
     python scripts/structure_profile.py 180x12 '{"system": "UmfPack"}'
 
-Prints a summary, each try (return code, iterations, CPU s, and the test's displacement and
+Prints a summary (with the BLAS / LAPACK libraries OpenSees runs on: OpenBLAS when
+springgrid.structure found it, see springgrid/structure/opensees.py; SPRINGGRID_OPENBLAS=none
+for the system's), each try (return code, iterations, CPU s, and the test's displacement and
 unbalance norms with --norms) and the load-displacement curve. One OpenSees run at a time."""
 import json
 import sys
@@ -66,6 +68,8 @@ bad = [t for t in tries if t[0] != 0]
 its = sum(t[1] for t in tries)
 print(f"{tube} {json.dumps(kw)}: ultimate {r.ultimate_load:.3f} {r.load_unit}, {r.stopped_by}, "
       f"steps {r.steps}, cpu {r.cpu_seconds:.1f} s, wall {r.seconds:.1f} s, system {r.system}")
+print(f"  BLAS / LAPACK: {', '.join(osb.blas_libraries()) or 'unknown'} (OpenBLAS preloaded "
+      f"from {osb.preload_openblas() or 'nowhere'}; {osb.OPENBLAS_ENV}=none for the system's)")
 print(f"  analyze: {len(tries)} tries, {len(ok)} converged ({sum(t[1] for t in ok)} "
       f"iterations, {sum(t[2] for t in ok):.1f} s), {len(bad)} failed "
       f"({sum(t[1] for t in bad)} iterations, {sum(t[2] for t in bad):.1f} s); "

@@ -5,18 +5,24 @@ snap-through load, and the Sun Valley's capacities ordered by tube size.
 Needs openseespy (python/tests/run_structure.sh installs it). Without it the module is
 skipped, except under SPRINGGRID_REQUIRE_OPENSEES=1 (run_structure.sh), where it fails."""
 
+import json
 import math
 import os
+import subprocess
+import sys
 
 import pytest
 
 np = pytest.importorskip("numpy")
+# through springgrid's ops(), which preloads OpenBLAS when found (before openseespy loads)
+from springgrid.structure import opensees as osb  # noqa: E402
+
 if os.environ.get("SPRINGGRID_REQUIRE_OPENSEES"):
-    import openseespy.opensees  # noqa: F401  (an error here fails the run, as it should)
+    osb.ops()  # an error here fails the run, as it should
 else:
     try:
-        import openseespy.opensees  # noqa: F401
-    except (ImportError, RuntimeError) as e:
+        osb.ops()
+    except ImportError as e:
         pytest.skip(f"openseespy not usable: {e}", allow_module_level=True)
 
 import springgrid as sg  # noqa: E402
@@ -318,3 +324,74 @@ def test_batch_command_on_an_obj_grid(tmp_path):
     assert main(["--grid", str(obj), "--tubes", "180x12", "--out", str(out), "--quiet"]) == 0
     assert (out / "structure.csv").read_text().startswith("grid,tube")
     assert (out / "load-displacement.svg").exists() and (out / "load-displacement.png").exists()
+
+
+def test_openblas_dir_is_the_variable_then_the_venv_then_the_system_and_needs_both_files(
+        tmp_path):
+    def lib_dir(name, files=osb.OPENBLAS_LIBS):
+        d = tmp_path / name
+        d.mkdir(parents=True)
+        for f in files:
+            (d / f).write_bytes(b"")
+        return str(d)
+
+    venv = tmp_path / "venv"
+    system = lib_dir("system")
+    env_dir = lib_dir("env")
+    half = lib_dir("half", files=["libblas.so.3"])
+
+    def find(environ):
+        return osb.openblas_dir(environ, prefix=str(venv), system_dirs=[system])
+
+    assert find({}) == system  # nothing in the venv: Debian's libopenblas0-serial
+    venv_dir = lib_dir("venv/lib/openblas-serial")
+    assert find({}) == venv_dir  # run_structure.sh's copy in the venv comes first
+    assert find({osb.OPENBLAS_ENV: env_dir}) == env_dir  # the variable before both
+    for off in ("none", "0", "off", ""):  # switched off: the system BLAS
+        assert find({osb.OPENBLAS_ENV: off}) is None
+    assert find({osb.OPENBLAS_ENV: half}) is None  # libblas.so.3 without liblapack.so.3
+    assert osb.openblas_dir({}, prefix=str(tmp_path / "nothing"), system_dirs=[half]) is None
+
+
+def _child_run(openblas):
+    """In a fresh process with SPRINGGRID_OPENBLAS=`openblas`: the directory preloaded, the
+    BLAS / LAPACK libraries mapped, and 4 steps of the coarse Sun Valley's GMNAI."""
+    code = """if True:
+        import json
+        import springgrid as sg
+        from springgrid import structure as st
+        from springgrid.structure import opensees as osb
+        with sg.Surface.example("sunvalley") as s:
+            grid = sg.generate(s, edge_length=6.0)
+        r = st.ultimate_load(grid, tube="219x12", max_steps=4)
+        print("RESULT " + json.dumps([osb.preload_openblas(), osb.blas_libraries(),
+                                      [float(x) for x in r.load]]))
+    """
+    env = dict(os.environ, **{osb.OPENBLAS_ENV: openblas})
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, timeout=600, check=True).stdout
+    line = [x for x in out.splitlines() if x.startswith("RESULT ")][-1]
+    return json.loads(line[len("RESULT "):])
+
+
+def test_opensees_runs_on_openblas_when_present_and_on_the_system_blas_when_not():
+    # run_structure.sh unpacks Debian's libopenblas0-serial into the venv (and sets
+    # SPRINGGRID_REQUIRE_OPENBLAS when it did); ops() preloads it before openseespy, so
+    # Mumps' dgemm_ / dtrsm_ and OpenSees' LAPACK are OpenBLAS's, with the same results
+    found = osb.openblas_dir({})
+    if found is None:
+        if os.environ.get("SPRINGGRID_REQUIRE_OPENBLAS"):
+            pytest.fail("no OpenBLAS found though SPRINGGRID_REQUIRE_OPENBLAS is set")
+        pytest.skip("no OpenBLAS (libopenblas0-serial) in the venv or the system")
+    pre, libs, load = _child_run(found)
+    assert pre == found
+    assert any(os.path.basename(p).startswith("libopenblas") for p in libs), libs
+    # every BLAS / LAPACK mapped is OpenBLAS's: not the system's reference libblas.so.3 nor
+    # openseespy's bundled liblapack.so.3
+    assert libs and all(p.startswith(found + os.sep) for p in libs), libs
+    pre_off, libs_off, load_off = _child_run("none")
+    assert pre_off is None
+    assert not any(p.startswith(found + os.sep) for p in libs_off), libs_off
+    assert any(os.path.basename(p).startswith("libblas.so") for p in libs_off), libs_off
+    assert len(load) == len(load_off) == 6
+    assert np.allclose(load, load_off, rtol=1e-9, atol=0), (load, load_off)

@@ -7,13 +7,34 @@ fiber tube (`patch circ` of Steel02 or Steel01 as `Steel.model` says, torsion el
 -GJ) in force-based (or, on request, displacement-based) beam-columns with Gauss-Lobatto
 integration for nonlinear analysis, so the end sections are integration points and first
 yield can be read from the element end forces.
+
+BLAS: openseespy's shared library (Mumps built in) brings its own LAPACK, which takes BLAS
+from the system's libblas.so.3, on Debian the unoptimised reference BLAS (libblas3); a
+grid's GMNAI spends about a fifth of its CPU there, mostly in Mumps' dgemm_ and dtrsm_. So
+`ops` first loads an optimised single-threaded OpenBLAS when one is found (`openblas_dir`):
+its libblas.so.3 and liblapack.so.3, with RTLD_GLOBAL, before openseespy is imported; the
+dynamic loader then reuses them for those sonames (no LD_LIBRARY_PATH, nothing changed on
+the system). On the Sun Valley (180 x 12) that cut the CPU by about an eighth. Looked for
+in this order:
+
+- `SPRINGGRID_OPENBLAS`: a directory holding libblas.so.3 and liblapack.so.3; "none", "0",
+  "off" or "" for none (the system BLAS);
+- `<sys.prefix>/lib/openblas-serial`: where python/tests/run_structure.sh unpacks Debian's
+  libopenblas0-serial (downloaded with apt-get download, not installed) into its venv;
+- `/usr/lib/<multiarch>/openblas-serial`: libopenblas0-serial, if installed.
+
+When none is there, or openseespy was imported before `ops` first ran, OpenSees uses the
+system BLAS, silently; `blas_libraries()` tells which got loaded. Results do not depend on it
+(the same steps and capacities); `OPENBLAS_NUM_THREADS` is set to 1 unless set already.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+import ctypes
 import os
+import sys
+import sysconfig
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -22,8 +43,80 @@ from .model import Frame, Steel, Tube
 G_ACC = 9.81  # m/s2, for masses from weights (eigen only needs their distribution)
 
 
+OPENBLAS_ENV = "SPRINGGRID_OPENBLAS"
+OPENBLAS_LIBS = ("libblas.so.3", "liblapack.so.3")
+_OPENBLAS_OFF = ("", "0", "none", "off", "no", "false")
+_preload = {}  # once per process: {"dir": the directory preloaded, or None}
+
+
+def openblas_dir(environ=None, prefix=None, system_dirs=None):
+    """The directory of an OpenBLAS libblas.so.3 and liblapack.so.3 that `ops` preloads, or
+    None: $SPRINGGRID_OPENBLAS when set (a switch-off word gives None), else
+    `<prefix>/lib/openblas-serial` (prefix: sys.prefix, the venv), else Debian's
+    /usr/lib/<multiarch>/openblas-serial. A directory counts only with both files."""
+    environ = os.environ if environ is None else environ
+
+    def complete(d):
+        return all(os.path.isfile(os.path.join(d, n)) for n in OPENBLAS_LIBS)
+
+    if OPENBLAS_ENV in environ:
+        d = environ[OPENBLAS_ENV].strip()
+        if d.lower() in _OPENBLAS_OFF:
+            return None
+        return os.path.abspath(d) if complete(d) else None
+    if system_dirs is None:
+        arch = sysconfig.get_config_var("MULTIARCH") or "x86_64-linux-gnu"
+        system_dirs = [f"/usr/lib/{arch}/openblas-serial"]
+    for d in [os.path.join(sys.prefix if prefix is None else prefix, "lib",
+                           "openblas-serial"), *system_dirs]:
+        if complete(d):
+            return os.path.abspath(d)
+    return None
+
+
+def preload_openblas():
+    """Load `openblas_dir()`'s libblas.so.3 and liblapack.so.3 globally, once per process,
+    unless openseespy's library is loaded already; the directory loaded, or None (the
+    system BLAS then)."""
+    if "dir" in _preload:
+        return _preload["dir"]
+    _preload["dir"] = None
+    if not sys.platform.startswith("linux") or "openseespylinux.opensees" in sys.modules:
+        return None
+    d = openblas_dir()
+    if d is None:
+        return None
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    try:
+        for name in OPENBLAS_LIBS:
+            ctypes.CDLL(os.path.join(d, name), mode=ctypes.RTLD_GLOBAL)
+    except OSError:  # e.g. libgfortran.so.5 missing: OpenSees falls back to the system BLAS
+        return None
+    _preload["dir"] = d
+    return d
+
+
+def blas_libraries():
+    """The BLAS and LAPACK libraries mapped in this process (paths from /proc/self/maps):
+    the ones OpenSees calls, once `ops` has loaded it. Empty where /proc is not there."""
+    found = set()
+    try:
+        with open("/proc/self/maps") as f:
+            for line in f:
+                fields = line.rstrip("\n").split(None, 5)
+                path = fields[5] if len(fields) == 6 else ""
+                if os.path.basename(path).startswith(("libblas.so", "liblapack.so",
+                                                      "libopenblas")):
+                    found.add(path)
+    except OSError:
+        pass
+    return sorted(found)
+
+
 def ops():
-    """The openseespy module; a clear error if it cannot be loaded."""
+    """The openseespy module; a clear error if it cannot be loaded. The first call preloads
+    OpenBLAS when found (see the module's docstring)."""
+    preload_openblas()
     try:
         import openseespy.opensees as o
     except ImportError as e:
