@@ -9,13 +9,13 @@ integration for nonlinear analysis, so the end sections are integration points a
 yield can be read from the element end forces.
 
 BLAS: openseespy's shared library (Mumps built in) brings its own LAPACK, which takes BLAS
-from the system's libblas.so.3, on Debian the unoptimised reference BLAS (libblas3); a
-grid's GMNAI spends about a fifth of its CPU there, mostly in Mumps' dgemm_ and dtrsm_. So
-`ops` first loads an optimised single-threaded OpenBLAS when one is found (`openblas_dir`):
-its libblas.so.3 and liblapack.so.3, with RTLD_GLOBAL, before openseespy is imported; the
-dynamic loader then reuses them for those sonames (no LD_LIBRARY_PATH, nothing changed on
-the system). On the Sun Valley (180 x 12) that cut the CPU by about an eighth. Looked for
-in this order:
+from the system's libblas.so.3, on Debian the unoptimised reference BLAS (libblas3); the
+Sun Valley's GMNAI (180 x 12) spends a quarter of its CPU there, mostly in Mumps' dgemm_
+and dtrsm_. So `ops` first loads an optimised single-threaded OpenBLAS when one is found
+(`openblas_dir`): its libblas.so.3 and liblapack.so.3, with RTLD_GLOBAL, before openseespy
+is imported; the dynamic loader then reuses them for those sonames (no LD_LIBRARY_PATH,
+nothing changed on the system). BLAS then takes 8 % of the CPU, and a section's GMNAI
+12-25 % less CPU. Looked for in this order:
 
 - `SPRINGGRID_OPENBLAS`: a directory holding libblas.so.3 and liblapack.so.3; "none", "0",
   "off" or "" for none (the system BLAS);
