@@ -56,7 +56,7 @@ bash gh-component/tests/run.sh
 step "Python package: ctypes over the C ABI, with and without numpy, .3dm round trip"
 bash python/tests/run.sh
 
-step "Python springgrid.structure: OpenSees frame checks (installs openseespy, libblas3, liblapack3)"
+step "Python springgrid.structure: OpenSees frame checks (installs openseespy, libblas3, liblapack3; unpacks libopenblas0-serial into the venv)"
 bash python/tests/run_structure.sh
 
 echo
