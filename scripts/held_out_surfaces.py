@@ -1,4 +1,5 @@
-"""The held-out surfaces (never used for tuning), shared by held_out.py and uniform_table.py:
+"""The held-out surfaces (never used for tuning), shared by held_out.py, uniform_table.py and
+planar_table.py:
 a twisted arched strip tapering 26 m -> 9 m over 45 m (twist 25 deg) and a skewed saddle whose
 waist narrows 1:3.5 off centre, each written as an OBJ mesh by `write`."""
 import math
@@ -30,3 +31,24 @@ def skew_waist(u, v):
 
 
 SURFACES = [("twisted-taper", twisted_taper), ("skew-waist", skew_waist)]
+
+
+EXAMPLES = [
+    "patch", "waist", "saddle", "taper", "sunvalley", "patch-hole", "patch-outline",
+    "sunvalley-trimmed", "seven-sided", "three-sided",
+]
+
+
+def table_setup(root, out):
+    """Builds the release `springgrid` binary and writes the held-out meshes into `out`; returns
+    the binary's path and the tables' inputs: (name, arguments) for every built-in example,
+    then each held-out surface at a 2 m edge."""
+    import subprocess
+    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "springgrid-cli"],
+                   cwd=root, check=True)
+    inputs = [(e, ["--example", e]) for e in EXAMPLES]
+    for name, f in SURFACES:
+        mesh = out / f"{name}.obj"
+        write(mesh, f)
+        inputs.append((f"{name} (held out)", [str(mesh), "--edge-length", "2"]))
+    return str(root / "target" / "release" / "springgrid"), inputs

@@ -18,23 +18,12 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from held_out_surfaces import SURFACES, write  # noqa: E402
+from held_out_surfaces import table_setup  # noqa: E402
 
 root = Path(__file__).resolve().parent.parent
 out = Path(sys.argv[1] if len(sys.argv) > 1 else root / "out" / "planar")
 out.mkdir(parents=True, exist_ok=True)
-subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "springgrid-cli"], cwd=root,
-               check=True)
-exe = str(root / "target" / "release" / "springgrid")
-examples = [
-    "patch", "waist", "saddle", "taper", "sunvalley", "patch-hole", "patch-outline",
-    "sunvalley-trimmed", "seven-sided", "three-sided",
-]
-inputs = [(e, ["--example", e]) for e in examples]
-for name, f in SURFACES:
-    mesh = out / f"{name}.obj"
-    write(mesh, f)
-    inputs.append((f"{name} (held out)", [str(mesh), "--edge-length", "2"]))
+exe, inputs = table_setup(root, out)
 
 print("| surface (M1) | solver asked | planarity before (mean / max) | after (mean / max) "
       "| off surface | mean q | min q | mean δ (°) | steps | kept | s | warnings |")

@@ -38,6 +38,20 @@ fn diagonal_gap(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
     gap / (0.5 * (u.length() + v.length()))
 }
 
+/// Boundary nodes stay on their curves and corners on their points.
+fn assert_held(r: &GridResult) {
+    let c = &r.constraints;
+    for (i, curve) in c.node_curve.iter().enumerate() {
+        if let Some(k) = curve {
+            let (q, _) = c.curves[*k as usize].closest_point(r.grid.nodes[i]);
+            assert!(q.distance(r.grid.nodes[i]) < 1e-9, "node {i} off its curve");
+        }
+    }
+    for pc in &c.points {
+        assert!(r.grid.nodes[pc.node as usize].distance(pc.target) < 1e-9);
+    }
+}
+
 #[test]
 fn m1_on_the_patch_gets_flatter_quads_and_says_how_far() {
     let plain = run(None);
@@ -95,17 +109,7 @@ fn m1_on_the_patch_gets_flatter_quads_and_says_how_far() {
     );
     assert!(far < 0.10, "{far}");
 
-    // Boundary nodes stay on their curves and corners on their points.
-    let c = &r.constraints;
-    for (i, curve) in c.node_curve.iter().enumerate() {
-        if let Some(k) = curve {
-            let (q, _) = c.curves[*k as usize].closest_point(r.grid.nodes[i]);
-            assert!(q.distance(r.grid.nodes[i]) < 1e-9, "node {i} off its curve");
-        }
-    }
-    for pc in &c.points {
-        assert!(r.grid.nodes[pc.node as usize].distance(pc.target) < 1e-9);
-    }
+    assert_held(&r);
 
     // A missed tolerance is a warning that says by how much.
     let warned = r.warnings.iter().find(|w| w.kind == WarningKind::Planarity);
@@ -179,14 +183,7 @@ fn sun_valley_m1_planar_meets_the_issue_target() {
         "{:?}",
         r.warnings
     );
-    // Boundary nodes stay on their curves.
-    let c = &r.constraints;
-    for (i, curve) in c.node_curve.iter().enumerate() {
-        if let Some(k) = curve {
-            let (q, _) = c.curves[*k as usize].closest_point(r.grid.nodes[i]);
-            assert!(q.distance(r.grid.nodes[i]) < 1e-9, "node {i} off its curve");
-        }
-    }
+    assert_held(&r);
     // The projection solver alone, for the record: it keeps the edges and misses.
     let mut proj = o;
     proj.planar_solver = springgrid::PlanarSolver::Projection;

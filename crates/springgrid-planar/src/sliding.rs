@@ -36,7 +36,7 @@ use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Conj, Mat, Par, Side};
-use springgrid_geometry::{DVec3, Grid, SurfaceIndex};
+use springgrid_geometry::{Cell, DVec3, Grid, SurfaceIndex};
 use springgrid_relax::Constraints;
 
 use crate::options::{PlanarOptions, PlanarWeights};
@@ -253,27 +253,52 @@ fn curve_tangent(curve: &springgrid_geometry::Polyline, s: f64, edge: f64) -> DV
     (curve.point_at_length(wrap(hi)) - curve.point_at_length(wrap(lo))).normalize_or_zero()
 }
 
-/// The regularity guard: the mean `q` (Eq. 22) of the quads the stiffening may not take
-/// below. On the patch at 2.5 m the plane weight 16 times its start gives planarity 1.0 % at
-/// mean q 0.875 (min 0.35), 64 times folds 23 quads; the issue asks for q of at least 0.95.
+/// The regularity guard: the mean `q` (Eq. 23) of the cells the stiffening may not take
+/// below (or below the relaxed grid's mean, when that is lower). On the patch at 2.5 m the
+/// plane weight 16 times its start gives planarity 1.0 % at mean q 0.875 (min 0.35), 64 times
+/// folds 23 quads; the issue asks for q of at least 0.95.
 pub const GUARD_MEAN_Q: f64 = 0.95;
-/// The smallest quad `q` the stiffening may leave.
+/// The smallest cell `q` the stiffening may leave (or the relaxed grid's smallest, when that
+/// is lower): the triangles a trim leaves count too, as they follow their quads.
 pub const GUARD_MIN_Q: f64 = 0.5;
 
-/// Whether no quad of `x` is folded, the smallest quad q is at least [`GUARD_MIN_Q`] and the
-/// mean at least [`GUARD_MEAN_Q`].
-fn regular_enough(quads: &[[u32; 4]], x: &[DVec3]) -> bool {
-    let (mut sum, mut min) = (0.0, f64::INFINITY);
-    for q in quads {
-        let [a, b, c, d] = q.map(|i| x[i as usize]);
-        if springgrid_quality::quad_is_folded(a, b, c, d) {
-            return false;
+/// The guard's floors for a grid: `(min, mean)`, each the guard's constant or the grid's own
+/// figure when that is lower.
+fn guard_floors(cells: &[Cell], x: &[DVec3]) -> (f64, f64) {
+    let (min, mean) = regularity(cells, x);
+    (min.min(GUARD_MIN_Q), mean.min(GUARD_MEAN_Q))
+}
+
+/// The smallest and the mean cell q of `x` (1 and 1 with no cell); minus infinity for both
+/// when a quad is folded.
+fn regularity(cells: &[Cell], x: &[DVec3]) -> (f64, f64) {
+    let grid = Grid {
+        nodes: x.to_vec(),
+        cells: cells.to_vec(),
+    };
+    let (mut sum, mut min) = (0.0, 1.0f64);
+    for c in cells {
+        if springgrid_quality::cell_is_folded(&grid, c) {
+            return (f64::NEG_INFINITY, f64::NEG_INFINITY);
         }
-        let v = springgrid_quality::q_qua(a, b, c, d);
+        let v = springgrid_quality::cell_q(&grid, c);
         sum += v;
         min = min.min(v);
     }
-    quads.is_empty() || (min >= GUARD_MIN_Q && sum / quads.len() as f64 >= GUARD_MEAN_Q)
+    (
+        min,
+        if cells.is_empty() {
+            1.0
+        } else {
+            sum / cells.len() as f64
+        },
+    )
+}
+
+/// Whether no quad of `x` is folded and its smallest and mean cell q are at the floors.
+fn regular_enough(cells: &[Cell], x: &[DVec3], floors: (f64, f64)) -> bool {
+    let (min, mean) = regularity(cells, x);
+    min >= floors.0 && mean >= floors.1
 }
 
 fn cost(rows: &[Row]) -> f64 {
@@ -495,6 +520,7 @@ pub(crate) fn run(
             .fold(0.0f64, f64::max)
     };
     let mut x = grid.nodes.clone();
+    let floors = guard_floors(&grid.cells, &x);
     problem.feet(&x, &mut foot);
     let mut rows = Vec::new();
     let mut stiffening = 1.0f64;
@@ -555,7 +581,7 @@ pub(crate) fn run(
             break;
         }
         if settled && worst > options.tolerance {
-            if !regular_enough(quads, &x) {
+            if !regular_enough(&grid.cells, &x, floors) {
                 report.guarded = true;
                 break;
             }
@@ -569,7 +595,7 @@ pub(crate) fn run(
             lambda = 1e-3;
         }
     }
-    if !report.cancelled && !regular_enough(quads, &x) {
+    if !report.cancelled && !regular_enough(&grid.cells, &x, floors) {
         // The last weight cost the cells more than the guard allows: back to the last one
         // that did not.
         report.guarded = true;
