@@ -17,4 +17,7 @@ mod sliding;
 pub use options::{PlanarOptions, PlanarSolver, PlanarWeights};
 pub use planarity::{PlanaritySummary, cell_planarity, quad_planarity};
 pub use planarize::{PlanarError, PlanarReport, planarize};
-pub use sliding::{FAIRNESS, GUARD_MEAN_Q, GUARD_MIN_Q, PLANE_START, SHAPE, SURFACE};
+pub use sliding::{
+    FAIRNESS, GUARD_MEAN_Q, GUARD_MIN_Q, PLANE_START, SHAPE, SLIDING_AUTO_MAX_NODES,
+    SLIDING_MAX_NODES, SURFACE,
+};

@@ -111,6 +111,15 @@ pub fn planarize(
     constraints
         .validate(grid.nodes.len())
         .map_err(PlanarError::InvalidInput)?;
+    if options.solver == PlanarSolver::Sliding && grid.nodes.len() > crate::SLIDING_MAX_NODES {
+        return Err(PlanarError::InvalidInput(format!(
+            "the sliding planarity solver takes grids of at most {} nodes (its sparse \
+             factorisation grows faster than the grid: 12k nodes took 6 minutes), this one has \
+             {}: use the projection solver (or auto), or a larger edge",
+            crate::SLIDING_MAX_NODES,
+            grid.nodes.len()
+        )));
+    }
     if let Some(i) = grid.nodes.iter().position(|p| !p.is_finite()) {
         return Err(PlanarError::InvalidInput(format!("node {i} is not finite")));
     }
@@ -159,7 +168,10 @@ pub fn planarize(
         );
         finish(grid, surface, &x0, options, r)
     };
-    if options.solver == PlanarSolver::Projection {
+    // Auto slides only where it costs about what the projection solver does.
+    if options.solver == PlanarSolver::Projection
+        || (options.solver == PlanarSolver::Auto && n > crate::SLIDING_AUTO_MAX_NODES)
+    {
         return projection(grid, progress);
     }
     let mut sliding = PlanarReport {

@@ -60,6 +60,15 @@ pub const SURFACE: f64 = 250.0;
 const HOLD: f64 = 1e4;
 /// The cost's relative fall below which a weight's solve has settled.
 const SETTLED_FALL: f64 = 1e-5;
+/// The most nodes [`crate::PlanarSolver::Auto`] runs the sliding solver on; above, it runs the
+/// projection solver alone. The sliding solver's sparse factorisation fills in faster than
+/// the grid grows (Sun Valley M1, one run each with the other core busy: 1,276 nodes 80 steps
+/// 2 s; 2,400 nodes 90 steps 12 s; 4,945 nodes 104 steps 70 s; 11,880 nodes 120 steps 356 s,
+/// 205 MB), and the projection solver's 20,000 steps take 3-10 s up to about this size.
+pub const SLIDING_AUTO_MAX_NODES: usize = 3_000;
+/// The most nodes the sliding solver takes when asked for by name: about the largest grid
+/// measured (a larger one is refused with a message, before any work).
+pub const SLIDING_MAX_NODES: usize = 12_000;
 /// Retries of a step with a larger damping before the weight's solve counts as settled.
 const RETRIES: usize = 12;
 
@@ -766,5 +775,40 @@ mod tests {
             assert!(q.distance(a.nodes[i]) < 1e-12, "node {i}");
         }
         assert_eq!(a.nodes[k], g0.nodes[k]);
+    }
+
+    #[test]
+    fn auto_slides_only_small_grids_and_sliding_refuses_huge_ones() {
+        // A twisted grid just above the auto limit: auto runs the projection solver alone.
+        let k = 55; // 56 x 56 = 3,136 nodes
+        assert!((k + 1) * (k + 1) > super::SLIDING_AUTO_MAX_NODES);
+        let f = |x: f64, y: f64| 0.1 * (x - 1.5) * (y - 1.5);
+        let mut g =
+            crate::planarize::tests::quad_grid(k, |x, y| f(x * 3.0 / k as f64, y * 3.0 / k as f64));
+        g.nodes
+            .iter_mut()
+            .for_each(|p| *p = DVec3::new(p.x * 3.0 / k as f64, p.y * 3.0 / k as f64, p.z));
+        let surface = SurfaceIndex::new(&height_field(24, f));
+        let c = Constraints::surface_only(g.nodes.len());
+        let o = PlanarOptions::DEFAULT.with_max_iterations(1);
+        let r = planarize(&mut g, &surface, &c, &[], &o, &mut |_, _| true).unwrap();
+        assert_eq!(
+            (r.solver, r.iterations),
+            (PlanarSolver::Projection, 1),
+            "{r:?}"
+        );
+        // Above the hard limit the sliding solver by name is refused, the grid untouched.
+        let k = 110; // 111 x 111 = 12,321 nodes
+        assert!((k + 1) * (k + 1) > super::SLIDING_MAX_NODES);
+        let mut big = crate::planarize::tests::quad_grid(k, |_, _| 0.0);
+        let before = big.clone();
+        let c = Constraints::surface_only(big.nodes.len());
+        let o = PlanarOptions::DEFAULT.with_solver(PlanarSolver::Sliding);
+        let e = planarize(&mut big, &surface, &c, &[], &o, &mut |_, _| true);
+        assert!(
+            matches!(&e, Err(crate::PlanarError::InvalidInput(m)) if m.contains("projection")),
+            "{e:?}"
+        );
+        assert_eq!(big, before);
     }
 }
