@@ -153,6 +153,10 @@ impl Problem<'_> {
             (l, if l > 0.0 { d / l } else { DVec3::ZERO })
         };
         for (q, &s) in self.quads.iter().zip(&self.scale) {
+            if s <= 1e-9 * self.mean_edge {
+                // A degenerate quad (its diagonals vanish): nothing to make planar or square.
+                continue;
+            }
             let p = q.map(|i| x[i as usize]);
             let m = (p[2] - p[0]).cross(p[3] - p[1]).normalize_or_zero();
             let w = w_plane / (2.0 * s);
@@ -499,7 +503,7 @@ pub(crate) fn run(
             .iter()
             .map(|q| {
                 let p = q.map(|i| grid.nodes[i as usize]);
-                (0.5 * (p[2].distance(p[0]) + p[3].distance(p[1]))).max(f64::MIN_POSITIVE)
+                0.5 * (p[2].distance(p[0]) + p[3].distance(p[1]))
             })
             .collect(),
         mean_edge,
@@ -810,5 +814,17 @@ mod tests {
             "{e:?}"
         );
         assert_eq!(big, before);
+    }
+
+    #[test]
+    fn a_degenerate_quad_is_left_alone() {
+        let k = 4;
+        let (mut g, surface) = turned(0.35, k);
+        g.cells.push(Cell::Quad([0, 0, 0, 0]));
+        let c = Constraints::surface_only(g.nodes.len());
+        let o = PlanarOptions::DEFAULT.with_solver(PlanarSolver::Sliding);
+        let r = planarize(&mut g, &surface, &c, &lines(k), &o, &mut |_, _| true).unwrap();
+        assert!(g.nodes.iter().all(|p| p.is_finite()));
+        assert!(r.after.max < r.before.max, "{r:?}");
     }
 }
