@@ -80,6 +80,40 @@ pub struct QualityReport {
     pub edge_length_max: Option<f64>,
 }
 
+impl QualityReport {
+    /// The report of the grid scaled by `factor`, a power of two, from this one: the lengths
+    /// scale, `q` and `δ` do not. For a power of two the scaled grid's [`evaluate`] gives
+    /// these very bits (every product, sum and square root of its evaluation scales exactly),
+    /// at none of its cost.
+    ///
+    /// ```
+    /// use springgrid_geometry::{Cell, DVec3, Grid};
+    /// use springgrid_quality::evaluate;
+    /// let g = Grid {
+    ///     nodes: vec![DVec3::ZERO, DVec3::X, DVec3::new(1.3, 0.9, 0.2), DVec3::new(0.1, 1.1, 0.0)],
+    ///     cells: vec![Cell::Tri([0, 1, 2]), Cell::Tri([0, 2, 3])],
+    /// };
+    /// let mut scaled = g.clone();
+    /// scaled.nodes.iter_mut().for_each(|p| *p *= 8.0);
+    /// let mut r = evaluate(&g);
+    /// r.scale_lengths(8.0);
+    /// assert_eq!(r, evaluate(&scaled));
+    /// ```
+    pub fn scale_lengths(&mut self, factor: f64) {
+        for x in [
+            &mut self.edge_length_mean,
+            &mut self.edge_length_std,
+            &mut self.edge_length_min,
+            &mut self.edge_length_max,
+        ]
+        .into_iter()
+        .flatten()
+        {
+            *x *= factor;
+        }
+    }
+}
+
 /// Evaluates every quality index of `grid`.
 ///
 /// The grid may be triangular, quadrilateral or mixed, structured or not, with boundaries,
@@ -120,17 +154,7 @@ pub fn evaluate(grid: &Grid) -> QualityReport {
             cells: grid.cells.clone(),
         };
         let mut r = evaluate_as_is(&scaled);
-        for x in [
-            &mut r.edge_length_mean,
-            &mut r.edge_length_std,
-            &mut r.edge_length_min,
-            &mut r.edge_length_max,
-        ]
-        .into_iter()
-        .flatten()
-        {
-            *x /= factor;
-        }
+        r.scale_lengths(1.0 / factor);
         return r;
     }
     evaluate_as_is(grid)

@@ -46,6 +46,11 @@ impl Frame {
         })
     }
 
+    /// World units per working unit: a power of two.
+    pub fn scale(self) -> f64 {
+        self.scale
+    }
+
     /// Whether the frame is the identity.
     pub fn is_identity(self) -> bool {
         self.scale == 1.0

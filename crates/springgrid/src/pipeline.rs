@@ -168,7 +168,8 @@ pub fn generate_with(
     }
     if !frame.is_identity() {
         result.scale_to_world(frame);
-        result.quality = evaluate(&result.grid);
+        // The frame's scale is a power of two: the same bits as evaluating the world grid.
+        result.quality.scale_lengths(frame.scale());
     }
     warnings.extend(result.planar.as_ref().and_then(crate::planar::warning));
     result.warnings = warnings;
