@@ -36,6 +36,14 @@ pub fn quad_planarity([a, b, c, d]: [DVec3; 4]) -> f64 {
     gap / mean
 }
 
+/// The largest planarity of `quads` (indices into `nodes`), 0 for none. Cost: `O(Q)`.
+pub(crate) fn max_quad_planarity(quads: &[[u32; 4]], nodes: &[DVec3]) -> f64 {
+    quads
+        .iter()
+        .map(|q| quad_planarity(q.map(|i| nodes[i as usize])))
+        .fold(0.0f64, f64::max)
+}
+
 /// Per cell of `grid`, its planarity ([`quad_planarity`]) for a quad, `None` for a
 /// triangle (always planar). `#C` long. Cost: `O(C)`.
 pub fn cell_planarity(grid: &Grid) -> Vec<Option<f64>> {

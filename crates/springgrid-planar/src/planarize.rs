@@ -19,7 +19,7 @@ use springgrid_geometry::{Cell, DVec3, Grid, SurfaceIndex};
 use springgrid_relax::Constraints;
 
 use crate::options::{PlanarOptions, PlanarSolver};
-use crate::planarity::{PlanaritySummary, cell_planarity, quad_planarity};
+use crate::planarity::{PlanaritySummary, cell_planarity, max_quad_planarity};
 
 /// Why [`planarize`] refused; the grid is left unchanged.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,12 +144,11 @@ pub fn planarize(
             Cell::Tri(_) => None,
         })
         .collect();
-    let report = PlanarReport {
+    let start = PlanarReport {
         tolerance: options.tolerance,
         before,
         ..PlanarReport::default()
     };
-    let start = report.clone();
     let projection = |grid: &mut Grid,
                       progress: &mut dyn FnMut(usize, f64) -> bool|
      -> Result<PlanarReport, PlanarError> {
@@ -176,7 +175,7 @@ pub fn planarize(
     }
     let mut sliding = PlanarReport {
         solver: PlanarSolver::Sliding,
-        ..report
+        ..start.clone()
     };
     let mut slid = grid.clone();
     crate::sliding::run(
@@ -258,12 +257,6 @@ fn project(
     let mut surface_hint: Vec<Option<u32>> = vec![None; n];
 
     let w = options.weights;
-    let max_planarity = |nodes: &[DVec3]| {
-        quads
-            .iter()
-            .map(|q| quad_planarity(q.map(|i| nodes[i as usize])))
-            .fold(0.0f64, f64::max)
-    };
     let mut worst = report.before.max;
     let mut plane_weight = 1.0f64;
     let mut next = grid.nodes.clone();
@@ -327,7 +320,7 @@ fn project(
         }
         std::mem::swap(&mut grid.nodes, &mut next);
         report.iterations += 1;
-        worst = max_planarity(&grid.nodes);
+        worst = max_quad_planarity(quads, &grid.nodes);
         if !progress(report.iterations, worst) {
             report.cancelled = true;
             break;

@@ -40,7 +40,7 @@ use springgrid_geometry::{Cell, DVec3, Grid, SurfaceIndex};
 use springgrid_relax::Constraints;
 
 use crate::options::{PlanarOptions, PlanarWeights};
-use crate::planarity::quad_planarity;
+use crate::planarity::max_quad_planarity;
 use crate::planarize::{PlanarError, PlanarReport};
 
 /// Weight of the plane residuals at the start, before any stiffening: the probe of the
@@ -122,6 +122,7 @@ struct Problem<'a> {
 }
 
 /// The linearisation point's surface data per node: closest point and unit normal.
+#[derive(Clone)]
 struct Foot {
     point: Vec<DVec3>,
     normal: Vec<DVec3>,
@@ -319,11 +320,13 @@ fn cost(rows: &[Row]) -> f64 {
 }
 
 /// The normal equations' pattern: one 3 x 3 block per pair of nodes sharing a row, its
-/// scalar lower triangle ordered once.
+/// scalar lower triangle ordered once. Block `i < n` is node `i`'s diagonal block.
 struct Normal {
     n: usize,
-    /// Block index of each node pair `(i, j)`, `i >= j`.
-    block: HashMap<(u32, u32), usize>,
+    /// Per row, per pair `(a, b)` of its entries with `a`'s node at or after `b`'s, in the
+    /// order [`Normal::assemble`] visits them, the pair's block: the rows have the same nodes
+    /// at every step.
+    slots: Vec<usize>,
     /// Per block, its pair.
     pairs: Vec<(u32, u32)>,
     values: Vec<[f64; 9]>,
@@ -341,14 +344,15 @@ impl Normal {
             block.insert((i, i), pairs.len());
             pairs.push((i, i));
         }
+        let mut slots = Vec::new();
         for r in rows {
             for a in &r.grad[..r.len] {
                 for b in &r.grad[..r.len] {
-                    if a.0 > b.0 {
-                        block.entry((a.0, b.0)).or_insert_with(|| {
+                    if a.0 >= b.0 {
+                        slots.push(*block.entry((a.0, b.0)).or_insert_with(|| {
                             pairs.push((a.0, b.0));
                             pairs.len() - 1
-                        });
+                        }));
                     }
                 }
             }
@@ -369,7 +373,7 @@ impl Normal {
         let solve_stack = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
         Ok(Self {
             n,
-            block,
+            slots,
             pairs,
             values,
             symbolic,
@@ -410,6 +414,7 @@ impl Normal {
     fn assemble(&mut self, rows: &[Row], g: &mut [f64]) {
         self.values.iter_mut().for_each(|v| *v = [0.0; 9]);
         g.iter_mut().for_each(|v| *v = 0.0);
+        let mut slot = self.slots.iter();
         for r in rows {
             for a in &r.grad[..r.len] {
                 let ga = a.1.to_array();
@@ -421,7 +426,7 @@ impl Normal {
                         continue;
                     }
                     let gb = b.1.to_array();
-                    let v = &mut self.values[self.block[&(a.0, b.0)]];
+                    let v = &mut self.values[*slot.next().expect("the rows of the pattern")];
                     for rr in 0..3 {
                         for cc in 0..3 {
                             v[3 * rr + cc] += ga[rr] * gb[cc];
@@ -436,7 +441,7 @@ impl Normal {
     fn solve(&mut self, g: &[f64], lambda: f64) -> Result<Vec<f64>, PlanarError> {
         let mut extra = vec![0.0; 3 * self.n];
         for (i, e) in extra.iter_mut().enumerate() {
-            let d = self.values[self.block[&(i as u32 / 3, i as u32 / 3)]][4 * (i % 3)];
+            let d = self.values[i / 3][4 * (i % 3)];
             *e = lambda * (d + 1e-9);
         }
         let a = Self::matrix(self.n, &self.pairs, &self.values, &extra)?;
@@ -526,12 +531,6 @@ pub(crate) fn run(
             })
             .collect(),
     };
-    let worst_of = |x: &[DVec3]| {
-        quads
-            .iter()
-            .map(|q| quad_planarity(q.map(|i| x[i as usize])))
-            .fold(0.0f64, f64::max)
-    };
     let mut x = grid.nodes.clone();
     let floors = guard_floors(&grid.cells, &x);
     problem.feet(&x, &mut foot);
@@ -541,7 +540,7 @@ pub(crate) fn run(
     let mut normal = Normal::new(n, &rows)?;
     let mut g = vec![0.0; 3 * n];
     let mut lambda = 1e-3;
-    let mut worst = worst_of(&x);
+    let mut worst = max_quad_planarity(quads, &x);
     let mut trial = x.clone();
     let mut trial_rows = Vec::new();
     // The last state the regularity guard passed (the relaxed grid at first).
@@ -562,12 +561,7 @@ pub(crate) fn run(
             for (i, t) in trial.iter_mut().enumerate() {
                 *t = x[i] + DVec3::new(dx[3 * i], dx[3 * i + 1], dx[3 * i + 2]);
             }
-            let mut trial_foot = Foot {
-                point: foot.point.clone(),
-                normal: foot.normal.clone(),
-                hint: foot.hint.clone(),
-                arc: foot.arc.clone(),
-            };
+            let mut trial_foot = foot.clone();
             problem.restore(&mut trial, &mut trial_foot);
             problem.feet(&trial, &mut trial_foot);
             problem.rows(&trial, &trial_foot, w_plane, &mut trial_rows);
@@ -584,7 +578,7 @@ pub(crate) fn run(
             Some((after, f)) => {
                 std::mem::swap(&mut x, &mut trial);
                 foot = f;
-                worst = worst_of(&x);
+                worst = max_quad_planarity(quads, &x);
                 before - after <= SETTLED_FALL * before
             }
             None => true,

@@ -33,6 +33,35 @@ impl Constraints {
         }
     }
 
+    /// The constraints of a grid made of some of this one's nodes: `origin[k]` is the node
+    /// that new node `k` was. Each new node keeps its node's curve; a point constraint whose
+    /// node was dropped goes, the others follow their node's new index. The curves are kept.
+    ///
+    /// # Panics
+    /// If `origin` names a node these constraints do not have.
+    pub fn restricted(&self, origin: &[u32]) -> Self {
+        let mut new_index = vec![u32::MAX; self.node_curve.len()];
+        for (k, &o) in origin.iter().enumerate() {
+            new_index[o as usize] = k as u32;
+        }
+        Self {
+            curves: self.curves.clone(),
+            node_curve: origin
+                .iter()
+                .map(|&o| self.node_curve[o as usize])
+                .collect(),
+            points: self
+                .points
+                .iter()
+                .filter(|p| new_index[p.node as usize] != u32::MAX)
+                .map(|p| PointConstraint {
+                    node: new_index[p.node as usize],
+                    target: p.target,
+                })
+                .collect(),
+        }
+    }
+
     /// Checks the constraints against a grid of `nodes` nodes.
     ///
     /// # Errors
@@ -68,5 +97,41 @@ impl Constraints {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use springgrid_geometry::{DVec3, Polyline};
+
+    #[test]
+    fn restricted_keeps_curves_and_renumbers_points() {
+        let c = Constraints {
+            curves: vec![Polyline::new(vec![DVec3::ZERO, DVec3::X])],
+            node_curve: vec![Some(0), None, Some(0), None],
+            points: vec![
+                PointConstraint {
+                    node: 1,
+                    target: DVec3::Y,
+                },
+                PointConstraint {
+                    node: 3,
+                    target: DVec3::Z,
+                },
+            ],
+        };
+        // New node 0 was node 3, new node 1 was node 2; nodes 0 and 1 are dropped.
+        let r = c.restricted(&[3, 2]);
+        assert_eq!(r.curves, c.curves);
+        assert_eq!(r.node_curve, vec![None, Some(0)]);
+        assert_eq!(
+            r.points,
+            vec![PointConstraint {
+                node: 0,
+                target: DVec3::Z,
+            }]
+        );
+        r.validate(2).unwrap();
     }
 }

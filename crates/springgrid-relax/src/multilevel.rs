@@ -25,7 +25,7 @@
 
 use springgrid_geometry::{Cell, DVec3, Grid};
 
-use crate::constraints::{Constraints, PointConstraint};
+use crate::constraints::Constraints;
 use crate::relax::{Model, Outcome, State};
 use crate::spring_net::SpringNet;
 
@@ -340,13 +340,11 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     let mut slot = vec![u32::MAX; (cr * cc) as usize];
     let mut fine_of = Vec::new();
     let mut node = Vec::new();
-    let mut coarse_of = vec![u32::MAX; coords.node.len()];
     for (i, &(r, c)) in coords.node.iter().enumerate() {
         if let (Some(a), Some(b)) = (ra.kept(r), ca.kept(c)) {
             let s = slot_of(a, b);
             if slot[s] == u32::MAX {
                 slot[s] = fine_of.len() as u32;
-                coarse_of[i] = slot[s];
                 fine_of.push(i as u32);
                 node.push((a, b));
             }
@@ -393,21 +391,10 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
             }
         }
     }
-    let node_curve: Vec<Option<u32>> = fine_of
-        .iter()
-        .map(|&i| fine.node_curve[i as usize])
-        .collect();
-    let points: Vec<PointConstraint> = fine
-        .points
-        .iter()
-        .filter(|p| coarse_of[p.node as usize] != u32::MAX)
-        .map(|p| PointConstraint {
-            node: coarse_of[p.node as usize],
-            target: p.target,
-        })
-        .collect();
+    let constraints = fine.restricted(&fine_of);
+    let node_curve = &constraints.node_curve;
     let mut pointed = vec![false; nc];
-    for p in &points {
+    for p in &constraints.points {
         pointed[p.node as usize] = true;
     }
     // Fairness along the coarse rows and columns through the free nodes.
@@ -461,11 +448,7 @@ fn coarsen(coords: &Coords, fine: &Constraints) -> Option<(Level, Coords)> {
     };
     let level = Level {
         net: SpringNet::new(&grid).with_lines(lines),
-        constraints: Constraints {
-            curves: fine.curves.clone(),
-            node_curve,
-            points,
-        },
+        constraints,
         fine: fine_of,
         start,
         weights,
@@ -741,7 +724,7 @@ pub(crate) fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{RelaxOptions, Solver, relax};
+    use crate::{PointConstraint, RelaxOptions, Solver, relax};
     use springgrid_geometry::{SurfaceIndex, SurfaceMesh};
 
     #[test]

@@ -353,23 +353,7 @@ fn run_once(
     let mut constraints = hold.constraints(&initial, &matrix_node, &curves);
     if let (Hold::Nodes { .. }, Some(origin)) = (&hold, &trimmed_from) {
         // A connected layout's hold names the nodes before the trims cut them.
-        let mut new_index = vec![u32::MAX; constraints.node_curve.len()];
-        for (i, &o) in origin.iter().enumerate() {
-            new_index[o as usize] = i as u32;
-        }
-        constraints.node_curve = origin
-            .iter()
-            .map(|&o| constraints.node_curve[o as usize])
-            .collect();
-        constraints.points = constraints
-            .points
-            .iter()
-            .filter(|p| new_index[p.node as usize] != u32::MAX)
-            .map(|p| PointConstraint {
-                node: new_index[p.node as usize],
-                target: p.target,
-            })
-            .collect();
+        constraints = constraints.restricted(origin);
     }
     for (i, t) in trim_node.iter().enumerate() {
         // A node on a created boundary follows its trim; one still on the surface's own
